@@ -1,0 +1,7 @@
+# Benchmarks: a separate target `bench` that prints times and ratios; never part of ctest.
+add_custom_target(bench)
+foreach(dir trim mission aerodynamics structure coupled)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()

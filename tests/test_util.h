@@ -1,0 +1,63 @@
+/* test_util.h: the few assertion macros every aerocosim test uses; each check states its tolerance.
+ *
+ * A test program calls the macros, then returns test_summary() from main: it prints
+ * "N passed, N failed" and returns non-zero if anything failed, so ctest sees the result.
+ */
+#ifndef TEST_UTIL_H
+#define TEST_UTIL_H
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static int test_n_pass = 0, test_n_fail = 0;
+
+/* |a - b| <= rtol * max(|b|, floor) : relative with an absolute floor for values near zero. */
+#define CHECK_REL(a, b, rtol, floor_, what)                                                                 \
+    do {                                                                                                   \
+        double a_ = (a), b_ = (b), s_ = fabs(b_) > (floor_) ? fabs(b_) : (floor_);                         \
+        if (!(fabs(a_ - b_) <= (rtol) * s_)) {                                                             \
+            printf("FAIL %s:%d %s: got %.12g expected %.12g (rel err %.3g > %.3g)\n", __FILE__, __LINE__, \
+                   what, a_, b_, fabs(a_ - b_) / s_, (double)(rtol));                                      \
+            ++test_n_fail;                                                                                 \
+        } else                                                                                             \
+            ++test_n_pass;                                                                                 \
+    } while (0)
+
+#define CHECK_ABS(a, b, atol, what)                                                                         \
+    do {                                                                                                   \
+        double a_ = (a), b_ = (b);                                                                         \
+        if (!(fabs(a_ - b_) <= (atol))) {                                                                  \
+            printf("FAIL %s:%d %s: got %.12g expected %.12g (abs err %.3g > %.3g)\n", __FILE__, __LINE__, \
+                   what, a_, b_, fabs(a_ - b_), (double)(atol));                                           \
+            ++test_n_fail;                                                                                 \
+        } else                                                                                             \
+            ++test_n_pass;                                                                                 \
+    } while (0)
+
+#define CHECK(cond, what)                                                              \
+    do {                                                                               \
+        if (!(cond)) {                                                                 \
+            printf("FAIL %s:%d %s: condition '%s' false\n", __FILE__, __LINE__, what, #cond); \
+            ++test_n_fail;                                                             \
+        } else                                                                         \
+            ++test_n_pass;                                                             \
+    } while (0)
+
+static inline int test_summary(void)
+{
+    printf("%d passed, %d failed\n", test_n_pass, test_n_fail);
+    return (test_n_fail == 0 && test_n_pass > 0) ? 0 : 1;
+}
+
+/* Deterministic pseudo-random numbers in [-1, 1) for random seeds (xorshift64*). */
+static inline double test_rand(unsigned long long *s)
+{
+    *s ^= *s >> 12;
+    *s ^= *s << 25;
+    *s ^= *s >> 27;
+    unsigned long long r = *s * 2685821657736338717ULL;
+    return (double)(r >> 11) / 4503599627370496.0 - 1.0;
+}
+
+#endif
