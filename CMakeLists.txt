@@ -21,6 +21,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
+include(AcsTest)
 include(AddFmu OPTIONAL)
 
 enable_testing()

@@ -1,3 +1,3 @@
 add_executable(test_planform test_planform.c)
 target_link_libraries(test_planform acs_physics)
-add_test(NAME physics.planform COMMAND test_planform)
+acs_add_test(NAME physics.planform COMMAND test_planform)
