@@ -28,7 +28,7 @@ enable_testing()
 
 # Where built FMUs are collected (tests and the CLI find them here).
 set(AEROCOSIM_FMU_DIR ${CMAKE_BINARY_DIR}/fmus)
-set(AEROCOSIM_SCHEMA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared/fmi2-schema CACHE PATH "FMI 2.0 XSD directory")
+set(AEROCOSIM_SCHEMA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/third_party/fmi2-schema CACHE PATH "FMI 2.0 XSD directory")
 
 foreach(dir fmus/physics fmus/common fmus/trim fmus/mission fmus/aerodynamics fmus/structure master tests bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
