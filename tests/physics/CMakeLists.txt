@@ -1,3 +1,6 @@
 add_executable(test_planform test_planform.c)
 target_link_libraries(test_planform acs_physics)
 acs_add_test(NAME physics.planform COMMAND test_planform)
+add_executable(test_atm test_atm.c)
+target_link_libraries(test_atm acs_physics)
+acs_add_test(NAME physics.atm COMMAND test_atm)
