@@ -1,0 +1,460 @@
+/* msn_flight.c: CVODES integration of the segment program with exact event switches (see msn_flight.h).
+ *
+ * Method: Adams-Moulton (non-stiff point-mass dynamics) with Newton iteration on a dense 4x4 system,
+ * relative tolerance m->rtol, absolute tolerances rtol x (1 km, 100 m, 10 m/s, 100 kg), the state
+ * scales at which an error is negligible. Root functions (index: meaning):
+ *   0: q - q_end, the end event       1: dir * dq/dt (> 0 while the event is approached)
+ *   2: h (altitude above 0)           3: m_f (fuel left)
+ *   4: T_max - T (thrust-required kinds)   5: T (thrust-required kinds)   6: t_max - t (time bound)
+ */
+#include "msn_flight.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include "atm.h"
+
+#define MSN_NROOT 7
+#define MSN_EVENT_RTOL 1e-12 /* a segment whose event is met to this at its start ends at once */
+
+struct msn_solver {
+    SUNContext ctx;
+    void *cv;
+    N_Vector y, atol;
+    SUNMatrix a;
+    SUNLinearSolver ls;
+    /* the call in progress */
+    const msn_mission *m;
+    const msn_fstate *f;
+    double drag;
+    int rhs_failed;
+    char rhs_err[256];
+    long n_steps, n_rhs;
+};
+
+static int required_thrust(int kind) { return kind == MSN_SEG_CRUISE || kind == MSN_SEG_CLIMB_RATE_MACH; }
+
+static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
+{
+    msn_solver *s = ud;
+    msn_point p;
+    const msn_segment *sg = &s->m->seg[s->f->seg];
+    if (msn_point_eval(s->m, sg, &s->f->s0, s->drag, t, N_VGetArrayPointer(y), &p, s->rhs_err,
+                       sizeof s->rhs_err) != 0) {
+        s->rhs_failed = 1;
+        return 1; /* recoverable: CVODES retries with a smaller step if a trial point left the model */
+    }
+    memcpy(N_VGetArrayPointer(ydot), p.dy, sizeof p.dy);
+    return 0;
+}
+
+static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
+{
+    msn_solver *s = ud;
+    msn_point p;
+    const msn_segment *sg = &s->m->seg[s->f->seg];
+    const double *yy = N_VGetArrayPointer(y);
+    if (msn_point_eval(s->m, sg, &s->f->s0, s->drag, t, yy, &p, s->rhs_err, sizeof s->rhs_err) != 0) {
+        s->rhs_failed = 1;
+        return -1;
+    }
+    g[0] = p.event_q - msn_event_target(sg);
+    g[1] = s->f->dir * p.event_rate;
+    g[2] = yy[1];
+    g[3] = yy[3];
+    g[4] = required_thrust(sg->kind) ? p.t_max - p.thrust : 1.0;
+    g[5] = required_thrust(sg->kind) ? p.thrust : 1.0;
+    g[6] = s->m->max_time - t;
+    return 0;
+}
+
+int msn_solver_create(msn_solver **out, char *err, size_t n)
+{
+    *out = NULL;
+    msn_solver *s = calloc(1, sizeof *s);
+    if (!s) {
+        snprintf(err, n, "mission solver: out of memory");
+        return -1;
+    }
+    if (SUNContext_Create(NULL, &s->ctx) != 0)
+        goto fail;
+    s->y = N_VNew_Serial(MSN_NY, s->ctx);
+    s->atol = N_VNew_Serial(MSN_NY, s->ctx);
+    if (!s->y || !s->atol)
+        goto fail;
+    N_VConst(1.0, s->y);
+    s->cv = CVodeCreate(CV_ADAMS, s->ctx);
+    if (!s->cv || CVodeInit(s->cv, rhs, 0.0, s->y) != CV_SUCCESS)
+        goto fail;
+    s->a = SUNDenseMatrix(MSN_NY, MSN_NY, s->ctx);
+    s->ls = SUNLinSol_Dense(s->y, s->a, s->ctx);
+    if (!s->a || !s->ls || CVodeSetLinearSolver(s->cv, s->ls, s->a) != CV_SUCCESS)
+        goto fail;
+    if (CVodeSetUserData(s->cv, s) != CV_SUCCESS || CVodeRootInit(s->cv, MSN_NROOT, roots) != CV_SUCCESS ||
+        CVodeSetMaxNumSteps(s->cv, 200000) != CV_SUCCESS || CVodeSetNoInactiveRootWarn(s->cv) != CV_SUCCESS)
+        goto fail;
+    *out = s;
+    return 0;
+fail:
+    snprintf(err, n, "mission solver: CVODES set-up failed");
+    msn_solver_free(&s);
+    return -1;
+}
+
+void msn_solver_free(msn_solver **ps)
+{
+    if (!ps || !*ps)
+        return;
+    msn_solver *s = *ps;
+    if (s->cv)
+        CVodeFree(&s->cv);
+    if (s->ls)
+        SUNLinSolFree(s->ls);
+    if (s->a)
+        SUNMatDestroy(s->a);
+    if (s->y)
+        N_VDestroy(s->y);
+    if (s->atol)
+        N_VDestroy(s->atol);
+    if (s->ctx)
+        SUNContext_Free(&s->ctx);
+    free(s);
+    *ps = NULL;
+}
+
+void msn_solver_stats(const msn_solver *s, long *n_steps, long *n_rhs)
+{
+    *n_steps = s->n_steps;
+    *n_rhs = s->n_rhs;
+}
+
+/* "t ... s, x ... km, ..." for error messages. */
+static void state_str(const msn_fstate *f, char *buf, size_t n)
+{
+    double h = f->y[1], v = f->y[2];
+    double mach = v / atm_tas_from_mach(1.0, h, NULL, NULL);
+    snprintf(buf, n, "t %.6g s, distance %.6g km, altitude %.6g m (FL %.4g), TAS %.6g m/s, Mach %.4f, CAS %.5g kt, fuel %.6g kg",
+             f->t, f->y[0] * 1e-3, h, h / (100.0 * ATM_FT), v, mach, atm_cas_from_tas(v, h) / ATM_KT, f->y[3]);
+}
+
+static double event_scale(const msn_segment *sg) { return fmax(fabs(msn_event_target(sg)), 1.0); }
+
+/* Finishes segment f->seg and enters the following ones until one needs integration (returns 1), the
+ * mission is finished (0) or an error stops it (-1). `start` = 1: f->seg has not started yet.
+ * `checks` = 0: stop at the first integrated segment without its start checks (they need the drag),
+ * leaving it pending. */
+static int enter_segments(const msn_mission *m, msn_fstate *f, double drag, int start, int checks, char *err,
+                          size_t n)
+{
+    char st[320];
+    if (!start) {
+        f->rec[f->seg].t1 = f->t;
+        f->rec[f->seg].x1 = f->y[0];
+        f->rec[f->seg].mf1 = f->y[3];
+        ++f->seg;
+        ++f->n_switch;
+    }
+    while (f->seg < m->n_seg) {
+        const msn_segment *sg = &m->seg[f->seg];
+        msn_record *r = &f->rec[f->seg];
+        r->t0 = f->t;
+        r->x0 = f->y[0];
+        r->mf0 = f->y[3];
+        if (sg->kind == MSN_SEG_WEIGHT_FRACTION) {
+            double cas = atm_cas_from_tas(f->y[2], f->y[1]);
+            double mass = m->m_oem + m->m_payload + f->y[3];
+            f->y[3] -= (1.0 - sg->c1) * mass;
+            if (f->y[3] < 0.0) {
+                state_str(f, st, sizeof st);
+                snprintf(err, n, "segment %g (weight fraction %g): fuel exhausted (%s)", sg->id, sg->c1, st);
+                return -1;
+            }
+            f->y[1] = sg->value;
+            f->y[2] = atm_tas_from_cas(cas, f->y[1]);
+            r->t1 = f->t;
+            r->x1 = f->y[0];
+            r->mf1 = f->y[3];
+            ++f->seg;
+            ++f->n_switch;
+            continue;
+        }
+        f->s0 = (msn_seg_start){f->t, f->y[0], f->y[1], f->y[3]};
+        f->pending = 1;
+        if (!checks)
+            return 1;
+        msn_point p;
+        if (msn_point_eval(m, sg, &f->s0, drag, f->t, f->y, &p, err, n) != 0)
+            return -1;
+        /* the speed the segment holds must be the one it starts with (1e-3: a program check, not a
+         * tolerance of the physics) */
+        double held = -1.0, have = 0.0;
+        if (sg->kind == MSN_SEG_CLIMB_CAS) {
+            held = sg->c1;
+            have = p.cas;
+        } else if (sg->kind == MSN_SEG_CLIMB_MACH) {
+            held = sg->c1;
+            have = p.mach;
+        } else if (required_thrust(sg->kind)) {
+            held = sg->c2;
+            have = p.mach;
+        }
+        if (held > 0.0 && fabs(have - held) > 1e-3 * held) {
+            state_str(f, st, sizeof st);
+            snprintf(err, n, "segment %g (%s): holds %s %g but starts at %g (%s)", sg->id, msn_kind_name(sg->kind),
+                     sg->kind == MSN_SEG_CLIMB_CAS ? "CAS (m/s)" : "Mach", held, have, st);
+            return -1;
+        }
+        if (required_thrust(sg->kind) && (p.thrust > p.t_max || p.thrust < 0.0)) {
+            state_str(f, st, sizeof st);
+            snprintf(err, n, "segment %g (%s): thrust required %g N outside [0, maximum thrust %g N] (%s)", sg->id,
+                     msn_kind_name(sg->kind), p.thrust, p.t_max, st);
+            return -1;
+        }
+        double g0 = p.event_q - msn_event_target(sg);
+        if (fabs(g0) <= MSN_EVENT_RTOL * event_scale(sg)) {
+            f->pending = 0;
+            r->t1 = f->t;
+            r->x1 = f->y[0];
+            r->mf1 = f->y[3];
+            ++f->seg;
+            ++f->n_switch;
+            continue;
+        }
+        if (!(p.event_rate * g0 < 0.0)) {
+            state_str(f, st, sizeof st);
+            snprintf(err, n,
+                     "segment %g (%s): end event %s = %.6g cannot be reached: it is %.6g and moves %s (rate %.4g/s; "
+                     "climb rate %.4g m/s, acceleration %.4g m/s^2, thrust %.6g N, drag %.6g N; %s)",
+                     sg->id, msn_kind_name(sg->kind), msn_event_name(sg->event), msn_event_target(sg), p.event_q,
+                     p.event_rate == 0.0 ? "not at all" : "away from it", p.event_rate, p.dy[1], p.dy[2], p.thrust,
+                     p.drag, st);
+            return -1;
+        }
+        f->dir = g0 > 0.0 ? -1.0 : 1.0;
+        f->pending = 0;
+        return 1;
+    }
+    f->pending = 0;
+    f->finished = 1;
+    return 0;
+}
+
+int msn_fstate_init(const msn_mission *m, msn_fstate *f, char *err, size_t n)
+{
+    memset(f, 0, sizeof *f);
+    if (msn_mission_check(m, err, n) != 0) {
+        f->failed = 1;
+        return -1;
+    }
+    f->t = 0.0;
+    f->y[0] = 0.0;
+    f->y[1] = m->h0;
+    f->y[2] = atm_tas_from_cas(m->cas0, m->h0);
+    f->y[3] = m->m_fuel0;
+    f->seg = 0;
+    /* The first integrated segment's start checks need the drag: they run at the first advance. */
+    if (enter_segments(m, f, 0.0, 1, 0, err, n) < 0) {
+        f->failed = 1;
+        return -1;
+    }
+    return 0;
+}
+
+static void set_tolerances(msn_solver *s, const msn_mission *m)
+{
+    double *a = N_VGetArrayPointer(s->atol);
+    a[0] = m->rtol * 1e3;
+    a[1] = m->rtol * 1e2;
+    a[2] = m->rtol * 1e1;
+    a[3] = m->rtol * 1e2;
+    CVodeSVtolerances(s->cv, m->rtol, s->atol);
+}
+
+/* Newton steps on the interpolant: t <- t - g(t)/g'(t), g' from the point equations. Keeps the refined
+ * time only if it lies in the last step and reduces |g|. */
+static void refine_root(msn_solver *s, const msn_mission *m, msn_fstate *f, double drag)
+{
+    const msn_segment *sg = &m->seg[f->seg];
+    double target = msn_event_target(sg);
+    double t = f->t, y[MSN_NY];
+    memcpy(y, f->y, sizeof y);
+    msn_point p;
+    char e[8];
+    if (msn_point_eval(m, sg, &f->s0, drag, t, y, &p, e, sizeof e) != 0)
+        return;
+    double g = p.event_q - target;
+    for (int it = 0; it < 3 && g != 0.0 && p.event_rate != 0.0; ++it) {
+        double tn = t - g / p.event_rate;
+        if (CVodeGetDky(s->cv, tn, 0, s->y) != CV_SUCCESS)
+            break;
+        double yn[MSN_NY];
+        memcpy(yn, N_VGetArrayPointer(s->y), sizeof yn);
+        if (msn_point_eval(m, sg, &f->s0, drag, tn, yn, &p, e, sizeof e) != 0)
+            break;
+        double gn = p.event_q - target;
+        if (!(fabs(gn) < fabs(g)))
+            break;
+        t = tn;
+        g = gn;
+        memcpy(y, yn, sizeof y);
+    }
+    f->t = t;
+    memcpy(f->y, y, sizeof y);
+}
+
+static const char *guard_text(int i)
+{
+    switch (i) {
+    case 1: return "the end event's rate fell to zero before the event (ceiling, or speed limit reached)";
+    case 2: return "altitude fell below 0";
+    case 3: return "fuel exhausted";
+    case 4: return "thrust required exceeds the maximum thrust";
+    case 5: return "thrust required fell below zero";
+    case 6: return "mission time bound exceeded";
+    default: return "solver stopped";
+    }
+}
+
+int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, double drag, double t_end, char *err,
+                       size_t n)
+{
+    char st[320];
+    s->m = m;
+    s->f = f;
+    s->drag = drag;
+    s->n_steps = s->n_rhs = 0;
+    if (f->failed) {
+        snprintf(err, n, "mission: advance after an earlier error");
+        return -1;
+    }
+    if (f->finished) {
+        f->t = t_end > f->t ? t_end : f->t;
+        return 0;
+    }
+    /* A pending segment is entered now, with this drag. */
+    if (f->pending) {
+        int rc = enter_segments(m, f, drag, 1, 1, err, n);
+        if (rc < 0) {
+            f->failed = 1;
+            return -1;
+        }
+        if (rc == 0) {
+            f->t = t_end > f->t ? t_end : f->t;
+            return 0;
+        }
+    }
+    int reinit = 1;
+    for (int guard = 0; guard < 4 * MSN_MAX_SEG + 8 && f->t < t_end; ++guard) {
+        if (reinit) {
+            memcpy(N_VGetArrayPointer(s->y), f->y, sizeof f->y);
+            if (CVodeReInit(s->cv, f->t, s->y) != CV_SUCCESS) {
+                snprintf(err, n, "mission: CVodeReInit failed at t %g s", f->t);
+                f->failed = 1;
+                return -1;
+            }
+            set_tolerances(s, m);
+            reinit = 0;
+        }
+        CVodeSetStopTime(s->cv, t_end);
+        s->rhs_failed = 0;
+        sunrealtype tret = f->t;
+        int flag = CVode(s->cv, t_end, s->y, &tret, CV_NORMAL);
+        long ns = 0, nf = 0;
+        CVodeGetNumSteps(s->cv, &ns);
+        CVodeGetNumRhsEvals(s->cv, &nf);
+        s->n_steps += ns;
+        s->n_rhs += nf;
+        if (flag < 0) {
+            state_str(f, st, sizeof st);
+            const msn_segment *sg = &m->seg[f->seg];
+            snprintf(err, n, "segment %g (%s): integration failed (CVODE flag %d%s%s) after %s", sg->id,
+                     msn_kind_name(sg->kind), flag, s->rhs_failed ? ": " : "", s->rhs_failed ? s->rhs_err : "", st);
+            f->failed = 1;
+            return -1;
+        }
+        f->t = tret;
+        memcpy(f->y, N_VGetArrayPointer(s->y), sizeof f->y);
+        if (flag == CV_ROOT_RETURN) {
+            int found[MSN_NROOT];
+            CVodeGetRootInfo(s->cv, found);
+            if (found[0] != 0) {
+                refine_root(s, m, f, drag);
+                int rc = enter_segments(m, f, drag, 0, 1, err, n);
+                if (rc < 0) {
+                    f->failed = 1;
+                    return -1;
+                }
+                if (rc == 0)
+                    break;
+                reinit = 1;
+                continue;
+            }
+            int which = 1;
+            while (which < MSN_NROOT && found[which] == 0)
+                ++which;
+            const msn_segment *sg = &m->seg[f->seg];
+            state_str(f, st, sizeof st);
+            snprintf(err, n, "segment %g (%s): end event %s = %.6g not reached: %s (%s)", sg->id,
+                     msn_kind_name(sg->kind), msn_event_name(sg->event), msn_event_target(sg), guard_text(which),
+                     st);
+            f->failed = 1;
+            return -1;
+        }
+        /* CV_SUCCESS or CV_TSTOP_RETURN: at t_end */
+        break;
+    }
+    if (f->finished)
+        f->t = t_end > f->t ? t_end : f->t;
+    else if (f->t < t_end) {
+        snprintf(err, n, "mission: too many segment switches within one step ending at %g s", t_end);
+        f->failed = 1;
+        return -1;
+    }
+    return 0;
+}
+
+int msn_flight_run(msn_solver *s, const msn_mission *m, msn_fstate *f, double drag, char *err, size_t n)
+{
+    long steps = 0, nrhs = 0;
+    /* one advance to the time bound: it stops when finished (the bound root stops a mission that
+     * would not finish) */
+    int rc = msn_flight_advance(s, m, f, drag, m->max_time * 1.5, err, n);
+    steps += s->n_steps;
+    nrhs += s->n_rhs;
+    if (rc == 0 && !f->finished) {
+        snprintf(err, n, "mission: not finished within the time bound %g s", m->max_time);
+        return -1;
+    }
+    s->n_steps = steps;
+    s->n_rhs = nrhs;
+    if (rc == 0) {
+        /* time of the end of the last segment, not the advance horizon */
+        f->t = f->rec[m->n_seg - 1].t1;
+    }
+    return rc;
+}
+
+int msn_flight_point(const msn_mission *m, const msn_fstate *f, double drag, msn_point *p, char *err, size_t n)
+{
+    int j = f->seg < m->n_seg ? f->seg : m->n_seg - 1;
+    /* after the end (or inside an instant segment) report the last integrated segment's equations */
+    while (j > 0 && m->seg[j].kind == MSN_SEG_WEIGHT_FRACTION)
+        --j;
+    if (m->seg[j].kind == MSN_SEG_WEIGHT_FRACTION) {
+        memset(p, 0, sizeof *p);
+        p->mass = m->m_oem + m->m_payload + f->y[3];
+        p->n = 1.0;
+        p->mach = f->y[2] / atm_tas_from_mach(1.0, f->y[1], NULL, NULL);
+        p->cas = atm_cas_from_tas(f->y[2], f->y[1]);
+        return 0;
+    }
+    return msn_point_eval(m, &m->seg[j], &f->s0, drag, f->t, f->y, p, err, n);
+}
