@@ -96,7 +96,7 @@ void trim_params_a320(trim_params *p)
 }
 
 static const char *const trim_in_names[TRIM_N_IN] = {"lift", "drag", "m_ref", "thrust", "alpha", "payload",
-                                                     "fuel", "m_wing_half", "gamma", "accel", "n_z"};
+                                                     "fuel", "m_wing_half", "gamma", "accel", "nz"};
 static const char *const trim_out_names[TRIM_N_OUT] = {"m_total", "x_cg", "z_cg", "residual_normal",
                                                        "residual_moment", "thrust_required", "fuel_wing",
                                                        "fuel_centre"};

@@ -290,7 +290,7 @@ static void test_bad_arguments(const trim_params *p)
         const char *word;
     } bad[] = {{TRIM_IN_PAYLOAD, -1.0, "payload"},     {TRIM_IN_FUEL, 18679.0, "fuel"},
                {TRIM_IN_FUEL, -0.5, "fuel"},           {TRIM_IN_M_WING_HALF, -3.0, "m_wing_half"},
-               {TRIM_IN_LIFT, NAN, "lift"},            {TRIM_IN_NZ, INFINITY, "n_z"},
+               {TRIM_IN_LIFT, NAN, "lift"},            {TRIM_IN_NZ, INFINITY, "nz"},
                {TRIM_IN_ALPHA, M_PI / 2.0, "alpha"},   {TRIM_IN_M_WING_HALF, -19000.0, "m_wing_half"}};
     for (size_t k = 0; k < sizeof bad / sizeof bad[0]; ++k) {
         base_inputs(in);
