@@ -32,6 +32,10 @@ mst_fmu *mst_fmu_load(const char *fmu_path, const mst_callbacks *cb, char *err, 
 /* Terminates (if initialised), frees the instance, dlcloses, removes the temporary directory, frees the
  * handle and sets *f to NULL. Safe on NULL and on *f == NULL. */
 void mst_fmu_free(mst_fmu **f);
+/* Like mst_fmu_load, but an fmi2 function the binary does not export is no error: its pointer stays NULL
+ * (mst_fmu_symbol returns NULL) and a wrapper that needs it returns fmi2Error. For the checker, which
+ * reports every missing function. */
+mst_fmu *mst_fmu_load_lenient(const char *fmu_path, const mst_callbacks *cb, char *err, size_t err_len);
 
 const mst_md *mst_fmu_md(const mst_fmu *f);
 const char *mst_fmu_path(const mst_fmu *f);

@@ -1,0 +1,7 @@
+# The master: FMU importer (acs_import) and the `aerocosim` command line (simulate, check).
+add_library(acs_import STATIC mst_md.c mst_unzip.c mst_fmu.c mst_check.c)
+target_include_directories(acs_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fmus/common)
+target_link_libraries(acs_import PUBLIC LibXml2::LibXml2 PkgConfig::MINIZIP ${CMAKE_DL_LIBS} m)
+
+add_executable(aerocosim main.c mst_cli_simulate.c mst_cli_check.c)
+target_link_libraries(aerocosim PRIVATE acs_import)

@@ -1,0 +1,50 @@
+/* main.c: the `aerocosim` command line: a small table of subcommands (simulate, check; more to come). */
+#include <stdio.h>
+#include <string.h>
+
+#include "mst_cli.h"
+
+typedef struct mst_command {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    void (*help)(void);
+    const char *summary;
+} mst_command;
+
+static const mst_command mst_commands[] = {
+    {"simulate", mst_cli_simulate, mst_cli_simulate_help, "run one FMI 2.0 Co-Simulation FMU and write a CSV"},
+    {"check", mst_cli_check, mst_cli_check_help, "check an FMU (or a modelDescription.xml) against FMI 2.0 rules"},
+};
+static const size_t mst_n_commands = sizeof mst_commands / sizeof mst_commands[0];
+
+static void usage(FILE *out)
+{
+    fprintf(out, "usage: aerocosim <command> [options]\n\ncommands:\n");
+    for (size_t i = 0; i < mst_n_commands; ++i)
+        fprintf(out, "  %-10s %s\n", mst_commands[i].name, mst_commands[i].summary);
+    fprintf(out, "\n'aerocosim <command> --help' describes a command's options.\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return 2;
+    }
+    if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "help") == 0) {
+        if (argc > 2)
+            for (size_t i = 0; i < mst_n_commands; ++i)
+                if (strcmp(argv[2], mst_commands[i].name) == 0) {
+                    mst_commands[i].help();
+                    return 0;
+                }
+        usage(stdout);
+        return 0;
+    }
+    for (size_t i = 0; i < mst_n_commands; ++i)
+        if (strcmp(argv[1], mst_commands[i].name) == 0)
+            return mst_commands[i].run(argc - 1, argv + 1);
+    fprintf(stderr, "aerocosim: unknown command \"%s\"\n", argv[1]);
+    usage(stderr);
+    return 2;
+}

@@ -1,0 +1,93 @@
+/* mst_cli_check.c: `aerocosim check`: FMI 2.0 rules of an FMU (description and binary) or of a modelDescription.xml. */
+#include <stdio.h>
+#include <string.h>
+
+#include "mst_check.h"
+#include "mst_cli.h"
+
+/* Problems go to stdout as "<file>: <where>: <rule>". */
+static void print_problem(void *user, const char *where, const char *rule)
+{
+    printf("%s: %s: %s\n", (const char *)user, where, rule);
+}
+
+void mst_cli_check_help(void)
+{
+    printf("usage: aerocosim check X.fmu\n"
+           "       aerocosim check --xml modelDescription.xml\n"
+           "Checks the FMI 2.0 rules the XSD cannot express (causality/variability/initial, start values,\n"
+           "unique names and value references, units, structured names, ModelStructure, min/start/max); for an\n"
+           "FMU also that every fmi2 function is exported, the platform and version strings, and a short\n"
+           "simulation. Prints each problem as \"<file>: <variable>: <rule>\"; exits 1 if any is found.\n"
+           "  --log   show the FMU's log messages of status OK too (stderr)\n");
+}
+
+static void summary(const char *file, const mst_md *md, const char *what)
+{
+    size_t n_in = 0, n_out = 0, n_par = 0;
+    for (size_t i = 0; i < md->n_vars; ++i) {
+        n_in += md->vars[i].causality == MST_INPUT;
+        n_out += md->vars[i].causality == MST_OUTPUT;
+        n_par += md->vars[i].causality == MST_PARAMETER;
+    }
+    printf("%s: OK: FMI %s Co-Simulation \"%s\", %zu variables (%zu parameters, %zu inputs, %zu outputs)%s\n", file,
+           md->fmi_version ? md->fmi_version : "?", md->model_name ? md->model_name : "?", md->n_vars, n_par, n_in,
+           n_out, what);
+}
+
+int mst_cli_check(int argc, char **argv)
+{
+    const char *file = NULL;
+    int xml = 0, verbose = 0;
+    for (int i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            mst_cli_check_help();
+            return 0;
+        } else if (strcmp(argv[i], "--xml") == 0)
+            xml = 1;
+        else if (strcmp(argv[i], "--log") == 0)
+            verbose = 1;
+        else if (argv[i][0] == '-') {
+            fprintf(stderr, "aerocosim check: unknown option \"%s\" (see aerocosim check --help)\n", argv[i]);
+            return 2;
+        } else if (file) {
+            fprintf(stderr, "aerocosim check: one file only (got \"%s\" and \"%s\")\n", file, argv[i]);
+            return 2;
+        } else
+            file = argv[i];
+    }
+    if (!file) {
+        fprintf(stderr, "aerocosim check: no file given (see aerocosim check --help)\n");
+        return 2;
+    }
+    char err[1024];
+    if (xml) {
+        mst_md *md = mst_md_parse(file, err, sizeof err);
+        if (!md) {
+            fprintf(stderr, "aerocosim check: %s\n", err);
+            return 1;
+        }
+        size_t n = mst_check_md(md, print_problem, (void *)file);
+        if (n == 0)
+            summary(file, md, "");
+        else
+            printf("%s: %zu problem%s\n", file, n, n > 1 ? "s" : "");
+        mst_md_free(&md);
+        return n ? 1 : 0;
+    }
+    mst_callbacks cb = {mst_cli_log, &verbose, verbose};
+    mst_fmu *f = mst_fmu_load_lenient(file, &cb, err, sizeof err);
+    if (!f) {
+        fprintf(stderr, "aerocosim check: %s\n", err);
+        return 1;
+    }
+    const int n_steps = 3;
+    size_t n = mst_check_md(mst_fmu_md(f), print_problem, (void *)file);
+    n += mst_check_binary(f, n_steps, print_problem, (void *)file);
+    if (n == 0)
+        summary(file, mst_fmu_md(f), ", all fmi2 functions exported, 3 steps simulated");
+    else
+        printf("%s: %zu problem%s\n", file, n, n > 1 ? "s" : "");
+    mst_fmu_free(&f);
+    return n ? 1 : 0;
+}

@@ -1,0 +1,353 @@
+/* mst_cli_simulate.c: `aerocosim simulate`: runs one Co-Simulation FMU like fmusim and writes a CSV of its outputs.
+ *
+ * Communication points are t_n = t0 + n*h from an integer counter (never accumulated). If (t1-t0)/h is an
+ * integer within 1e-9 relative, every step has size h; otherwise the last step is shortened to end at t1
+ * exactly, which requires canHandleVariableCommunicationStepSize="true". The CSV goes to FILE.tmp, renamed
+ * to FILE only after the last row (or to memory, copied to stdout at the end), so a failed run leaves
+ * no partial result.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "mst_cli.h"
+#include "mst_fmu.h"
+
+static const char *const cli_status_names[] = {"OK", "Warning", "Discard", "Error", "Fatal", "Pending"};
+
+void mst_cli_log(void *user, const char *instance, int status, const char *category, const char *message)
+{
+    int verbose = user ? *(const int *)user : 0;
+    if (status == 0 && !verbose)
+        return;
+    fprintf(stderr, "[%s] %s: %s%s%s\n", instance ? instance : "?",
+            (status >= 0 && status <= 5) ? cli_status_names[status] : "?", category && category[0] ? category : "",
+            category && category[0] ? ": " : "", message);
+}
+
+void mst_cli_simulate_help(void)
+{
+    printf("usage: aerocosim simulate X.fmu [options]\n"
+           "Runs an FMI 2.0 Co-Simulation FMU and writes time and all outputs as CSV.\n\n"
+           "  --start-time T0     start time in s (default: DefaultExperiment startTime, else 0)\n"
+           "  --stop-time T1      stop time in s (default: DefaultExperiment stopTime, else 1)\n"
+           "  --step H            communication step in s (default: DefaultExperiment stepSize, else (T1-T0)/100)\n"
+           "  --start NAME=VALUE  start value of a parameter, input or exact/approx variable (repeatable;\n"
+           "                      Booleans as 0/1 or true/false)\n"
+           "  --output FILE.csv   write the CSV to FILE.csv (default: stdout)\n"
+           "  --log               enable the FMU's debug logging; all messages go to stderr\n");
+}
+
+static int parse_double(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    double d = strtod(s, &end);
+    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(d))
+        return 0;
+    *v = d;
+    return 1;
+}
+
+typedef struct sim_start {
+    const char *name;
+    double value;
+} sim_start;
+
+/* Resolves and type-checks one NAME=VALUE; returns 0 and prints why on failure. */
+static int parse_start(const char *fmu, const mst_md *md, const char *arg, sim_start *st)
+{
+    const char *eq = strchr(arg, '=');
+    if (!eq || eq == arg) {
+        fprintf(stderr, "aerocosim simulate: --start \"%s\": expected NAME=VALUE\n", arg);
+        return 0;
+    }
+    size_t nl = (size_t)(eq - arg);
+    char *name = malloc(nl + 1);
+    if (!name)
+        return 0;
+    memcpy(name, arg, nl);
+    name[nl] = '\0';
+    long i = mst_md_find(md, name);
+    if (i < 0) {
+        fprintf(stderr, "aerocosim simulate: %s: --start %s: the FMU has no variable named \"%s\"\n", fmu, arg, name);
+        free(name);
+        return 0;
+    }
+    const mst_var *v = &md->vars[i];
+    const char *why = NULL;
+    if (v->causality == MST_OUTPUT)
+        why = "it is an output (computed by the FMU)";
+    else if (v->causality == MST_CALCULATED_PARAMETER)
+        why = "it is a calculated parameter (computed by the FMU)";
+    else if (v->causality == MST_INDEPENDENT)
+        why = "it is the independent variable (set the time with --start-time)";
+    else if (v->variability == MST_CONSTANT)
+        why = "it is a constant";
+    else if (v->causality != MST_INPUT && v->initial != MST_EXACT && v->initial != MST_APPROX)
+        why = "its initial is \"calculated\" (computed by the FMU)";
+    else if (v->type == MST_STRING)
+        why = "it is a String (only numeric variables can be set)";
+    if (why) {
+        fprintf(stderr, "aerocosim simulate: %s: --start %s: variable \"%s\" may not be set: %s\n", fmu, arg, name, why);
+        free(name);
+        return 0;
+    }
+    const char *val = eq + 1;
+    double d;
+    if (v->type == MST_BOOLEAN && (strcmp(val, "true") == 0 || strcmp(val, "false") == 0))
+        d = val[0] == 't';
+    else if (!parse_double(val, &d)) {
+        fprintf(stderr, "aerocosim simulate: %s: --start %s: \"%s\" is not a number\n", fmu, arg, val);
+        free(name);
+        return 0;
+    }
+    if ((v->type == MST_INTEGER || v->type == MST_ENUMERATION) &&
+        (d != floor(d) || d < -2147483648.0 || d > 2147483647.0)) {
+        fprintf(stderr, "aerocosim simulate: %s: --start %s: \"%s\" is %s, %s is not a 32-bit integer\n", fmu, arg,
+                name, mst_type_name(v->type), val);
+        free(name);
+        return 0;
+    }
+    if (v->type == MST_BOOLEAN && d != 0.0 && d != 1.0) {
+        fprintf(stderr, "aerocosim simulate: %s: --start %s: \"%s\" is Boolean: use 0, 1, true or false\n", fmu, arg,
+                name);
+        free(name);
+        return 0;
+    }
+    free(name);
+    st->name = v->name;
+    st->value = d;
+    return 1;
+}
+
+static void csv_field(FILE *out, const char *s)
+{
+    if (!strpbrk(s, ",\"\n\r")) {
+        fputs(s, out);
+        return;
+    }
+    fputc('"', out);
+    for (; *s; ++s) {
+        if (*s == '"')
+            fputc('"', out);
+        fputc(*s, out);
+    }
+    fputc('"', out);
+}
+
+/* One CSV row: time and every output. Returns 0 on success. */
+static int write_row(FILE *out, mst_fmu *f, const mst_md *md, double t)
+{
+    fprintf(out, "%.17g", t);
+    for (size_t i = 0; i < md->n_vars; ++i) {
+        const mst_var *v = &md->vars[i];
+        if (v->causality != MST_OUTPUT || v->type == MST_STRING)
+            continue;
+        double x;
+        if (mst_fmu_get_by_name(f, v->name, &x) >= 3)
+            return -1;
+        if (v->type == MST_REAL)
+            fprintf(out, ",%.17g", x);
+        else
+            fprintf(out, ",%.0f", x);
+    }
+    fputc('\n', out);
+    return ferror(out) ? -1 : 0;
+}
+
+int mst_cli_simulate(int argc, char **argv)
+{
+    const char *fmu = NULL, *output = NULL;
+    double t0 = 0, t1 = 0, h = 0;
+    int has_t0 = 0, has_t1 = 0, has_h = 0, verbose = 0;
+    const char **starts = calloc((size_t)argc + 1, sizeof *starts);
+    size_t n_starts = 0;
+    if (!starts)
+        return 1;
+    for (int i = 1; i < argc; ++i) {
+        const char *a = argv[i];
+        int needs = strcmp(a, "--start-time") == 0 || strcmp(a, "--stop-time") == 0 || strcmp(a, "--step") == 0 ||
+                    strcmp(a, "--start") == 0 || strcmp(a, "--output") == 0;
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            mst_cli_simulate_help();
+            free(starts);
+            return 0;
+        }
+        if (needs && i + 1 >= argc) {
+            fprintf(stderr, "aerocosim simulate: %s needs a value\n", a);
+            free(starts);
+            return 2;
+        }
+        double *num = strcmp(a, "--start-time") == 0 ? &t0 : strcmp(a, "--stop-time") == 0 ? &t1
+                                                           : strcmp(a, "--step") == 0        ? &h
+                                                                                             : NULL;
+        if (num) {
+            if (!parse_double(argv[i + 1], num)) {
+                fprintf(stderr, "aerocosim simulate: %s \"%s\" is not a finite number\n", a, argv[i + 1]);
+                free(starts);
+                return 2;
+            }
+            *(num == &t0 ? &has_t0 : num == &t1 ? &has_t1 : &has_h) = 1;
+            ++i;
+        } else if (strcmp(a, "--start") == 0)
+            starts[n_starts++] = argv[++i];
+        else if (strcmp(a, "--output") == 0)
+            output = argv[++i];
+        else if (strcmp(a, "--log") == 0)
+            verbose = 1;
+        else if (a[0] == '-') {
+            fprintf(stderr, "aerocosim simulate: unknown option \"%s\" (see aerocosim simulate --help)\n", a);
+            free(starts);
+            return 2;
+        } else if (fmu) {
+            fprintf(stderr, "aerocosim simulate: one FMU only (got \"%s\" and \"%s\")\n", fmu, a);
+            free(starts);
+            return 2;
+        } else
+            fmu = a;
+    }
+    if (!fmu) {
+        fprintf(stderr, "aerocosim simulate: no FMU given (see aerocosim simulate --help)\n");
+        free(starts);
+        return 2;
+    }
+
+    int rc = 1;
+    char err[1024];
+    mst_callbacks cb = {mst_cli_log, &verbose, verbose};
+    mst_fmu *f = mst_fmu_load(fmu, &cb, err, sizeof err);
+    sim_start *sv = calloc(n_starts + 1, sizeof *sv);
+    FILE *out = NULL;
+    char *tmp = NULL, *mem = NULL;
+    size_t mem_n = 0;
+    if (!f) {
+        fprintf(stderr, "aerocosim simulate: %s\n", err);
+        goto done;
+    }
+    if (!sv)
+        goto done;
+    const mst_md *md = mst_fmu_md(f);
+    if (!has_t0)
+        t0 = md->has_default_start ? md->default_start : 0.0;
+    if (!has_t1)
+        t1 = md->has_default_stop ? md->default_stop : 1.0;
+    if (!(t1 >= t0)) {
+        fprintf(stderr, "aerocosim simulate: %s: stop time %.17g is before start time %.17g\n", fmu, t1, t0);
+        goto done;
+    }
+    if (!has_h)
+        h = md->has_default_step ? md->default_step : (t1 - t0) / 100.0;
+    if (!(h > 0.0)) {
+        fprintf(stderr, "aerocosim simulate: %s: step %.17g must be > 0\n", fmu, h);
+        goto done;
+    }
+    /* Number of steps: N full steps of h, plus one shortened step if (t1-t0)/h is not an integer. */
+    double ratio = (t1 - t0) / h;
+    double nr = floor(ratio + 0.5);
+    long n_full;
+    int last_short = 0;
+    if (fabs(ratio - nr) <= 1e-9 * (nr > 1.0 ? nr : 1.0))
+        n_full = (long)nr;
+    else if (md->can_handle_variable_step) {
+        n_full = (long)floor(ratio);
+        last_short = 1;
+    } else {
+        fprintf(stderr, "aerocosim simulate: %s: (stop - start) / step = (%.17g - %.17g) / %.17g = %.17g is not an "
+                "integer and the FMU cannot handle variable communication step sizes "
+                "(canHandleVariableCommunicationStepSize is not true)\n", fmu, t1, t0, h, ratio);
+        goto done;
+    }
+    if (ratio > 1e9) {
+        fprintf(stderr, "aerocosim simulate: %s: %.3g steps is too many\n", fmu, ratio);
+        goto done;
+    }
+    for (size_t i = 0; i < n_starts; ++i)
+        if (!parse_start(fmu, md, starts[i], &sv[i]))
+            goto done;
+
+    if (output) {
+        size_t n = strlen(output) + 5;
+        tmp = malloc(n);
+        if (!tmp)
+            goto done;
+        snprintf(tmp, n, "%s.tmp", output);
+        out = fopen(tmp, "w");
+        if (!out) {
+            fprintf(stderr, "aerocosim simulate: cannot write %s: %s\n", tmp, strerror(errno));
+            free(tmp);
+            tmp = NULL;
+            goto done;
+        }
+    } else if (!(out = open_memstream(&mem, &mem_n)))
+        goto done;
+
+    if (mst_fmu_instantiate(f, md->model_identifier) >= 3 || mst_fmu_setup(f, t0, 1, t1) >= 3)
+        goto fmu_failed;
+    for (size_t i = 0; i < n_starts; ++i)
+        if (mst_fmu_set_by_name(f, sv[i].name, sv[i].value) >= 3)
+            goto fmu_failed;
+    if (mst_fmu_enter_init(f) >= 3 || mst_fmu_exit_init(f) >= 3)
+        goto fmu_failed;
+
+    fputs("time", out);
+    for (size_t i = 0; i < md->n_vars; ++i)
+        if (md->vars[i].causality == MST_OUTPUT && md->vars[i].type != MST_STRING) {
+            fputc(',', out);
+            csv_field(out, md->vars[i].name);
+        }
+    fputc('\n', out);
+    if (write_row(out, f, md, t0) != 0)
+        goto fmu_failed;
+    long n_steps = n_full + last_short;
+    for (long n = 0; n < n_steps; ++n) {
+        double t = t0 + (double)n * h;
+        double t_next = (n + 1 == n_steps && last_short) ? t1 : t0 + (double)(n + 1) * h;
+        int s = mst_fmu_do_step(f, t, t_next - t);
+        if (s >= 2) {
+            fprintf(stderr, "aerocosim simulate: %s: the step from t=%.17g to t=%.17g failed (%s)\n", fmu, t, t_next,
+                    cli_status_names[s > 5 ? 5 : s]);
+            goto done;
+        }
+        if (write_row(out, f, md, t_next) != 0)
+            goto fmu_failed;
+    }
+    if (mst_fmu_terminate(f) >= 3)
+        goto fmu_failed;
+    if (fclose(out) != 0) {
+        out = NULL;
+        fprintf(stderr, "aerocosim simulate: cannot write %s: %s\n", output ? tmp : "stdout buffer", strerror(errno));
+        goto done;
+    }
+    out = NULL;
+    if (output) {
+        if (rename(tmp, output) != 0) {
+            fprintf(stderr, "aerocosim simulate: cannot rename %s to %s: %s\n", tmp, output, strerror(errno));
+            goto done;
+        }
+        free(tmp);
+        tmp = NULL;
+    } else if (fwrite(mem, 1, mem_n, stdout) != mem_n || fflush(stdout) != 0) {
+        fprintf(stderr, "aerocosim simulate: cannot write to stdout\n");
+        goto done;
+    }
+    rc = 0;
+    goto done;
+fmu_failed:
+    fprintf(stderr, "aerocosim simulate: %s: simulation failed (see the messages above)\n", fmu);
+done:
+    if (out)
+        fclose(out);
+    if (tmp) {
+        unlink(tmp);
+        free(tmp);
+    }
+    free(mem);
+    free(sv);
+    free(starts);
+    mst_fmu_free(&f);
+    return rc;
+}

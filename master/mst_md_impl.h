@@ -1,0 +1,32 @@
+/* mst_md_impl.h: private extension of mst_md (type definitions, presence flags) for the parser and checker.
+ *
+ * mst_md_parse allocates an mst_md_impl whose first member is the public mst_md, so a const mst_md *
+ * from mst_md_parse converts to its mst_md_impl with mst_md_impl_of. Never use it on an mst_md that
+ * did not come from mst_md_parse.
+ */
+#ifndef MST_MD_IMPL_H
+#define MST_MD_IMPL_H
+
+#include "mst_md.h"
+
+typedef struct mst_md_type_def {
+    char *name;
+    int type;           /* mst_type, or -1 if the SimpleType has no known type element */
+    char *unit;         /* may be NULL */
+    char *display_unit; /* may be NULL */
+    int line;
+} mst_md_type_def;
+
+typedef struct mst_md_impl {
+    mst_md md; /* first member: the public part */
+    mst_md_type_def *type_defs;
+    size_t n_type_defs;
+    int has_model_structure;
+} mst_md_impl;
+
+const mst_md_impl *mst_md_impl_of(const mst_md *md);
+/* The FMI 2.0 default of `initial` for a causality x variability pair; MST_INITIAL_NONE where the
+ * standard allows no initial (input, independent) or forbids the combination. */
+mst_initial mst_md_default_initial(mst_causality c, mst_variability v);
+
+#endif
