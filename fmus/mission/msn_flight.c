@@ -3,7 +3,7 @@
  * Method: Adams-Moulton (non-stiff point-mass dynamics) with Newton iteration on a dense 4x4 system,
  * relative tolerance m->rtol, absolute tolerances rtol x (1 km, 100 m, 10 m/s, 100 kg), the state
  * scales at which an error is negligible. Root functions (index: meaning):
- *   0: q - q_end, the end event       1: dir * dq/dt (> 0 while the event is approached)
+ *   0: q - q_end, the end event       1: dir * dq/dt - rate_min (> 0 while the event is approached)
  *   2: h (altitude above 0)           3: m_f (fuel left)
  *   4: T_max - T (thrust-required kinds)   5: T (thrust-required kinds)   6: t_max - t (time bound)
  */
@@ -42,6 +42,17 @@ struct msn_solver {
 
 static int required_thrust(int kind) { return kind == MSN_SEG_CRUISE || kind == MSN_SEG_CLIMB_RATE_MACH; }
 
+/* Smallest useful rate of the event quantity. A thrust-setting climb approaches its ceiling only
+ * asymptotically (the rate vanishes there), so an altitude event is declared unreachable when the climb
+ * (or descent) rate falls below 100 ft/min, the service-ceiling criterion (FAR/CS 25 usage). */
+#define MSN_MIN_CLIMB_RATE (100.0 * ATM_FT / 60.0) /* m/s */
+static double rate_min(const msn_segment *sg)
+{
+    int thrust_law = sg->kind == MSN_SEG_CLIMB_CAS || sg->kind == MSN_SEG_CLIMB_MACH;
+    int alt_event = sg->event == MSN_EV_ALTITUDE || sg->event == MSN_EV_DALTITUDE;
+    return thrust_law && alt_event ? MSN_MIN_CLIMB_RATE : 0.0;
+}
+
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
 {
     msn_solver *s = ud;
@@ -67,7 +78,7 @@ static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
         return -1;
     }
     g[0] = p.event_q - msn_event_target(sg);
-    g[1] = s->f->dir * p.event_rate;
+    g[1] = s->f->dir * p.event_rate - rate_min(sg);
     g[2] = yy[1];
     g[3] = yy[3];
     g[4] = required_thrust(sg->kind) ? p.t_max - p.thrust : 1.0;
@@ -159,6 +170,8 @@ static int enter_segments(const msn_mission *m, msn_fstate *f, double drag, int 
         f->rec[f->seg].t1 = f->t;
         f->rec[f->seg].x1 = f->y[0];
         f->rec[f->seg].mf1 = f->y[3];
+        f->rec[f->seg].h1 = f->y[1];
+        f->rec[f->seg].v1 = f->y[2];
         ++f->seg;
         ++f->n_switch;
     }
@@ -182,6 +195,8 @@ static int enter_segments(const msn_mission *m, msn_fstate *f, double drag, int 
             r->t1 = f->t;
             r->x1 = f->y[0];
             r->mf1 = f->y[3];
+            r->h1 = f->y[1];
+            r->v1 = f->y[2];
             ++f->seg;
             ++f->n_switch;
             continue;
@@ -224,11 +239,13 @@ static int enter_segments(const msn_mission *m, msn_fstate *f, double drag, int 
             r->t1 = f->t;
             r->x1 = f->y[0];
             r->mf1 = f->y[3];
+            r->h1 = f->y[1];
+            r->v1 = f->y[2];
             ++f->seg;
             ++f->n_switch;
             continue;
         }
-        if (!(p.event_rate * g0 < 0.0)) {
+        if (!(p.event_rate * g0 < 0.0) || fabs(p.event_rate) <= rate_min(sg)) {
             state_str(f, st, sizeof st);
             snprintf(err, n,
                      "segment %g (%s): end event %s = %.6g cannot be reached: it is %.6g and moves %s (rate %.4g/s; "
@@ -313,7 +330,7 @@ static void refine_root(msn_solver *s, const msn_mission *m, msn_fstate *f, doub
 static const char *guard_text(int i)
 {
     switch (i) {
-    case 1: return "the end event's rate fell to zero before the event (ceiling, or speed limit reached)";
+    case 1: return "the end event's rate fell to zero (or the climb rate below 100 ft/min: ceiling) before the event";
     case 2: return "altitude fell below 0";
     case 3: return "fuel exhausted";
     case 4: return "thrust required exceeds the maximum thrust";

@@ -24,6 +24,7 @@ typedef struct msn_record {
     double t0, t1;   /* s, start and end time */
     double x0, x1;   /* m, start and end distance */
     double mf0, mf1; /* kg, fuel mass at start and end */
+    double h1, v1;   /* m, m/s: altitude and TAS at the end */
 } msn_record;
 
 typedef struct msn_fstate {

@@ -49,6 +49,7 @@ void msn_mission_default(msn_mission *m)
     m->cd0 = 0.022;
     m->k = 0.040;
     m->s_ref = 122.41; /* A320.md */
+    m->ld = 17.0;      /* SPEC.md: cruise L/D about 16-18 (used only with use_polar = 2) */
     m->rtol = 1e-10;
     m->max_time = 48.0 * 3600.0;
 }
@@ -196,7 +197,11 @@ int msn_mission_check(const msn_mission *m, char *err, size_t n)
         snprintf(err, n, "mission: start altitude %g m or start CAS %g m/s out of range", m->h0, m->cas0);
         return -1;
     }
-    if (m->use_polar && !(m->cd0 > 0.0 && m->k >= 0.0 && m->s_ref > 0.0)) {
+    if (m->use_polar < 0 || m->use_polar > 2 || (m->use_polar == 2 && !(m->ld > 0.0))) {
+        snprintf(err, n, "mission: drag mode %d must be 0, 1 or 2 (L/D %g must be > 0)", m->use_polar, m->ld);
+        return -1;
+    }
+    if (m->use_polar == 1 && !(m->cd0 > 0.0 && m->k >= 0.0 && m->s_ref > 0.0)) {
         snprintf(err, n, "mission: polar CD0 %g, k %g, S_ref %g m^2 must be positive", m->cd0, m->k, m->s_ref);
         return -1;
     }
@@ -213,8 +218,10 @@ double msn_event_target(const msn_segment *sg) { return sg->value; }
 /* Drag at load factor n: the input, or the parabolic polar. */
 static double drag_at(const msn_mission *m, double drag_in, double rho, double v, double mass, double n)
 {
-    if (!m->use_polar)
+    if (m->use_polar == 0)
         return drag_in;
+    if (m->use_polar == 2)
+        return n * mass * MSN_G / m->ld;
     double qs = 0.5 * rho * v * v * m->s_ref;
     double l = n * mass * MSN_G;
     return qs * m->cd0 + m->k * l * l / qs;

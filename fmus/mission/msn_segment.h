@@ -20,7 +20,8 @@
  * Descents are CLIMB_CAS/_MACH with a low thrust setting; decelerations are ACCEL with T < D.
  * End events (value SI): altitude (FL event, m), altitude change from segment start (m), CAS (m/s),
  * Mach, fuel ratio to the segment start, segment distance (m), segment time (s).
- * Drag is an input (N), or, with the built-in parabolic polar, D = q S (CD0 + k CL^2), CL = n m g/(q S).
+ * Drag is an input (N), or, with the built-in parabolic polar, D = q S (CD0 + k CL^2), CL = n m g/(q S),
+ * or (use_polar = 2) a constant lift-to-drag ratio E, D = n m g / E.
  */
 #ifndef MSN_SEGMENT_H
 #define MSN_SEGMENT_H
@@ -70,10 +71,11 @@ typedef struct msn_mission {
     double m_reserve; /* kg, fuel that must remain at landing (reported, not enforced in flight) */
     double h0;        /* m, altitude at the start */
     double cas0;      /* m/s, CAS at the start (the speed after take-off; A320 V2 + ~15 kt) */
-    int use_polar;    /* 1: built-in parabolic polar, 0: drag input */
+    int use_polar;    /* 0: drag input, 1: built-in parabolic polar, 2: constant L/D (D = n m g / ld) */
     double cd0;       /* -, zero-lift drag coefficient */
     double k;         /* -, induced drag factor */
     double s_ref;     /* m^2 */
+    double ld;        /* -, lift-to-drag ratio of use_polar = 2 (for Breguet checks) */
     double rtol;      /* -, CVODES relative tolerance */
     double max_time;  /* s, bound on the whole mission (never loop) */
 } msn_mission;
