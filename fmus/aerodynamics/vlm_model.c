@@ -1,0 +1,362 @@
+/* vlm_model.c: evaluation and forward-mode tangent of the half-aircraft aerodynamics (see vlm_model.h). */
+#include "vlm_model.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "atm.h"
+
+void vlm_mesh_default(vlm_mesh *m)
+{
+    m->ns_in = 3;
+    m->ns_mid = 9;
+    m->ns_out = 24;
+    m->nc_wing = 11;
+    m->ns_htp = 16;
+    m->nc_htp = 6;
+}
+
+static void wing_at(const void *ctx, double y, pf_section *s) { pf_wing_at((const pf_wing *)ctx, y, s); }
+static void htp_at(const void *ctx, double y, pf_section *s) { pf_htp_at((const pf_htp *)ctx, y, s); }
+
+static void cross(const double u[3], const double v[3], double w[3])
+{
+    w[0] = u[1] * v[2] - u[2] * v[1];
+    w[1] = u[2] * v[0] - u[0] * v[2];
+    w[2] = u[0] * v[1] - u[1] * v[0];
+}
+
+static double dot(const double u[3], const double v[3]) { return u[0] * v[0] + u[1] * v[1] + u[2] * v[2]; }
+
+void vlm_model_free(vlm_model *m)
+{
+    vlm_geom_free(&m->g);
+    if (m->have_sys) vlm_system_free(&m->sys);
+    m->have_sys = 0;
+    vlm_transfer_free(&m->tr);
+    free(m->gamma);
+    m->gamma = NULL;
+}
+
+int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, char *err, size_t err_len)
+{
+    memset(m, 0, sizeof *m);
+    m->ac = *ac;
+    m->mesh = *mesh;
+    if (mesh->ns_in < 1 || mesh->ns_mid < 1 || mesh->ns_out < 1 || mesh->ns_htp < 1 || mesh->nc_wing < 1 ||
+        mesh->nc_htp < 1) {
+        snprintf(err, err_len, "vlm: every mesh count must be >= 1 (wing %d+%d+%d x %d, HTP %d x %d)", mesh->ns_in,
+                 mesh->ns_mid, mesh->ns_out, mesh->nc_wing, mesh->ns_htp, mesh->nc_htp);
+        return -1;
+    }
+    const pf_wing *w = &m->ac.wing;
+    const int nsw = mesh->ns_in + mesh->ns_mid + mesh->ns_out;
+    double *yw = malloc((size_t)(nsw + 1 + mesh->ns_htp + 1) * sizeof(double));
+    if (!yw) {
+        snprintf(err, err_len, "vlm: out of memory");
+        return -1;
+    }
+    double *yh = yw + nsw + 1;
+    vlm_spacing(0.0, w->y_sob, mesh->ns_in, 0, yw);
+    vlm_spacing(w->y_sob, w->sec[1].y, mesh->ns_mid, 0, yw + mesh->ns_in);
+    vlm_spacing(w->sec[1].y, w->sec[2].y, mesh->ns_out, 1, yw + mesh->ns_in + mesh->ns_mid);
+    vlm_spacing(0.0, m->ac.htp.tip.y, mesh->ns_htp, 1, yh);
+    vlm_surface_def d[2] = {{wing_at, w, yw, nsw, mesh->nc_wing, 0, 1}, {htp_at, &m->ac.htp, yh, mesh->ns_htp, mesh->nc_htp, 1, 0}};
+    int rc = vlm_geom_build(&m->g, d, 2, err, err_len);
+    free(yw);
+    if (rc) return -1;
+    m->n_wing_strips = nsw;
+    pf_wing_stations(w, &m->st);
+    if (vlm_transfer_build(&m->tr, &m->g, &m->st)) {
+        snprintf(err, err_len, "vlm: out of memory");
+        vlm_model_free(m);
+        return -1;
+    }
+    vlm_profile_build(&m->prof, &m->ac);
+    /* span-load interpolation at the stations */
+    for (int i = 0; i < PF_N_ST; ++i) {
+        const double y = m->st.p[i][1];
+        int s = 0;
+        while (s + 1 < nsw && m->g.strip[s + 1].ym < y) ++s;
+        m->span_sa[i] = s;
+        if (s + 1 < nsw) {
+            const double ya = m->g.strip[s].ym, yb = m->g.strip[s + 1].ym;
+            m->span_sb[i] = s + 1;
+            m->span_w[i] = (yb - y) / (yb - ya);
+        } else {
+            const double ya = m->g.strip[s].ym, yb = w->sec[2].y;
+            m->span_sb[i] = -1;
+            m->span_w[i] = y >= ya ? (yb - y) / (yb - ya) : 1.0;
+        }
+    }
+    const size_t n = (size_t)m->g.n_panel, ns = (size_t)m->g.n_strip;
+    /* one block: gamma n, W 3n, F 3n, U 3n, nrm 3n, nrm1 3n, theta 3n, gs ns, dAg n, dBg 3n, work 16n + 2 ns */
+    m->gamma = malloc((n * 39 + ns * 3) * sizeof(double));
+    if (!m->gamma) {
+        snprintf(err, err_len, "vlm: out of memory");
+        vlm_model_free(m);
+        return -1;
+    }
+    m->W = m->gamma + n;
+    m->F = m->W + 3 * n;
+    m->U = m->F + 3 * n;
+    m->nrm = m->U + 3 * n;
+    m->nrm1 = m->nrm + 3 * n;
+    m->theta = m->nrm1 + 3 * n;
+    m->gs = m->theta + 3 * n;
+    m->dAg = m->gs + ns;
+    m->dBg = m->dAg + n;
+    m->work = m->dBg + 3 * n;
+    return 0;
+}
+
+/* R_y(d) v: rotation about +y (nose up +). dv: derivative w.r.t. d (may be NULL). */
+static void rot_y(double d, const double v[3], double r[3], double dr[3])
+{
+    const double c = cos(d), s = sin(d);
+    r[0] = c * v[0] + s * v[2];
+    r[1] = v[1];
+    r[2] = -s * v[0] + c * v[2];
+    if (dr) {
+        dr[0] = -s * v[0] + c * v[2];
+        dr[1] = 0.0;
+        dr[2] = -c * v[0] - s * v[2];
+    }
+}
+
+/* Sums the integrated quantities over the panel forces F (half model). */
+static void integrate(const vlm_model *m, const double *F, double ca, double sa, double *L, double *Dnf, double *My,
+                      double *Lh)
+{
+    *L = *Dnf = *My = *Lh = 0.0;
+    for (int k = 0; k < m->g.n_panel; ++k) {
+        const double *f = &F[3 * k], *x = m->g.panel[k].f;
+        const double l = -sa * f[0] + ca * f[2];
+        *L += l;
+        *Dnf += ca * f[0] + sa * f[2];
+        *My += (x[2] - m->ac.z_ref) * f[0] - (x[0] - m->ac.x_ref) * f[2];
+        if (m->g.panel[k].surf == 1) *Lh += l;
+    }
+}
+
+static int exposed(const vlm_model *m, int s)
+{
+    return m->g.strip[s].surf == 1 || m->g.strip[s].ym >= m->ac.wing.y_sob;
+}
+
+int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size_t err_len)
+{
+    if (!(in->mach >= 0.05 && in->mach < 0.95)) {
+        snprintf(err, err_len, "aerodynamics: mach %g outside [0.05, 0.95)", in->mach);
+        return -1;
+    }
+    atm_state as;
+    atm_dstate ads;
+    if (atm_isa(in->alt, &as, &ads)) {
+        snprintf(err, err_len, "aerodynamics: altitude %g m outside the ISA range [-1000, 20000] m", in->alt);
+        return -1;
+    }
+    if (!m->have_sys || m->sys_mach != in->mach) {
+        if (m->have_sys) vlm_system_free(&m->sys);
+        m->have_sys = 0;
+        if (vlm_system_build(&m->sys, &m->g, in->mach, 1, err, err_len)) return -1;
+        m->have_sys = 1;
+        m->sys_mach = in->mach;
+    }
+    m->last = *in;
+    m->have_dg = 0;
+    m->rho = as.rho;
+    m->a = as.a;
+    m->mu = as.mu;
+    m->drho = ads.drho;
+    m->da = ads.da;
+    m->V = in->mach * as.a;
+    m->qinf = 0.5 * as.rho * m->V * m->V;
+    m->beta = m->sys.beta;
+    const int n = m->g.n_panel;
+    const double ca = cos(in->alpha), sa = sin(in->alpha);
+    const double Vinf[3] = {m->V * ca, 0.0, m->V * sa};
+    const double xr = m->ac.x_ref, zr = m->ac.z_ref, q = in->q;
+    vlm_transfer_rotations(&m->tr, &m->g, in->disp, m->theta);
+    for (int k = 0; k < n; ++k) {
+        const vlm_panel *p = &m->g.panel[k];
+        double *n1 = &m->nrm1[3 * k], *n2 = &m->nrm[3 * k], t[3];
+        cross(&m->theta[3 * k], p->n, t);
+        for (int c = 0; c < 3; ++c) n1[c] = p->n[c] + (m->g.deformable[p->surf] ? t[c] : 0.0);
+        if (m->g.incidence[p->surf])
+            rot_y(in->delta_e, n1, n2, NULL);
+        else
+            for (int c = 0; c < 3; ++c) n2[c] = n1[c];
+        /* U = Vinf - Omega x (c - r_ref), Omega x r = (q rz, 0, -q rx) */
+        double *U = &m->U[3 * k];
+        U[0] = Vinf[0] - q * (p->c[2] - zr);
+        U[1] = 0.0;
+        U[2] = Vinf[2] + q * (p->c[0] - xr);
+        m->gamma[k] = -dot(U, n2);
+    }
+    if (vlm_system_solve(&m->sys, m->gamma, 1)) {
+        snprintf(err, err_len, "aerodynamics: back-substitution failed");
+        return -1;
+    }
+    for (int k = 0; k < n; ++k) {
+        const vlm_panel *p = &m->g.panel[k];
+        m->W[3 * k] = Vinf[0] - q * (p->f[2] - zr);
+        m->W[3 * k + 1] = 0.0;
+        m->W[3 * k + 2] = Vinf[2] + q * (p->f[0] - xr);
+    }
+    vlm_induced(&m->sys, m->gamma, m->W, 0);
+    for (int k = 0; k < n; ++k) {
+        const vlm_panel *p = &m->g.panel[k];
+        const double l[3] = {p->b[0] - p->a[0], p->b[1] - p->a[1], p->b[2] - p->a[2]};
+        double wl[3];
+        cross(&m->W[3 * k], l, wl);
+        for (int c = 0; c < 3; ++c) m->F[3 * k + c] = m->rho * m->gamma[k] * wl[c];
+    }
+    double L, Dnf, My, Lh;
+    integrate(m, m->F, ca, sa, &L, &Dnf, &My, &Lh);
+    vlm_strip_gamma(&m->g, m->gamma, m->gs);
+    const double Di = 0.5 * m->rho * vlm_trefftz(&m->sys, m->gs, m->gs);
+    double Dw = 0.0;
+    for (int s = 0; s < m->g.n_strip; ++s) {
+        if (!exposed(m, s)) continue;
+        const vlm_strip *st = &m->g.strip[s];
+        const double cl = 2.0 * m->gs[s] / (m->V * st->chord);
+        Dw += m->qinf * vlm_wave_cd(in->mach, cl, st->tc, st->sweep, NULL, NULL) * st->chord * st->width;
+    }
+    out->drag_friction = vlm_profile_drag(&m->prof, in->mach, in->alt, NULL, NULL);
+    out->lift = 2.0 * L;
+    out->lift_htp = 2.0 * Lh;
+    out->drag_induced = 2.0 * Di;
+    out->drag_induced_nf = 2.0 * Dnf;
+    out->drag_wave = 2.0 * Dw;
+    out->drag = out->drag_induced + out->drag_friction + out->drag_wave;
+    out->moment = 2.0 * My;
+    const double S = m->ac.s_ref;
+    out->CL = out->lift / (m->qinf * S);
+    out->CD = out->drag / (m->qinf * S);
+    out->Cm = out->moment / (m->qinf * S * m->ac.c_ref);
+    vlm_transfer_loads(&m->tr, &m->g, m->F, out->load);
+    for (int i = 0; i < PF_N_ST; ++i) {
+        const int sa_ = m->span_sa[i], sb = m->span_sb[i];
+        const double ga = m->gs[sa_], gb = sb >= 0 ? m->gs[sb] : 0.0;
+        out->cl_c[i] = 2.0 / m->V * (m->span_w[i] * ga + (1.0 - m->span_w[i]) * gb);
+    }
+    return 0;
+}
+
+void vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
+{
+    const vlm_in *in = &m->last;
+    const int n = m->g.n_panel, ns = m->g.n_strip;
+    if (!m->have_dg) {
+        for (int k = 0; k < n; ++k) m->dAg[k] = 0.0;
+        for (int k = 0; k < 3 * n; ++k) m->dBg[k] = 0.0;
+        vlm_dA_times(&m->sys, m->gamma, m->dAg);
+        vlm_induced(&m->sys, m->gamma, m->dBg, 1);
+        m->have_dg = 1;
+    }
+    double *dg = m->work, *dW = dg + n, *dF = dW + 3 * n, *dth = dF + 3 * n, *dgs = dth + 3 * n;
+    const double M = in->mach, V = m->V, rho = m->rho;
+    const double drho = m->drho * din->alt;
+    const double dV = din->mach * m->a + M * m->da * din->alt;
+    const double dbeta = -M / m->beta * din->mach;
+    const double ca = cos(in->alpha), sa = sin(in->alpha);
+    /* dVinf = dV e_V + V e_L dalpha */
+    const double dVinf[3] = {dV * ca - V * sa * din->alpha, 0.0, dV * sa + V * ca * din->alpha};
+    const double xr = m->ac.x_ref, zr = m->ac.z_ref, dq = din->q;
+    vlm_transfer_rotations(&m->tr, &m->g, din->disp, dth);
+    for (int k = 0; k < n; ++k) {
+        const vlm_panel *p = &m->g.panel[k];
+        double dn1[3] = {0.0, 0.0, 0.0}, dn2[3];
+        if (m->g.deformable[p->surf]) cross(&dth[3 * k], p->n, dn1);
+        if (m->g.incidence[p->surf]) {
+            double r[3], dr[3];
+            rot_y(in->delta_e, dn1, dn2, NULL);
+            rot_y(in->delta_e, &m->nrm1[3 * k], r, dr);
+            for (int c = 0; c < 3; ++c) dn2[c] += dr[c] * din->delta_e;
+        } else
+            for (int c = 0; c < 3; ++c) dn2[c] = dn1[c];
+        const double dU[3] = {dVinf[0] - dq * (p->c[2] - zr), 0.0, dVinf[2] + dq * (p->c[0] - xr)};
+        dg[k] = -dot(dU, &m->nrm[3 * k]) - dot(&m->U[3 * k], dn2) - dbeta * m->dAg[k];
+    }
+    vlm_system_solve(&m->sys, dg, 1);
+    for (int k = 0; k < n; ++k) {
+        const vlm_panel *p = &m->g.panel[k];
+        dW[3 * k] = dVinf[0] - dq * (p->f[2] - zr) + dbeta * m->dBg[3 * k];
+        dW[3 * k + 1] = dbeta * m->dBg[3 * k + 1];
+        dW[3 * k + 2] = dVinf[2] + dq * (p->f[0] - xr) + dbeta * m->dBg[3 * k + 2];
+    }
+    vlm_induced(&m->sys, dg, dW, 0);
+    for (int k = 0; k < n; ++k) {
+        const vlm_panel *p = &m->g.panel[k];
+        const double l[3] = {p->b[0] - p->a[0], p->b[1] - p->a[1], p->b[2] - p->a[2]};
+        double wl[3], dwl[3];
+        cross(&m->W[3 * k], l, wl);
+        cross(&dW[3 * k], l, dwl);
+        for (int c = 0; c < 3; ++c)
+            dF[3 * k + c] = (drho * m->gamma[k] + rho * dg[k]) * wl[c] + rho * m->gamma[k] * dwl[c];
+    }
+    /* integrated quantities: d(sum F . e(alpha)) = sum dF . e + sum F . de */
+    double dL, dDnf, dMy, dLh, L, Dnf, My, Lh;
+    integrate(m, dF, ca, sa, &dL, &dDnf, &dMy, &dLh);
+    integrate(m, m->F, ca, sa, &L, &Dnf, &My, &Lh);
+    double Lx = 0.0, Lhx = 0.0; /* sum F . de_L / dalpha = -(sum F . e_V) */
+    for (int k = 0; k < n; ++k) {
+        const double *f = &m->F[3 * k];
+        const double t = -(ca * f[0] + sa * f[2]);
+        Lx += t;
+        if (m->g.panel[k].surf == 1) Lhx += t;
+    }
+    dL += Lx * din->alpha;
+    dLh += Lhx * din->alpha;
+    dDnf += L * din->alpha; /* de_V/dalpha = e_L */
+    vlm_strip_gamma(&m->g, dg, dgs);
+    const double Tq = vlm_trefftz(&m->sys, m->gs, m->gs);
+    const double dDi = 0.5 * drho * Tq + 0.5 * rho * (vlm_trefftz(&m->sys, dgs, m->gs) + vlm_trefftz(&m->sys, m->gs, dgs));
+    const double qinf = m->qinf, dqinf = 0.5 * drho * V * V + rho * V * dV;
+    double dDw = 0.0;
+    for (int s = 0; s < ns; ++s) {
+        if (!exposed(m, s)) continue;
+        const vlm_strip *st = &m->g.strip[s];
+        const double cl = 2.0 * m->gs[s] / (V * st->chord);
+        const double dcl = 2.0 * dgs[s] / (V * st->chord) - cl * dV / V;
+        double cdM, cdcl;
+        const double cd = vlm_wave_cd(M, cl, st->tc, st->sweep, &cdM, &cdcl);
+        dDw += (dqinf * cd + qinf * (cdM * din->mach + cdcl * dcl)) * st->chord * st->width;
+    }
+    double dpM, dph;
+    vlm_profile_drag(&m->prof, M, in->alt, &dpM, &dph);
+    dout->drag_friction = dpM * din->mach + dph * din->alt;
+    dout->lift = 2.0 * dL;
+    dout->lift_htp = 2.0 * dLh;
+    dout->drag_induced = 2.0 * dDi;
+    dout->drag_induced_nf = 2.0 * dDnf;
+    dout->drag_wave = 2.0 * dDw;
+    dout->drag = dout->drag_induced + dout->drag_friction + dout->drag_wave;
+    dout->moment = 2.0 * dMy;
+    /* coefficients: recompute the values to avoid storing them */
+    const double S = m->ac.s_ref, cref = m->ac.c_ref;
+    double Dw = 0.0;
+    for (int s = 0; s < ns; ++s) {
+        if (!exposed(m, s)) continue;
+        const vlm_strip *st = &m->g.strip[s];
+        Dw += qinf * vlm_wave_cd(M, 2.0 * m->gs[s] / (V * st->chord), st->tc, st->sweep, NULL, NULL) * st->chord *
+              st->width;
+    }
+    const double drag = rho * Tq + vlm_profile_drag(&m->prof, M, in->alt, NULL, NULL) + 2.0 * Dw;
+    const double CL = 2.0 * L / (qinf * S), CD = drag / (qinf * S), Cm = 2.0 * My / (qinf * S * cref);
+    dout->CL = dout->lift / (qinf * S) - CL * dqinf / qinf;
+    dout->CD = dout->drag / (qinf * S) - CD * dqinf / qinf;
+    dout->Cm = dout->moment / (qinf * S * cref) - Cm * dqinf / qinf;
+    vlm_transfer_loads(&m->tr, &m->g, dF, dout->load);
+    for (int i = 0; i < PF_N_ST; ++i) {
+        const int sa_ = m->span_sa[i], sb = m->span_sb[i];
+        const double ga = m->gs[sa_], gb = sb >= 0 ? m->gs[sb] : 0.0;
+        const double dga = dgs[sa_], dgb = sb >= 0 ? dgs[sb] : 0.0;
+        const double g = m->span_w[i] * ga + (1.0 - m->span_w[i]) * gb;
+        const double dgi = m->span_w[i] * dga + (1.0 - m->span_w[i]) * dgb;
+        dout->cl_c[i] = 2.0 / V * dgi - 2.0 * g / (V * V) * dV;
+    }
+}

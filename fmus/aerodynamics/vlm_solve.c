@@ -1,0 +1,223 @@
+/* vlm_solve.c: Biot-Savart influence of horseshoes (complex-step capable), AIC assembly, LU, Trefftz form.
+ * Equations and conventions: vlm_solve.h. */
+#include "vlm_solve.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+typedef double complex cplx;
+
+extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
+extern void dgetrs_(const char *trans, const int *n, const int *nrhs, const double *a, const int *lda,
+                    const int *ipiv, double *b, const int *ldb, int *info, size_t trans_len);
+
+#define VLM_H_CS 1e-20   /* complex step; any value far below sqrt(eps) works for an analytic kernel */
+#define VLM_MACH_MAX 0.95
+
+/* Velocity (times 4 pi) of the segment p1 -> p2 at p; adds to v. */
+static void seg(const cplx p[3], const cplx p1[3], const cplx p2[3], cplx v[3])
+{
+    cplx r1[3], r2[3], r0[3];
+    for (int i = 0; i < 3; ++i) {
+        r1[i] = p[i] - p1[i];
+        r2[i] = p[i] - p2[i];
+        r0[i] = p2[i] - p1[i];
+    }
+    const cplx c[3] = {r1[1] * r2[2] - r1[2] * r2[1], r1[2] * r2[0] - r1[0] * r2[2], r1[0] * r2[1] - r1[1] * r2[0]};
+    const cplx c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    const cplx l0 = r0[0] * r0[0] + r0[1] * r0[1] + r0[2] * r0[2];
+    if (creal(c2) <= 1e-20 * creal(l0) * creal(l0)) return;
+    const cplx n1 = csqrt(r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]);
+    const cplx n2 = csqrt(r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2]);
+    const cplx k = (r0[0] * (r1[0] / n1 - r2[0] / n2) + r0[1] * (r1[1] / n1 - r2[1] / n2) +
+                    r0[2] * (r1[2] / n1 - r2[2] / n2)) / c2;
+    for (int i = 0; i < 3; ++i) v[i] += k * c[i];
+}
+
+/* Velocity (times 4 pi) of the semi-infinite line from a along +x at p, times sign; adds to v. */
+static void semi(const cplx p[3], const cplx a[3], double sign, cplx v[3])
+{
+    const cplx rx = p[0] - a[0], ry = p[1] - a[1], rz = p[2] - a[2];
+    const cplx d2 = ry * ry + rz * rz;
+    const cplx r2 = rx * rx + d2;
+    if (creal(d2) <= 1e-20 * creal(r2)) return;
+    const cplx k = sign * (1.0 + rx / csqrt(r2)) / d2;
+    v[1] += -k * rz;
+    v[2] += k * ry;
+}
+
+/* Physical velocity at physical point x of the unit horseshoe (a, b) and its image, in the space
+ * stretched by 1/beta (complex beta for the complex step). */
+static void horseshoe(const double x[3], const double a[3], const double b[3], cplx beta, int image, cplx v[3])
+{
+    const cplx p[3] = {x[0] / beta, x[1], x[2]};
+    const cplx pa[3] = {a[0] / beta, a[1], a[2]}, pb[3] = {b[0] / beta, b[1], b[2]};
+    const cplx qa[3] = {a[0] / beta, -a[1], a[2]}, qb[3] = {b[0] / beta, -b[1], b[2]};
+    v[0] = v[1] = v[2] = 0.0;
+    seg(p, pa, pb, v);
+    semi(p, pb, 1.0, v);
+    semi(p, pa, -1.0, v);
+    if (image) { /* infinity -> b' -> a' -> infinity */
+        seg(p, qb, qa, v);
+        semi(p, qa, 1.0, v);
+        semi(p, qb, -1.0, v);
+    }
+    const double f = 1.0 / (4.0 * M_PI);
+    v[0] *= f / beta;
+    v[1] *= f;
+    v[2] *= f;
+}
+
+void vlm_system_free(vlm_system *s)
+{
+    if (!s) return;
+    free(s->lu);
+    free(s->ipiv);
+    free(s->dA);
+    free(s->B);
+    free(s->dB);
+    free(s->Q);
+    s->lu = s->dA = s->B = s->dB = s->Q = NULL;
+    s->ipiv = NULL;
+    s->n = s->ns = 0;
+}
+
+/* 2-D velocity (y, z components) at (y, z) of a unit vortex along +x through (y0, z0). */
+static void vort2d(double y, double z, double y0, double z0, double w[2])
+{
+    const double dy = y - y0, dz = z - z0, r2 = dy * dy + dz * dz;
+    if (r2 <= 0.0) {
+        w[0] = w[1] = 0.0;
+        return;
+    }
+    /* x_hat x (0, dy, dz) = (0, -dz, dy) */
+    w[0] = -dz / (2.0 * M_PI * r2);
+    w[1] = dy / (2.0 * M_PI * r2);
+}
+
+int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, char *err, size_t err_len)
+{
+    s->lu = s->dA = s->B = s->dB = s->Q = NULL;
+    s->ipiv = NULL;
+    s->n = s->ns = 0;
+    if (!(mach >= 0.0 && mach < VLM_MACH_MAX)) {
+        snprintf(err, err_len, "vlm: Mach number %g outside [0, %g) of the Prandtl-Glauert model", mach, VLM_MACH_MAX);
+        return -1;
+    }
+    const int n = g->n_panel, ns = g->n_strip;
+    const size_t nn = (size_t)n * (size_t)n;
+    s->lu = malloc(nn * sizeof(double));
+    s->dA = malloc(nn * sizeof(double));
+    s->B = malloc(3 * nn * sizeof(double));
+    s->dB = malloc(3 * nn * sizeof(double));
+    s->Q = malloc((size_t)ns * (size_t)ns * sizeof(double));
+    s->ipiv = malloc((size_t)n * sizeof(int));
+    if (!s->lu || !s->dA || !s->B || !s->dB || !s->Q || !s->ipiv) {
+        vlm_system_free(s);
+        snprintf(err, err_len, "vlm: out of memory for the %d x %d influence matrices", n, n);
+        return -1;
+    }
+    s->n = n;
+    s->ns = ns;
+    s->beta = sqrt(1.0 - mach * mach);
+    const cplx beta = s->beta + VLM_H_CS * I;
+    for (int j = 0; j < n; ++j) {
+        const vlm_panel *pj = &g->panel[j];
+        for (int i = 0; i < n; ++i) {
+            const vlm_panel *pi = &g->panel[i];
+            cplx v[3];
+            horseshoe(pi->c, pj->a, pj->b, beta, image, v);
+            const cplx aij = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
+            s->lu[(size_t)j * n + i] = creal(aij);
+            s->dA[(size_t)i * n + j] = cimag(aij) / VLM_H_CS;
+            horseshoe(pi->f, pj->a, pj->b, beta, image, v);
+            for (int c = 0; c < 3; ++c) {
+                s->B[((size_t)c * n + i) * n + j] = creal(v[c]);
+                s->dB[((size_t)c * n + i) * n + j] = cimag(v[c]) / VLM_H_CS;
+            }
+        }
+    }
+    for (int m = 0; m < ns; ++m) {
+        const vlm_strip *sm = &g->strip[m];
+        const double ym = 0.5 * (sm->pa[1] + sm->pb[1]), zm = 0.5 * (sm->pa[2] + sm->pb[2]);
+        const double ly = sm->pb[1] - sm->pa[1], lz = sm->pb[2] - sm->pa[2];
+        for (int k = 0; k < ns; ++k) {
+            const vlm_strip *sk = &g->strip[k];
+            double w[2] = {0.0, 0.0}, t[2];
+            vort2d(ym, zm, sk->pb[1], sk->pb[2], t);
+            w[0] += t[0], w[1] += t[1];
+            vort2d(ym, zm, sk->pa[1], sk->pa[2], t);
+            w[0] -= t[0], w[1] -= t[1];
+            if (image) {
+                vort2d(ym, zm, -sk->pa[1], sk->pa[2], t);
+                w[0] += t[0], w[1] += t[1];
+                vort2d(ym, zm, -sk->pb[1], sk->pb[2], t);
+                w[0] -= t[0], w[1] -= t[1];
+            }
+            /* (w x l) . x_hat with w = (0, wy, wz), l = (0, ly, lz) */
+            s->Q[(size_t)m * ns + k] = w[0] * lz - w[1] * ly;
+        }
+    }
+    int info = 0;
+    dgetrf_(&n, &n, s->lu, &n, s->ipiv, &info);
+    if (info != 0) {
+        snprintf(err, err_len, "vlm: influence matrix is singular (dgetrf info %d) for %d panels at Mach %g", info, n, mach);
+        vlm_system_free(s);
+        return -1;
+    }
+    return 0;
+}
+
+int vlm_system_solve(const vlm_system *s, double *b, int nrhs)
+{
+    int info = 0;
+    const char tr = 'N';
+    dgetrs_(&tr, &s->n, &nrhs, s->lu, &s->n, s->ipiv, b, &s->n, &info, 1);
+    return info == 0 ? 0 : -1;
+}
+
+void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB)
+{
+    const int n = s->n;
+    const double *M = use_dB ? s->dB : s->B;
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < n; ++i) {
+            const double *row = M + ((size_t)c * n + i) * n;
+            double acc = 0.0;
+            for (int j = 0; j < n; ++j) acc += row[j] * gamma[j];
+            w[3 * i + c] += acc;
+        }
+}
+
+void vlm_dA_times(const vlm_system *s, const double *gamma, double *y)
+{
+    const int n = s->n;
+    for (int i = 0; i < n; ++i) {
+        const double *row = s->dA + (size_t)i * n;
+        double acc = 0.0;
+        for (int j = 0; j < n; ++j) acc += row[j] * gamma[j];
+        y[i] += acc;
+    }
+}
+
+double vlm_trefftz(const vlm_system *s, const double *g1, const double *g2)
+{
+    double acc = 0.0;
+    for (int m = 0; m < s->ns; ++m) {
+        double r = 0.0;
+        for (int k = 0; k < s->ns; ++k) r += s->Q[(size_t)m * s->ns + k] * g2[k];
+        acc += g1[m] * r;
+    }
+    return acc;
+}
+
+void vlm_strip_gamma(const vlm_geom *g, const double *gamma, double *gs)
+{
+    for (int m = 0; m < g->n_strip; ++m) {
+        double acc = 0.0;
+        for (int k = 0; k < g->strip[m].count; ++k) acc += gamma[g->strip[m].first + k];
+        gs[m] = acc;
+    }
+}
