@@ -1,0 +1,258 @@
+# AddFmu.cmake: aerocosim_add_fmu() builds a unit as <Id>.so + mdgen_<Id> + <Id>.fmu, with its XML/packaging tests.
+#
+# aerocosim_add_fmu(NAME <Id> SOURCES <adapter .c ...> LIBRARIES <core libs ...> [RESOURCES <files/dirs ...>]
+#                   [XML <path>])
+#   target fmuso_<Id>   : <Id>.so (hidden visibility, version script exporting fmi2* only, -Wl,--no-undefined,
+#                         DT_RPATH $ORIGIN) linked with the unit's libraries and acs_fmi_common
+#   target mdgen_<Id>   : prints modelDescription.xml from the unit's variable table
+#   target fmu_<Id>     : ${AEROCOSIM_FMU_DIR}/<Id>.fmu (in ALL)
+#   target update_md_<Id>: rewrites modelDescriptions/<Id>.xml from the generator (commit the result)
+#   tests md.<Id>.uptodate (packaged XML == a fresh generation, byte for byte), md.<Id>.xsd (xmllint with the
+#         FMI 2.0 schema), fmu.<Id>.selfcontained (every NEEDED of every .so resolves inside binaries/linux64 or
+#         to a core system library), check.<Id> (`aerocosim check`, when the master's CLI target exists).
+# The packaged XML is XML <path> when given (test units generate it into the build dir), otherwise the committed
+# modelDescriptions/<Id>.xml; while that file does not exist yet the generated one is packaged and
+# md.<Id>.uptodate fails, saying to run update_md_<Id>.
+#
+# Shared libraries: every non-system library the .so needs (transitively) is copied beside it. Core system
+# libraries are NOT copied: glibc's (libc, libm, libdl, libpthread, librt, libutil, libresolv, libmvec, ld-linux),
+# libgcc_s and libstdc++ (any Linux host that runs an FMI tool has them, and a second libstdc++ in the tool's
+# process is worse than using the host's), and the sanitizer runtimes (present wherever a sanitizer build
+# runs). No patchelf is needed: the .so carries DT_RPATH (not RUNPATH) = $ORIGIN, and glibc searches the
+# DT_RPATH of the loading chain for the dependencies of copied libraries too.
+#
+# The same file doubles as the build/test-time script (cmake -DACS_MODE=pack|uptodate|xsd|selfcontained -P).
+
+set(ACS_FMU_CORE_LIB_REGEX
+    "^(libc|libm|libdl|libpthread|librt|libutil|libresolv|libmvec|libgcc_s|libstdc\\+\\+|ld-linux-x86-64|ld-linux|linux-vdso|libasan|libubsan|liblsan|libtsan)\\.so")
+
+if(CMAKE_SCRIPT_MODE_FILE AND DEFINED ACS_MODE)
+  if(ACS_MODE STREQUAL "pack")
+    include(${ACS_CONFIG})
+    set(xml ${ACS_XML})
+    if(NOT EXISTS ${xml})
+      set(xml ${ACS_XML_GENERATED})
+    endif()
+    file(REMOVE_RECURSE ${ACS_STAGE})
+    set(bin ${ACS_STAGE}/binaries/linux64)
+    file(MAKE_DIRECTORY ${bin} ${ACS_STAGE}/resources)
+    file(COPY_FILE ${ACS_SO} ${bin}/${ACS_ID}.so)
+    file(GET_RUNTIME_DEPENDENCIES LIBRARIES ${ACS_SO}
+         RESOLVED_DEPENDENCIES_VAR deps UNRESOLVED_DEPENDENCIES_VAR unresolved
+         PRE_EXCLUDE_REGEXES "${ACS_FMU_CORE_LIB_REGEX}"
+         POST_EXCLUDE_REGEXES "/${ACS_FMU_CORE_LIB_REGEX}")
+    if(unresolved)
+      message(FATAL_ERROR "${ACS_ID}.fmu: unresolved shared libraries of ${ACS_SO}: ${unresolved}")
+    endif()
+    foreach(d IN LISTS deps)
+      get_filename_component(base ${d} NAME)
+      if(base MATCHES "${ACS_FMU_CORE_LIB_REGEX}")
+        continue()
+      endif()
+      file(REAL_PATH ${d} real)
+      file(COPY_FILE ${real} ${bin}/${base})
+    endforeach()
+    file(COPY_FILE ${xml} ${ACS_STAGE}/modelDescription.xml)
+    foreach(r IN LISTS ACS_RESOURCES)
+      file(COPY ${r} DESTINATION ${ACS_STAGE}/resources)
+    endforeach()
+    if(NOT EXISTS ${ACS_STAGE}/resources/README.txt)
+      file(WRITE ${ACS_STAGE}/resources/README.txt
+           "Resources of the aerocosim FMU ${ACS_ID} (default data read at instantiation, if any).\n")
+    endif()
+    get_filename_component(fmu_dir ${ACS_FMU} DIRECTORY)
+    file(MAKE_DIRECTORY ${fmu_dir})
+    file(REMOVE ${ACS_FMU}.tmp)
+    execute_process(COMMAND ${CMAKE_COMMAND} -E tar cf ${ACS_FMU}.tmp --format=zip
+                            modelDescription.xml binaries resources
+                    WORKING_DIRECTORY ${ACS_STAGE} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "${ACS_ID}.fmu: zip failed (${rc})")
+    endif()
+    file(RENAME ${ACS_FMU}.tmp ${ACS_FMU})
+  elseif(ACS_MODE STREQUAL "uptodate")
+    # a fresh generation must equal the packaged XML byte for byte (also proves generation is deterministic)
+    if(NOT EXISTS ${ACS_XML})
+      message(FATAL_ERROR "${ACS_XML} does not exist: run `cmake --build <build> --target update_md_${ACS_ID}` "
+                          "and commit it")
+    endif()
+    execute_process(COMMAND ${ACS_MDGEN} -o ${ACS_TMP} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "mdgen_${ACS_ID} failed (${rc})")
+    endif()
+    execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${ACS_XML} ${ACS_TMP} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "${ACS_XML} differs from a fresh generation (${ACS_TMP}): run "
+                          "`cmake --build <build> --target update_md_${ACS_ID}` and commit it")
+    endif()
+    message(STATUS "${ACS_XML} is up to date")
+  elseif(ACS_MODE STREQUAL "xsd")
+    set(xml ${ACS_XML})
+    if(NOT EXISTS ${xml})
+      set(xml ${ACS_XML_GENERATED})
+    endif()
+    execute_process(COMMAND ${ACS_XMLLINT} --noout --schema ${ACS_SCHEMA} ${xml} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "${xml} is not valid against ${ACS_SCHEMA}")
+    endif()
+  elseif(ACS_MODE STREQUAL "selfcontained")
+    file(REMOVE_RECURSE ${ACS_TMP})
+    file(MAKE_DIRECTORY ${ACS_TMP})
+    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xf ${ACS_FMU} WORKING_DIRECTORY ${ACS_TMP} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "cannot unzip ${ACS_FMU}")
+    endif()
+    set(bin ${ACS_TMP}/binaries/linux64)
+    foreach(f modelDescription.xml binaries/linux64/${ACS_ID}.so resources)
+      if(NOT EXISTS ${ACS_TMP}/${f})
+        message(FATAL_ERROR "${ACS_FMU}: ${f} missing")
+      endif()
+    endforeach()
+    file(GLOB sos ${bin}/*.so*)
+    set(bad "")
+    foreach(so IN LISTS sos)
+      execute_process(COMMAND ${ACS_READELF} -d ${so} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+      if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "readelf -d ${so} failed")
+      endif()
+      string(REGEX MATCHALL "\\(NEEDED\\)[^\n]*\\[[^]\n]*\\]" needed "${out}")
+      foreach(n IN LISTS needed)
+        string(REGEX REPLACE ".*\\[(.*)\\]" "\\1" lib "${n}")
+        if(NOT EXISTS ${bin}/${lib} AND NOT lib MATCHES "${ACS_FMU_CORE_LIB_REGEX}")
+          list(APPEND bad "${so} needs ${lib}: neither in binaries/linux64 nor a core system library")
+        endif()
+      endforeach()
+    endforeach()
+    # the dynamic loader's view, with an empty environment: every resolved library inside the FMU or core
+    execute_process(COMMAND env -i ${ACS_LDD} ${bin}/${ACS_ID}.so OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+    string(REPLACE "\n" ";" lines "${out}")
+    foreach(l IN LISTS lines)
+      if(l MATCHES "not found")
+        list(APPEND bad "ldd: ${l}")
+      elseif(l MATCHES "^[ \t]*([^ \t]+) => ([^ \t]+)")
+        set(lib ${CMAKE_MATCH_1})
+        set(path ${CMAKE_MATCH_2})
+        get_filename_component(pdir ${path} DIRECTORY)
+        file(REAL_PATH ${bin} rbin)
+        file(REAL_PATH ${pdir} rpdir)
+        if(NOT rpdir STREQUAL rbin AND NOT lib MATCHES "${ACS_FMU_CORE_LIB_REGEX}")
+          list(APPEND bad "ldd: ${lib} resolves outside the FMU to ${path}")
+        endif()
+      endif()
+    endforeach()
+    execute_process(COMMAND ${ACS_READELF} -d ${bin}/${ACS_ID}.so OUTPUT_VARIABLE out)
+    if(NOT out MATCHES "\\(RPATH\\)[^\n]*\\[\\$ORIGIN")
+      list(APPEND bad "${ACS_ID}.so has no DT_RPATH $ORIGIN")
+    endif()
+    file(REMOVE_RECURSE ${ACS_TMP})
+    if(bad)
+      string(REPLACE ";" "\n  " bad "${bad}")
+      message(FATAL_ERROR "${ACS_FMU} is not self-contained:\n  ${bad}")
+    endif()
+    message(STATUS "${ACS_FMU}: self-contained (${sos})")
+  else()
+    message(FATAL_ERROR "AddFmu.cmake: unknown ACS_MODE '${ACS_MODE}'")
+  endif()
+  return()
+endif()
+
+set(ACS_ADD_FMU_SCRIPT ${CMAKE_CURRENT_LIST_FILE})
+find_program(ACS_READELF_EXECUTABLE readelf)
+find_program(ACS_LDD_EXECUTABLE ldd)
+
+# Deferred to the end of the top-level directory, so the master's CLI target exists whatever the order.
+function(_acs_fmu_add_check id fmu)
+  if(TARGET aerocosim)
+    add_test(NAME check.${id} COMMAND $<TARGET_FILE:aerocosim> check ${fmu})
+  endif()
+endfunction()
+
+function(aerocosim_add_fmu)
+  cmake_parse_arguments(F "" "NAME;XML" "SOURCES;LIBRARIES;RESOURCES" ${ARGN})
+  if(NOT F_NAME OR NOT F_SOURCES)
+    message(FATAL_ERROR "aerocosim_add_fmu: NAME and SOURCES are required")
+  endif()
+  set(id ${F_NAME})
+  set(work ${CMAKE_BINARY_DIR}/fmu_build/${id})
+  set(stage ${CMAKE_BINARY_DIR}/fmu_stage/${id})
+  set(fmu ${AEROCOSIM_FMU_DIR}/${id}.fmu)
+  set(committed ${CMAKE_SOURCE_DIR}/modelDescriptions/${id}.xml)
+  if(F_XML)
+    set(generated ${F_XML})
+    set(packaged ${F_XML})
+  else()
+    set(generated ${work}/modelDescription.generated.xml)
+    set(packaged ${committed})
+  endif()
+
+  # the unit as a shared library: only fmi2* visible, nothing undefined, dependencies found beside it
+  set(vs ${work}/exports.map)
+  file(WRITE ${vs} "{ global: fmi2*; local: *; };\n")
+  add_library(fmuso_${id} SHARED ${F_SOURCES})
+  target_link_libraries(fmuso_${id} PRIVATE ${F_LIBRARIES} acs_fmi_common)
+  set_target_properties(fmuso_${id} PROPERTIES OUTPUT_NAME ${id} PREFIX "" SUFFIX ".so"
+                        LIBRARY_OUTPUT_DIRECTORY ${work}
+                        C_VISIBILITY_PRESET hidden
+                        BUILD_RPATH "\$ORIGIN" LINK_DEPENDS ${vs})
+  # acs_fmi_common is an archive: -u pulls every fmi2 entry point in although the adapter references none
+  set(fns fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
+      fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate fmi2Reset
+      fmi2GetReal fmi2GetInteger fmi2GetBoolean fmi2GetString fmi2SetReal fmi2SetInteger fmi2SetBoolean
+      fmi2SetString fmi2GetFMUstate fmi2SetFMUstate fmi2FreeFMUstate fmi2SerializedFMUstateSize
+      fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative fmi2SetRealInputDerivatives
+      fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus fmi2GetRealStatus
+      fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus)
+  set(undef "")
+  foreach(fn IN LISTS fns)
+    list(APPEND undef "LINKER:-u,${fn}")
+  endforeach()
+  target_link_options(fmuso_${id} PRIVATE ${undef} "LINKER:--no-undefined" "LINKER:--version-script=${vs}"
+                      "LINKER:--disable-new-dtags")
+
+  # the generator: same adapter and libraries, plus the mdgen main
+  add_executable(mdgen_${id} ${F_SOURCES} ${ACS_FMI_MDGEN_MAIN})
+  target_link_libraries(mdgen_${id} PRIVATE ${F_LIBRARIES} acs_fmi_common)
+  add_custom_command(OUTPUT ${generated}
+                     COMMAND mdgen_${id} -o ${generated}
+                     DEPENDS mdgen_${id}
+                     COMMENT "Generating modelDescription.xml of ${id}" VERBATIM)
+  add_custom_target(update_md_${id}
+                    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_SOURCE_DIR}/modelDescriptions
+                    COMMAND mdgen_${id} -o ${committed}
+                    DEPENDS mdgen_${id} COMMENT "Writing ${committed}" VERBATIM)
+
+  # packaging
+  set(resources "")
+  foreach(r IN LISTS F_RESOURCES)
+    get_filename_component(ra ${r} ABSOLUTE)
+    list(APPEND resources ${ra})
+  endforeach()
+  set(cfg ${work}/pack_config.cmake)
+  file(WRITE ${cfg} "set(ACS_ID \"${id}\")\nset(ACS_SO \"${work}/${id}.so\")\nset(ACS_XML \"${packaged}\")\n"
+                    "set(ACS_XML_GENERATED \"${generated}\")\nset(ACS_STAGE \"${stage}\")\n"
+                    "set(ACS_FMU \"${fmu}\")\nset(ACS_RESOURCES \"${resources}\")\n")
+  set(deps fmuso_${id} ${generated} ${resources} ${ACS_ADD_FMU_SCRIPT} ${cfg})
+  if(NOT F_XML AND EXISTS ${committed})
+    list(APPEND deps ${committed})
+  endif()
+  add_custom_command(OUTPUT ${fmu}
+                     COMMAND ${CMAKE_COMMAND} -DACS_MODE=pack -DACS_CONFIG=${cfg} -P ${ACS_ADD_FMU_SCRIPT}
+                     DEPENDS ${deps} COMMENT "Packaging ${fmu}" VERBATIM)
+  add_custom_target(fmu_${id} ALL DEPENDS ${fmu})
+  set_property(GLOBAL APPEND PROPERTY ACS_FMUS ${id})
+
+  # tests
+  add_test(NAME md.${id}.uptodate
+           COMMAND ${CMAKE_COMMAND} -DACS_MODE=uptodate -DACS_ID=${id} -DACS_XML=${packaged}
+                   -DACS_MDGEN=$<TARGET_FILE:mdgen_${id}> -DACS_TMP=${work}/uptodate_check.xml
+                   -P ${ACS_ADD_FMU_SCRIPT})
+  add_test(NAME md.${id}.xsd
+           COMMAND ${CMAKE_COMMAND} -DACS_MODE=xsd -DACS_XML=${packaged} -DACS_XML_GENERATED=${generated}
+                   -DACS_XMLLINT=${XMLLINT_EXECUTABLE} -DACS_SCHEMA=${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd
+                   -P ${ACS_ADD_FMU_SCRIPT})
+  add_test(NAME fmu.${id}.selfcontained
+           COMMAND ${CMAKE_COMMAND} -DACS_MODE=selfcontained -DACS_ID=${id} -DACS_FMU=${fmu}
+                   -DACS_TMP=${work}/selfcontained_check -DACS_READELF=${ACS_READELF_EXECUTABLE}
+                   -DACS_LDD=${ACS_LDD_EXECUTABLE} -P ${ACS_ADD_FMU_SCRIPT})
+  cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY \"${CMAKE_SOURCE_DIR}\" CALL _acs_fmu_add_check \"${id}\" \"${fmu}\")")
+endfunction()

@@ -1,0 +1,8 @@
+# AcsDecay: the small dynamic test unit of the shared FMI layer, packaged as ${AEROCOSIM_FMU_DIR}/AcsDecay.fmu.
+add_library(acs_decay_core STATIC acs_decay.c)
+target_include_directories(acs_decay_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(acs_decay_core PUBLIC ${MATH_LIBRARY})
+if(COMMAND aerocosim_add_fmu)
+  aerocosim_add_fmu(NAME AcsDecay SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_decay_fmu.c LIBRARIES acs_decay_core
+                    XML ${CMAKE_CURRENT_BINARY_DIR}/AcsDecay.xml)
+endif()
