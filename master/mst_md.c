@@ -444,15 +444,51 @@ static void md_parse_root(md_parser *p, mst_md_impl *m, const xmlNode *root)
     }
 }
 
+/* Keeps the first parse error (libxml2 goes on after it and its last error is often a consequence). The
+ * handler is set on this parser's SAX block only, so there is no global state. */
+typedef struct md_first_error {
+    int set;
+    int line;
+    char msg[512];
+} md_first_error;
+
+static void md_on_error(void *data, xmlErrorPtr e)
+{
+    xmlParserCtxtPtr ctxt = data;
+    md_first_error *fe = ctxt ? ctxt->_private : NULL;
+    if (!fe || fe->set || !e || e->level < XML_ERR_ERROR)
+        return;
+    fe->set = 1;
+    fe->line = e->line;
+    snprintf(fe->msg, sizeof fe->msg, "%s", e->message ? e->message : "error");
+    size_t n = strlen(fe->msg);
+    while (n > 0 && (fe->msg[n - 1] == '\n' || fe->msg[n - 1] == '\r'))
+        fe->msg[--n] = '\0';
+}
+
 mst_md *mst_md_parse(const char *xml_path, char *err, size_t err_len)
 {
     md_parser p = {xml_path, err, err_len, 0};
     if (err && err_len)
         err[0] = '\0';
+    FILE *probe = fopen(xml_path, "rb");
+    if (!probe) {
+        if (err && err_len)
+            snprintf(err, err_len, "%s: cannot open: %s", xml_path, strerror(errno));
+        return NULL;
+    }
+    fclose(probe);
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt) {
         md_fail(&p, NULL, "cannot create an XML parser (out of memory)");
         return NULL;
+    }
+    md_first_error first = {0, 0, ""};
+    ctxt->_private = &first;
+    ctxt->userData = ctxt;
+    if (ctxt->sax) {
+        ctxt->sax->initialized = XML_SAX2_MAGIC;
+        ctxt->sax->serror = md_on_error;
     }
     /* NOERROR/NOWARNING: libxml2 must not print; the error is read back from the context. NONET: a
      * description never makes us touch the network. */
@@ -460,7 +496,9 @@ mst_md *mst_md_parse(const char *xml_path, char *err, size_t err_len)
     if (!doc) {
         const xmlError *e = xmlCtxtGetLastError(ctxt);
         if (err && err_len) {
-            if (e && e->message) {
+            if (first.set)
+                snprintf(err, err_len, "%s:%d: not well-formed XML: %s", xml_path, first.line, first.msg);
+            else if (e && e->message) {
                 char msg[512];
                 snprintf(msg, sizeof msg, "%s", e->message);
                 size_t n = strlen(msg);
