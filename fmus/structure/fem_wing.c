@@ -1,0 +1,566 @@
+/* fem_wing.c: wing-box beam model: assembly, CHOLMOD factorisation, loads, criteria and direct sensitivities.
+ *
+ * Sensitivities (direct method, exact): K u = f(x, load, nz, fuel) gives, for a seed (dx, dload, dnz, dfuel),
+ *   K du = df - (dK/dx . dx) u,
+ * with dK from the analytic section derivatives (fem_section_dprops) and fem_beam_dk_mul; criteria are
+ * differentiated through stresses, critical stresses and the KS aggregation, all in closed form.
+ */
+#include "fem_wing.h"
+
+#include <cholmod.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define N_PT 4 /* criterion points per patch */
+
+struct fem_wing {
+    fem_wing_def def;
+    fem_elem el[FEM_N_ELEM];
+    fem_sgeom sg[FEM_N_ELEM];
+    double rib_mass[FEM_N_ELEM]; /* kg */
+    double tank_total;           /* m^3 */
+    int eng_node;                /* engine split between eng_node and eng_node + 1 */
+    double eng_w;                /* weight of eng_node + 1 */
+    /* design */
+    int have_design;
+    double x[FEM_NX];
+    double xe[FEM_N_ELEM][FEM_N_XE];
+    fem_props pr[FEM_N_ELEM];
+    double kel[FEM_N_ELEM][144];
+    double m_elem[FEM_N_ELEM]; /* kg, structural with allowances */
+    /* CHOLMOD */
+    cholmod_common cc;
+    cholmod_factor *fac;
+};
+
+static void set_err(char *err, size_t n, const char *fmt, ...)
+{
+    if (!err || n == 0) return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, n, fmt, ap);
+    va_end(ap);
+}
+
+int fem_x_index(int e, int j)
+{
+    if (j < FEM_N_SKIN) return e * FEM_N_SKIN + j;
+    if (j < FEM_N_WALL) return FEM_NX_SKIN + 2 * e + (j - FEM_N_SKIN);
+    return FEM_NX_SKIN + FEM_NX_SPAR + e * FEM_N_SKIN + (j - FEM_N_WALL);
+}
+
+void fem_x_bounds(int k, double *lo, double *hi)
+{
+    if (k < FEM_NX_SKIN + FEM_NX_SPAR) {
+        *lo = FEM_T_MIN;
+        *hi = FEM_T_MAX;
+    } else {
+        *lo = FEM_A_MIN;
+        *hi = FEM_A_MAX;
+    }
+}
+
+fem_wing *fem_wing_create(const fem_wing_def *def, char *err, size_t err_len)
+{
+    fem_wing *w = calloc(1, sizeof *w);
+    if (!w) {
+        set_err(err, err_len, "fem_wing_create: out of memory");
+        return NULL;
+    }
+    w->def = *def;
+    for (int e = 0; e < FEM_N_ELEM; ++e) {
+        if (fem_beam_frame(&w->el[e], def->p[e], def->p[e + 1]) != 0) {
+            set_err(err, err_len, "fem_wing_create: element %d: nodes coincide or axis along x", e);
+            free(w);
+            return NULL;
+        }
+        if (fem_sgeom_init(&w->sg[e], &def->box[e], def->stringer_pitch) != 0) {
+            set_err(err, err_len,
+                    "fem_wing_create: element %d: degenerate box (width %g m, heights %g / %g m, pitch %g m)", e,
+                    def->box[e].xi_f - def->box[e].xi_r, def->box[e].zf_up - def->box[e].zf_lo,
+                    def->box[e].zr_up - def->box[e].zr_lo, def->stringer_pitch);
+            free(w);
+            return NULL;
+        }
+        w->rib_mass[e] = def->mat.rho * def->rib_t_eq * w->sg[e].a_enc * w->el[e].len / def->rib_pitch;
+        w->tank_total += def->tank_vol[e];
+    }
+    w->eng_node = -1;
+    if (def->engine_mass > 0.0) {
+        for (int i = 0; i + 1 < FEM_N_NODE; ++i)
+            if (def->engine_p[1] >= def->p[i][1] && def->engine_p[1] <= def->p[i + 1][1]) {
+                w->eng_node = i;
+                w->eng_w = (def->engine_p[1] - def->p[i][1]) / (def->p[i + 1][1] - def->p[i][1]);
+                break;
+            }
+        if (w->eng_node < 0) {
+            set_err(err, err_len, "fem_wing_create: engine at y = %g m lies outside the stations", def->engine_p[1]);
+            free(w);
+            return NULL;
+        }
+    }
+    cholmod_start(&w->cc);
+    w->cc.print = 0;
+    w->cc.error_handler = NULL;
+    return w;
+}
+
+void fem_wing_free(fem_wing **w)
+{
+    if (!w || !*w) return;
+    if ((*w)->fac) cholmod_free_factor(&(*w)->fac, &(*w)->cc);
+    cholmod_finish(&(*w)->cc);
+    free(*w);
+    *w = NULL;
+}
+
+const fem_wing_def *fem_wing_get_def(const fem_wing *w) { return &w->def; }
+const fem_elem *fem_wing_elem(const fem_wing *w, int e) { return &w->el[e]; }
+const fem_sgeom *fem_wing_sgeom(const fem_wing *w, int e) { return &w->sg[e]; }
+const fem_props *fem_wing_props(const fem_wing *w, int e) { return &w->pr[e]; }
+
+double fem_wing_box_mass(const fem_wing *w)
+{
+    double m = 0.0;
+    for (int e = 0; e < FEM_N_ELEM; ++e) m += w->def.mat.rho * w->pr[e].vol_per_len * w->el[e].len;
+    return m;
+}
+
+double fem_wing_rib_mass(const fem_wing *w)
+{
+    double m = 0.0;
+    for (int e = 0; e < FEM_N_ELEM; ++e) m += w->rib_mass[e];
+    return m;
+}
+
+double fem_wing_sec_mass(const fem_wing *w)
+{
+    double m = 0.0;
+    for (int e = 0; e < FEM_N_ELEM; ++e) m += w->def.sec_mass[e];
+    return m;
+}
+
+/* d(m_elem[e]) along a seed dx (kg). */
+static double elem_dmass(const fem_wing *w, int e, const double *dx)
+{
+    double dxe[FEM_N_XE];
+    for (int j = 0; j < FEM_N_XE; ++j) dxe[j] = dx[fem_x_index(e, j)];
+    const fem_sgeom *g = &w->sg[e];
+    double dv = 0.0;
+    for (int k = 0; k < FEM_N_WALL; ++k) dv += g->len[k] * dxe[k];
+    for (int p = 0; p < FEM_N_SKIN; ++p) dv += g->n_str[p] * dxe[FEM_N_WALL + p];
+    return (1.0 + w->def.fastener_frac) * w->def.mat.rho * w->el[e].len * dv;
+}
+
+int fem_wing_set_design(fem_wing *w, const double *x, char *err, size_t err_len)
+{
+    for (int k = 0; k < FEM_NX; ++k) {
+        double lo, hi;
+        fem_x_bounds(k, &lo, &hi);
+        if (!(x[k] >= lo && x[k] <= hi)) {
+            set_err(err, err_len, "fem_wing_set_design: x[%d] = %g outside [%g, %g]", k, x[k], lo, hi);
+            return -1;
+        }
+    }
+    memcpy(w->x, x, sizeof w->x);
+    const fem_material *m = &w->def.mat;
+    for (int e = 0; e < FEM_N_ELEM; ++e) {
+        for (int j = 0; j < FEM_N_XE; ++j) w->xe[e][j] = x[fem_x_index(e, j)];
+        fem_section_props(&w->sg[e], w->xe[e], &w->pr[e]);
+        fem_beam_stiffness(&w->el[e], &w->pr[e], m->e_mod, m->g_mod, w->kel[e]);
+        w->m_elem[e] = (1.0 + w->def.fastener_frac) * m->rho * w->pr[e].vol_per_len * w->el[e].len +
+                       w->rib_mass[e] + w->def.sec_mass[e];
+    }
+    /* Upper triangle of K over the free DOFs (node n >= 1 -> rows 6 (n - 1) ..). */
+    const size_t nz_max = (size_t)FEM_N_ELEM * 78;
+    cholmod_triplet *t = cholmod_allocate_triplet(FEM_N_FREE, FEM_N_FREE, nz_max, 1, CHOLMOD_REAL, &w->cc);
+    if (!t) {
+        set_err(err, err_len, "fem_wing_set_design: CHOLMOD triplet allocation failed");
+        return -1;
+    }
+    int *ti = t->i, *tj = t->j;
+    double *tx = t->x;
+    size_t nnz = 0;
+    for (int e = 0; e < FEM_N_ELEM; ++e)
+        for (int a = 0; a < 12; ++a)
+            for (int b = 0; b < 12; ++b) {
+                const int ga = 6 * e + a - 6, gb = 6 * e + b - 6; /* global free index */
+                if (ga < 0 || gb < 0 || ga > gb) continue;
+                ti[nnz] = ga;
+                tj[nnz] = gb;
+                tx[nnz] = w->kel[e][12 * a + b];
+                ++nnz;
+            }
+    t->nnz = nnz;
+    cholmod_sparse *a = cholmod_triplet_to_sparse(t, nnz, &w->cc);
+    cholmod_free_triplet(&t, &w->cc);
+    if (!a) {
+        set_err(err, err_len, "fem_wing_set_design: CHOLMOD sparse conversion failed");
+        return -1;
+    }
+    if (!w->fac) w->fac = cholmod_analyze(a, &w->cc);
+    int ok = w->fac && cholmod_factorize(a, w->fac, &w->cc);
+    cholmod_free_sparse(&a, &w->cc);
+    if (!ok || w->cc.status != CHOLMOD_OK) {
+        set_err(err, err_len, "fem_wing_set_design: stiffness factorisation failed (CHOLMOD status %d)",
+                w->cc.status);
+        w->have_design = 0;
+        return -1;
+    }
+    w->have_design = 1;
+    return 0;
+}
+
+void fem_wing_node_mass(const fem_wing *w, double fuel, double m_struct[FEM_N_NODE], double m_fuel[FEM_N_NODE])
+{
+    for (int i = 0; i < FEM_N_NODE; ++i) m_struct[i] = m_fuel[i] = 0.0;
+    for (int e = 0; e < FEM_N_ELEM; ++e) {
+        m_struct[e] += 0.5 * w->m_elem[e];
+        m_struct[e + 1] += 0.5 * w->m_elem[e];
+        const double mf = w->tank_total > 0.0 ? fuel * w->def.tank_vol[e] / w->tank_total : 0.0;
+        m_fuel[e] += 0.5 * mf;
+        m_fuel[e + 1] += 0.5 * mf;
+    }
+}
+
+/* Adds the engine's inertia force (0, 0, fz) at its centre of gravity, split between two stations with the
+ * moment of each share about its station. */
+static void engine_load(const fem_wing *w, double fz, double *f)
+{
+    if (w->eng_node < 0) return;
+    for (int s = 0; s < 2; ++s) {
+        const int n = w->eng_node + s;
+        const double share = s ? w->eng_w : 1.0 - w->eng_w, fzs = share * fz;
+        const double r[3] = {w->def.engine_p[0] - w->def.p[n][0], w->def.engine_p[1] - w->def.p[n][1],
+                             w->def.engine_p[2] - w->def.p[n][2]};
+        f[6 * n + 2] += fzs;
+        f[6 * n + 3] += r[1] * fzs; /* r x (0, 0, fz) */
+        f[6 * n + 4] -= r[0] * fzs;
+    }
+}
+
+/* Load vector (body axes, all nodes). */
+static void load_vector(const fem_wing *w, const double *load, double nz, double fuel, double *f)
+{
+    double ms[FEM_N_NODE], mf[FEM_N_NODE];
+    fem_wing_node_mass(w, fuel, ms, mf);
+    memcpy(f, load, FEM_N_DOF * sizeof(double));
+    for (int i = 0; i < FEM_N_NODE; ++i) f[6 * i + 2] -= nz * FEM_G * (ms[i] + mf[i]);
+    engine_load(w, -nz * FEM_G * w->def.engine_mass, f);
+}
+
+/* Derivative of the load vector along a seed. */
+static void dload_vector(const fem_wing *w, const double *load, double nz, double fuel, const fem_seed *s,
+                         double *df)
+{
+    (void)load;
+    double ms[FEM_N_NODE], mf[FEM_N_NODE];
+    fem_wing_node_mass(w, fuel, ms, mf);
+    memcpy(df, s->dload, FEM_N_DOF * sizeof(double));
+    for (int e = 0; e < FEM_N_ELEM; ++e) {
+        const double dm = elem_dmass(w, e, s->dx);
+        const double dmf = w->tank_total > 0.0 ? s->dfuel * w->def.tank_vol[e] / w->tank_total : 0.0;
+        const double d = -nz * FEM_G * 0.5 * (dm + dmf);
+        df[6 * e + 2] += d;
+        df[6 * (e + 1) + 2] += d;
+    }
+    for (int i = 0; i < FEM_N_NODE; ++i) df[6 * i + 2] -= s->dnz * FEM_G * (ms[i] + mf[i]);
+    engine_load(w, -s->dnz * FEM_G * w->def.engine_mass, df);
+}
+
+/* Solves K u = b for n right-hand sides given on all DOFs (node-0 entries ignored; u at node 0 = 0). */
+static int solve(fem_wing *w, int n, const double *b, double *u, char *err, size_t err_len)
+{
+    cholmod_dense *bd = cholmod_allocate_dense(FEM_N_FREE, (size_t)n, FEM_N_FREE, CHOLMOD_REAL, &w->cc);
+    if (!bd) {
+        set_err(err, err_len, "fem_wing: CHOLMOD dense allocation failed");
+        return -1;
+    }
+    double *bx = bd->x;
+    for (int c = 0; c < n; ++c) memcpy(bx + (size_t)c * FEM_N_FREE, b + (size_t)c * FEM_N_DOF + 6, FEM_N_FREE * sizeof(double));
+    cholmod_dense *xd = cholmod_solve(CHOLMOD_A, w->fac, bd, &w->cc);
+    cholmod_free_dense(&bd, &w->cc);
+    if (!xd) {
+        set_err(err, err_len, "fem_wing: CHOLMOD solve failed (status %d)", w->cc.status);
+        return -1;
+    }
+    const double *xx = xd->x;
+    for (int c = 0; c < n; ++c) {
+        double *uc = u + (size_t)c * FEM_N_DOF;
+        memset(uc, 0, 6 * sizeof(double));
+        memcpy(uc + 6, xx + (size_t)c * FEM_N_FREE, FEM_N_FREE * sizeof(double));
+    }
+    cholmod_free_dense(&xd, &w->cc);
+    return 0;
+}
+
+/* ---- criteria ---- */
+
+/* Point values (v) and, for a seed, derivatives (d) of the three criteria at one wall end point.
+ * Inputs: stress s, shear stress tau and their derivatives; xe / dxe section variables. */
+typedef struct crit_pt {
+    double vm, panel, str;
+} crit_pt;
+
+static const double str_shape = 5.0 / 6.0; /* I_s / A_s^2 of the Z stringer (fem_wing.h) */
+
+static void point_crit(const fem_wing *w, const fem_sgeom *g, int wall, const double *xe, const double *dxe,
+                       double s, double tau, double ds, double dtau, crit_pt *v, crit_pt *d)
+{
+    const fem_material *m = &w->def.mat;
+    /* von Mises with a 1 Pa floor inside the root so that an unloaded wall stays differentiable. */
+    const double vm = sqrt(s * s + 3.0 * tau * tau + 1.0);
+    v->vm = m->sf * vm / m->sigma_y - 1.0;
+    if (d) d->vm = m->sf * (s * ds + 3.0 * tau * dtau) / (vm * m->sigma_y);
+    if (wall >= FEM_N_SKIN) {
+        v->panel = v->str = 0.0;
+        if (d) d->panel = d->str = 0.0;
+        return;
+    }
+    const double t = xe[wall], a = xe[FEM_N_WALL + wall], b = g->bay[wall], ar = w->def.rib_pitch;
+    const double plate = M_PI * M_PI * m->e_mod / (12.0 * (1.0 - m->nu * m->nu)) * (t / b) * (t / b);
+    const double kc = 4.0, ks = 5.34 + 4.0 * (b / ar) * (b / ar);
+    const double scr = kc * plate, tcr = ks * plate;
+    const double rs = m->sf * tau / tcr;
+    v->panel = m->sf * (-s) / scr + rs * rs - 1.0;
+    const double se = M_PI * M_PI * m->e_mod * str_shape * a / (ar * ar);
+    v->str = m->sf * (-s) / se - 1.0;
+    if (d) {
+        const double dt = dxe[wall], da = dxe[FEM_N_WALL + wall];
+        /* s_cr, tau_cr ~ t^2: d(1/s_cr) = -2 dt / (t s_cr); s_e ~ a. */
+        d->panel = m->sf * (-ds) / scr + m->sf * s * 2.0 * dt / (t * scr) + 2.0 * rs * m->sf * (dtau / tcr - tau * 2.0 * dt / (t * tcr));
+        d->str = m->sf * (-ds) / se + m->sf * s * da / (a * se);
+    }
+}
+
+/* KS aggregate and its weights. */
+static double ks_agg(const double *g, int n, double rho, double *wts)
+{
+    double gm = g[0];
+    for (int i = 1; i < n; ++i)
+        if (g[i] > gm) gm = g[i];
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        wts[i] = exp(rho * (g[i] - gm));
+        sum += wts[i];
+    }
+    for (int i = 0; i < n; ++i) wts[i] /= sum;
+    return gm + log(sum) / rho;
+}
+
+/* Stresses at the wall end points of element e at its ends; with a seed (du, dp, dxe) also derivatives.
+ * s[end][wall][pt], tau[end][wall] (same at both end points of a wall). */
+static void elem_stress(const fem_wing *w, int e, const double *u, const double *du, const fem_props *dp,
+                        double s[2][FEM_N_WALL][2], double tau[2][FEM_N_WALL], double ds[2][FEM_N_WALL][2],
+                        double dtau[2][FEM_N_WALL])
+{
+    const fem_elem *el = &w->el[e];
+    const fem_props *p = &w->pr[e];
+    const fem_sgeom *g = &w->sg[e];
+    const double E = w->def.mat.e_mod, G = w->def.mat.g_mod;
+    const double *ue = u + 6 * e, *due = du ? du + 6 * e : NULL;
+    double g0[4], g1[4], dg0[4] = {0}, dg1[4] = {0};
+    fem_beam_strain(el, p, ue, 0.0, g0);
+    fem_beam_strain(el, p, ue, el->len, g1);
+    if (due) {
+        fem_beam_dstrain(el, p, dp, ue, due, 0.0, dg0);
+        fem_beam_dstrain(el, p, dp, ue, due, el->len, dg1);
+    }
+    /* Curvature gradients (constant in the element) give the shear forces V3 = dM2/ds, V2 = -dM3/ds. */
+    const double k2p = (g1[2] - g0[2]) / el->len, k3p = (g1[3] - g0[3]) / el->len;
+    const double dk2p = (dg1[2] - dg0[2]) / el->len, dk3p = (dg1[3] - dg0[3]) / el->len;
+    const double v3 = E * (p->i_zz * k2p - p->i_xz * k3p), v2 = -E * (-p->i_xz * k2p + p->i_xx * k3p);
+    double dv3 = 0.0, dv2 = 0.0, dm1[2] = {0, 0};
+    if (due) {
+        dv3 = E * (dp->i_zz * k2p + p->i_zz * dk2p - dp->i_xz * k3p - p->i_xz * dk3p);
+        dv2 = -E * (-dp->i_xz * k2p - p->i_xz * dk2p + dp->i_xx * k3p + p->i_xx * dk3p);
+    }
+    const double qv = v3 / (g->h_front + g->h_rear), qh = v2 / (2.0 * g->width);
+    const double dqv = dv3 / (g->h_front + g->h_rear), dqh = dv2 / (2.0 * g->width);
+    for (int end = 0; end < 2; ++end) {
+        const double *gg = end ? g1 : g0, *dgg = end ? dg1 : dg0;
+        const double m1 = G * p->j * gg[1];
+        if (due) dm1[end] = G * (dp->j * gg[1] + p->j * dgg[1]);
+        const double qt = m1 / (2.0 * g->a_enc), dqt = dm1[end] / (2.0 * g->a_enc);
+        for (int wl = 0; wl < FEM_N_WALL; ++wl) {
+            double q, dq;
+            if (wl == FEM_W_FRONT) { q = qv + qt; dq = dqv + dqt; }
+            else if (wl == FEM_W_REAR) { q = qv - qt; dq = dqv - dqt; }
+            else if (wl < FEM_N_CP) { q = qh - qt; dq = dqh - dqt; }
+            else { q = qh + qt; dq = dqh + dqt; }
+            const double t = w->xe[e][wl];
+            tau[end][wl] = q / t;
+            if (due) dtau[end][wl] = dq / t; /* the thickness change is added by the caller */
+            for (int k = 0; k < 2; ++k) {
+                const double *pt = k ? g->pb[wl] : g->pa[wl];
+                const double dz = pt[1] - p->zeta_c, dxi = pt[0] - p->xi_c;
+                s[end][wl][k] = E * (gg[0] + gg[2] * dz - gg[3] * dxi);
+                if (due)
+                    ds[end][wl][k] = E * (dgg[0] + dgg[2] * dz - dgg[3] * dxi - gg[2] * dp->zeta_c + gg[3] * dp->xi_c);
+            }
+        }
+    }
+}
+
+void fem_wing_wall_stress(const fem_wing *w, const fem_result *r, int e, int wall, double s[4], double tau[4])
+{
+    double sv[2][FEM_N_WALL][2], tv[2][FEM_N_WALL], ds[2][FEM_N_WALL][2], dt[2][FEM_N_WALL];
+    elem_stress(w, e, r->u, NULL, NULL, sv, tv, ds, dt);
+    for (int end = 0; end < 2; ++end)
+        for (int k = 0; k < 2; ++k) {
+            s[2 * end + k] = sv[end][wall][k];
+            tau[2 * end + k] = tv[end][wall];
+        }
+}
+
+/* Criteria of all patches into r (value mode: du == NULL), or, for a seed (du, dx), their derivatives
+ * into dr using the values in rv (the global KS weights need them). */
+static void criteria(const fem_wing *w, const double *u, fem_result *r, const fem_result *rv, const double *du,
+                     const double *dx, fem_result *dr)
+{
+    const double rho = w->def.ks_rho;
+    static const int n_kind[3] = {FEM_NC_VM, FEM_NC_PANEL, FEM_NC_STR};
+    const int off[3] = {0, FEM_NC_VM, FEM_NC_VM + FEM_NC_PANEL};
+    for (int e = 0; e < FEM_N_ELEM; ++e) {
+        double s[2][FEM_N_WALL][2], tau[2][FEM_N_WALL], ds[2][FEM_N_WALL][2], dtau[2][FEM_N_WALL];
+        fem_props dp;
+        double dxe[FEM_N_XE];
+        if (du) {
+            for (int j = 0; j < FEM_N_XE; ++j) dxe[j] = dx[fem_x_index(e, j)];
+            fem_section_dprops(&w->sg[e], w->xe[e], &w->pr[e], dxe, &dp);
+        }
+        elem_stress(w, e, u, du, du ? &dp : NULL, s, tau, ds, dtau);
+        for (int wl = 0; wl < FEM_N_WALL; ++wl) {
+            double gv[3][N_PT], gd[3][N_PT];
+            int np = 0;
+            for (int end = 0; end < 2; ++end) {
+                double dt_tau = 0.0;
+                if (du) /* tau = q / t: add the thickness change */
+                    dt_tau = dtau[end][wl] - tau[end][wl] * dxe[wl] / w->xe[e][wl];
+                for (int k = 0; k < 2; ++k, ++np) {
+                    crit_pt cv, cd;
+                    point_crit(w, &w->sg[e], wl, w->xe[e], du ? dxe : NULL, s[end][wl][k], tau[end][wl],
+                               du ? ds[end][wl][k] : 0.0, dt_tau, &cv, du ? &cd : NULL);
+                    gv[0][np] = cv.vm;
+                    gv[1][np] = cv.panel;
+                    gv[2][np] = cv.str;
+                    if (du) {
+                        gd[0][np] = cd.vm;
+                        gd[1][np] = cd.panel;
+                        gd[2][np] = cd.str;
+                    }
+                }
+            }
+            for (int kind = 0; kind < 3; ++kind) {
+                if (kind > 0 && wl >= FEM_N_SKIN) continue;
+                const int idx = off[kind] + e * (kind ? FEM_N_SKIN : FEM_N_WALL) + wl;
+                double wts[N_PT];
+                const double ks = ks_agg(gv[kind], N_PT, rho, wts);
+                if (!du) r->crit[idx] = ks;
+                if (du) {
+                    double d = 0.0;
+                    for (int i = 0; i < N_PT; ++i) d += wts[i] * gd[kind][i];
+                    dr->crit[idx] = d;
+                }
+            }
+        }
+    }
+    /* Global KS per kind over the patch values (values from r, which the caller filled before). */
+    for (int kind = 0; kind < 3; ++kind) {
+        double *wts = malloc(sizeof(double) * (size_t)n_kind[kind]);
+        if (!wts) return;
+        const double ks = ks_agg((du ? rv : r)->crit + off[kind], n_kind[kind], rho, wts);
+        if (!du) r->ks[kind] = ks;
+        else {
+            double d = 0.0;
+            for (int i = 0; i < n_kind[kind]; ++i) d += wts[i] * dr->crit[off[kind] + i];
+            dr->ks[kind] = d;
+        }
+        free(wts);
+    }
+}
+
+int fem_wing_analyse(fem_wing *w, const double *load, double nz, double fuel, fem_result *r, char *err,
+                     size_t err_len)
+{
+    if (!w->have_design) {
+        set_err(err, err_len, "fem_wing_analyse: no valid design set");
+        return -1;
+    }
+    if (!(fuel >= 0.0 && fuel <= w->def.fuel_capacity)) {
+        set_err(err, err_len, "fem_wing_analyse: fuel_wing = %g kg outside [0, %g]", fuel, w->def.fuel_capacity);
+        return -1;
+    }
+    double f[FEM_N_DOF];
+    load_vector(w, load, nz, fuel, f);
+    if (solve(w, 1, f, r->u, err, err_len) != 0) return -1;
+    r->mass = 0.0;
+    for (int e = 0; e < FEM_N_ELEM; ++e) r->mass += w->m_elem[e];
+    r->tip_defl = r->u[6 * (FEM_N_NODE - 1) + 2];
+    r->tip_twist = r->u[6 * (FEM_N_NODE - 1) + 4];
+    /* Clamp reaction: element 0's end force at node 0 minus the load applied there. */
+    for (int i = 0; i < 6; ++i) {
+        double s = 0.0;
+        for (int k = 0; k < 12; ++k) s += w->kel[0][12 * i + k] * r->u[k];
+        r->reaction[i] = s - f[i];
+    }
+    criteria(w, r->u, r, NULL, NULL, NULL, NULL);
+    return 0;
+}
+
+int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
+                        const fem_seed *seeds, fem_result *dr, char *err, size_t err_len)
+{
+    if (!w->have_design) {
+        set_err(err, err_len, "fem_wing_derivative: no valid design set");
+        return -1;
+    }
+    if (n <= 0) return 0;
+    double *rhs = malloc(sizeof(double) * FEM_N_DOF * (size_t)n);
+    double *du = malloc(sizeof(double) * FEM_N_DOF * (size_t)n);
+    if (!rhs || !du) {
+        free(rhs);
+        free(du);
+        set_err(err, err_len, "fem_wing_derivative: out of memory for %d seeds", n);
+        return -1;
+    }
+    const fem_material *m = &w->def.mat;
+    for (int c = 0; c < n; ++c) {
+        double *b = rhs + (size_t)c * FEM_N_DOF;
+        dload_vector(w, load, nz, fuel, &seeds[c], b);
+        /* - dK u, element by element, only where the seed touches the element's variables. */
+        for (int e = 0; e < FEM_N_ELEM; ++e) {
+            double dxe[FEM_N_XE];
+            int any = 0;
+            for (int j = 0; j < FEM_N_XE; ++j) {
+                dxe[j] = seeds[c].dx[fem_x_index(e, j)];
+                any |= dxe[j] != 0.0;
+            }
+            if (!any) continue;
+            fem_props dp;
+            double out[12];
+            fem_section_dprops(&w->sg[e], w->xe[e], &w->pr[e], dxe, &dp);
+            fem_beam_dk_mul(&w->el[e], &w->pr[e], &dp, m->e_mod, m->g_mod, r->u + 6 * e, out);
+            for (int k = 0; k < 12; ++k) b[6 * e + k] -= out[k];
+        }
+    }
+    int rc = solve(w, n, rhs, du, err, err_len);
+    if (rc == 0)
+        for (int c = 0; c < n; ++c) {
+            fem_result *d = &dr[c];
+            const double *duc = du + (size_t)c * FEM_N_DOF;
+            memcpy(d->u, duc, sizeof d->u);
+            d->mass = 0.0;
+            for (int e = 0; e < FEM_N_ELEM; ++e) d->mass += elem_dmass(w, e, seeds[c].dx);
+            d->tip_defl = duc[6 * (FEM_N_NODE - 1) + 2];
+            d->tip_twist = duc[6 * (FEM_N_NODE - 1) + 4];
+            memset(d->reaction, 0, sizeof d->reaction);
+            criteria(w, r->u, NULL, r, duc, seeds[c].dx, d);
+        }
+    free(rhs);
+    free(du);
+    return rc;
+}
