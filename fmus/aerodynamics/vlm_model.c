@@ -179,7 +179,7 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
     const double ca = cos(in->alpha), sa = sin(in->alpha);
     const double Vinf[3] = {m->V * ca, 0.0, m->V * sa};
     const double xr = m->ac.x_ref, zr = m->ac.z_ref, q = in->q;
-    vlm_transfer_rotations(&m->tr, &m->g, in->disp, m->theta);
+    vlm_transfer_rotations(&m->tr, &m->g, &in->disp[0][0], m->theta);
     for (int k = 0; k < n; ++k) {
         const vlm_panel *p = &m->g.panel[k];
         double *n1 = &m->nrm1[3 * k], *n2 = &m->nrm[3 * k], t[3];
@@ -266,7 +266,7 @@ void vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
     /* dVinf = dV e_V + V e_L dalpha */
     const double dVinf[3] = {dV * ca - V * sa * din->alpha, 0.0, dV * sa + V * ca * din->alpha};
     const double xr = m->ac.x_ref, zr = m->ac.z_ref, dq = din->q;
-    vlm_transfer_rotations(&m->tr, &m->g, din->disp, dth);
+    vlm_transfer_rotations(&m->tr, &m->g, &din->disp[0][0], dth);
     for (int k = 0; k < n; ++k) {
         const vlm_panel *p = &m->g.panel[k];
         double dn1[3] = {0.0, 0.0, 0.0}, dn2[3];

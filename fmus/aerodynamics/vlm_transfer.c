@@ -38,12 +38,12 @@ void vlm_transfer_free(vlm_transfer *t)
     t->w0 = NULL;
 }
 
-void vlm_transfer_rotations(const vlm_transfer *t, const vlm_geom *g, const double disp[PF_N_ST][6], double *theta)
+void vlm_transfer_rotations(const vlm_transfer *t, const vlm_geom *g, const double *disp, double *theta)
 {
     for (int k = 0; k < g->n_panel; ++k) {
         const int s = g->panel[k].strip, i = t->i0[s];
         for (int c = 0; c < 3; ++c)
-            theta[3 * k + c] = i < 0 ? 0.0 : t->w0[s] * disp[i][3 + c] + (1.0 - t->w0[s]) * disp[i + 1][3 + c];
+            theta[3 * k + c] = i < 0 ? 0.0 : t->w0[s] * disp[6 * i + 3 + c] + (1.0 - t->w0[s]) * disp[6 * (i + 1) + 3 + c];
     }
 }
 
@@ -54,7 +54,7 @@ static void cross(const double u[3], const double v[3], double w[3])
     w[2] = u[0] * v[1] - u[1] * v[0];
 }
 
-void vlm_transfer_displacements(const vlm_transfer *t, const vlm_geom *g, const double disp[PF_N_ST][6], double *u)
+void vlm_transfer_displacements(const vlm_transfer *t, const vlm_geom *g, const double *disp, double *u)
 {
     for (int k = 0; k < g->n_panel; ++k) {
         const int s = g->panel[k].strip, i = t->i0[s];
@@ -65,8 +65,8 @@ void vlm_transfer_displacements(const vlm_transfer *t, const vlm_geom *g, const 
             const double w = m == 0 ? t->w0[s] : 1.0 - t->w0[s];
             double d[3], rxd[3];
             for (int c = 0; c < 3; ++c) d[c] = g->panel[k].f[c] - t->p[ist][c];
-            cross(&disp[ist][3], d, rxd);
-            for (int c = 0; c < 3; ++c) u[3 * k + c] += w * (disp[ist][c] + rxd[c]);
+            cross(&disp[6 * ist + 3], d, rxd);
+            for (int c = 0; c < 3; ++c) u[3 * k + c] += w * (disp[6 * ist + c] + rxd[c]);
         }
     }
 }

@@ -10,7 +10,7 @@
  * that same map:
  *     F_i = sum_k w_ki F_k,   M_i = sum_k w_ki (x_k - p_i) x F_k   (about the station point p_i),
  * so sum_i (F_i . u_i + M_i . r_i) = sum_k F_k . u(x_k) exactly (a . (b x c) = b . (c x a)).
- * Station arrays are [PF_N_ST][6]: motion (ux, uy, uz, rx, ry, rz), load (fx, fy, fz, mx, my, mz).
+ * Station arrays are 6 doubles per station (motion: flat, disp[6 i + c]; loads [PF_N_ST][6]): motion (ux, uy, uz, rx, ry, rz), load (fx, fy, fz, mx, my, mz).
  */
 #ifndef VLM_TRANSFER_H
 #define VLM_TRANSFER_H
@@ -30,9 +30,9 @@ int vlm_transfer_build(vlm_transfer *t, const vlm_geom *g, const pf_stations *st
 void vlm_transfer_free(vlm_transfer *t);
 
 /* theta (3 per panel) = rotation of each panel's strip; zero for fixed strips. */
-void vlm_transfer_rotations(const vlm_transfer *t, const vlm_geom *g, const double disp[PF_N_ST][6], double *theta);
+void vlm_transfer_rotations(const vlm_transfer *t, const vlm_geom *g, const double *disp, double *theta);
 /* u (3 per panel) = displacement of each panel's force point. */
-void vlm_transfer_displacements(const vlm_transfer *t, const vlm_geom *g, const double disp[PF_N_ST][6], double *u);
+void vlm_transfer_displacements(const vlm_transfer *t, const vlm_geom *g, const double *disp, double *u);
 /* load = the transposed map applied to the panel forces F (3 per panel, at the force points). */
 void vlm_transfer_loads(const vlm_transfer *t, const vlm_geom *g, const double *F, double load[PF_N_ST][6]);
 
