@@ -1,2 +1,15 @@
 # Tests of the shared FMI layer (fmus/common) and of FMU packaging, driving AcsDecay.so through dlopen.
 add_subdirectory(units)
+
+if(TARGET fmu_AcsDecay)
+  set(decay_so ${CMAKE_BINARY_DIR}/fmu_stage/AcsDecay/binaries/linux64/AcsDecay.so)
+  set(decay_xml ${CMAKE_BINARY_DIR}/fmu_stage/AcsDecay/modelDescription.xml)
+  foreach(t fmi2_sequence)
+    add_executable(test_${t} test_${t}.c)
+    target_include_directories(test_${t} PRIVATE ${CMAKE_SOURCE_DIR}/fmus/common ${CMAKE_SOURCE_DIR}/tests)
+    target_link_libraries(test_${t} PRIVATE ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
+    add_dependencies(test_${t} fmu_AcsDecay)
+    string(REPLACE "fmi2_" "" short ${t})
+    acs_add_test(NAME common.${short} COMMAND $<TARGET_FILE:test_${t}> ${decay_so} ${decay_xml} VALGRIND)
+  endforeach()
+endif()
