@@ -1,0 +1,126 @@
+/* test_tangent.c: the analytic tangent of every model output against central differences.
+ *
+ * For the A320 lattice at two flight states (M 0.78 / 10.668 km with q, delta_e and random station
+ * motions; M 0.5 / 3 km, troposphere, so that the speed of sound varies with altitude), the tangent for
+ * seed directions (Mach only, altitude only, alpha only, delta_e only, q only, station motions only, and
+ * three random combinations of all inputs; test_rand) is compared with the central difference
+ * (f(x + h d) - f(x - h d)) / 2h, h = 1e-4 in the scaled direction (inputs scaled to their natural size:
+ * Mach 0.01, altitude 100 m, angles 0.01 rad, q 0.01 rad/s, displacements 0.01 m / 0.01 rad). The
+ * outputs are smooth there (wave drag is C3 at M_crit; no branch is crossed), so the truncation
+ * error is ~h^2 |f'''| ~ 1e-8 relative and the round-off ~1e-16 / h ~ 1e-12: the required agreement is
+ * 1e-6 relative to max(|fd|, 1e-6 x the largest derivative of the same output group), the floor covering
+ * components that vanish by symmetry (e.g. fy at an unswept station) where only round-off remains.
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "test_util.h"
+#include "vlm_model.h"
+
+#define N_OUT ((int)(sizeof(vlm_out) / sizeof(double)))
+#define N_IN ((int)(sizeof(vlm_in) / sizeof(double)))
+
+static int eval(vlm_model *m, const vlm_in *in, vlm_out *o)
+{
+    char err[256];
+    if (vlm_model_eval(m, in, o, err, sizeof err)) {
+        printf("eval failed: %s\n", err);
+        return -1;
+    }
+    return 0;
+}
+
+/* group of output index: loads (per component kind), each scalar alone, span loads */
+static int group_of(int j)
+{
+    if (j < 6 * PF_N_ST) return j % 6;
+    if (j >= N_OUT - PF_N_ST) return 100;
+    return 10 + j;
+}
+
+static void check_dir(vlm_model *m, const vlm_in *x, const vlm_in *d, const char *what)
+{
+    const double h = 1e-4;
+    vlm_in xp = *x, xm = *x;
+    double *pp = (double *)&xp, *pm = (double *)&xm;
+    const double *pd = (const double *)d, *px = (const double *)x;
+    for (int i = 0; i < N_IN; ++i) {
+        pp[i] = px[i] + h * pd[i];
+        pm[i] = px[i] - h * pd[i];
+    }
+    vlm_out op, om, o0, dt;
+    if (eval(m, &xp, &op) || eval(m, &xm, &om) || eval(m, x, &o0)) {
+        ++test_n_fail;
+        return;
+    }
+    vlm_model_tangent(m, d, &dt);
+    const double *a = (const double *)&op, *b = (const double *)&om, *t = (const double *)&dt;
+    double fd[N_OUT], gmax[128];
+    for (int g = 0; g < 128; ++g) gmax[g] = 0.0;
+    for (int j = 0; j < N_OUT; ++j) {
+        fd[j] = (a[j] - b[j]) / (2.0 * h);
+        const int g = group_of(j) % 128;
+        gmax[g] = fmax(gmax[g], fabs(fd[j]));
+    }
+    double worst = 0.0;
+    int jw = -1, nbad = 0;
+    for (int j = 0; j < N_OUT; ++j) {
+        const double floor_ = fmax(1e-6 * gmax[group_of(j) % 128], 1e-300);
+        const double e = fabs(t[j] - fd[j]) / fmax(fabs(fd[j]), floor_);
+        if (!(e <= 1e-6)) ++nbad;
+        if (!(e <= worst)) {
+            worst = e;
+            jw = j;
+        }
+    }
+    printf("%-28s worst relative error %.2e at output %d (tangent %.10g, central difference %.10g)\n", what, worst,
+           jw, jw >= 0 ? t[jw] : 0.0, jw >= 0 ? fd[jw] : 0.0);
+    CHECK(nbad == 0, what);
+}
+
+int main(void)
+{
+    pf_aircraft ac;
+    pf_a320(&ac);
+    vlm_mesh mesh = {2, 4, 8, 4, 6, 3}; /* a small lattice: the algebra is the same, the test fast */
+    vlm_model m;
+    char err[256];
+    if (vlm_model_init(&m, &ac, &mesh, err, sizeof err)) {
+        printf("%s\n", err);
+        return 1;
+    }
+    unsigned long long seed = 0xabcdef12345ULL;
+    const double scale[5] = {0.01, 100.0, 0.01, 0.01, 0.01};
+    for (int state = 0; state < 2; ++state) {
+        vlm_in x;
+        memset(&x, 0, sizeof x);
+        x.mach = state == 0 ? 0.78 : 0.5;
+        x.alt = state == 0 ? 10668.0 : 3000.0;
+        x.alpha = 0.03;
+        x.delta_e = -0.02;
+        x.q = 0.05;
+        for (int i = 0; i < PF_N_ST; ++i)
+            for (int c = 0; c < 6; ++c) x.disp[i][c] = 0.02 * test_rand(&seed) * (c < 3 ? 10.0 : 1.0);
+        static const char *names[6] = {"mach", "altitude", "alpha", "delta_e", "q", "station motions"};
+        for (int k = 0; k < 9; ++k) {
+            vlm_in d;
+            memset(&d, 0, sizeof d);
+            double *pd = (double *)&d;
+            if (k < 5)
+                pd[k] = scale[k];
+            else if (k == 5) {
+                for (int i = 0; i < PF_N_ST; ++i)
+                    for (int c = 0; c < 6; ++c) d.disp[i][c] = 0.01 * test_rand(&seed);
+            } else {
+                for (int i = 0; i < 5; ++i) pd[i] = scale[i] * test_rand(&seed);
+                for (int i = 0; i < PF_N_ST; ++i)
+                    for (int c = 0; c < 6; ++c) d.disp[i][c] = 0.01 * test_rand(&seed);
+            }
+            char what[64];
+            snprintf(what, sizeof what, "state %d: %s", state, k < 6 ? names[k] : "random all inputs");
+            check_dir(&m, &x, &d, what);
+        }
+    }
+    vlm_model_free(&m);
+    return test_summary();
+}
