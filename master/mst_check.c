@@ -177,7 +177,7 @@ static void check_var(chk *c, const mst_md *md, const mst_md_impl *mi, const mst
         problem(c, n, "causality=\"%s\" with variability=\"%s\" is not an allowed combination (line %d)",
                 mst_causality_name(v->causality), mst_variability_name(v->variability), v->line);
     if (v->type != MST_REAL && v->variability == MST_CONTINUOUS)
-        problem(c, n, "a %s variable may not be continuous (variability defaults to continuous when omitted) (line %d)",
+        problem(c, n, "a variable of type %s may not be continuous (variability defaults to continuous when omitted) (line %d)",
                 mst_type_name(v->type), v->line);
     if (v->causality == MST_INDEPENDENT && v->type != MST_REAL)
         problem(c, n, "the independent variable must be Real, not %s (line %d)", mst_type_name(v->type), v->line);

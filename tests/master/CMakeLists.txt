@@ -36,3 +36,59 @@ add_executable(test_mst_fmu test_fmu.c)
 target_link_libraries(test_mst_fmu acs_import m)
 add_dependencies(test_mst_fmu fixture_MstDecay fixture_MstNoSym)
 acs_add_test(NAME master.fmu COMMAND $<TARGET_FILE:test_mst_fmu> ${MST_FIXTURE} ${MST_NOSYM} ${MST_WORK}/fmu VALGRIND)
+
+add_executable(test_mst_cli test_cli.c)
+target_link_libraries(test_mst_cli acs_import)
+add_dependencies(test_mst_cli aerocosim fixture_MstDecay fixture_MstNoSym)
+add_executable(test_mst_simulate test_simulate.c)
+target_link_libraries(test_mst_simulate m)
+add_dependencies(test_mst_simulate aerocosim fixture_MstDecay)
+set(MST_CLI $<TARGET_FILE:test_mst_cli>)
+set(MST_EXE $<TARGET_FILE:aerocosim>)
+
+# aerocosim simulate: closed form on the fixture; error paths leave no output and no temporary directory.
+acs_add_test(NAME master.simulate.fixture COMMAND $<TARGET_FILE:test_mst_simulate> ${MST_EXE} ${MST_FIXTURE}
+             ${MST_WORK}/sim_fixture fixture VALGRIND)
+acs_add_test(NAME master.simulate.errors COMMAND ${MST_CLI} errors ${MST_EXE} ${MST_FIXTURE} ${MST_WORK}/sim_errors)
+# The FMI layer's own test FMU, once it exists.
+if(TARGET fmu_AcsDecay)
+  add_dependencies(test_mst_simulate fmu_AcsDecay)
+  acs_add_test(NAME master.simulate.AcsDecay COMMAND $<TARGET_FILE:test_mst_simulate> ${MST_EXE}
+               ${AEROCOSIM_FMU_DIR}/AcsDecay.fmu ${MST_WORK}/sim_acsdecay VALGRIND)
+  acs_add_test(NAME master.check.AcsDecay COMMAND ${MST_CLI} expect ok "AcsDecay.fmu: OK" ${MST_WORK}/check_acsdecay
+               ${MST_EXE} check ${AEROCOSIM_FMU_DIR}/AcsDecay.fmu VALGRIND)
+endif()
+
+# aerocosim check: a correct description, the fixture, the fixture without two symbols.
+acs_add_test(NAME master.check.xml_ok COMMAND ${MST_CLI} expect ok "check_ok.xml: OK" ${MST_WORK}/check
+             ${MST_EXE} check --xml ${MST_DATA}/check_ok.xml)
+acs_add_test(NAME master.check.fixture COMMAND ${MST_CLI} expect ok "MstDecay.fmu: OK" ${MST_WORK}/check
+             ${MST_EXE} check ${MST_FIXTURE} VALGRIND)
+foreach(sym fmi2CancelStep fmi2GetStringStatus)
+  acs_add_test(NAME master.check.missing_${sym} COMMAND ${MST_CLI} expect fail "MstNoSym.fmu: ${sym}: not exported"
+               ${MST_WORK}/check ${MST_EXE} check ${MST_NOSYM} VALGRIND)
+endforeach()
+acs_add_test(NAME master.check.not_well_formed COMMAND ${MST_CLI} expect fail "malformed.xml:5: not well-formed"
+             ${MST_WORK}/check ${MST_EXE} check --xml ${MST_DATA}/malformed.xml)
+
+# One deliberately broken description per rule: the checker must fail and name the offending variable
+# (or element) in the form "<file>: <name>: ".
+set(MST_BROKEN
+    alias_two_starts q  alias_variability w  boolean_continuous flag  causality_variability p
+    constant_input u  declared_type_undefined len  deps_not_input y  deps_out_of_range y
+    display_unit_undefined d  duplicate_name y  independent_discrete time  initial_calculated_parameter_exact cp
+    initial_deps_calculated y  initial_on_input u  initial_parameter_approx p
+    initial_unknowns_calculated_parameter cp  initial_unknowns_extra u  initial_unknowns_missing y
+    integer_continuous n  min_above_max u  no_cosimulation CoSimulation  outputs_extra z  outputs_missing y2
+    outputs_order y1  start_above_max p  start_below_min p  start_forbidden_calculated y  start_independent time
+    start_missing_input u  start_missing_parameter p  structured_name wing..span  structured_name_digit 2x
+    unit_undefined f  vr_type_clash e)
+list(LENGTH MST_BROKEN n_broken)
+math(EXPR last "${n_broken} - 1")
+foreach(i RANGE 0 ${last} 2)
+  math(EXPR j "${i} + 1")
+  list(GET MST_BROKEN ${i} rule)
+  list(GET MST_BROKEN ${j} var)
+  acs_add_test(NAME master.check.broken.${rule} COMMAND ${MST_CLI} expect fail "${rule}.xml: ${var}: "
+               ${MST_WORK}/check ${MST_EXE} check --xml ${MST_DATA}/broken/${rule}.xml)
+endforeach()

@@ -13,10 +13,10 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <zip.h>
 
 #include "mst_fmu.h"
 #include "mst_test_run.h"
+#include "mst_test_zip.h"
 #include "mst_unzip.h"
 #include "test_util.h"
 
@@ -181,22 +181,6 @@ static void test_lifecycle(const char *fmu_path)
     CHECK(mst_test_count_entries(g_tmp) == 0, "no directory left after the second and third loads");
 }
 
-/* Writes a zip with the given (name, content) entries using minizip. */
-static int write_zip(const char *path, const char *const *names, const char *const *contents, int n)
-{
-    zipFile z = zipOpen64(path, APPEND_STATUS_CREATE);
-    if (!z)
-        return -1;
-    for (int i = 0; i < n; ++i) {
-        if (zipOpenNewFileInZip64(z, names[i], NULL, NULL, 0, NULL, 0, NULL, Z_DEFLATED, Z_DEFAULT_COMPRESSION, 0) !=
-            ZIP_OK)
-            return -1;
-        zipWriteInFileInZip(z, contents[i], (unsigned)strlen(contents[i]));
-        zipCloseFileInZip(z);
-    }
-    return zipClose(z, NULL) == ZIP_OK ? 0 : -1;
-}
-
 static void expect_load_error(const char *path, const char *what, const char *must_contain)
 {
     char err[1024] = "";
@@ -226,25 +210,25 @@ static void test_errors(const char *work)
 
     const char *n1[] = {"readme.txt"}, *c1[] = {"no description here\n"};
     snprintf(p, sizeof p, "%s/no_md.fmu", work);
-    write_zip(p, n1, c1, 1);
+    mst_test_write_zip(p, n1, c1, 1);
     expect_load_error(p, "zip without modelDescription.xml", "no modelDescription.xml");
 
     const char *n2[] = {"modelDescription.xml"}, *c2[] = {"<?xml version=\"1.0\"?>\n<fmiModelDescription>\n<a>\n"};
     snprintf(p, sizeof p, "%s/bad_xml.fmu", work);
-    write_zip(p, n2, c2, 1);
+    mst_test_write_zip(p, n2, c2, 1);
     expect_load_error(p, "not well-formed XML", "modelDescription.xml:");
 
     /* Zip-slip: an entry "../escaped.txt" would land in WORK_DIR (the parent of TMPDIR's child). */
     char esc[1200];
     const char *n3[] = {"modelDescription.xml", "../../escaped.txt"}, *c3[] = {"<a/>", "gotcha"};
     snprintf(p, sizeof p, "%s/slip.fmu", work);
-    write_zip(p, n3, c3, 2);
+    mst_test_write_zip(p, n3, c3, 2);
     expect_load_error(p, "zip-slip with ..", "refused");
     snprintf(esc, sizeof esc, "%s/escaped.txt", work);
     CHECK(!mst_test_exists(esc), "nothing written outside the extraction directory");
     const char *n4[] = {"/tmp/abs_escaped.txt"}, *c4[] = {"gotcha"};
     snprintf(p, sizeof p, "%s/slip_abs.fmu", work);
-    write_zip(p, n4, c4, 1);
+    mst_test_write_zip(p, n4, c4, 1);
     expect_load_error(p, "zip-slip with an absolute path", "refused");
 
     CHECK(mst_zip_name_safe("binaries/linux64/a.so") && mst_zip_name_safe("a..b/c") && mst_zip_name_safe("x/"),
