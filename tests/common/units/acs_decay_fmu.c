@@ -44,7 +44,7 @@ static fmu_status decay_do_step(void *state, void *work, double t, double h, con
     return FMU_OK;
 }
 
-/* dy/du = 2, dx/du = 0 (x is a state: it responds to u only through a step). */
+/* dy/du = 1 (y = 2 x + u), dx/du = 0 (x is a state: it responds to u only through a step). */
 static fmu_status decay_dirder(void *state, void *work, const size_t *unknown, size_t n_unknown, const size_t *known,
                                size_t n_known, const double *dv_known, double *dv_unknown, const fmu_env *env)
 {
@@ -54,7 +54,7 @@ static fmu_status decay_dirder(void *state, void *work, const size_t *unknown, s
         if (unknown[i] == VR_Y)
             for (size_t j = 0; j < n_known; ++j)
                 if (known[j] == VR_U)
-                    dv_unknown[i] += 2.0 * dv_known[j];
+                    dv_unknown[i] += dv_known[j];
     }
     return FMU_OK;
 }
