@@ -352,10 +352,8 @@ int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, doubl
         snprintf(err, n, "mission: advance after an earlier error");
         return -1;
     }
-    if (f->finished) {
-        f->t = t_end > f->t ? t_end : f->t;
-        return 0;
-    }
+    if (f->finished)
+        return 0; /* landed: the state, mission time included, is held */
     /* A pending segment is entered now, with this drag. */
     if (f->pending) {
         int rc = enter_segments(m, f, drag, 1, 1, err, n);
@@ -363,10 +361,8 @@ int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, doubl
             f->failed = 1;
             return -1;
         }
-        if (rc == 0) {
-            f->t = t_end > f->t ? t_end : f->t;
+        if (rc == 0)
             return 0;
-        }
     }
     int reinit = 1;
     for (int guard = 0; guard < 4 * MSN_MAX_SEG + 8 && f->t < t_end; ++guard) {
@@ -428,9 +424,7 @@ int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, doubl
         /* CV_SUCCESS or CV_TSTOP_RETURN: at t_end */
         break;
     }
-    if (f->finished)
-        f->t = t_end > f->t ? t_end : f->t;
-    else if (f->t < t_end) {
+    if (!f->finished && f->t < t_end) {
         snprintf(err, n, "mission: too many segment switches within one step ending at %g s", t_end);
         f->failed = 1;
         return -1;
@@ -452,10 +446,6 @@ int msn_flight_run(msn_solver *s, const msn_mission *m, msn_fstate *f, double dr
     }
     s->n_steps = steps;
     s->n_rhs = nrhs;
-    if (rc == 0) {
-        /* time of the end of the last segment, not the advance horizon */
-        f->t = f->rec[m->n_seg - 1].t1;
-    }
     return rc;
 }
 

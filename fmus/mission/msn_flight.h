@@ -52,7 +52,7 @@ void msn_solver_free(msn_solver **s);
 int msn_fstate_init(const msn_mission *m, msn_fstate *f, char *err, size_t err_len);
 
 /* Flies from f->t to t_end with the drag input held (ignored with the built-in polar), through any number
- * of segment switches. After the last segment the state is held and only time advances. Returns 0, or -1
+ * of segment switches. After the last segment the state (mission time included) is held. Returns 0, or -1
  * with a message (f->failed set, state left at the failure point). */
 int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, double drag, double t_end,
                        char *err, size_t err_len);
