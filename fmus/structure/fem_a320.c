@@ -64,7 +64,7 @@ void fem_a320_def(fem_wing_def *def)
     def->engine_p[0] = 13.0;
     def->engine_p[1] = 5.75;
     def->engine_p[2] = -2.2;
-    const double y_tank0 = 1.98, y_tank1 = 13.5, sec_areal = 30.0, rho_fuel = 785.0;
+    const double y_tank0 = FEM_A320_Y_TANK0, y_tank1 = FEM_A320_Y_TANK1, sec_areal = 30.0, rho_fuel = 785.0;
     double vol = 0.0;
     for (int e = 0; e < FEM_N_ELEM; ++e) {
         fem_elem el;

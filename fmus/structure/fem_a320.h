@@ -10,6 +10,8 @@
 
 #define FEM_A320_MTOW 77000.0      /* kg, SPEC.md Table 1 */
 #define FEM_A320_FUEL_WING 5980.0  /* kg, one wing tank (A320.md) */
+#define FEM_A320_Y_TANK0 1.98      /* m, wing tank inboard end (A320.md) */
+#define FEM_A320_Y_TANK1 13.5      /* m, wing tank outboard end (A320.md) */
 
 /* Fills def from the planform (pf_a320) with the a320 material, allowances, engine and tank. */
 void fem_a320_def(fem_wing_def *def);
