@@ -66,7 +66,7 @@ int atm_isa(double h, atm_state *s, atm_dstate *ds)
         ds->da = 0.5 * a / T * dT;
         ds->dmu = mu * (1.5 / T - 1.0 / (T + ATM_SUTH_S)) * dT;
     }
-    return (h < ATM_H_MIN || h > ATM_H_MAX) ? -1 : 0;
+    return (h >= ATM_H_MIN && h <= ATM_H_MAX) ? 0 : -1; /* NaN is out of range too */
 }
 
 static double atm_a0(void) { return sqrt(ATM_GAMMA * ATM_R * ATM_T0); }

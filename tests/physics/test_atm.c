@@ -66,6 +66,7 @@ static void test_reference_values(void)
     CHECK(atm_isa(20001.0, &s, NULL) == -1, "above 20 km flagged");
     CHECK(atm_isa(-1001.0, &s, NULL) == -1, "below -1 km flagged");
     CHECK(s.T > ATM_T0 && isfinite(s.p), "extrapolated state is filled");
+    CHECK(atm_isa(NAN, &s, NULL) == -1, "NaN altitude flagged");
 
     /* Hydrostatic balance dp/dh = -rho g0 is an identity of the model; and the ideal gas law. */
     atm_dstate ds;
