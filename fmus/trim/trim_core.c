@@ -19,7 +19,11 @@
  *   centre tank 6,718 kg at x = 15.8 m (A320.md); z_ct = -1.20 m, the wing chord plane at the centreline
  *     (A320.md section table): the centre tank is the centre wing box, symmetric about the chord plane.
  *   wing tanks 5,980 kg per side, y 1.98 to 13.5 m between the spars (A320.md); CG = box volume centroid
- *     (trim_box_centroid) of the shared planform.
+ *     (trim_box_centroid) of the shared planform. Only the centroid uses the volume; the capacity is the
+ *     given mass: the box between the spars over that span holds 10.2 m^3 (8,016 kg at 785 kg/m^3), so
+ *     the 5,980 kg (7.62 m^3) tank is 75 % of it, plausible after ribs, stringers, systems and expansion
+ *     space. Weighting by local box area assumes the fuel fills the tank uniformly along the span at
+ *     every fuel level (a partial fill is not modelled inboard-first).
  *   fuel density 785 kg/m^3 (A320.md), informative.
  *   m_wing_half_ref 3,000 kg: estimate of the half-wing box structure (skins, spars, stringers, ribs):
  *     an A320-class wing weighs about 8,800 kg (about 11 % of MTOW, class-II statistics such as
