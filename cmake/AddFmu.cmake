@@ -19,7 +19,10 @@
 # libgcc_s and libstdc++ (any Linux host that runs an FMI tool has them, and a second libstdc++ in the tool's
 # process is worse than using the host's), and the sanitizer runtimes (present wherever a sanitizer build
 # runs). No patchelf is needed: the .so carries DT_RPATH (not RUNPATH) = $ORIGIN, and glibc searches the
-# DT_RPATH of the loading chain for the dependencies of copied libraries too.
+# DT_RPATH of the loading chain for the dependencies of copied libraries too. The rpath is spelled
+# "$ORIGIN/../linux64" (the same directory, binaries/linux64) rather than "$ORIGIN": glibc's ld.so scans the
+# strdup'ed rpath with a 16-byte strncmp, which valgrind reports as an invalid read past an 8-byte "$ORIGIN"
+# block; the longer string keeps every FMU with bundled libraries clean under valgrind.
 #
 # The same file doubles as the build/test-time script (cmake -DACS_MODE=pack|uptodate|xsd|selfcontained -P).
 
@@ -193,7 +196,7 @@ function(aerocosim_add_fmu)
   set_target_properties(fmuso_${id} PROPERTIES OUTPUT_NAME ${id} PREFIX "" SUFFIX ".so"
                         LIBRARY_OUTPUT_DIRECTORY ${work}
                         C_VISIBILITY_PRESET hidden
-                        BUILD_RPATH "\$ORIGIN" LINK_DEPENDS ${vs})
+                        BUILD_RPATH "\$ORIGIN/../linux64" LINK_DEPENDS ${vs})
   # acs_fmi_common is an archive: -u pulls every fmi2 entry point in although the adapter references none
   set(fns fmi2GetTypesPlatform fmi2GetVersion fmi2SetDebugLogging fmi2Instantiate fmi2FreeInstance
       fmi2SetupExperiment fmi2EnterInitializationMode fmi2ExitInitializationMode fmi2Terminate fmi2Reset

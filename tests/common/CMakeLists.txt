@@ -13,3 +13,21 @@ if(TARGET fmu_AcsDecay)
     acs_add_test(NAME common.${short} COMMAND $<TARGET_FILE:test_${t}> ${decay_so} ${decay_xml} VALGRIND)
   endforeach()
 endif()
+
+# AcsDeps.fmu unzipped (fixture) and run from there: bundled non-system libraries are the ones loaded.
+if(TARGET fmu_AcsDeps)
+  set(deps_dir ${CMAKE_CURRENT_BINARY_DIR}/AcsDeps_unzipped)
+  add_test(NAME common.unzip_AcsDeps
+           COMMAND ${CMAKE_COMMAND} -E chdir ${CMAKE_CURRENT_BINARY_DIR}
+                   sh -c "rm -rf AcsDeps_unzipped && mkdir AcsDeps_unzipped && cd AcsDeps_unzipped && ${CMAKE_COMMAND} -E tar xf ${AEROCOSIM_FMU_DIR}/AcsDeps.fmu")
+  set_tests_properties(common.unzip_AcsDeps PROPERTIES FIXTURES_SETUP acs_deps_unzipped)
+  add_executable(test_fmi2_bundled test_fmi2_bundled.c)
+  target_include_directories(test_fmi2_bundled PRIVATE ${CMAKE_SOURCE_DIR}/fmus/common ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(test_fmi2_bundled PRIVATE ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
+  add_dependencies(test_fmi2_bundled fmu_AcsDeps)
+  acs_add_test(NAME common.bundled COMMAND $<TARGET_FILE:test_fmi2_bundled> ${deps_dir} VALGRIND)
+  set_tests_properties(common.bundled PROPERTIES FIXTURES_REQUIRED acs_deps_unzipped)
+  if(TEST valgrind.common.bundled)
+    set_tests_properties(valgrind.common.bundled PROPERTIES FIXTURES_REQUIRED acs_deps_unzipped)
+  endif()
+endif()

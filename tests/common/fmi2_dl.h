@@ -53,7 +53,7 @@ typedef struct fmi2_api {
 } fmi2_api;
 
 /* Loads `so`; returns 0, or -1 with the dlerror / missing symbol printed. */
-static int fmi2_dl_load(fmi2_api *a, const char *so)
+static inline int fmi2_dl_load(fmi2_api *a, const char *so)
 {
     memset(a, 0, sizeof *a);
     a->dl = dlopen(so, RTLD_NOW | RTLD_LOCAL);
@@ -111,7 +111,7 @@ static int fmi2_dl_load(fmi2_api *a, const char *so)
     return 0;
 }
 
-static void fmi2_dl_close(fmi2_api *a)
+static inline void fmi2_dl_close(fmi2_api *a)
 {
     if (a->dl)
         dlclose(a->dl);
@@ -153,14 +153,14 @@ static void log_sink_logger(fmi2ComponentEnvironment env, fmi2String instance, f
     s->n++;
 }
 
-static void log_sink_clear(log_sink *s)
+static inline void log_sink_clear(log_sink *s)
 {
     s->n = 0;
     s->total = 0;
 }
 
 /* Index of the first message containing `needle` (and, if cat != NULL, in that category), or -1. */
-static int log_sink_find(const log_sink *s, const char *needle, const char *cat)
+static inline int log_sink_find(const log_sink *s, const char *needle, const char *cat)
 {
     for (int i = 0; i < s->n; ++i)
         if (strstr(s->msg[i], needle) && (!cat || strcmp(s->cat[i], cat) == 0))
@@ -169,7 +169,7 @@ static int log_sink_find(const log_sink *s, const char *needle, const char *cat)
 }
 
 /* Reads the guid="..." attribute of a modelDescription.xml into guid (39 bytes); 0 or -1. */
-static int read_guid(const char *xml, char guid[64])
+static inline int read_guid(const char *xml, char guid[64])
 {
     FILE *f = fopen(xml, "r");
     if (!f)

@@ -6,3 +6,9 @@ if(COMMAND aerocosim_add_fmu)
   aerocosim_add_fmu(NAME AcsDecay SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_decay_fmu.c LIBRARIES acs_decay_core
                     XML ${CMAKE_CURRENT_BINARY_DIR}/AcsDecay.xml)
 endif()
+
+# AcsDeps: needs LAPACK (and so libblas, libgfortran, libquadmath) to test that packaging bundles them.
+if(COMMAND aerocosim_add_fmu)
+  aerocosim_add_fmu(NAME AcsDeps SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_deps_fmu.c LIBRARIES ${LAPACK_LIBRARIES}
+                    XML ${CMAKE_CURRENT_BINARY_DIR}/AcsDeps.xml)
+endif()
