@@ -274,6 +274,64 @@ static void test_raw_calls(mst_fmu *f)
     freei(NULL); /* must not crash */
 }
 
+/* Parameters: fixed parameters set before initialisation reach the core (outputs equal the core's with
+ * the same parameters, bit for bit); after initialisation they are refused. Raw calls, so the FMU's own
+ * rule is what is tested. */
+static void test_parameters(mst_fmu *f)
+{
+    fmi2InstantiateTYPE *inst = SYM(fmi2InstantiateTYPE *, fmi2Instantiate);
+    fmi2FreeInstanceTYPE *freei = SYM(fmi2FreeInstanceTYPE *, fmi2FreeInstance);
+    fmi2EnterInitializationModeTYPE *enter = SYM(fmi2EnterInitializationModeTYPE *, fmi2EnterInitializationMode);
+    fmi2ExitInitializationModeTYPE *exit_ = SYM(fmi2ExitInitializationModeTYPE *, fmi2ExitInitializationMode);
+    fmi2GetRealTYPE *getr = SYM(fmi2GetRealTYPE *, fmi2GetReal);
+    fmi2SetRealTYPE *setr = SYM(fmi2SetRealTYPE *, fmi2SetReal);
+    if (!(inst && freei && enter && exit_ && getr && setr)) return;
+    const fmi2CallbackFunctions cb = {raw_logger, calloc, free, NULL, NULL};
+    char uri[4200];
+    snprintf(uri, sizeof uri, "file://%s/resources", mst_fmu_unzip_dir(f));
+    fmi2Component c = inst("par", fmi2CoSimulation, mst_fmu_md(f)->guid, uri, &cb, fmi2False, fmi2False);
+    CHECK(c != NULL, "instantiate for parameters");
+    if (!c) return;
+    trim_params p;
+    trim_params_a320(&p);
+    /* the start values in the XML are the core's defaults, exactly */
+    unsigned vr;
+    mst_type t;
+    double v;
+    CHECK(mst_fmu_vr(f, "x_wing_tank", &vr, &t) == 0, "x_wing_tank parameter exists");
+    {
+        const long k = mst_md_find(mst_fmu_md(f), "x_wing_tank");
+        /* the XML round-trips doubles exactly (17 significant digits) */
+        CHECK(k >= 0 && mst_fmu_md(f)->vars[k].has_start && mst_fmu_md(f)->vars[k].start == p.x_wt,
+              "x_wing_tank start in the XML = core default");
+    }
+    CHECK(getr(c, &vr, 1, &v) == fmi2Error, "get before initialisation refused (FMI 2.0 CS)");
+    struct {
+        const char *name;
+        double v;
+        double *field;
+    } set[] = {{"tilt", 0.05, &p.tilt}, {"x_owe", 16.6, &p.x_owe}, {"z_thrust", -2.0, &p.z_thrust},
+               {"m_wing_half_ref", 3200.0, &p.m_wing_half_ref}, {"g", 9.81, &p.g}};
+    for (size_t k = 0; k < sizeof set / sizeof set[0]; ++k) {
+        CHECK(mst_fmu_vr(f, set[k].name, &vr, &t) == 0, "parameter exists");
+        CHECK(setr(c, &vr, 1, &set[k].v) == fmi2OK, "set fixed parameter before initialisation");
+        *set[k].field = set[k].v;
+    }
+    CHECK(enter(c) == fmi2OK && exit_(c) == fmi2OK, "initialise");
+    unsigned long long seed = 99;
+    double in[TRIM_N_IN], out[TRIM_N_OUT], ref[TRIM_N_OUT];
+    random_inputs(in, &seed);
+    CHECK(setr(c, vin, TRIM_N_IN, in) == fmi2OK && getr(c, vout, TRIM_N_OUT, out) == fmi2OK, "set/get");
+    trim_eval(&p, in, ref, NULL, NULL, 0);
+    for (int o = 0; o < TRIM_N_OUT; ++o) CHECK(out[o] == ref[o], "output with changed parameters = core");
+    CHECK(mst_fmu_vr(f, "tilt", &vr, &t) == 0, "tilt");
+    v = 0.0;
+    CHECK(setr(c, &vr, 1, &v) == fmi2Error, "fixed parameter refused after initialisation");
+    CHECK(getr(c, vout, TRIM_N_OUT, out) == fmi2OK && out[TRIM_OUT_THRUST_REQUIRED] == ref[TRIM_OUT_THRUST_REQUIRED],
+          "refused set changed nothing");
+    freei(c);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 2) {
@@ -295,7 +353,10 @@ int main(int argc, char **argv)
     const int all = strcmp(mode, "all") == 0;
     if (all || strcmp(mode, "structure") == 0) test_model_structure(mst_fmu_md(f));
     if (all || strcmp(mode, "importer") == 0) test_through_importer(f);
-    if (all || strcmp(mode, "raw") == 0) test_raw_calls(f);
+    if (all || strcmp(mode, "raw") == 0) {
+        test_raw_calls(f);
+        test_parameters(f);
+    }
     mst_fmu_free(&f);
     CHECK(f == NULL, "handle freed");
     return test_summary();
