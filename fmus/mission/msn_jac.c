@@ -116,7 +116,8 @@ int msn_point_jacobian(const msn_mission *m, const msn_segment *sg, const msn_se
         return -1;
     }
     msn_dual xdot = dl_mul(v, cg);
-    msn_dual ff = thrust.v > 0.0 ? dl_mul(tsfc, thrust) : dl_c(0.0);
+    /* at idle (T = 0) the right derivative: thrust settings live in [0, 1] */
+    msn_dual ff = thrust.v >= 0.0 ? dl_mul(tsfc, thrust) : dl_c(0.0);
     msn_dual gam = dl_asin(sgam), eta = dl_div(thrust, tmax);
     put(j->dy[0], &xdot);
     put(j->dy[1], &hdot);
