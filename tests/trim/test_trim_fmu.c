@@ -270,6 +270,18 @@ static void test_raw_calls(mst_fmu *f)
     CHECK(step(c, 0.0, 1.0, fmi2True) == fmi2OK, "doStep after errors");
     CHECK(term(c) == fmi2OK, "terminate");
     CHECK(step(c, 1.0, 1.0, fmi2True) == fmi2Error, "doStep after terminate");
+    /* Reset: back to the start values (fuel 0 again after setting it), a second run works. */
+    fmi2ResetTYPE *reset = SYM(fmi2ResetTYPE *, fmi2Reset);
+    CHECK(reset != NULL && reset(c) == fmi2OK, "reset");
+    CHECK(dd(c, &out_vr, 1, &in_vr, 1, &one, &d) == fmi2Error, "dirder in the instantiated state refused");
+    CHECK(step(c, 0.0, 1.0, fmi2True) == fmi2Error, "doStep after reset, before initialisation");
+    CHECK(setup(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) == fmi2OK && enter(c) == fmi2OK, "re-initialise");
+    v = 5000.0;
+    CHECK(setr(c, &in_vr, 1, &v) == fmi2OK, "set fuel");
+    CHECK(exit_(c) == fmi2OK && getr(c, &out_vr, 1, &m) == fmi2OK, "second run");
+    CHECK_REL(m, 47100.0, 1e-15, 0.0, "m_total = OWE + 5,000 kg fuel in the second run");
+    CHECK(reset(c) == fmi2OK && enter(c) == fmi2OK && getr(c, &out_vr, 1, &m) == fmi2OK, "reset again");
+    CHECK_REL(m, 42100.0, 1e-15, 0.0, "reset restores the start values");
     freei(c);
     freei(NULL); /* must not crash */
 }
