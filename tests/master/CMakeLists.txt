@@ -46,30 +46,43 @@ add_dependencies(test_mst_simulate aerocosim fixture_MstDecay)
 set(MST_CLI $<TARGET_FILE:test_mst_cli>)
 set(MST_EXE $<TARGET_FILE:aerocosim>)
 
+# A test that drives the aerocosim executable. With VALGRIND it also adds valgrind.<name>, where the
+# driver runs aerocosim itself under valgrind (MST_TEST_VALGRIND): valgrind on the driver alone would
+# not see the child process. Skipped in the sanitizer build, like acs_add_test.
+function(mst_cli_test)
+  cmake_parse_arguments(T "VALGRIND" "NAME" "COMMAND" ${ARGN})
+  add_test(NAME ${T_NAME} COMMAND ${T_COMMAND})
+  if(T_VALGRIND AND VALGRIND_EXECUTABLE AND NOT AEROCOSIM_SANITIZE)
+    add_test(NAME valgrind.${T_NAME} COMMAND ${T_COMMAND})
+    set_tests_properties(valgrind.${T_NAME} PROPERTIES LABELS valgrind
+                         ENVIRONMENT MST_TEST_VALGRIND=${VALGRIND_EXECUTABLE})
+  endif()
+endfunction()
+
 # aerocosim simulate: closed form on the fixture; error paths leave no output and no temporary directory.
-acs_add_test(NAME master.simulate.fixture COMMAND $<TARGET_FILE:test_mst_simulate> ${MST_EXE} ${MST_FIXTURE}
+mst_cli_test(NAME master.simulate.fixture COMMAND $<TARGET_FILE:test_mst_simulate> ${MST_EXE} ${MST_FIXTURE}
              ${MST_WORK}/sim_fixture fixture VALGRIND)
-acs_add_test(NAME master.simulate.errors COMMAND ${MST_CLI} errors ${MST_EXE} ${MST_FIXTURE} ${MST_WORK}/sim_errors)
+mst_cli_test(NAME master.simulate.errors COMMAND ${MST_CLI} errors ${MST_EXE} ${MST_FIXTURE} ${MST_WORK}/sim_errors VALGRIND)
 # The FMI layer's own test FMU, once it exists.
 if(TARGET fmu_AcsDecay)
   add_dependencies(test_mst_simulate fmu_AcsDecay)
-  acs_add_test(NAME master.simulate.AcsDecay COMMAND $<TARGET_FILE:test_mst_simulate> ${MST_EXE}
+  mst_cli_test(NAME master.simulate.AcsDecay COMMAND $<TARGET_FILE:test_mst_simulate> ${MST_EXE}
                ${AEROCOSIM_FMU_DIR}/AcsDecay.fmu ${MST_WORK}/sim_acsdecay VALGRIND)
-  acs_add_test(NAME master.check.AcsDecay COMMAND ${MST_CLI} expect ok "AcsDecay.fmu: OK" ${MST_WORK}/check_acsdecay
+  mst_cli_test(NAME master.check.AcsDecay COMMAND ${MST_CLI} expect ok "AcsDecay.fmu: OK" ${MST_WORK}/check_acsdecay
                ${MST_EXE} check ${AEROCOSIM_FMU_DIR}/AcsDecay.fmu VALGRIND)
 endif()
 
 # aerocosim check: a correct description, the fixture, the fixture without two symbols.
-acs_add_test(NAME master.check.xml_ok COMMAND ${MST_CLI} expect ok "check_ok.xml: OK" ${MST_WORK}/check
-             ${MST_EXE} check --xml ${MST_DATA}/check_ok.xml)
-acs_add_test(NAME master.check.fixture COMMAND ${MST_CLI} expect ok "MstDecay.fmu: OK" ${MST_WORK}/check
+mst_cli_test(NAME master.check.xml_ok COMMAND ${MST_CLI} expect ok "check_ok.xml: OK" ${MST_WORK}/check_xml_ok
+             ${MST_EXE} check --xml ${MST_DATA}/check_ok.xml VALGRIND)
+mst_cli_test(NAME master.check.fixture COMMAND ${MST_CLI} expect ok "MstDecay.fmu: OK" ${MST_WORK}/check_fixture
              ${MST_EXE} check ${MST_FIXTURE} VALGRIND)
 foreach(sym fmi2CancelStep fmi2GetStringStatus)
-  acs_add_test(NAME master.check.missing_${sym} COMMAND ${MST_CLI} expect fail "MstNoSym.fmu: ${sym}: not exported"
-               ${MST_WORK}/check ${MST_EXE} check ${MST_NOSYM} VALGRIND)
+  mst_cli_test(NAME master.check.missing_${sym} COMMAND ${MST_CLI} expect fail "MstNoSym.fmu: ${sym}: not exported"
+               ${MST_WORK}/check_missing_${sym} ${MST_EXE} check ${MST_NOSYM} VALGRIND)
 endforeach()
-acs_add_test(NAME master.check.not_well_formed COMMAND ${MST_CLI} expect fail "malformed.xml:5: not well-formed"
-             ${MST_WORK}/check ${MST_EXE} check --xml ${MST_DATA}/malformed.xml)
+mst_cli_test(NAME master.check.not_well_formed COMMAND ${MST_CLI} expect fail "malformed.xml:5: not well-formed"
+             ${MST_WORK}/check_not_well_formed ${MST_EXE} check --xml ${MST_DATA}/malformed.xml)
 
 # One deliberately broken description per rule: the checker must fail and name the offending variable
 # (or element) in the form "<file>: <name>: ".
@@ -89,6 +102,18 @@ foreach(i RANGE 0 ${last} 2)
   math(EXPR j "${i} + 1")
   list(GET MST_BROKEN ${i} rule)
   list(GET MST_BROKEN ${j} var)
-  acs_add_test(NAME master.check.broken.${rule} COMMAND ${MST_CLI} expect fail "${rule}.xml: ${var}: "
-               ${MST_WORK}/check ${MST_EXE} check --xml ${MST_DATA}/broken/${rule}.xml)
+  mst_cli_test(NAME master.check.broken.${rule} COMMAND ${MST_CLI} expect fail "${rule}.xml: ${var}: "
+               ${MST_WORK}/broken_${rule} ${MST_EXE} check --xml ${MST_DATA}/broken/${rule}.xml)
 endforeach()
+
+add_executable(test_mst_check test_check.c)
+target_link_libraries(test_mst_check acs_import)
+acs_add_test(NAME master.check.api COMMAND $<TARGET_FILE:test_mst_check> ${MST_DATA})
+
+# Every description in data/ is valid against the FMI 2.0 XSD: the broken ones break only rules that the
+# XSD cannot express, which is what the checker is for.
+file(GLOB MST_XML_FILES ${MST_DATA}/check_ok.xml ${MST_DATA}/defaults.xml ${MST_DATA}/full.xml ${MST_DATA}/broken/*.xml)
+if(EXISTS ${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd)
+  add_test(NAME master.data.xsd COMMAND ${XMLLINT_EXECUTABLE} --noout --schema
+           ${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd ${MST_XML_FILES})
+endif()

@@ -11,7 +11,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+/* Exit status valgrind gives a child with a memory error or leak (MST_TEST_VALGRIND runs). */
+#define MST_TEST_VALGRIND_RC 97
+
 /* Runs argv (argv[0] a path) with TMPDIR=tmpdir (if not NULL), stdout and stderr both to out_file.
+ * If the environment variable MST_TEST_VALGRIND names valgrind, the command runs under it (memcheck,
+ * exit status 97 on any error or definite/indirect leak): the CLI itself is checked, not only this driver.
  * Returns the exit status, or -1 if it did not exit normally. *output receives the malloc'd output. */
 static inline int mst_test_run(char *const argv[], const char *tmpdir, const char *out_file, char **output)
 {
@@ -28,6 +33,25 @@ static inline int mst_test_run(char *const argv[], const char *tmpdir, const cha
         close(fd);
         if (tmpdir)
             setenv("TMPDIR", tmpdir, 1);
+        const char *vg = getenv("MST_TEST_VALGRIND");
+        if (vg && vg[0]) {
+            size_t n = 0;
+            while (argv[n])
+                ++n;
+            char **va = calloc(n + 8, sizeof *va);
+            if (!va)
+                _exit(125);
+            va[0] = (char *)vg;
+            va[1] = "--quiet";
+            va[2] = "--error-exitcode=97";
+            va[3] = "--leak-check=full";
+            va[4] = "--errors-for-leak-kinds=definite,indirect";
+            va[5] = "--show-leak-kinds=definite,indirect";
+            for (size_t i = 0; i <= n; ++i)
+                va[6 + i] = argv[i];
+            execv(vg, va);
+            _exit(126);
+        }
         execv(argv[0], argv);
         _exit(126);
     }

@@ -33,6 +33,7 @@ static int expect(int want_fail, const char *substring, char **argv)
     int rc = mst_test_run(argv, g_tmp, g_log, &out);
     CHECK(want_fail ? rc > 0 : rc == 0, want_fail ? "exit status non-zero" : "exit status 0");
     CHECK(rc != -1 && rc != 126, "the command ran and exited normally");
+    CHECK(rc != MST_TEST_VALGRIND_RC, "no memory error or leak (when run under valgrind)");
     CHECK(out && strstr(out, substring), "output contains the expected text");
     CHECK(mst_test_count_entries(g_tmp) == 0, "no temporary directory left");
     if (!(want_fail ? rc > 0 : rc == 0) || !out || !strstr(out, substring)) {
@@ -58,22 +59,28 @@ static void errors(const char *exe, const char *fixture, const char *work)
                *c2[] = {"<?xml version=\"1.0\"?>\n<fmiModelDescription fmiVersion=\"2.0\">\n<ModelVariables>\n"};
     CHECK(mst_test_write_zip(no_md, n1, c1, 1) == 0 && mst_test_write_zip(bad_xml, n2, c2, 1) == 0, "test zips written");
 
+    /* Under valgrind (slow) only the cases marked vg run: those that take different clean-up paths. */
+    const char *vg = getenv("MST_TEST_VALGRIND");
+    int under_valgrind = vg && vg[0];
     struct {
         const char *what, *text;
+        int vg;
         const char *args[8];
     } cases[] = {
-        {"missing file", "missing.fmu: cannot open", {missing}},
-        {"zip without modelDescription.xml", "no modelDescription.xml", {no_md}},
-        {"XML not well-formed", "modelDescription.xml:4: not well-formed XML", {bad_xml}},
-        {"unknown --start name", "no variable named \"nosuch\"", {fixture, "--start", "nosuch=1"}},
-        {"--start on an output", "variable \"y\" may not be set: it is an output", {fixture, "--start", "y=1"}},
-        {"--start value not a number", "\"abc\" is not a number", {fixture, "--start", "k=abc"}},
-        {"--start on an Integer output", "\"n_steps\" may not be set", {fixture, "--start", "n_steps=2"}},
-        {"FMU error in initialisation", "fmi2ExitInitializationMode returned fmi2Error", {fixture, "--start", "k=-1"}},
-        {"negative step", "must be > 0", {fixture, "--step", "-0.1"}},
-        {"stop before start", "before start time", {fixture, "--start-time", "3", "--stop-time", "1"}},
+        {"missing file", "missing.fmu: cannot open", 0, {missing}},
+        {"zip without modelDescription.xml", "no modelDescription.xml", 1, {no_md}},
+        {"XML not well-formed", "modelDescription.xml:4: not well-formed XML", 1, {bad_xml}},
+        {"unknown --start name", "no variable named \"nosuch\"", 1, {fixture, "--start", "nosuch=1"}},
+        {"--start on an output", "variable \"y\" may not be set: it is an output", 1, {fixture, "--start", "y=1"}},
+        {"--start value not a number", "\"abc\" is not a number", 0, {fixture, "--start", "k=abc"}},
+        {"--start on an Integer output", "\"n_steps\" may not be set", 0, {fixture, "--start", "n_steps=2"}},
+        {"FMU error in initialisation", "fmi2ExitInitializationMode returned fmi2Error", 1, {fixture, "--start", "k=-1"}},
+        {"negative step", "must be > 0", 0, {fixture, "--step", "-0.1"}},
+        {"stop before start", "before start time", 0, {fixture, "--start-time", "3", "--stop-time", "1"}},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
+        if (under_valgrind && !cases[i].vg)
+            continue;
         char *argv[16] = {(char *)exe, "simulate"};
         int k = 2;
         for (int j = 0; j < 8 && cases[i].args[j]; ++j)
@@ -86,6 +93,8 @@ static void errors(const char *exe, const char *fixture, const char *work)
         CHECK(!mst_test_exists(out), "no output file");
         CHECK(!mst_test_exists(tmp_out), "no .tmp file");
     }
+    if (under_valgrind)
+        return;
     char *bad_opt[] = {(char *)exe, "simulate", (char *)fixture, "--frobnicate", NULL};
     CHECK(expect(1, "unknown option \"--frobnicate\"", bad_opt) == 2, "usage errors exit 2");
     char *bad_cmd[] = {(char *)exe, "fly", NULL};

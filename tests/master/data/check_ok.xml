@@ -1,5 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Correct: every rule of aerocosim check holds. -->
+<!-- Correct: every rule of aerocosim check holds; y_alias is a consistent alias of y (same type, valueReference,
+     variability and unit, no second start value). -->
 <fmiModelDescription fmiVersion="2.0" modelName="Check" guid="{0}" variableNamingConvention="flat">
   <CoSimulation modelIdentifier="Check"/>
   <UnitDefinitions>
@@ -14,6 +15,9 @@
     </ScalarVariable>
     <ScalarVariable name="y" valueReference="2" causality="output">
       <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_alias" valueReference="2">
+      <Real unit="m" displayUnit="ft"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
