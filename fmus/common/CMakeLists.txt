@@ -1,6 +1,6 @@
 # The shared FMI 2.0 CS layer every unit links (fmi2* entry points, state machine, logging, FMU state, XML).
 add_library(acs_fmi_common STATIC
-  fmu_fmi2.c fmu_state.c fmu_log.c fmu_uri.c fmu_vars.c fmu_units.c fmu_hash.c fmu_md_write.c)
+  fmu_fmi2.c fmu_state.c fmu_log.c fmu_categories.c fmu_uri.c fmu_vars.c fmu_units.c fmu_hash.c fmu_md_write.c)
 target_include_directories(acs_fmi_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # hidden: inside an FMU only the fmi2* functions (FMI2_Export) are visible
 set_target_properties(acs_fmi_common PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)

@@ -17,15 +17,6 @@
 
 #include "fmu_instance.h"
 
-const char *const fmu_shared_categories[FMU_N_SHARED_CATS] = {"logStatusWarning", "logStatusError", "logCalls",
-                                                               "logAll"};
-const char *const fmu_shared_category_descriptions[FMU_N_SHARED_CATS] = {
-    "Messages with status fmi2Warning (delivered even when debug logging is off)",
-    "Messages with status fmi2Error or fmi2Fatal (delivered even when debug logging is off)",
-    "Every fmi2 function call with its arguments",
-    "All messages of every category",
-};
-
 int fmu_inst_init_categories(fmu_instance *in, int logging_on)
 {
     size_t n_unit = 0;

@@ -31,3 +31,14 @@ if(TARGET fmu_AcsDeps)
     set_tests_properties(valgrind.common.bundled PROPERTIES FIXTURES_REQUIRED acs_deps_unzipped)
   endif()
 endif()
+
+# The XML writer and the variable-table rules, called directly; the rich unit's XML is then XSD-validated.
+add_executable(test_md_write test_md_write.c)
+target_include_directories(test_md_write PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(test_md_write PRIVATE acs_fmi_common)
+acs_add_test(NAME common.md_write COMMAND $<TARGET_FILE:test_md_write> ${CMAKE_CURRENT_BINARY_DIR}/rich.xml)
+set_tests_properties(common.md_write PROPERTIES FIXTURES_SETUP acs_rich_xml)
+add_test(NAME common.md_rich.xsd
+         COMMAND ${XMLLINT_EXECUTABLE} --noout --schema ${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd
+                 ${CMAKE_CURRENT_BINARY_DIR}/rich.xml)
+set_tests_properties(common.md_rich.xsd PROPERTIES FIXTURES_REQUIRED acs_rich_xml)
