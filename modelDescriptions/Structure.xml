@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Structure" guid="{9ec96948-a0ab-3129-099c-20cec76d96c4}" description="Starboard wing box of an A320-class aircraft as a clamped Euler-Bernoulli beam (19 elements on the 20 wing stations): 266 patch-wise design variables (114 skin thicknesses, 38 spar web thicknesses, 114 stringer areas), station loads with inertia relief (structure, fuel, engine), station motions, half-wing mass, von Mises and buckling criteria with exact derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Structure" guid="{5f450596-df34-2703-bcc1-e06e3ac862fa}" description="Starboard wing box of an A320-class aircraft as a clamped Euler-Bernoulli beam (19 elements on the 20 wing stations): 266 patch-wise design variables (114 skin thicknesses, 38 spar web thicknesses, 114 stringer areas), station loads with inertia relief (structure, fuel, engine), station motions, half-wing mass, von Mises and buckling criteria with exact derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Structure" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -51,7 +51,7 @@
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="x[2]" valueReference="2" description="upper skin, rear panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0064"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0063"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="x[3]" valueReference="3" description="lower skin, front panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -211,7 +211,7 @@
     </ScalarVariable>
     <!-- 43 -->
     <ScalarVariable name="x[42]" valueReference="42" description="upper skin, front panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0217"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0216"/>
     </ScalarVariable>
     <!-- 44 -->
     <ScalarVariable name="x[43]" valueReference="43" description="upper skin, middle panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -223,11 +223,11 @@
     </ScalarVariable>
     <!-- 46 -->
     <ScalarVariable name="x[45]" valueReference="45" description="lower skin, front panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0216"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.021500000000000002"/>
     </ScalarVariable>
     <!-- 47 -->
     <ScalarVariable name="x[46]" valueReference="46" description="lower skin, middle panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0057"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0056"/>
     </ScalarVariable>
     <!-- 48 -->
     <ScalarVariable name="x[47]" valueReference="47" description="lower skin, rear panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -247,7 +247,7 @@
     </ScalarVariable>
     <!-- 52 -->
     <ScalarVariable name="x[51]" valueReference="51" description="lower skin, front panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0196"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0195"/>
     </ScalarVariable>
     <!-- 53 -->
     <ScalarVariable name="x[52]" valueReference="52" description="lower skin, middle panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -259,7 +259,7 @@
     </ScalarVariable>
     <!-- 55 -->
     <ScalarVariable name="x[54]" valueReference="54" description="upper skin, front panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0172"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0171"/>
     </ScalarVariable>
     <!-- 56 -->
     <ScalarVariable name="x[55]" valueReference="55" description="upper skin, middle panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -307,7 +307,7 @@
     </ScalarVariable>
     <!-- 67 -->
     <ScalarVariable name="x[66]" valueReference="66" description="upper skin, front panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0105"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.010400000000000001"/>
     </ScalarVariable>
     <!-- 68 -->
     <ScalarVariable name="x[67]" valueReference="67" description="upper skin, middle panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -367,7 +367,7 @@
     </ScalarVariable>
     <!-- 82 -->
     <ScalarVariable name="x[81]" valueReference="81" description="lower skin, front panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006200000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0063"/>
     </ScalarVariable>
     <!-- 83 -->
     <ScalarVariable name="x[82]" valueReference="82" description="lower skin, middle panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -375,15 +375,15 @@
     </ScalarVariable>
     <!-- 84 -->
     <ScalarVariable name="x[83]" valueReference="83" description="lower skin, rear panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0034000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0035"/>
     </ScalarVariable>
     <!-- 85 -->
     <ScalarVariable name="x[84]" valueReference="84" description="upper skin, front panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0045000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
     </ScalarVariable>
     <!-- 86 -->
     <ScalarVariable name="x[85]" valueReference="85" description="upper skin, middle panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.004200000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0043"/>
     </ScalarVariable>
     <!-- 87 -->
     <ScalarVariable name="x[86]" valueReference="86" description="upper skin, rear panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -391,7 +391,7 @@
     </ScalarVariable>
     <!-- 88 -->
     <ScalarVariable name="x[87]" valueReference="87" description="lower skin, front panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0039000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
     </ScalarVariable>
     <!-- 89 -->
     <ScalarVariable name="x[88]" valueReference="88" description="lower skin, middle panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -403,99 +403,99 @@
     </ScalarVariable>
     <!-- 91 -->
     <ScalarVariable name="x[90]" valueReference="90" description="upper skin, front panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0063"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0066"/>
     </ScalarVariable>
     <!-- 92 -->
     <ScalarVariable name="x[91]" valueReference="91" description="upper skin, middle panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0063"/>
     </ScalarVariable>
     <!-- 93 -->
     <ScalarVariable name="x[92]" valueReference="92" description="upper skin, rear panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0057"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006"/>
     </ScalarVariable>
     <!-- 94 -->
     <ScalarVariable name="x[93]" valueReference="93" description="lower skin, front panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
     </ScalarVariable>
     <!-- 95 -->
     <ScalarVariable name="x[94]" valueReference="94" description="lower skin, middle panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0044"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
     </ScalarVariable>
     <!-- 96 -->
     <ScalarVariable name="x[95]" valueReference="95" description="lower skin, rear panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0043"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0045000000000000005"/>
     </ScalarVariable>
     <!-- 97 -->
     <ScalarVariable name="x[96]" valueReference="96" description="upper skin, front panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.005200000000000001"/>
     </ScalarVariable>
     <!-- 98 -->
     <ScalarVariable name="x[97]" valueReference="97" description="upper skin, middle panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.005"/>
     </ScalarVariable>
     <!-- 99 -->
     <ScalarVariable name="x[98]" valueReference="98" description="upper skin, rear panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0044"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
     </ScalarVariable>
     <!-- 100 -->
     <ScalarVariable name="x[99]" valueReference="99" description="lower skin, front panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0035"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0038"/>
     </ScalarVariable>
     <!-- 101 -->
     <ScalarVariable name="x[100]" valueReference="100" description="lower skin, middle panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0034000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0037"/>
     </ScalarVariable>
     <!-- 102 -->
     <ScalarVariable name="x[101]" valueReference="101" description="lower skin, rear panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0033"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0036000000000000003"/>
     </ScalarVariable>
     <!-- 103 -->
     <ScalarVariable name="x[102]" valueReference="102" description="upper skin, front panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0033"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0038"/>
     </ScalarVariable>
     <!-- 104 -->
     <ScalarVariable name="x[103]" valueReference="103" description="upper skin, middle panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0032"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0037"/>
     </ScalarVariable>
     <!-- 105 -->
     <ScalarVariable name="x[104]" valueReference="104" description="upper skin, rear panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0031000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0035"/>
     </ScalarVariable>
     <!-- 106 -->
     <ScalarVariable name="x[105]" valueReference="105" description="lower skin, front panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0024000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0028"/>
     </ScalarVariable>
     <!-- 107 -->
     <ScalarVariable name="x[106]" valueReference="106" description="lower skin, middle panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0024000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0027"/>
     </ScalarVariable>
     <!-- 108 -->
     <ScalarVariable name="x[107]" valueReference="107" description="lower skin, rear panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0023"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0027"/>
     </ScalarVariable>
     <!-- 109 -->
     <ScalarVariable name="x[108]" valueReference="108" description="upper skin, front panel thickness, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0018000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0023"/>
     </ScalarVariable>
     <!-- 110 -->
     <ScalarVariable name="x[109]" valueReference="109" description="upper skin, middle panel thickness, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0017000000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0023"/>
     </ScalarVariable>
     <!-- 111 -->
     <ScalarVariable name="x[110]" valueReference="110" description="upper skin, rear panel thickness, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0017000000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0022"/>
     </ScalarVariable>
     <!-- 112 -->
     <ScalarVariable name="x[111]" valueReference="111" description="lower skin, front panel thickness, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0013000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0017000000000000001"/>
     </ScalarVariable>
     <!-- 113 -->
     <ScalarVariable name="x[112]" valueReference="112" description="lower skin, middle panel thickness, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0013000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0017000000000000001"/>
     </ScalarVariable>
     <!-- 114 -->
     <ScalarVariable name="x[113]" valueReference="113" description="lower skin, rear panel thickness, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0012000000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0016"/>
     </ScalarVariable>
     <!-- 115 -->
     <ScalarVariable name="x[114]" valueReference="114" description="front spar web thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -531,7 +531,7 @@
     </ScalarVariable>
     <!-- 123 -->
     <ScalarVariable name="x[122]" valueReference="122" description="front spar web thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.017400000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0173"/>
     </ScalarVariable>
     <!-- 124 -->
     <ScalarVariable name="x[123]" valueReference="123" description="rear spar web thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -607,19 +607,19 @@
     </ScalarVariable>
     <!-- 142 -->
     <ScalarVariable name="x[141]" valueReference="141" description="rear spar web thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0035"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0034000000000000002"/>
     </ScalarVariable>
     <!-- 143 -->
     <ScalarVariable name="x[142]" valueReference="142" description="front spar web thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0085"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.008"/>
     </ScalarVariable>
     <!-- 144 -->
     <ScalarVariable name="x[143]" valueReference="143" description="rear spar web thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0022"/>
     </ScalarVariable>
     <!-- 145 -->
     <ScalarVariable name="x[144]" valueReference="144" description="front spar web thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0023"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0026000000000000003"/>
     </ScalarVariable>
     <!-- 146 -->
     <ScalarVariable name="x[145]" valueReference="145" description="rear spar web thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -627,7 +627,7 @@
     </ScalarVariable>
     <!-- 147 -->
     <ScalarVariable name="x[146]" valueReference="146" description="front spar web thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0014"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0017000000000000001"/>
     </ScalarVariable>
     <!-- 148 -->
     <ScalarVariable name="x[147]" valueReference="147" description="rear spar web thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -963,11 +963,11 @@
     </ScalarVariable>
     <!-- 231 -->
     <ScalarVariable name="x[230]" valueReference="230" description="area of each stringer on the upper skin, front panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000243"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000245"/>
     </ScalarVariable>
     <!-- 232 -->
     <ScalarVariable name="x[231]" valueReference="231" description="area of each stringer on the upper skin, middle panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00021099999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000213"/>
     </ScalarVariable>
     <!-- 233 -->
     <ScalarVariable name="x[232]" valueReference="232" description="area of each stringer on the upper skin, rear panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -983,19 +983,19 @@
     </ScalarVariable>
     <!-- 236 -->
     <ScalarVariable name="x[235]" valueReference="235" description="area of each stringer on the lower skin, rear panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.7e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.8e-05"/>
     </ScalarVariable>
     <!-- 237 -->
     <ScalarVariable name="x[236]" valueReference="236" description="area of each stringer on the upper skin, front panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000213"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000225"/>
     </ScalarVariable>
     <!-- 238 -->
     <ScalarVariable name="x[237]" valueReference="237" description="area of each stringer on the upper skin, middle panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00018899999999999999"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000197"/>
     </ScalarVariable>
     <!-- 239 -->
     <ScalarVariable name="x[238]" valueReference="238" description="area of each stringer on the upper skin, rear panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000164"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000169"/>
     </ScalarVariable>
     <!-- 240 -->
     <ScalarVariable name="x[239]" valueReference="239" description="area of each stringer on the lower skin, front panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -1003,107 +1003,107 @@
     </ScalarVariable>
     <!-- 241 -->
     <ScalarVariable name="x[240]" valueReference="240" description="area of each stringer on the lower skin, middle panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.6e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.8e-05"/>
     </ScalarVariable>
     <!-- 242 -->
     <ScalarVariable name="x[241]" valueReference="241" description="area of each stringer on the lower skin, rear panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.3e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.499999999999999e-05"/>
     </ScalarVariable>
     <!-- 243 -->
     <ScalarVariable name="x[242]" valueReference="242" description="area of each stringer on the upper skin, front panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000135"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000149"/>
     </ScalarVariable>
     <!-- 244 -->
     <ScalarVariable name="x[243]" valueReference="243" description="area of each stringer on the upper skin, middle panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000124"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000136"/>
     </ScalarVariable>
     <!-- 245 -->
     <ScalarVariable name="x[244]" valueReference="244" description="area of each stringer on the upper skin, rear panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000112"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00012299999999999998"/>
     </ScalarVariable>
     <!-- 246 -->
     <ScalarVariable name="x[245]" valueReference="245" description="area of each stringer on the lower skin, front panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="7.099999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="7.8e-05"/>
     </ScalarVariable>
     <!-- 247 -->
     <ScalarVariable name="x[246]" valueReference="246" description="area of each stringer on the lower skin, middle panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="6.7e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="7.3e-05"/>
     </ScalarVariable>
     <!-- 248 -->
     <ScalarVariable name="x[247]" valueReference="247" description="area of each stringer on the lower skin, rear panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="6.3e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="6.9e-05"/>
     </ScalarVariable>
     <!-- 249 -->
     <ScalarVariable name="x[248]" valueReference="248" description="area of each stringer on the upper skin, front panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00010499999999999999"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000124"/>
     </ScalarVariable>
     <!-- 250 -->
     <ScalarVariable name="x[249]" valueReference="249" description="area of each stringer on the upper skin, middle panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.7e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00011399999999999999"/>
     </ScalarVariable>
     <!-- 251 -->
     <ScalarVariable name="x[250]" valueReference="250" description="area of each stringer on the upper skin, rear panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="8.8e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000104"/>
     </ScalarVariable>
     <!-- 252 -->
     <ScalarVariable name="x[251]" valueReference="251" description="area of each stringer on the lower skin, front panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="5.6e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="6.599999999999999e-05"/>
     </ScalarVariable>
     <!-- 253 -->
     <ScalarVariable name="x[252]" valueReference="252" description="area of each stringer on the lower skin, middle panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="5.3e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="6.2e-05"/>
     </ScalarVariable>
     <!-- 254 -->
     <ScalarVariable name="x[253]" valueReference="253" description="area of each stringer on the lower skin, rear panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="4.9e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="5.8e-05"/>
     </ScalarVariable>
     <!-- 255 -->
     <ScalarVariable name="x[254]" valueReference="254" description="area of each stringer on the upper skin, front panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="6.7e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="8.9e-05"/>
     </ScalarVariable>
     <!-- 256 -->
     <ScalarVariable name="x[255]" valueReference="255" description="area of each stringer on the upper skin, middle panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="6.2e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="8.3e-05"/>
     </ScalarVariable>
     <!-- 257 -->
     <ScalarVariable name="x[256]" valueReference="256" description="area of each stringer on the upper skin, rear panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="5.6999999999999996e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="7.599999999999999e-05"/>
     </ScalarVariable>
     <!-- 258 -->
     <ScalarVariable name="x[257]" valueReference="257" description="area of each stringer on the lower skin, front panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="3.6e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.8e-05"/>
     </ScalarVariable>
     <!-- 259 -->
     <ScalarVariable name="x[258]" valueReference="258" description="area of each stringer on the lower skin, middle panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="3.4e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.4999999999999996e-05"/>
     </ScalarVariable>
     <!-- 260 -->
     <ScalarVariable name="x[259]" valueReference="259" description="area of each stringer on the lower skin, rear panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="3.2e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.2999999999999995e-05"/>
     </ScalarVariable>
     <!-- 261 -->
     <ScalarVariable name="x[260]" valueReference="260" description="area of each stringer on the upper skin, front panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="2.6e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.4999999999999996e-05"/>
     </ScalarVariable>
     <!-- 262 -->
     <ScalarVariable name="x[261]" valueReference="261" description="area of each stringer on the upper skin, middle panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="2.4e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.2e-05"/>
     </ScalarVariable>
     <!-- 263 -->
     <ScalarVariable name="x[262]" valueReference="262" description="area of each stringer on the upper skin, rear panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="2.3e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="3.9e-05"/>
     </ScalarVariable>
     <!-- 264 -->
     <ScalarVariable name="x[263]" valueReference="263" description="area of each stringer on the lower skin, front panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="2.1e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="2.4e-05"/>
     </ScalarVariable>
     <!-- 265 -->
     <ScalarVariable name="x[264]" valueReference="264" description="area of each stringer on the lower skin, middle panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="2.1e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="2.3e-05"/>
     </ScalarVariable>
     <!-- 266 -->
     <ScalarVariable name="x[265]" valueReference="265" description="area of each stringer on the lower skin, rear panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="2.1e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="2.2e-05"/>
     </ScalarVariable>
     <!-- 267 -->
     <ScalarVariable name="load[0].fx" valueReference="266" description="force of the resultant aerodynamic load at wing station 0 (y 1.980 m), body axes, about the station point (the clamp: reacted directly, moves nothing)" causality="input" variability="continuous">

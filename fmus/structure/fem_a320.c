@@ -21,8 +21,10 @@
  * volumes scaled so that their sum holds the capacity at 785 kg/m^3 (the geometric box volume is larger:
  * its ratio is the usable fraction).
  *
- * Initial design: fully-stressed sizing. Two limit cases of the elliptic lift at MTOW with empty wing tanks
- * (least inertia relief): +2.5 g and -1.0 g (SPEC.md Table 3 load factors). Each iteration resizes every
+ * Initial design: fully-stressed sizing. Limit cases at MTOW with empty wing tanks (least inertia relief),
+ * +2.5 g and -1.0 g (SPEC.md Table 3 load factors), each with the elliptic and with the planform-proportional
+ * lift. Every criterion is convex in the loads (KS of norms, squares and linear terms of stresses linear in
+ * the loads), so the design then also holds any mixture of the two shapes, e.g. Schrenk's. Each iteration resizes every
  * patch by the ratio its worst criterion asks for (von Mises: t *= SF s_vm / s_y; panel buckling: t *=
  * sqrt(1 + g_panel) (s_cr ~ t^2); stringer: A *= 1 + g_str (s_e ~ A)), relaxed, clamped to the bounds;
  * 30 iterations; then thicknesses are rounded up to 0.1 mm and areas to 1 mm^2, and a 5 % margin is added
@@ -125,6 +127,33 @@ void fem_a320_elliptic_load(const pf_wing *w, double nz, double mass, double *lo
     }
 }
 
+void fem_a320_chord_load(const pf_wing *w, double nz, double mass, double *load)
+{
+    pf_stations st;
+    pf_wing_stations(w, &st);
+    double area;
+    pf_wing_reference(w, &area, NULL, NULL, NULL, NULL);
+    const double s = w->sec[PF_N_WSEC - 1].y, q = nz * mass * FEM_G / area;
+    memset(load, 0, sizeof(double) * FEM_N_DOF);
+    for (int i = 0; i < PF_N_ST; ++i) {
+        const double y0 = i == 0 ? st.p[0][1] : 0.5 * (st.p[i - 1][1] + st.p[i][1]);
+        const double y1 = i == PF_N_ST - 1 ? s : 0.5 * (st.p[i][1] + st.p[i + 1][1]);
+        /* c is linear on each side of the kink: split the strip there and use the trapezoid rule (exact). */
+        const double yk = w->sec[1].y, cuts[3] = {y0, (y0 < yk && y1 > yk) ? yk : y0, y1};
+        double fz = 0.0;
+        for (int k = 0; k < 2; ++k) {
+            pf_section a, b;
+            pf_wing_at(w, cuts[k], &a);
+            pf_wing_at(w, cuts[k + 1], &b);
+            fz += q * 0.5 * (a.chord + b.chord) * (cuts[k + 1] - cuts[k]);
+        }
+        pf_section sec;
+        pf_wing_at(w, st.p[i][1], &sec);
+        load[6 * i + 2] = fz;
+        load[6 * i + 4] = -(sec.x_le + 0.25 * sec.chord - st.p[i][0]) * fz;
+    }
+}
+
 int fem_a320_initial_design(double *x, char *err, size_t err_len)
 {
     fem_wing_def def;
@@ -133,9 +162,14 @@ int fem_a320_initial_design(double *x, char *err, size_t err_len)
     if (!w) return -1;
     pf_aircraft ac;
     pf_a320(&ac);
-    static const double nzs[2] = {2.5, -1.0};
-    double load[2][FEM_N_DOF];
-    for (int c = 0; c < 2; ++c) fem_a320_elliptic_load(&ac.wing, nzs[c], FEM_A320_MTOW, load[c]);
+    /* Cases: {elliptic, planform-proportional} lift x {+2.5 g, -1 g}, MTOW, empty wing tanks. */
+    enum { N_CASE = 4 };
+    static const double nzs[N_CASE] = {2.5, -1.0, 2.5, -1.0};
+    double load[N_CASE][FEM_N_DOF];
+    for (int c = 0; c < N_CASE; ++c) {
+        if (c < 2) fem_a320_elliptic_load(&ac.wing, nzs[c], FEM_A320_MTOW, load[c]);
+        else fem_a320_chord_load(&ac.wing, nzs[c], FEM_A320_MTOW, load[c]);
+    }
     for (int k = 0; k < FEM_NX; ++k) x[k] = k < FEM_NX_SKIN + FEM_NX_SPAR ? 5e-3 : 3e-4;
     /* Each patch is sized to g = target - 1 so that the KS aggregates (which exceed the maximum by up to
      * ln(n) / rho) stay <= 0. */
@@ -146,7 +180,7 @@ int fem_a320_initial_design(double *x, char *err, size_t err_len)
         double ratio[FEM_NX];
         for (int k = 0; k < FEM_NX; ++k) ratio[k] = 0.0;
         if ((rc = fem_wing_set_design(w, x, err, err_len)) != 0) break;
-        for (int c = 0; c < 2 && rc == 0; ++c) {
+        for (int c = 0; c < N_CASE && rc == 0; ++c) {
             if ((rc = fem_wing_analyse(w, load[c], nzs[c], 0.0, &r, err, err_len)) != 0) break;
             for (int e = 0; e < FEM_N_ELEM; ++e)
                 for (int wl = 0; wl < FEM_N_WALL; ++wl) {

@@ -21,6 +21,10 @@ void fem_a320_def(fem_wing_def *def);
  * about the station). load[6 * i + k] in N, N m. Used to size the initial design. */
 void fem_a320_elliptic_load(const pf_wing *w, double nz, double mass, double *load);
 
+/* The same with the planform-proportional distribution l(y) = nz m g c(y) / S (constant section lift
+ * coefficient; S = the trapezoid area of both sides), strip integrals exact (c is linear per panel). */
+void fem_a320_chord_load(const pf_wing *w, double nz, double mass, double *load);
+
 /* Fully-stressed initial design (fem_a320.c documents the cases and the rounding). Returns 0, or -1 with
  * a message in err. */
 int fem_a320_initial_design(double *x, char *err, size_t err_len);
