@@ -1,8 +1,9 @@
 # Tests of the master: model-description parser, importer, checker and the aerocosim CLI ("master.*").
 
 # A hand-written fixture FMU (own XML, own fmi2 functions, not our FMI layer): proves the importer is
-# generic. MstNoSym is the same code without fmi2CancelStep and fmi2GetStringStatus, for the checker.
-function(mst_fixture_fmu id)
+# generic. MstNoSym is the same code without fmi2CancelStep and fmi2GetStringStatus, for the checker;
+# MstFixed declares canHandleVariableCommunicationStepSize="false".
+function(mst_fixture_fmu id varstep)
   set(stage ${CMAKE_CURRENT_BINARY_DIR}/fixture/${id})
   add_library(fixture_${id}_so SHARED fixture/mst_fixture_decay.c)
   target_include_directories(fixture_${id}_so PRIVATE ${PROJECT_SOURCE_DIR}/fmus/common)
@@ -11,6 +12,7 @@ function(mst_fixture_fmu id)
   set_target_properties(fixture_${id}_so PROPERTIES PREFIX "" OUTPUT_NAME ${id} C_VISIBILITY_PRESET hidden
                         LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/linux64)
   set(MST_FIXTURE_ID ${id})
+  set(MST_FIXTURE_VARSTEP ${varstep})
   configure_file(fixture/modelDescription.xml.in ${stage}/modelDescription.xml @ONLY)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${id}.fmu
                      COMMAND ${CMAKE_COMMAND} -E tar cf ${CMAKE_CURRENT_BINARY_DIR}/${id}.fmu --format=zip
@@ -20,10 +22,12 @@ function(mst_fixture_fmu id)
                      COMMENT "Zipping fixture ${id}.fmu")
   add_custom_target(fixture_${id} ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/${id}.fmu)
 endfunction()
-mst_fixture_fmu(MstDecay)
-mst_fixture_fmu(MstNoSym MST_FIXTURE_OMIT_SYMBOLS)
+mst_fixture_fmu(MstDecay true)
+mst_fixture_fmu(MstNoSym true MST_FIXTURE_OMIT_SYMBOLS)
+mst_fixture_fmu(MstFixed false)
 set(MST_FIXTURE ${CMAKE_CURRENT_BINARY_DIR}/MstDecay.fmu)
 set(MST_NOSYM ${CMAKE_CURRENT_BINARY_DIR}/MstNoSym.fmu)
+set(MST_FIXED ${CMAKE_CURRENT_BINARY_DIR}/MstFixed.fmu)
 set(MST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(MST_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${MST_WORK})
@@ -39,7 +43,7 @@ acs_add_test(NAME master.fmu COMMAND $<TARGET_FILE:test_mst_fmu> ${MST_FIXTURE} 
 
 add_executable(test_mst_cli test_cli.c)
 target_link_libraries(test_mst_cli acs_import)
-add_dependencies(test_mst_cli aerocosim fixture_MstDecay fixture_MstNoSym)
+add_dependencies(test_mst_cli aerocosim fixture_MstDecay fixture_MstNoSym fixture_MstFixed)
 add_executable(test_mst_simulate test_simulate.c)
 target_link_libraries(test_mst_simulate m)
 add_dependencies(test_mst_simulate aerocosim fixture_MstDecay)
@@ -63,6 +67,17 @@ endfunction()
 mst_cli_test(NAME master.simulate.fixture COMMAND $<TARGET_FILE:test_mst_simulate> ${MST_EXE} ${MST_FIXTURE}
              ${MST_WORK}/sim_fixture fixture VALGRIND)
 mst_cli_test(NAME master.simulate.errors COMMAND ${MST_CLI} errors ${MST_EXE} ${MST_FIXTURE} ${MST_WORK}/sim_errors VALGRIND)
+# A fixed-step FMU: an integer number of steps runs, a fractional one is refused.
+mst_cli_test(NAME master.simulate.fixed_step_ok COMMAND ${MST_CLI} expect ok "time,x,y,n_steps,positive"
+             ${MST_WORK}/sim_fixed_ok ${MST_EXE} simulate ${MST_FIXED} --stop-time 1 --step 0.1)
+mst_cli_test(NAME master.simulate.fixed_step_fraction COMMAND ${MST_CLI} expect fail
+             "is not an integer and the FMU cannot handle variable communication step sizes"
+             ${MST_WORK}/sim_fixed_fraction ${MST_EXE} simulate ${MST_FIXED} --stop-time 1.05 --step 0.1)
+mst_cli_test(NAME master.simulate.log COMMAND ${MST_CLI} expect ok "[MstDecay] OK: logAll: initialised: x = 3, k = 1"
+             ${MST_WORK}/sim_log ${MST_EXE} simulate ${MST_FIXTURE} --log --start x0=3)
+mst_cli_test(NAME master.simulate.fmu_error_logged COMMAND ${MST_CLI} expect fail
+             "[MstDecay] Error: logAll: k = -1 must be >= 0" ${MST_WORK}/sim_fmu_error
+             ${MST_EXE} simulate ${MST_FIXTURE} --start k=-1)
 # The FMI layer's own test FMU, once it exists.
 if(TARGET fmu_AcsDecay)
   add_dependencies(test_mst_simulate fmu_AcsDecay)
