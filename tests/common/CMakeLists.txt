@@ -14,6 +14,16 @@ if(TARGET fmu_AcsDecay)
   endforeach()
 endif()
 
+if(TARGET fmu_AcsFail)
+  add_executable(test_fmi2_failures test_fmi2_failures.c)
+  target_include_directories(test_fmi2_failures PRIVATE ${CMAKE_SOURCE_DIR}/fmus/common ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(test_fmi2_failures PRIVATE ${CMAKE_DL_LIBS})
+  add_dependencies(test_fmi2_failures fmu_AcsFail)
+  acs_add_test(NAME common.failures COMMAND $<TARGET_FILE:test_fmi2_failures>
+               ${CMAKE_BINARY_DIR}/fmu_stage/AcsFail/binaries/linux64/AcsFail.so
+               ${CMAKE_BINARY_DIR}/fmu_stage/AcsFail/modelDescription.xml VALGRIND)
+endif()
+
 # AcsDeps.fmu unzipped (fixture) and run from there: bundled non-system libraries are the ones loaded.
 if(TARGET fmu_AcsDeps)
   set(deps_dir ${CMAKE_CURRENT_BINARY_DIR}/AcsDeps_unzipped)

@@ -12,3 +12,9 @@ if(COMMAND aerocosim_add_fmu)
   aerocosim_add_fmu(NAME AcsDeps SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_deps_fmu.c LIBRARIES ${LAPACK_LIBRARIES}
                     XML ${CMAKE_CURRENT_BINARY_DIR}/AcsDeps.xml)
 endif()
+
+# AcsFail: fails on demand, for the error/discard/fatal paths of the layer.
+if(COMMAND aerocosim_add_fmu)
+  aerocosim_add_fmu(NAME AcsFail SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_fail_fmu.c
+                    XML ${CMAKE_CURRENT_BINARY_DIR}/AcsFail.xml)
+endif()
