@@ -313,6 +313,9 @@ int main(void)
 {
     trim_params p;
     trim_params_a320(&p);
+    /* The hand calculations below are written for a reference half-wing mass of 3,000 kg (a test
+     * choice; the default is the structure unit's initial design). */
+    p.m_wing_half_ref = 3000.0;
     printf("wing tank centroid x %.4f y %.4f z %.4f m; wing box centroid x %.4f z %.4f m\n", p.x_wt, p.y_wt,
            p.z_wt, p.x_wing, p.z_wing);
     test_centroid(&p);

@@ -61,7 +61,9 @@ static void find_vrs(mst_fmu *f)
 
 static void test_through_importer(mst_fmu *f)
 {
-    CHECK(mst_fmu_instantiate(f, "trim") == fmi2OK, "instantiate");
+    const int inst_ok = mst_fmu_instantiate(f, "trim") == fmi2OK;
+    CHECK(inst_ok, "instantiate");
+    if (!inst_ok) return; /* nothing below can work (e.g. a stale GUID: rebuild fmu_Trim) */
     CHECK(mst_fmu_setup(f, 0.0, 0, 0.0) == fmi2OK, "setup experiment");
     CHECK(mst_fmu_enter_init(f) == fmi2OK, "enter initialization");
     CHECK(mst_fmu_exit_init(f) == fmi2OK, "exit initialization");
