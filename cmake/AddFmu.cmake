@@ -9,7 +9,8 @@
 #   target update_md_<Id>: rewrites modelDescriptions/<Id>.xml from the generator (commit the result)
 #   tests md.<Id>.uptodate (packaged XML == a fresh generation, byte for byte), md.<Id>.xsd (xmllint with the
 #         FMI 2.0 schema), fmu.<Id>.selfcontained (every NEEDED of every .so resolves inside binaries/linux64 or
-#         to a core system library), check.<Id> (`aerocosim check`, when the master's CLI target exists).
+#         to a core system library, also as `env -i ldd` sees it; DT_RPATH is $ORIGIN-based; the .so exports
+#         exactly the 34 fmi2 functions), check.<Id> (`aerocosim check`, when the master's CLI target exists).
 # The packaged XML is XML <path> when given (test units generate it into the build dir), otherwise the committed
 # modelDescriptions/<Id>.xml; while that file does not exist yet the generated one is packaged and
 # md.<Id>.uptodate fails, saying to run update_md_<Id>.
@@ -146,6 +147,24 @@ if(CMAKE_SCRIPT_MODE_FILE AND DEFINED ACS_MODE)
     execute_process(COMMAND ${ACS_READELF} -d ${bin}/${ACS_ID}.so OUTPUT_VARIABLE out)
     if(NOT out MATCHES "\\(RPATH\\)[^\n]*\\[\\$ORIGIN")
       list(APPEND bad "${ACS_ID}.so has no DT_RPATH $ORIGIN")
+    endif()
+    # exports: exactly the FMI 2.0 CS functions are defined global symbols of <Id>.so
+    execute_process(COMMAND ${ACS_READELF} --dyn-syms -W ${bin}/${ACS_ID}.so OUTPUT_VARIABLE out)
+    string(REPLACE "\n" ";" lines "${out}")
+    set(exported "")
+    foreach(l IN LISTS lines)
+      if(l MATCHES "^ *[0-9]+: [0-9a-f]+ +[0-9]+ +(FUNC|OBJECT) +(GLOBAL|WEAK) +DEFAULT +[0-9]+ +([^ @]+)")
+        list(APPEND exported ${CMAKE_MATCH_3})
+      endif()
+    endforeach()
+    list(LENGTH exported n_exported)
+    foreach(sym IN LISTS exported)
+      if(NOT sym MATCHES "^fmi2")
+        list(APPEND bad "${ACS_ID}.so exports ${sym} (only fmi2* may be visible)")
+      endif()
+    endforeach()
+    if(NOT n_exported EQUAL 34)
+      list(APPEND bad "${ACS_ID}.so exports ${n_exported} symbols, FMI 2.0 CS has 34 functions: ${exported}")
     endif()
     file(REMOVE_RECURSE ${ACS_TMP})
     if(bad)
