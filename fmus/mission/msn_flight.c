@@ -21,6 +21,7 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include "atm.h"
+#include "msn_jac.h"
 
 #define MSN_NROOT 7
 #define MSN_EVENT_RTOL 1e-12 /* a segment whose event is met to this at its start ends at once */
@@ -38,6 +39,11 @@ struct msn_solver {
     int rhs_failed;
     char rhs_err[256];
     long n_steps, n_rhs;
+    /* step sensitivities (msn_flight.h): S[r][c] = d z_r(end) / d col_c */
+    int sens_on, sens_init;
+    N_Vector *ys;         /* MSN_NC vectors of length MSN_NY: rows 0..3 of S during integration */
+    double S[MSN_NZ][MSN_NC];
+    double dtau[MSN_NC];  /* sensitivity of the time of the switch being processed */
 };
 
 static int required_thrust(int kind) { return kind == MSN_SEG_CRUISE || kind == MSN_SEG_CLIMB_RATE_MACH; }
@@ -64,6 +70,37 @@ static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *ud)
         return 1; /* recoverable: CVODES retries with a smaller step if a trial point left the model */
     }
     memcpy(N_VGetArrayPointer(ydot), p.dy, sizeof p.dy);
+    return 0;
+}
+
+/* sensitivity right-hand sides: dS/dt = f_y S + f_p for every column (f_p of the current segment's
+ * constants, the drag and the OEM) */
+static int sens_rhs(int ns, sunrealtype t, N_Vector y, N_Vector ydot, N_Vector *ys, N_Vector *ysdot, void *ud,
+                    N_Vector tmp1, N_Vector tmp2)
+{
+    (void)ydot;
+    (void)tmp1;
+    (void)tmp2;
+    msn_solver *s = ud;
+    msn_point_jac j;
+    int seg = s->f->seg;
+    if (msn_point_jacobian(s->m, &s->m->seg[seg], &s->f->s0, s->drag, t, N_VGetArrayPointer(y), &j, s->rhs_err,
+                           sizeof s->rhs_err) != 0) {
+        s->rhs_failed = 1;
+        return 1;
+    }
+    for (int c = 0; c < ns; ++c) {
+        const double *v = N_VGetArrayPointer(ys[c]);
+        double *o = N_VGetArrayPointer(ysdot[c]);
+        int pk = c == MSN_COL_DRAG ? MSN_D_DRAG : c == MSN_COL_OEM ? MSN_D_OEM : c == MSN_COL_C1(seg) ? MSN_D_C1
+               : c == MSN_COL_C2(seg) ? MSN_D_C2 : -1;
+        for (int r = 0; r < MSN_NY; ++r) {
+            double a = pk >= 0 ? j.dy[r][pk] : 0.0;
+            for (int k = 0; k < MSN_NY; ++k)
+                a += j.dy[r][k] * v[k];
+            o[r] = a;
+        }
+    }
     return 0;
 }
 
@@ -125,6 +162,8 @@ void msn_solver_free(msn_solver **ps)
     if (!ps || !*ps)
         return;
     msn_solver *s = *ps;
+    if (s->ys)
+        N_VDestroyVectorArray(s->ys, MSN_NC);
     if (s->cv)
         CVodeFree(&s->cv);
     if (s->ls)
@@ -162,8 +201,46 @@ static double event_scale(const msn_segment *sg) { return fmax(fabs(msn_event_ta
  * mission is finished (0) or an error stops it (-1). `start` = 1: f->seg has not started yet.
  * `checks` = 0: stop at the first integrated segment without its start checks (they need the drag),
  * leaving it pending. */
-static int enter_segments(const msn_mission *m, msn_fstate *f, double drag, int start, int checks, char *err,
-                          size_t n)
+/* Sensitivity map of an instant weight-fraction segment j on the total-derivative rows D (0..3). */
+static void wf_sens(msn_solver *sv, const msn_mission *m, const msn_fstate *f, int j)
+{
+    const msn_segment *sg = &m->seg[j];
+    double h = f->y[1], v = f->y[2], wf = sg->c1, hn = sg->value;
+    double mass = m->m_oem + m->m_payload + f->y[3];
+    atm_state a;
+    atm_dstate da;
+    atm_isa(h, &a, &da);
+    double c_m, c_h, m_c, m_h, t_m, t_h;
+    double cas = atm_cas_from_mach(v / a.a, h, &c_m, &c_h);
+    double cas_v = c_m / a.a, cas_h = c_h - c_m * v * da.da / (a.a * a.a);
+    double mn = atm_mach_from_cas(cas, hn, &m_c, &m_h);
+    atm_tas_from_mach(mn, hn, &t_m, &t_h);
+    double tas_cas = t_m * m_c, tas_hn = t_m * m_h + t_h;
+    for (int c = 0; c < MSN_NC; ++c) {
+        double dh = sv->S[1][c], dv = sv->S[2][c], dmf = sv->S[3][c];
+        double dhn = c == MSN_COL_VALUE(j) ? 1.0 : 0.0;
+        sv->S[3][c] = wf * dmf - (1.0 - wf) * (c == MSN_COL_OEM ? 1.0 : 0.0) + (c == MSN_COL_C1(j) ? mass : 0.0);
+        sv->S[1][c] = dhn;
+        sv->S[2][c] = tas_cas * (cas_v * dv + cas_h * dh) + tas_hn * dhn;
+    }
+}
+
+/* Entering integrated segment B with rates f_B at the switch: S = D - f_B dtau; the segment-start rows
+ * become the total derivatives of (t, x, h, m_f) at the switch. */
+static void enter_sens(msn_solver *sv, const double fb[MSN_NY])
+{
+    for (int c = 0; c < MSN_NC; ++c) {
+        sv->S[4][c] = sv->dtau[c];
+        sv->S[5][c] = sv->S[0][c];
+        sv->S[6][c] = sv->S[1][c];
+        sv->S[7][c] = sv->S[3][c];
+        for (int r = 0; r < MSN_NY; ++r)
+            sv->S[r][c] -= fb[r] * sv->dtau[c];
+    }
+}
+
+static int enter_segments(const msn_mission *m, msn_fstate *f, double drag, int start, int checks,
+                          msn_solver *sv, char *err, size_t n)
 {
     char st[320];
     if (!start) {
@@ -182,6 +259,8 @@ static int enter_segments(const msn_mission *m, msn_fstate *f, double drag, int 
         r->x0 = f->y[0];
         r->mf0 = f->y[3];
         if (sg->kind == MSN_SEG_WEIGHT_FRACTION) {
+            if (sv)
+                wf_sens(sv, m, f, f->seg);
             double cas = atm_cas_from_tas(f->y[2], f->y[1]);
             double mass = m->m_oem + m->m_payload + f->y[3];
             f->y[3] -= (1.0 - sg->c1) * mass;
@@ -257,6 +336,8 @@ static int enter_segments(const msn_mission *m, msn_fstate *f, double drag, int 
         }
         f->dir = g0 > 0.0 ? -1.0 : 1.0;
         f->pending = 0;
+        if (sv)
+            enter_sens(sv, p.dy);
         return 1;
     }
     f->pending = 0;
@@ -277,11 +358,10 @@ int msn_fstate_init(const msn_mission *m, msn_fstate *f, char *err, size_t n)
     f->y[2] = atm_tas_from_cas(m->cas0, m->h0);
     f->y[3] = m->m_fuel0;
     f->seg = 0;
-    /* The first integrated segment's start checks need the drag: they run at the first advance. */
-    if (enter_segments(m, f, 0.0, 1, 0, err, n) < 0) {
-        f->failed = 1;
-        return -1;
-    }
+    /* Everything, instant segments included, is entered at the first advance (the start checks need the
+     * drag; the instant segments' sensitivity jumps belong to the first step). */
+    f->s0 = (msn_seg_start){0.0, 0.0, m->h0, m->m_fuel0};
+    f->pending = 1;
     return 0;
 }
 
@@ -340,6 +420,90 @@ static const char *guard_text(int i)
     }
 }
 
+/* (Re)starts CVODES' forward sensitivities from rows 0..3 of S. */
+static int sens_reinit(msn_solver *s)
+{
+    for (int c = 0; c < MSN_NC; ++c) {
+        double *v = N_VGetArrayPointer(s->ys[c]);
+        for (int r = 0; r < MSN_NY; ++r)
+            v[r] = s->S[r][c];
+    }
+    if (!s->sens_init) {
+        if (CVodeSensInit(s->cv, MSN_NC, CV_SIMULTANEOUS, sens_rhs, s->ys) != CV_SUCCESS ||
+            CVodeSensEEtolerances(s->cv) != CV_SUCCESS || CVodeSetSensErrCon(s->cv, SUNTRUE) != CV_SUCCESS)
+            return -1;
+        s->sens_init = 1;
+        return 0;
+    }
+    return CVodeSensReInit(s->cv, CV_SIMULTANEOUS, s->ys) == CV_SUCCESS ? 0 : -1;
+}
+
+static void sens_collect(msn_solver *s, double t)
+{
+    if (CVodeGetSensDky(s->cv, t, 0, s->ys) != CV_SUCCESS)
+        return;
+    for (int c = 0; c < MSN_NC; ++c) {
+        const double *v = N_VGetArrayPointer(s->ys[c]);
+        for (int r = 0; r < MSN_NY; ++r)
+            s->S[r][c] = v[r];
+    }
+}
+
+/* At an end event of segment A at the (refined) time tau: S(tau-) from CVODES, the switch-time
+ * sensitivity dtau = -(g_z S + g_value)/(dg/dt), and the total derivatives D = S + f_A dtau (rows 0..3),
+ * which enter_segments maps through instant segments into segment B. */
+static int sens_switch(msn_solver *s, const msn_mission *m, const msn_fstate *f, double drag, char *err, size_t n)
+{
+    sens_collect(s, f->t);
+    const msn_segment *sg = &m->seg[f->seg];
+    msn_point_jac j;
+    if (msn_point_jacobian(m, sg, &f->s0, drag, f->t, f->y, &j, err, n) != 0)
+        return -1;
+    double gz[MSN_NZ] = {0}; /* d g / d (x, h, V, m_f, t0, x0, h0, m_f0) */
+    switch (sg->event) {
+    case MSN_EV_ALTITUDE: gz[1] = 1.0; break;
+    case MSN_EV_DALTITUDE: gz[1] = 1.0; gz[6] = -1.0; break;
+    case MSN_EV_CAS: gz[1] = j.cas[MSN_D_H]; gz[2] = j.cas[MSN_D_V]; break;
+    case MSN_EV_MACH: gz[1] = j.mach[MSN_D_H]; gz[2] = j.mach[MSN_D_V]; break;
+    case MSN_EV_FUEL_RATIO:
+        gz[3] = 1.0 / f->s0.m_f;
+        gz[7] = -f->y[3] / (f->s0.m_f * f->s0.m_f);
+        break;
+    case MSN_EV_DISTANCE: gz[0] = 1.0; gz[5] = -1.0; break;
+    case MSN_EV_TIME: gz[4] = -1.0; break;
+    default: break;
+    }
+    double rate = j.p.event_rate; /* = g_y f_A + g_t */
+    if (rate == 0.0) {
+        snprintf(err, n, "segment %g: end event crossed with zero rate (sensitivity undefined)", sg->id);
+        return -1;
+    }
+    for (int c = 0; c < MSN_NC; ++c) {
+        double a = c == MSN_COL_VALUE(f->seg) ? -1.0 : 0.0;
+        for (int r = 0; r < MSN_NZ; ++r)
+            a += gz[r] * s->S[r][c];
+        s->dtau[c] = -a / rate;
+        for (int r = 0; r < MSN_NY; ++r)
+            s->S[r][c] += j.p.dy[r] * s->dtau[c];
+    }
+    return 0;
+}
+
+int msn_solver_enable_sens(msn_solver *s, int on)
+{
+    if (on && !s->ys) {
+        s->ys = N_VCloneVectorArray(MSN_NC, s->y);
+        if (!s->ys)
+            return -1;
+    }
+    if (!on && s->sens_init)
+        CVodeSensToggleOff(s->cv);
+    s->sens_on = on;
+    return 0;
+}
+
+const double *msn_solver_sens(const msn_solver *s) { return &s->S[0][0]; }
+
 int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, double drag, double t_end, char *err,
                        size_t n)
 {
@@ -348,15 +512,21 @@ int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, doubl
     s->f = f;
     s->drag = drag;
     s->n_steps = s->n_rhs = 0;
+    if (s->sens_on) { /* S = [I | 0]: nothing moved yet */
+        memset(s->S, 0, sizeof s->S);
+        memset(s->dtau, 0, sizeof s->dtau);
+        for (int r = 0; r < MSN_NZ; ++r)
+            s->S[r][r] = 1.0;
+    }
     if (f->failed) {
         snprintf(err, n, "mission: advance after an earlier error");
         return -1;
     }
     if (f->finished)
         return 0; /* landed: the state, mission time included, is held */
-    /* A pending segment is entered now, with this drag. */
+    /* A pending segment is entered now, with this drag (a switch at the step start: dtau = 0). */
     if (f->pending) {
-        int rc = enter_segments(m, f, drag, 1, 1, err, n);
+        int rc = enter_segments(m, f, drag, 1, 1, s->sens_on ? s : NULL, err, n);
         if (rc < 0) {
             f->failed = 1;
             return -1;
@@ -374,6 +544,11 @@ int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, doubl
                 return -1;
             }
             set_tolerances(s, m);
+            if (s->sens_on && sens_reinit(s) != 0) {
+                snprintf(err, n, "mission: CVODES sensitivity set-up failed at t %g s", f->t);
+                f->failed = 1;
+                return -1;
+            }
             reinit = 0;
         }
         CVodeSetStopTime(s->cv, t_end);
@@ -395,12 +570,18 @@ int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, doubl
         }
         f->t = tret;
         memcpy(f->y, N_VGetArrayPointer(s->y), sizeof f->y);
+        if (s->sens_on && flag != CV_ROOT_RETURN)
+            sens_collect(s, tret);
         if (flag == CV_ROOT_RETURN) {
             int found[MSN_NROOT];
             CVodeGetRootInfo(s->cv, found);
             if (found[0] != 0) {
                 refine_root(s, m, f, drag);
-                int rc = enter_segments(m, f, drag, 0, 1, err, n);
+                if (s->sens_on && sens_switch(s, m, f, drag, err, n) != 0) {
+                    f->failed = 1;
+                    return -1;
+                }
+                int rc = enter_segments(m, f, drag, 0, 1, s->sens_on ? s : NULL, err, n);
                 if (rc < 0) {
                     f->failed = 1;
                     return -1;

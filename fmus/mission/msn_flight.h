@@ -64,6 +64,27 @@ int msn_flight_run(msn_solver *s, const msn_mission *m, msn_fstate *f, double dr
 int msn_flight_point(const msn_mission *m, const msn_fstate *f, double drag, msn_point *p, char *err,
                      size_t err_len);
 
+/* Step sensitivities. With them enabled, every advance also computes S = d z(end)/d col, the Jacobian
+ * of the extended state z = (x, h, V, m_f, t0, x0, h0, m_f0) at the end of the advance (the last four
+ * are the current segment's start values, on which its end event depends: they are carried state)
+ * w.r.t. the columns: z at the start of the advance (0..7), the drag held over it, the OEM, and every
+ * segment's c1, c2 and end value. Computed with CVODES forward sensitivities (exact Jacobians from
+ * msn_jac.h) and the jumps at event-triggered switches, dtau = -(g_z S + g_p)/(dg/dt),
+ * S+ = Phi_z (S- + f_A dtau) + Phi_p - f_B dtau (Phi: the instant segments' maps). The derivative
+ * w.r.t. the initial fuel is the m_f column of the first advance. */
+#define MSN_NZ 8
+#define MSN_NP (2 + 3 * MSN_MAX_SEG)
+#define MSN_NC (MSN_NZ + MSN_NP)
+#define MSN_COL_DRAG MSN_NZ
+#define MSN_COL_OEM (MSN_NZ + 1)
+#define MSN_COL_C1(j) (MSN_NZ + 2 + (j))
+#define MSN_COL_C2(j) (MSN_NZ + 2 + MSN_MAX_SEG + (j))
+#define MSN_COL_VALUE(j) (MSN_NZ + 2 + 2 * MSN_MAX_SEG + (j))
+/* Returns 0, or -1 (out of memory). */
+int msn_solver_enable_sens(msn_solver *s, int on);
+/* S as MSN_NZ rows of MSN_NC (row-major), valid after a successful advance with sensitivities. */
+const double *msn_solver_sens(const msn_solver *s);
+
 /* Counters of the last advance (for benchmarks): CVODES steps and right-hand-side evaluations. */
 void msn_solver_stats(const msn_solver *s, long *n_steps, long *n_rhs);
 
