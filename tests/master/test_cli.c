@@ -109,7 +109,7 @@ static void errors(const char *exe, const char *fixture, const char *work)
 
 int main(int argc, char **argv)
 {
-    if (argc >= 7 && strcmp(argv[1], "expect") == 0) {
+    if (argc >= 6 && strcmp(argv[1], "expect") == 0) {
         setup_work(argv[4]);
         expect(strcmp(argv[2], "fail") == 0, argv[3], argv + 5);
     } else if (argc == 5 && strcmp(argv[1], "errors") == 0) {
