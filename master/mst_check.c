@@ -432,6 +432,29 @@ size_t mst_check_md(const mst_md *md, mst_check_report report, void *user)
         for (size_t j = 0; j < i; ++j)
             if (md->units[i].name && md->units[j].name && strcmp(md->units[i].name, md->units[j].name) == 0)
                 problem(&c, md->units[i].name, "unit defined twice in UnitDefinitions");
+    for (size_t i = 0; i < mi->n_type_defs; ++i) {
+        const mst_md_type_def *d = &mi->type_defs[i];
+        const char *w = d->name ? d->name : "SimpleType";
+        for (size_t j = 0; j < i; ++j)
+            if (d->name && mi->type_defs[j].name && strcmp(d->name, mi->type_defs[j].name) == 0)
+                problem(&c, w, "type defined twice in TypeDefinitions (line %d)", d->line);
+        if (!d->unit) {
+            if (d->display_unit)
+                problem(&c, w, "displayUnit \"%s\" given without a unit (line %d)", d->display_unit, d->line);
+            continue;
+        }
+        const mst_unit_def *u = find_unit(md, d->unit);
+        if (!u) {
+            problem(&c, w, "unit \"%s\" is not defined in UnitDefinitions (line %d)", d->unit, d->line);
+            continue;
+        }
+        int found = !d->display_unit;
+        for (size_t j = 0; j < u->n_display && !found; ++j)
+            found = u->display[j].name && strcmp(u->display[j].name, d->display_unit) == 0;
+        if (!found)
+            problem(&c, w, "displayUnit \"%s\" is not defined under unit \"%s\" in UnitDefinitions (line %d)",
+                    d->display_unit, d->unit, d->line);
+    }
     size_t n_indep = 0;
     for (size_t i = 0; i < md->n_vars; ++i) {
         check_var(&c, md, mi, &md->vars[i]);

@@ -110,7 +110,7 @@ set(MST_BROKEN
     integer_continuous n  min_above_max u  no_cosimulation CoSimulation  outputs_extra z  outputs_missing y2
     outputs_order y1  start_above_max p  start_below_min p  start_forbidden_calculated y  start_independent time
     start_missing_input u  start_missing_parameter p  structured_name wing..span  structured_name_digit 2x
-    unit_undefined f  vr_type_clash e)
+    typedef_unit_undefined Force  unit_undefined f  vr_type_clash e)
 list(LENGTH MST_BROKEN n_broken)
 math(EXPR last "${n_broken} - 1")
 foreach(i RANGE 0 ${last} 2)
