@@ -1,9 +1,11 @@
 /* mst_cli_check.c: `aerocosim check`: FMI 2.0 rules of an FMU (description and binary) or of a modelDescription.xml. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mst_check.h"
 #include "mst_cli.h"
+#include "mst_unzip.h"
 
 /* Problems go to stdout as "<file>: <where>: <rule>". */
 static void print_problem(void *user, const char *where, const char *rule)
@@ -78,7 +80,23 @@ int mst_cli_check(int argc, char **argv)
     mst_callbacks cb = {mst_cli_log, &verbose, verbose};
     mst_fmu *f = mst_fmu_load_lenient(file, &cb, err, sizeof err);
     if (!f) {
-        fprintf(stderr, "aerocosim check: %s\n", err);
+        /* The FMU cannot be loaded: still report the description's rules if there is a description. */
+        char err2[1024], *dir = mst_unzip_to_tmp(file, err2, sizeof err2);
+        size_t n = 0;
+        if (dir) {
+            char xml[4200];
+            snprintf(xml, sizeof xml, "%s/modelDescription.xml", dir);
+            mst_md *md = mst_md_parse(xml, err2, sizeof err2);
+            if (md)
+                n = mst_check_md(md, print_problem, (void *)file);
+            mst_md_free(&md);
+            mst_rmtree(dir);
+            free(dir);
+        }
+        size_t fl = strlen(file);
+        const char *why = (strncmp(err, file, fl) == 0 && err[fl] == ':' && err[fl + 1] == ' ') ? err + fl + 2 : err;
+        printf("%s: load: %s\n", file, why);
+        printf("%s: %zu problem%s\n", file, n + 1, n ? "s" : "");
         return 1;
     }
     const int n_steps = 3;

@@ -25,6 +25,13 @@ endfunction()
 mst_fixture_fmu(MstDecay true)
 mst_fixture_fmu(MstNoSym true MST_FIXTURE_OMIT_SYMBOLS)
 mst_fixture_fmu(MstFixed false)
+# NoCs.fmu: only a modelDescription.xml without CoSimulation element (data/broken/no_cosimulation.xml).
+set(nocs_stage ${CMAKE_CURRENT_BINARY_DIR}/fixture/NoCs)
+configure_file(data/broken/no_cosimulation.xml ${nocs_stage}/modelDescription.xml COPYONLY)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/NoCs.fmu
+                   COMMAND ${CMAKE_COMMAND} -E tar cf ${CMAKE_CURRENT_BINARY_DIR}/NoCs.fmu --format=zip modelDescription.xml
+                   WORKING_DIRECTORY ${nocs_stage} DEPENDS ${nocs_stage}/modelDescription.xml)
+add_custom_target(fixture_NoCs ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/NoCs.fmu)
 set(MST_FIXTURE ${CMAKE_CURRENT_BINARY_DIR}/MstDecay.fmu)
 set(MST_NOSYM ${CMAKE_CURRENT_BINARY_DIR}/MstNoSym.fmu)
 set(MST_FIXED ${CMAKE_CURRENT_BINARY_DIR}/MstFixed.fmu)
@@ -43,7 +50,7 @@ acs_add_test(NAME master.fmu COMMAND $<TARGET_FILE:test_mst_fmu> ${MST_FIXTURE} 
 
 add_executable(test_mst_cli test_cli.c)
 target_link_libraries(test_mst_cli acs_import)
-add_dependencies(test_mst_cli aerocosim fixture_MstDecay fixture_MstNoSym fixture_MstFixed)
+add_dependencies(test_mst_cli aerocosim fixture_MstDecay fixture_MstNoSym fixture_MstFixed fixture_NoCs)
 add_executable(test_mst_simulate test_simulate.c)
 target_link_libraries(test_mst_simulate m)
 add_dependencies(test_mst_simulate aerocosim fixture_MstDecay)
@@ -96,6 +103,12 @@ foreach(sym fmi2CancelStep fmi2GetStringStatus)
   mst_cli_test(NAME master.check.missing_${sym} COMMAND ${MST_CLI} expect fail "MstNoSym.fmu: ${sym}: not exported"
                ${MST_WORK}/check_missing_${sym} ${MST_EXE} check ${MST_NOSYM} VALGRIND)
 endforeach()
+# An FMU that cannot be loaded still gets its description's rules checked, then the load error.
+mst_cli_test(NAME master.check.fmu_unloadable_rules COMMAND ${MST_CLI} expect fail
+             "NoCs.fmu: CoSimulation: the model description has no CoSimulation element"
+             ${MST_WORK}/check_nocs_rules ${MST_EXE} check ${CMAKE_CURRENT_BINARY_DIR}/NoCs.fmu VALGRIND)
+mst_cli_test(NAME master.check.fmu_unloadable_load COMMAND ${MST_CLI} expect fail
+             "NoCs.fmu: load: " ${MST_WORK}/check_nocs_load ${MST_EXE} check ${CMAKE_CURRENT_BINARY_DIR}/NoCs.fmu)
 mst_cli_test(NAME master.check.not_well_formed COMMAND ${MST_CLI} expect fail "malformed.xml:5: not well-formed"
              ${MST_WORK}/check_not_well_formed ${MST_EXE} check --xml ${MST_DATA}/malformed.xml)
 
