@@ -209,7 +209,8 @@ function(aerocosim_add_fmu)
 
   # the unit as a shared library: only fmi2* visible, nothing undefined, dependencies found beside it
   set(vs ${work}/exports.map)
-  file(WRITE ${vs} "{ global: fmi2*; local: *; };\n")
+  # file(CONFIGURE) rewrites only on change, so a re-configure does not relink or re-pack
+  file(CONFIGURE OUTPUT ${vs} CONTENT "{ global: fmi2*; local: *; };\n" @ONLY)
   add_library(fmuso_${id} SHARED ${F_SOURCES})
   target_link_libraries(fmuso_${id} PRIVATE ${F_LIBRARIES} acs_fmi_common)
   set_target_properties(fmuso_${id} PROPERTIES OUTPUT_NAME ${id} PREFIX "" SUFFIX ".so"
@@ -250,9 +251,11 @@ function(aerocosim_add_fmu)
     list(APPEND resources ${ra})
   endforeach()
   set(cfg ${work}/pack_config.cmake)
-  file(WRITE ${cfg} "set(ACS_ID \"${id}\")\nset(ACS_SO \"${work}/${id}.so\")\nset(ACS_XML \"${packaged}\")\n"
-                    "set(ACS_XML_GENERATED \"${generated}\")\nset(ACS_STAGE \"${stage}\")\n"
-                    "set(ACS_FMU \"${fmu}\")\nset(ACS_RESOURCES \"${resources}\")\n")
+  set(cfg_text "set(ACS_ID \"${id}\")\nset(ACS_SO \"${work}/${id}.so\")\nset(ACS_XML \"${packaged}\")\n"
+               "set(ACS_XML_GENERATED \"${generated}\")\nset(ACS_STAGE \"${stage}\")\n"
+               "set(ACS_FMU \"${fmu}\")\nset(ACS_RESOURCES \"${resources}\")\n")
+  string(CONCAT cfg_text ${cfg_text})
+  file(CONFIGURE OUTPUT ${cfg} CONTENT "${cfg_text}" @ONLY)
   set(deps fmuso_${id} ${generated} ${resources} ${ACS_ADD_FMU_SCRIPT} ${cfg})
   if(NOT F_XML AND EXISTS ${committed})
     list(APPEND deps ${committed})

@@ -342,6 +342,7 @@ static fmi2Status get_values(fmu_instance *in, const char *fname, const fmi2Valu
         return fmi2Error;
     if (check_refs(in, fname, vr, n, values, type) != 0)
         return fmi2Error;
+    fmu_inst_log(in, fmi2OK, FMU_CAT_CALLS, "%s(nvr=%zu)", fname, n);
     fmi2Status st = fmi2OK;
     if (in->ls.fsm & (FMU_S_INIT | FMU_S_STEP_COMPLETE | FMU_S_STEP_FAILED)) {
         for (size_t i = 0; i < n; ++i)
@@ -419,7 +420,12 @@ static fmi2Status set_values(fmu_instance *in, const char *fname, const fmi2Valu
         }
     }
     for (size_t i = 0; i < n; ++i) {
-        char *p = (char *)in->state + in->vars->v[vr[i]].offset;
+        const fmu_var *x = &in->vars->v[vr[i]];
+        char *p = (char *)in->state + x->offset;
+        if (type == FMU_REAL)
+            fmu_inst_log(in, fmi2OK, FMU_CAT_CALLS, "%s: %s = %.17g", fname, x->name, ((const double *)values)[i]);
+        else
+            fmu_inst_log(in, fmi2OK, FMU_CAT_CALLS, "%s: %s = %d", fname, x->name, ((const int *)values)[i]);
         if (type == FMU_REAL)
             memcpy(p, (const double *)values + i, sizeof(double));
         else {
