@@ -1,4 +1,10 @@
-/* fem_wing.c: wing-box beam model: assembly, CHOLMOD factorisation, loads, criteria and direct sensitivities.
+/* fem_wing.c: wing-box beam model: assembly, sparse LU (KLU) factorisation, loads, criteria and direct sensitivities.
+ *
+ * Solver: SuiteSparse KLU on the compressed-column stiffness of the free DOFs (block tridiagonal, 6 x 6
+ * blocks; symbolic analysis once per model, numeric factorisation once per design, then any number of
+ * multi-right-hand-side solves). KLU rather than CHOLMOD: Debian's CHOLMOD brings OpenMP (libgomp), BLAS,
+ * LAPACK and gfortran into the FMU, and libgomp's constructor allocation shows up as a leak whenever an
+ * importer dlcloses the FMU under ASan; at 114 DOFs a sparse LU costs the same as a Cholesky.
  *
  * Sensitivities (direct method, exact): K u = f(x, load, nz, fuel) gives, for a seed (dx, dload, dnz, dfuel),
  *   K du = df - (dK/dx . dx) u,
@@ -7,7 +13,7 @@
  */
 #include "fem_wing.h"
 
-#include <cholmod.h>
+#include <klu.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -31,9 +37,18 @@ struct fem_wing {
     fem_props pr[FEM_N_ELEM];
     double kel[FEM_N_ELEM][144];
     double m_elem[FEM_N_ELEM]; /* kg, structural with allowances */
-    /* CHOLMOD */
-    cholmod_common cc;
-    cholmod_factor *fac;
+    /* KS weights of the last analysis (reused by the derivatives, which are linear in them) */
+    int have_ks;
+    double last_u[FEM_N_DOF];
+    double ks_pt[FEM_NC][N_PT];
+    double ks_glob[FEM_NC];
+    /* KLU: fixed compressed-column pattern of K over the free DOFs */
+    int ap[FEM_N_FREE + 1];
+    int ai[FEM_N_FREE * 18];
+    double ax[FEM_N_FREE * 18];
+    klu_common kc;
+    klu_symbolic *sym;
+    klu_numeric *num;
 };
 
 static void set_err(char *err, size_t n, const char *fmt, ...)
@@ -102,17 +117,31 @@ fem_wing *fem_wing_create(const fem_wing_def *def, char *err, size_t err_len)
             return NULL;
         }
     }
-    cholmod_start(&w->cc);
-    w->cc.print = 0;
-    w->cc.error_handler = NULL;
+    /* Pattern: column of free DOF (node n, dof d) has the rows of nodes n-1..n+1 that are free. */
+    int nnz = 0;
+    for (int c = 0; c < FEM_N_FREE; ++c) {
+        const int n = c / 6 + 1;
+        w->ap[c] = nnz;
+        for (int m = n - 1; m <= n + 1; ++m)
+            if (m >= 1 && m < FEM_N_NODE)
+                for (int d = 0; d < 6; ++d) w->ai[nnz++] = 6 * (m - 1) + d;
+    }
+    w->ap[FEM_N_FREE] = nnz;
+    klu_defaults(&w->kc);
+    w->sym = klu_analyze(FEM_N_FREE, w->ap, w->ai, &w->kc);
+    if (!w->sym) {
+        set_err(err, err_len, "fem_wing_create: KLU symbolic analysis failed (status %d)", w->kc.status);
+        free(w);
+        return NULL;
+    }
     return w;
 }
 
 void fem_wing_free(fem_wing **w)
 {
     if (!w || !*w) return;
-    if ((*w)->fac) cholmod_free_factor(&(*w)->fac, &(*w)->cc);
-    cholmod_finish(&(*w)->cc);
+    if ((*w)->num) klu_free_numeric(&(*w)->num, &(*w)->kc);
+    if ((*w)->sym) klu_free_symbolic(&(*w)->sym, &(*w)->kc);
     free(*w);
     *w = NULL;
 }
@@ -174,43 +203,31 @@ int fem_wing_set_design(fem_wing *w, const double *x, char *err, size_t err_len)
         w->m_elem[e] = (1.0 + w->def.fastener_frac) * m->rho * w->pr[e].vol_per_len * w->el[e].len +
                        w->rib_mass[e] + w->def.sec_mass[e];
     }
-    /* Upper triangle of K over the free DOFs (node n >= 1 -> rows 6 (n - 1) ..). */
-    const size_t nz_max = (size_t)FEM_N_ELEM * 78;
-    cholmod_triplet *t = cholmod_allocate_triplet(FEM_N_FREE, FEM_N_FREE, nz_max, 1, CHOLMOD_REAL, &w->cc);
-    if (!t) {
-        set_err(err, err_len, "fem_wing_set_design: CHOLMOD triplet allocation failed");
-        return -1;
-    }
-    int *ti = t->i, *tj = t->j;
-    double *tx = t->x;
-    size_t nnz = 0;
+    /* Scatter the element matrices into the fixed pattern (column c: rows of nodes n-1..n+1). */
+    memset(w->ax, 0, sizeof w->ax);
     for (int e = 0; e < FEM_N_ELEM; ++e)
-        for (int a = 0; a < 12; ++a)
-            for (int b = 0; b < 12; ++b) {
-                const int ga = 6 * e + a - 6, gb = 6 * e + b - 6; /* global free index */
-                if (ga < 0 || gb < 0 || ga > gb) continue;
-                ti[nnz] = ga;
-                tj[nnz] = gb;
-                tx[nnz] = w->kel[e][12 * a + b];
-                ++nnz;
+        for (int bb = 0; bb < 12; ++bb) {
+            const int gc = 6 * e + bb - 6; /* global free column */
+            if (gc < 0) continue;
+            for (int aa = 0; aa < 12; ++aa) {
+                const int gr = 6 * e + aa - 6;
+                if (gr < 0) continue;
+                int q = w->ap[gc];
+                while (w->ai[q] != gr) ++q; /* present by construction */
+                w->ax[q] += w->kel[e][12 * aa + bb];
             }
-    t->nnz = nnz;
-    cholmod_sparse *a = cholmod_triplet_to_sparse(t, nnz, &w->cc);
-    cholmod_free_triplet(&t, &w->cc);
-    if (!a) {
-        set_err(err, err_len, "fem_wing_set_design: CHOLMOD sparse conversion failed");
-        return -1;
-    }
-    if (!w->fac) w->fac = cholmod_analyze(a, &w->cc);
-    int ok = w->fac && cholmod_factorize(a, w->fac, &w->cc);
-    cholmod_free_sparse(&a, &w->cc);
-    if (!ok || w->cc.status != CHOLMOD_OK) {
-        set_err(err, err_len, "fem_wing_set_design: stiffness factorisation failed (CHOLMOD status %d)",
-                w->cc.status);
+        }
+    if (w->num) klu_free_numeric(&w->num, &w->kc);
+    w->num = klu_factor(w->ap, w->ai, w->ax, w->sym, &w->kc);
+    if (!w->num || w->kc.status != KLU_OK) {
+        set_err(err, err_len, "fem_wing_set_design: stiffness factorisation failed (KLU status %d%s)", w->kc.status,
+                w->kc.status == KLU_SINGULAR ? ": singular stiffness" : "");
+        if (w->num) klu_free_numeric(&w->num, &w->kc);
         w->have_design = 0;
         return -1;
     }
     w->have_design = 1;
+    w->have_ks = 0;
     return 0;
 }
 
@@ -274,26 +291,24 @@ static void dload_vector(const fem_wing *w, const double *load, double nz, doubl
 /* Solves K u = b for n right-hand sides given on all DOFs (node-0 entries ignored; u at node 0 = 0). */
 static int solve(fem_wing *w, int n, const double *b, double *u, char *err, size_t err_len)
 {
-    cholmod_dense *bd = cholmod_allocate_dense(FEM_N_FREE, (size_t)n, FEM_N_FREE, CHOLMOD_REAL, &w->cc);
-    if (!bd) {
-        set_err(err, err_len, "fem_wing: CHOLMOD dense allocation failed");
+    double *bx = malloc(sizeof(double) * FEM_N_FREE * (size_t)n);
+    if (!bx) {
+        set_err(err, err_len, "fem_wing: out of memory for %d right-hand sides", n);
         return -1;
     }
-    double *bx = bd->x;
-    for (int c = 0; c < n; ++c) memcpy(bx + (size_t)c * FEM_N_FREE, b + (size_t)c * FEM_N_DOF + 6, FEM_N_FREE * sizeof(double));
-    cholmod_dense *xd = cholmod_solve(CHOLMOD_A, w->fac, bd, &w->cc);
-    cholmod_free_dense(&bd, &w->cc);
-    if (!xd) {
-        set_err(err, err_len, "fem_wing: CHOLMOD solve failed (status %d)", w->cc.status);
+    for (int c = 0; c < n; ++c)
+        memcpy(bx + (size_t)c * FEM_N_FREE, b + (size_t)c * FEM_N_DOF + 6, FEM_N_FREE * sizeof(double));
+    if (!klu_solve(w->sym, w->num, FEM_N_FREE, n, bx, &w->kc)) {
+        set_err(err, err_len, "fem_wing: KLU solve failed (status %d)", w->kc.status);
+        free(bx);
         return -1;
     }
-    const double *xx = xd->x;
     for (int c = 0; c < n; ++c) {
         double *uc = u + (size_t)c * FEM_N_DOF;
         memset(uc, 0, 6 * sizeof(double));
-        memcpy(uc + 6, xx + (size_t)c * FEM_N_FREE, FEM_N_FREE * sizeof(double));
+        memcpy(uc + 6, bx + (size_t)c * FEM_N_FREE, FEM_N_FREE * sizeof(double));
     }
-    cholmod_free_dense(&xd, &w->cc);
+    free(bx);
     return 0;
 }
 
@@ -416,10 +431,10 @@ void fem_wing_wall_stress(const fem_wing *w, const fem_result *r, int e, int wal
         }
 }
 
-/* Criteria of all patches into r (value mode: du == NULL), or, for a seed (du, dx), their derivatives
- * into dr using the values in rv (the global KS weights need them). */
-static void criteria(const fem_wing *w, const double *u, fem_result *r, const fem_result *rv, const double *du,
-                     const double *dx, fem_result *dr)
+/* Criteria of all patches into r and their KS weights into w (value mode: du == NULL), or, for a seed
+ * (du, dx), their derivatives into dr with the stored weights (the KS derivative is linear in them). */
+static void criteria(fem_wing *w, const double *u, fem_result *r, const double *du, const double *dx,
+                     fem_result *dr)
 {
     const double rho = w->def.ks_rho;
     static const int n_kind[3] = {FEM_NC_VM, FEM_NC_PANEL, FEM_NC_STR};
@@ -457,29 +472,29 @@ static void criteria(const fem_wing *w, const double *u, fem_result *r, const fe
             for (int kind = 0; kind < 3; ++kind) {
                 if (kind > 0 && wl >= FEM_N_SKIN) continue;
                 const int idx = off[kind] + e * (kind ? FEM_N_SKIN : FEM_N_WALL) + wl;
-                double wts[N_PT];
-                const double ks = ks_agg(gv[kind], N_PT, rho, wts);
-                if (!du) r->crit[idx] = ks;
-                if (du) {
+                if (!du)
+                    r->crit[idx] = ks_agg(gv[kind], N_PT, rho, w->ks_pt[idx]);
+                else {
                     double d = 0.0;
-                    for (int i = 0; i < N_PT; ++i) d += wts[i] * gd[kind][i];
+                    for (int i = 0; i < N_PT; ++i) d += w->ks_pt[idx][i] * gd[kind][i];
                     dr->crit[idx] = d;
                 }
             }
         }
     }
-    /* Global KS per kind over the patch values (values from r, which the caller filled before). */
+    /* Global KS per kind over the patch values. */
     for (int kind = 0; kind < 3; ++kind) {
-        double *wts = malloc(sizeof(double) * (size_t)n_kind[kind]);
-        if (!wts) return;
-        const double ks = ks_agg((du ? rv : r)->crit + off[kind], n_kind[kind], rho, wts);
-        if (!du) r->ks[kind] = ks;
+        if (!du)
+            r->ks[kind] = ks_agg(r->crit + off[kind], n_kind[kind], rho, w->ks_glob + off[kind]);
         else {
             double d = 0.0;
-            for (int i = 0; i < n_kind[kind]; ++i) d += wts[i] * dr->crit[off[kind] + i];
+            for (int i = 0; i < n_kind[kind]; ++i) d += w->ks_glob[off[kind] + i] * dr->crit[off[kind] + i];
             dr->ks[kind] = d;
         }
-        free(wts);
+    }
+    if (!du) {
+        memcpy(w->last_u, u, sizeof w->last_u);
+        w->have_ks = 1;
     }
 }
 
@@ -507,7 +522,7 @@ int fem_wing_analyse(fem_wing *w, const double *load, double nz, double fuel, fe
         for (int k = 0; k < 12; ++k) s += w->kel[0][12 * i + k] * r->u[k];
         r->reaction[i] = s - f[i];
     }
-    criteria(w, r->u, r, NULL, NULL, NULL, NULL);
+    criteria(w, r->u, r, NULL, NULL, NULL);
     return 0;
 }
 
@@ -516,6 +531,10 @@ int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel,
 {
     if (!w->have_design) {
         set_err(err, err_len, "fem_wing_derivative: no valid design set");
+        return -1;
+    }
+    if (!w->have_ks || memcmp(w->last_u, r->u, sizeof w->last_u) != 0) {
+        set_err(err, err_len, "fem_wing_derivative: r is not the result of the last fem_wing_analyse on this model");
         return -1;
     }
     if (n <= 0) return 0;
@@ -558,7 +577,7 @@ int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel,
             d->tip_defl = duc[6 * (FEM_N_NODE - 1) + 2];
             d->tip_twist = duc[6 * (FEM_N_NODE - 1) + 4];
             memset(d->reaction, 0, sizeof d->reaction);
-            criteria(w, r->u, NULL, r, duc, seeds[c].dx, d);
+            criteria(w, r->u, NULL, duc, seeds[c].dx, d);
         }
     free(rhs);
     free(du);

@@ -2,8 +2,9 @@
  *
  * Mesh: FEM_N_NODE nodes at the wing stations (planform.h; node 0 = clamp at the side of body), one
  * Euler-Bernoulli element (fem_beam.h) per station interval with the uniform section of its mid-span cut
- * (fem_section.h). Stiffness assembled over the free DOFs (nodes 1..) in CHOLMOD sparse form, factorised
- * once per design (fem_wing_set_design) and reused for every load set and every sensitivity solve.
+ * (fem_section.h). Stiffness assembled over the free DOFs (nodes 1..) in compressed-column form and
+ * factorised by SuiteSparse KLU once per design (fem_wing_set_design); the factor is reused for every load
+ * set and every sensitivity solve.
  *
  * Design variables (FEM_NX = 266), patch = (element e, wall or skin panel), grouped by kind:
  *   x[e*6 + p]                 skin thickness of panel p (0..2 upper front->rear, 3..5 lower), m  (114)
@@ -122,8 +123,9 @@ int fem_wing_set_design(fem_wing *w, const double *x, char *err, size_t err_len)
 int fem_wing_analyse(fem_wing *w, const double *load, double nz, double fuel, fem_result *r, char *err,
                      size_t err_len);
 
-/* Directional derivatives of every result for n seeds at the state of `r` (from fem_wing_analyse with the
- * same inputs): one multi-right-hand-side solve with the stored factor. reaction is not differentiated. */
+/* Directional derivatives of every result for n seeds at the state of `r`, which must be the result of the
+ * last fem_wing_analyse on w (checked; its KS weights are reused) with the same inputs: one
+ * multi-right-hand-side solve with the stored factor. reaction is not differentiated. */
 int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
                         const fem_seed *seeds, fem_result *dr, char *err, size_t err_len);
 

@@ -4,7 +4,7 @@
  *   inputs   x[0..265] (fem_wing.h layout), load[i].fx .fy .fz .mx .my .mz (i = 0..19), nz, fuel_wing;
  *   outputs  disp[i].ux .uy .uz .rx .ry .rz, mass, g_stress[e,w] (e = 0..18, w = 0..7), g_panel[e,p],
  *            g_stringer[e,p] (p = 0..5), ks_stress, ks_panel, ks_stringer, tip_deflection, tip_twist.
- * Static unit: outputs are recomputed lazily by the shared layer after any set. The CHOLMOD factor lives in
+ * Static unit: outputs are recomputed lazily by the shared layer after any set. The KLU factor lives in
  * `work`, keyed on the design x it was computed for (never in the serialised state); after a state restore
  * or any change of x it is refactorised before use.
  * Dependencies are exact: the box is a clamped (statically determinate) beam, so the criteria of element e

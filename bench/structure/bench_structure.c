@@ -1,0 +1,71 @@
+/* bench_structure.c: wing-box timings: assembly + KLU factorisation, one load-set solve with criteria,
+ * and the direct sensitivities of every output w.r.t. all 266 design variables (one multi-RHS solve).
+ * Prints times, the DOF count and ratios; no assertions (benchmarks never fail). */
+#include <stdio.h>
+#include <time.h>
+
+#include "fem_a320.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+int main(void)
+{
+    char err[256];
+    static double x[FEM_NX], load[FEM_N_DOF];
+    if (fem_a320_initial_design(x, err, sizeof err) != 0) {
+        printf("initial design failed: %s\n", err);
+        return 1;
+    }
+    fem_wing_def def;
+    fem_a320_def(&def);
+    fem_wing *w = fem_wing_create(&def, err, sizeof err);
+    if (!w) {
+        printf("%s\n", err);
+        return 1;
+    }
+    pf_aircraft ac;
+    pf_a320(&ac);
+    fem_a320_elliptic_load(&ac.wing, 2.5, FEM_A320_MTOW, load);
+
+    const int n_fac = 2000, n_sol = 5000, n_sens = 50;
+    double t0 = now();
+    for (int i = 0; i < n_fac; ++i) fem_wing_set_design(w, x, err, sizeof err);
+    const double t_fac = (now() - t0) / n_fac;
+
+    static fem_result r;
+    t0 = now();
+    for (int i = 0; i < n_sol; ++i) fem_wing_analyse(w, load, 2.5, 3000.0, &r, err, sizeof err);
+    const double t_sol = (now() - t0) / n_sol;
+
+    static fem_seed seeds[FEM_NX];
+    static fem_result dr[FEM_NX];
+    for (int k = 0; k < FEM_NX; ++k) seeds[k].dx[k] = 1.0;
+    t0 = now();
+    for (int i = 0; i < n_sens; ++i) fem_wing_derivative(w, load, 2.5, 3000.0, &r, FEM_NX, seeds, dr, err, sizeof err);
+    const double t_sens = (now() - t0) / n_sens;
+
+    /* One load-derivative seed per station load component (d outputs / d loads). */
+    static fem_seed lseeds[FEM_N_DOF];
+    for (int k = 0; k < FEM_N_DOF; ++k) lseeds[k].dload[k] = 1.0;
+    t0 = now();
+    for (int i = 0; i < n_sens; ++i)
+        fem_wing_derivative(w, load, 2.5, 3000.0, &r, FEM_N_DOF, lseeds, dr, err, sizeof err);
+    const double t_lsens = (now() - t0) / n_sens;
+
+    printf("structure benchmark (a320 box, %d elements, %d free DOFs, %d design variables, %d criteria)\n",
+           FEM_N_ELEM, FEM_N_FREE, FEM_NX, FEM_NC);
+    printf("  assembly + KLU factorisation (per design)      %9.1f us\n", 1e6 * t_fac);
+    printf("  load set: solve + criteria                         %9.1f us\n", 1e6 * t_sol);
+    printf("  sensitivities, all %d design variables (all outputs) %7.1f us  (%.2f us per variable)\n", FEM_NX,
+           1e6 * t_sens, 1e6 * t_sens / FEM_NX);
+    printf("  sensitivities, all %d station load components       %7.1f us\n", FEM_N_DOF, 1e6 * t_lsens);
+    printf("  new load set with all design sensitivities           %7.3f ms  (goal < 5 ms)\n", 1e3 * (t_sol + t_sens));
+    printf("  ratio sensitivities / solve %.1f, factorisation / solve %.2f\n", t_sens / t_sol, t_fac / t_sol);
+    fem_wing_free(&w);
+    return 0;
+}
