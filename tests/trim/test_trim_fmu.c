@@ -267,6 +267,35 @@ static void test_raw_calls(mst_fmu *f)
     CHECK(dd(c, &out_vr, 1, &bad_vr, 1, &one, &d) == fmi2Error, "dirder with an unknown vr");
     CHECK(dd(c, &out_vr, 1, &in_vr, 1, NULL, &d) == fmi2Error, "dirder with NULL seed");
     CHECK(dd(c, &out_vr, 1, &in_vr, 1, &one, &d) == fmi2OK && d == 1.0, "dirder dm/dfuel = 1 still works");
+    /* FMU state arguments: NULL pointers and damaged serialisations are refused, nothing leaks. */
+    {
+        fmi2GetFMUstateTYPE *gs = SYM(fmi2GetFMUstateTYPE *, fmi2GetFMUstate);
+        fmi2FreeFMUstateTYPE *fs = SYM(fmi2FreeFMUstateTYPE *, fmi2FreeFMUstate);
+        fmi2SerializedFMUstateSizeTYPE *ssz = SYM(fmi2SerializedFMUstateSizeTYPE *, fmi2SerializedFMUstateSize);
+        fmi2SerializeFMUstateTYPE *ser = SYM(fmi2SerializeFMUstateTYPE *, fmi2SerializeFMUstate);
+        fmi2DeSerializeFMUstateTYPE *des = SYM(fmi2DeSerializeFMUstateTYPE *, fmi2DeSerializeFMUstate);
+        fmi2SetFMUstateTYPE *ss = SYM(fmi2SetFMUstateTYPE *, fmi2SetFMUstate);
+        CHECK(gs && fs && ssz && ser && des && ss, "state symbols");
+        if (gs && fs && ssz && ser && des && ss) {
+            fmi2FMUstate st = NULL, st2 = NULL;
+            size_t n = 0;
+            CHECK(gs(c, NULL) == fmi2Error, "getFMUstate(NULL)");
+            CHECK(ss(c, NULL) == fmi2Error, "setFMUstate(NULL)");
+            CHECK(gs(c, &st) == fmi2OK && st, "getFMUstate");
+            CHECK(ssz(c, st, &n) == fmi2OK && n > 0, "serialized size");
+            fmi2Byte *buf = malloc(n ? n : 1);
+            CHECK(buf && ser(c, st, buf, n) == fmi2OK, "serialize");
+            if (buf && n > 1) {
+                CHECK(ser(c, st, buf, n - 1) == fmi2Error, "serialize into a short buffer");
+                CHECK(des(c, buf, n - 1, &st2) == fmi2Error && st2 == NULL, "truncated serialisation refused");
+                CHECK(des(c, NULL, n, &st2) == fmi2Error, "deserialize(NULL bytes)");
+                buf[0] ^= 0x5a; /* the header (magic/GUID) no longer matches */
+                CHECK(des(c, buf, n, &st2) == fmi2Error && st2 == NULL, "corrupted serialisation refused");
+            }
+            free(buf);
+            CHECK(fs(c, &st) == fmi2OK && st == NULL, "freeFMUstate sets NULL");
+        }
+    }
     CHECK(enter(c) == fmi2Error, "enterInitializationMode twice");
     CHECK(step(c, 0.0, -1.0, fmi2True) == fmi2Error, "doStep with negative step");
     CHECK(step(c, 0.0, 1.0, fmi2True) == fmi2OK, "doStep after errors");
