@@ -21,7 +21,8 @@ if(TARGET fmu_AcsFail)
   add_dependencies(test_fmi2_failures fmu_AcsFail)
   acs_add_test(NAME common.failures COMMAND $<TARGET_FILE:test_fmi2_failures>
                ${CMAKE_BINARY_DIR}/fmu_stage/AcsFail/binaries/linux64/AcsFail.so
-               ${CMAKE_BINARY_DIR}/fmu_stage/AcsFail/modelDescription.xml VALGRIND)
+               ${CMAKE_BINARY_DIR}/fmu_stage/AcsFail/modelDescription.xml
+               ${CMAKE_BINARY_DIR}/fmu_stage/AcsFail/resources VALGRIND)
 endif()
 
 # AcsDeps.fmu unzipped (fixture) and run from there: bundled non-system libraries are the ones loaded.

@@ -2,7 +2,13 @@
  * FMI 2.0 CS state machine prescribes: discard -> stepFailed (last successful time kept, rollback possible),
  * error -> error (getters and reset only), fatal -> fatal (only fmi2FreeInstance); calculate failing at
  * fmi2ExitInitializationMode or at a lazy get; work_create failing at instantiate; state_restored called.
+ * Resources: argv[3] is the packaged resources/ directory; its acs_fail_gain.txt (3.5) is copied into a
+ * fresh directory whose name has a space, passed percent-encoded: y = 3.5 u proves the decoded path
+ * reaches the unit; without a resource location y = 3 u (the unit's default).
  */
+#include <stdlib.h>
+#include <unistd.h>
+
 #include "fmi2_dl.h"
 #include "test_util.h"
 
@@ -34,14 +40,34 @@ static void set_mode(fmi2Component c, int mode)
 
 int main(int argc, char **argv)
 {
-    if (argc != 3 || fmi2_dl_load(&F, argv[1]) != 0 || read_guid(argv[2], guid) != 0) {
-        printf("usage: %s AcsFail.so AcsFail.xml\n", argv[0]);
+    if (argc != 4 || fmi2_dl_load(&F, argv[1]) != 0 || read_guid(argv[2], guid) != 0) {
+        printf("usage: %s AcsFail.so AcsFail.xml resources-dir\n", argv[0]);
         return 2;
     }
     log_sink_expected = &sink;
     fmi2ValueReference vy = VR_Y, vu = VR_U, vr = VR_RESTORED;
     double y = 0, t = -1, dv = 1, d = 0;
     int iv = 0;
+
+    /* resources: packaged file, through a percent-encoded path with a space */
+    char tmpl[] = "/tmp/acs fail XXXXXX", src[4096], dst[4200], uri[4400], line[64];
+    CHECK(mkdtemp(tmpl) != NULL, "temporary resource dir");
+    snprintf(src, sizeof src, "%s/acs_fail_gain.txt", argv[3]);
+    snprintf(dst, sizeof dst, "%s/acs_fail_gain.txt", tmpl);
+    FILE *fi = fopen(src, "r"), *fo = fopen(dst, "w");
+    CHECK(fi && fo && fgets(line, sizeof line, fi) && fputs(line, fo) >= 0, "copy the packaged resource");
+    if (fi)
+        fclose(fi);
+    if (fo)
+        fclose(fo);
+    const char *sp = strchr(tmpl, ' ');
+    snprintf(uri, sizeof uri, "file://%.*s%%20fail%%20%s/", (int)(sp - tmpl), tmpl, sp + 6);
+    fmi2Component r = F.Instantiate("res", fmi2CoSimulation, guid, uri, &cb, fmi2False, fmi2False);
+    CHECK(r && F.EnterInitializationMode(r) == fmi2OK && F.ExitInitializationMode(r) == fmi2OK, "init with resources");
+    CHECK(F.GetReal(r, &vy, 1, &y) == fmi2OK && y == 3.5, "gain 3.5 read from the packaged resource (y = 3.5 u, u = 1)");
+    F.FreeInstance(r);
+    remove(dst);
+    rmdir(tmpl);
 
     /* work_create failure: no instance, a message */
     log_sink_clear(&sink);

@@ -16,5 +16,5 @@ endif()
 # AcsFail: fails on demand, for the error/discard/fatal paths of the layer.
 if(COMMAND aerocosim_add_fmu)
   aerocosim_add_fmu(NAME AcsFail SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_fail_fmu.c
-                    XML ${CMAKE_CURRENT_BINARY_DIR}/AcsFail.xml)
+                    RESOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_fail_gain.txt XML ${CMAKE_CURRENT_BINARY_DIR}/AcsFail.xml)
 endif()

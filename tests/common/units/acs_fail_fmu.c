@@ -2,11 +2,14 @@
  *
  * Integer parameter `mode` (tunable): 0 all well; 1 calculate returns FMU_ERROR; 2 do_step FMU_DISCARD;
  * 3 do_step FMU_ERROR; 4 directional_derivative FMU_ERROR; 5 calculate FMU_FATAL; 6 calculate FMU_WARNING.
- * Output y = 3 u. `restored` counts state_restored calls (incremented after the state bytes were replaced,
+ * Output y = g u, where the gain g is read at instantiation from <resources>/acs_fail_gain.txt (packaged
+ * with RESOURCES; 3.5) or is 3 when that file is absent: this tests resource packaging and the decoded
+ * resource path end to end. `restored` counts state_restored calls (incremented after the state bytes were replaced,
  * so after a rollback it is the saved count + 1). work_create fails when the instance is named
  * "fail_work"; the work block (a heap counter) is freed by work_free, which valgrind checks.
  */
 #include <stddef.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -20,6 +23,11 @@ typedef struct acs_fail_state {
 } acs_fail_state;
 
 enum { VR_U, VR_Y, VR_MODE, VR_RESTORED };
+
+typedef struct acs_fail_work {
+    long n_calculate;
+    double gain; /* from the resources, see above */
+} acs_fail_work;
 
 static int fail_describe(fmu_vars *v)
 {
@@ -40,8 +48,20 @@ static int fail_work_create(void **work, void *state, const fmu_env *env)
         fmu_log(env, FMU_ERROR, "logStatusError", "work_create refused for instance '%s'", env->instance_name);
         return -1;
     }
-    *work = calloc(1, sizeof(long));
-    return *work ? 0 : -1;
+    acs_fail_work *w = calloc(1, sizeof *w);
+    if (!w)
+        return -1;
+    w->gain = 3.0;
+    char path[4096];
+    snprintf(path, sizeof path, "%s/acs_fail_gain.txt", env->resource_dir);
+    FILE *f = env->resource_dir[0] ? fopen(path, "r") : NULL;
+    if (f) {
+        if (fscanf(f, "%lf", &w->gain) != 1)
+            w->gain = -1.0; /* visible to the test as a wrong y */
+        fclose(f);
+    }
+    *work = w;
+    return 0;
 }
 
 static void fail_work_free(void *work) { free(work); }
@@ -49,14 +69,15 @@ static void fail_work_free(void *work) { free(work); }
 static fmu_status fail_calculate(void *state, void *work, const fmu_env *env)
 {
     acs_fail_state *s = state;
-    ++*(long *)work;
+    acs_fail_work *w = work;
+    w->n_calculate++;
     if (s->mode == 1) {
         fmu_log(env, FMU_ERROR, "logStatusError", "calculate: injected error");
         return FMU_ERROR;
     }
     if (s->mode == 5)
         return FMU_FATAL;
-    s->y = 3.0 * s->u;
+    s->y = w->gain * s->u;
     return s->mode == 6 ? FMU_WARNING : FMU_OK;
 }
 
@@ -70,14 +91,15 @@ static fmu_status fail_do_step(void *state, void *work, double t, double h, cons
 static fmu_status fail_dirder(void *state, void *work, const size_t *unknown, size_t n_unknown, const size_t *known,
                               size_t n_known, const double *dv_known, double *dv_unknown, const fmu_env *env)
 {
-    (void)work, (void)env, (void)unknown;
+    (void)env, (void)unknown;
     acs_fail_state *s = state;
+    const acs_fail_work *w = work;
     if (s->mode == 4)
         return FMU_ERROR;
     for (size_t i = 0; i < n_unknown; ++i) {
         dv_unknown[i] = 0.0;
         for (size_t j = 0; j < n_known; ++j)
-            dv_unknown[i] += known[j] == VR_U ? 3.0 * dv_known[j] : 0.0;
+            dv_unknown[i] += known[j] == VR_U ? w->gain * dv_known[j] : 0.0;
     }
     return FMU_OK;
 }
