@@ -280,6 +280,34 @@ static void test_derivatives(const trim_params *p)
               "switch: x_cg derivative is the left-sided one");
 }
 
+/* Plausibility of the default data: the mass configurations of SPEC.md's load cases and the reference
+ * mission start lie inside the A320's certified CG envelope, which public weight-and-balance data put
+ * within about 15 % to 41 % MAC (MAC 4.18 m from x = 15.29 m). A bound, not a value: it fails only if a
+ * default CG or the tank centroid is badly wrong (e.g. a wing tank CG taken at the leading edge). */
+static void test_cg_envelope(const trim_params *p)
+{
+    const struct {
+        const char *what;
+        double payload, fuel;
+    } cfg[] = {{"MTOW with max payload (reference mission start)", 20000.0, 14900.0},
+               {"MTOW with full fuel", 77000.0 - 42100.0 - 18678.0, 18678.0},
+               {"zero fuel, max payload", 20000.0, 0.0},
+               {"half fuel, max payload", 20000.0, 9339.0},
+               {"OWE only", 0.0, 0.0},
+               {"OWE + full fuel", 0.0, 18678.0}};
+    for (size_t k = 0; k < sizeof cfg / sizeof cfg[0]; ++k) {
+        double in[TRIM_N_IN], out[TRIM_N_OUT];
+        base_inputs(in);
+        in[TRIM_IN_PAYLOAD] = cfg[k].payload;
+        in[TRIM_IN_FUEL] = cfg[k].fuel;
+        trim_eval(p, in, out, NULL, NULL, 0);
+        const double mac = 100.0 * (out[TRIM_OUT_X_CG] - 15.29) / 4.18;
+        printf("  %-48s m %8.0f kg  x_cg %.3f m = %5.1f %% MAC  z_cg %+.3f m\n", cfg[k].what,
+               out[TRIM_OUT_M_TOTAL], out[TRIM_OUT_X_CG], mac, out[TRIM_OUT_Z_CG]);
+        CHECK(mac > 15.0 && mac < 41.0, "CG inside the A320 envelope (15..41 % MAC)");
+    }
+}
+
 static void test_bad_arguments(const trim_params *p)
 {
     double in[TRIM_N_IN], out[TRIM_N_OUT];
@@ -325,5 +353,6 @@ int main(void)
     test_conservation(&p);
     test_derivatives(&p);
     test_bad_arguments(&p);
+    test_cg_envelope(&p);
     return test_summary();
 }
