@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{1c3566da-10e3-5caa-787d-48e71c44cb39}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{c3230bbb-b310-1828-8bc4-b2e93fab210d}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mission" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -624,323 +624,2567 @@
       <Real unit="kg"/>
     </ScalarVariable>
     <!-- 142 -->
-    <ScalarVariable name="n_seg" valueReference="141" description="number of segments in the program (1..20)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="15"/>
+    <ScalarVariable name="J.x.x" valueReference="141" description="step sensitivity d x(end) / d x (m per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 143 -->
-    <ScalarVariable name="seg[1].id" valueReference="142" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.1"/>
+    <ScalarVariable name="J.x.h" valueReference="142" description="step sensitivity d x(end) / d h (m per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 144 -->
-    <ScalarVariable name="seg[1].kind" valueReference="143" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="J.x.v" valueReference="143" description="step sensitivity d x(end) / d v (m per m/s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 145 -->
-    <ScalarVariable name="seg[1].event" valueReference="144" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="J.x.m_f" valueReference="144" description="step sensitivity d x(end) / d m_f (m per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 146 -->
-    <ScalarVariable name="seg[2].id" valueReference="145" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.4"/>
+    <ScalarVariable name="J.x.seg_t0" valueReference="145" description="step sensitivity d x(end) / d seg_t0 (m per s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 147 -->
-    <ScalarVariable name="seg[2].kind" valueReference="146" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+    <ScalarVariable name="J.x.seg_x0" valueReference="146" description="step sensitivity d x(end) / d seg_x0 (m per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 148 -->
-    <ScalarVariable name="seg[2].event" valueReference="147" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="J.x.seg_h0" valueReference="147" description="step sensitivity d x(end) / d seg_h0 (m per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 149 -->
-    <ScalarVariable name="seg[3].id" valueReference="148" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5"/>
+    <ScalarVariable name="J.x.seg_m_f0" valueReference="148" description="step sensitivity d x(end) / d seg_m_f0 (m per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 150 -->
-    <ScalarVariable name="seg[3].kind" valueReference="149" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="J.x.drag" valueReference="149" description="step sensitivity d x(end) / d drag (m per N)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 151 -->
-    <ScalarVariable name="seg[3].event" valueReference="150" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="J.x.m_oem" valueReference="150" description="step sensitivity d x(end) / d m_oem (m per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 152 -->
-    <ScalarVariable name="seg[4].id" valueReference="151" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.6"/>
+    <ScalarVariable name="J.x.seg[1].c1" valueReference="151" description="step sensitivity d x(end) / d seg[1].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 153 -->
-    <ScalarVariable name="seg[4].kind" valueReference="152" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+    <ScalarVariable name="J.x.seg[2].c1" valueReference="152" description="step sensitivity d x(end) / d seg[2].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 154 -->
-    <ScalarVariable name="seg[4].event" valueReference="153" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="J.x.seg[3].c1" valueReference="153" description="step sensitivity d x(end) / d seg[3].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 155 -->
-    <ScalarVariable name="seg[5].id" valueReference="154" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.7"/>
+    <ScalarVariable name="J.x.seg[4].c1" valueReference="154" description="step sensitivity d x(end) / d seg[4].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 156 -->
-    <ScalarVariable name="seg[5].kind" valueReference="155" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="J.x.seg[5].c1" valueReference="155" description="step sensitivity d x(end) / d seg[5].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 157 -->
-    <ScalarVariable name="seg[5].event" valueReference="156" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
+    <ScalarVariable name="J.x.seg[6].c1" valueReference="156" description="step sensitivity d x(end) / d seg[6].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 158 -->
-    <ScalarVariable name="seg[6].id" valueReference="157" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.8"/>
+    <ScalarVariable name="J.x.seg[7].c1" valueReference="157" description="step sensitivity d x(end) / d seg[7].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 159 -->
-    <ScalarVariable name="seg[6].kind" valueReference="158" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
+    <ScalarVariable name="J.x.seg[8].c1" valueReference="158" description="step sensitivity d x(end) / d seg[8].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 160 -->
-    <ScalarVariable name="seg[6].event" valueReference="159" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="J.x.seg[9].c1" valueReference="159" description="step sensitivity d x(end) / d seg[9].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 161 -->
-    <ScalarVariable name="seg[7].id" valueReference="160" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.9"/>
+    <ScalarVariable name="J.x.seg[10].c1" valueReference="160" description="step sensitivity d x(end) / d seg[10].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 162 -->
-    <ScalarVariable name="seg[7].kind" valueReference="161" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+    <ScalarVariable name="J.x.seg[11].c1" valueReference="161" description="step sensitivity d x(end) / d seg[11].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 163 -->
-    <ScalarVariable name="seg[7].event" valueReference="162" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
+    <ScalarVariable name="J.x.seg[12].c1" valueReference="162" description="step sensitivity d x(end) / d seg[12].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 164 -->
-    <ScalarVariable name="seg[8].id" valueReference="163" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.1"/>
+    <ScalarVariable name="J.x.seg[13].c1" valueReference="163" description="step sensitivity d x(end) / d seg[13].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 165 -->
-    <ScalarVariable name="seg[8].kind" valueReference="164" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="5"/>
+    <ScalarVariable name="J.x.seg[14].c1" valueReference="164" description="step sensitivity d x(end) / d seg[14].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 166 -->
-    <ScalarVariable name="seg[8].event" valueReference="165" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="5"/>
+    <ScalarVariable name="J.x.seg[15].c1" valueReference="165" description="step sensitivity d x(end) / d seg[15].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 167 -->
-    <ScalarVariable name="seg[9].id" valueReference="166" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.2"/>
+    <ScalarVariable name="J.x.seg[16].c1" valueReference="166" description="step sensitivity d x(end) / d seg[16].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 168 -->
-    <ScalarVariable name="seg[9].kind" valueReference="167" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="6"/>
+    <ScalarVariable name="J.x.seg[17].c1" valueReference="167" description="step sensitivity d x(end) / d seg[17].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 169 -->
-    <ScalarVariable name="seg[9].event" valueReference="168" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+    <ScalarVariable name="J.x.seg[18].c1" valueReference="168" description="step sensitivity d x(end) / d seg[18].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 170 -->
-    <ScalarVariable name="seg[10].id" valueReference="169" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.3"/>
+    <ScalarVariable name="J.x.seg[19].c1" valueReference="169" description="step sensitivity d x(end) / d seg[19].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 171 -->
-    <ScalarVariable name="seg[10].kind" valueReference="170" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="5"/>
+    <ScalarVariable name="J.x.seg[20].c1" valueReference="170" description="step sensitivity d x(end) / d seg[20].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 172 -->
-    <ScalarVariable name="seg[10].event" valueReference="171" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="6"/>
+    <ScalarVariable name="J.x.seg[1].c2" valueReference="171" description="step sensitivity d x(end) / d seg[1].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 173 -->
-    <ScalarVariable name="seg[11].id" valueReference="172" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4.1"/>
+    <ScalarVariable name="J.x.seg[2].c2" valueReference="172" description="step sensitivity d x(end) / d seg[2].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 174 -->
-    <ScalarVariable name="seg[11].kind" valueReference="173" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
+    <ScalarVariable name="J.x.seg[3].c2" valueReference="173" description="step sensitivity d x(end) / d seg[3].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 175 -->
-    <ScalarVariable name="seg[11].event" valueReference="174" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="J.x.seg[4].c2" valueReference="174" description="step sensitivity d x(end) / d seg[4].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 176 -->
-    <ScalarVariable name="seg[12].id" valueReference="175" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4.2"/>
+    <ScalarVariable name="J.x.seg[5].c2" valueReference="175" description="step sensitivity d x(end) / d seg[5].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 177 -->
-    <ScalarVariable name="seg[12].kind" valueReference="176" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="J.x.seg[6].c2" valueReference="176" description="step sensitivity d x(end) / d seg[6].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 178 -->
-    <ScalarVariable name="seg[12].event" valueReference="177" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="J.x.seg[7].c2" valueReference="177" description="step sensitivity d x(end) / d seg[7].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 179 -->
-    <ScalarVariable name="seg[13].id" valueReference="178" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4.3"/>
+    <ScalarVariable name="J.x.seg[8].c2" valueReference="178" description="step sensitivity d x(end) / d seg[8].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 180 -->
-    <ScalarVariable name="seg[13].kind" valueReference="179" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+    <ScalarVariable name="J.x.seg[9].c2" valueReference="179" description="step sensitivity d x(end) / d seg[9].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 181 -->
-    <ScalarVariable name="seg[13].event" valueReference="180" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="J.x.seg[10].c2" valueReference="180" description="step sensitivity d x(end) / d seg[10].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 182 -->
-    <ScalarVariable name="seg[14].id" valueReference="181" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4.4"/>
+    <ScalarVariable name="J.x.seg[11].c2" valueReference="181" description="step sensitivity d x(end) / d seg[11].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 183 -->
-    <ScalarVariable name="seg[14].kind" valueReference="182" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="J.x.seg[12].c2" valueReference="182" description="step sensitivity d x(end) / d seg[12].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 184 -->
-    <ScalarVariable name="seg[14].event" valueReference="183" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="J.x.seg[13].c2" valueReference="183" description="step sensitivity d x(end) / d seg[13].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 185 -->
-    <ScalarVariable name="seg[15].id" valueReference="184" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5.1"/>
+    <ScalarVariable name="J.x.seg[14].c2" valueReference="184" description="step sensitivity d x(end) / d seg[14].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 186 -->
-    <ScalarVariable name="seg[15].kind" valueReference="185" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="J.x.seg[15].c2" valueReference="185" description="step sensitivity d x(end) / d seg[15].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 187 -->
-    <ScalarVariable name="seg[15].event" valueReference="186" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="J.x.seg[16].c2" valueReference="186" description="step sensitivity d x(end) / d seg[16].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 188 -->
-    <ScalarVariable name="seg[16].id" valueReference="187" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="J.x.seg[17].c2" valueReference="187" description="step sensitivity d x(end) / d seg[17].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 189 -->
-    <ScalarVariable name="seg[16].kind" valueReference="188" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[18].c2" valueReference="188" description="step sensitivity d x(end) / d seg[18].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 190 -->
-    <ScalarVariable name="seg[16].event" valueReference="189" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[19].c2" valueReference="189" description="step sensitivity d x(end) / d seg[19].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 191 -->
-    <ScalarVariable name="seg[17].id" valueReference="190" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="J.x.seg[20].c2" valueReference="190" description="step sensitivity d x(end) / d seg[20].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 192 -->
-    <ScalarVariable name="seg[17].kind" valueReference="191" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[1].end_value" valueReference="191" description="step sensitivity d x(end) / d seg[1].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 193 -->
-    <ScalarVariable name="seg[17].event" valueReference="192" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[2].end_value" valueReference="192" description="step sensitivity d x(end) / d seg[2].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 194 -->
-    <ScalarVariable name="seg[18].id" valueReference="193" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="J.x.seg[3].end_value" valueReference="193" description="step sensitivity d x(end) / d seg[3].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 195 -->
-    <ScalarVariable name="seg[18].kind" valueReference="194" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[4].end_value" valueReference="194" description="step sensitivity d x(end) / d seg[4].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 196 -->
-    <ScalarVariable name="seg[18].event" valueReference="195" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[5].end_value" valueReference="195" description="step sensitivity d x(end) / d seg[5].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 197 -->
-    <ScalarVariable name="seg[19].id" valueReference="196" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="J.x.seg[6].end_value" valueReference="196" description="step sensitivity d x(end) / d seg[6].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 198 -->
-    <ScalarVariable name="seg[19].kind" valueReference="197" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[7].end_value" valueReference="197" description="step sensitivity d x(end) / d seg[7].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 199 -->
-    <ScalarVariable name="seg[19].event" valueReference="198" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[8].end_value" valueReference="198" description="step sensitivity d x(end) / d seg[8].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 200 -->
-    <ScalarVariable name="seg[20].id" valueReference="199" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="J.x.seg[9].end_value" valueReference="199" description="step sensitivity d x(end) / d seg[9].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 201 -->
-    <ScalarVariable name="seg[20].kind" valueReference="200" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[10].end_value" valueReference="200" description="step sensitivity d x(end) / d seg[10].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 202 -->
-    <ScalarVariable name="seg[20].event" valueReference="201" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.x.seg[11].end_value" valueReference="201" description="step sensitivity d x(end) / d seg[11].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 203 -->
-    <ScalarVariable name="engine.n" valueReference="202" description="number of engines" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2"/>
+    <ScalarVariable name="J.x.seg[12].end_value" valueReference="202" description="step sensitivity d x(end) / d seg[12].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 204 -->
-    <ScalarVariable name="engine.thrust_static" valueReference="203" description="static thrust per engine (A320.md: 120 kN)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="120000"/>
+    <ScalarVariable name="J.x.seg[13].end_value" valueReference="203" description="step sensitivity d x(end) / d seg[13].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 205 -->
-    <ScalarVariable name="engine.lapse_sigma_exponent" valueReference="204" description="thrust lapse: density-ratio exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.75"/>
+    <ScalarVariable name="J.x.seg[14].end_value" valueReference="204" description="step sensitivity d x(end) / d seg[14].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 206 -->
-    <ScalarVariable name="engine.lapse_a1" valueReference="205" description="thrust lapse: Mach coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.55"/>
+    <ScalarVariable name="J.x.seg[15].end_value" valueReference="205" description="step sensitivity d x(end) / d seg[15].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 207 -->
-    <ScalarVariable name="engine.lapse_a2" valueReference="206" description="thrust lapse: Mach^2 coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.35"/>
+    <ScalarVariable name="J.x.seg[16].end_value" valueReference="206" description="step sensitivity d x(end) / d seg[16].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 208 -->
-    <ScalarVariable name="engine.tsfc_ref" valueReference="207" description="TSFC at the reference point (A320.md: 0.545 lb/(lbf h))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/(N.s)" start="1.5437370446471416e-05"/>
+    <ScalarVariable name="J.x.seg[17].end_value" valueReference="207" description="step sensitivity d x(end) / d seg[17].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 209 -->
-    <ScalarVariable name="engine.tsfc_mach_ref" valueReference="208" description="Mach of the TSFC reference point" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.78"/>
+    <ScalarVariable name="J.x.seg[18].end_value" valueReference="208" description="step sensitivity d x(end) / d seg[18].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 210 -->
-    <ScalarVariable name="engine.tsfc_altitude_ref" valueReference="209" description="altitude of the TSFC reference point (FL350)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="10668"/>
+    <ScalarVariable name="J.x.seg[19].end_value" valueReference="209" description="step sensitivity d x(end) / d seg[19].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 211 -->
-    <ScalarVariable name="m_payload" valueReference="210" description="payload (A320.md: maximum 20,000 kg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="20000"/>
+    <ScalarVariable name="J.x.seg[20].end_value" valueReference="210" description="step sensitivity d x(end) / d seg[20].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 212 -->
-    <ScalarVariable name="m_reserve" valueReference="211" description="reserve fuel that must remain at landing (assumed typical A320 value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="2700"/>
+    <ScalarVariable name="J.h.x" valueReference="211" description="step sensitivity d h(end) / d x (m per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 213 -->
-    <ScalarVariable name="h0" valueReference="212" description="altitude at the mission start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="J.h.h" valueReference="212" description="step sensitivity d h(end) / d h (m per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 214 -->
-    <ScalarVariable name="cas0" valueReference="213" description="CAS at the start, the speed after take-off (about V2 + 15 kt)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="82.31111111111112"/>
+    <ScalarVariable name="J.h.v" valueReference="213" description="step sensitivity d h(end) / d v (m per m/s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 215 -->
-    <ScalarVariable name="use_builtin_polar" valueReference="214" description="0: drag input, 1: built-in parabolic polar, 2: constant L/D" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="J.h.m_f" valueReference="214" description="step sensitivity d h(end) / d m_f (m per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 216 -->
-    <ScalarVariable name="polar.cd0" valueReference="215" description="zero-lift drag coefficient of the built-in polar" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.022"/>
+    <ScalarVariable name="J.h.seg_t0" valueReference="215" description="step sensitivity d h(end) / d seg_t0 (m per s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 217 -->
-    <ScalarVariable name="polar.k" valueReference="216" description="induced drag factor of the built-in polar, 1/(pi A e)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.04"/>
+    <ScalarVariable name="J.h.seg_x0" valueReference="216" description="step sensitivity d h(end) / d seg_x0 (m per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 218 -->
-    <ScalarVariable name="polar.s_ref" valueReference="217" description="reference area of the built-in polar (A320.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="122.41"/>
+    <ScalarVariable name="J.h.seg_h0" valueReference="217" description="step sensitivity d h(end) / d seg_h0 (m per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 219 -->
-    <ScalarVariable name="polar.ld" valueReference="218" description="lift-to-drag ratio of use_builtin_polar = 2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="17"/>
+    <ScalarVariable name="J.h.seg_m_f0" valueReference="218" description="step sensitivity d h(end) / d seg_m_f0 (m per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 220 -->
-    <ScalarVariable name="solver.rtol" valueReference="219" description="CVODES relative tolerance" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-10"/>
+    <ScalarVariable name="J.h.drag" valueReference="219" description="step sensitivity d h(end) / d drag (m per N)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 221 -->
-    <ScalarVariable name="solver.max_time" valueReference="220" description="bound on the mission time (a mission that does not end stops here)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="J.h.m_oem" valueReference="220" description="step sensitivity d h(end) / d m_oem (m per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 222 -->
+    <ScalarVariable name="J.h.seg[1].c1" valueReference="221" description="step sensitivity d h(end) / d seg[1].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 223 -->
+    <ScalarVariable name="J.h.seg[2].c1" valueReference="222" description="step sensitivity d h(end) / d seg[2].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 224 -->
+    <ScalarVariable name="J.h.seg[3].c1" valueReference="223" description="step sensitivity d h(end) / d seg[3].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 225 -->
+    <ScalarVariable name="J.h.seg[4].c1" valueReference="224" description="step sensitivity d h(end) / d seg[4].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 226 -->
+    <ScalarVariable name="J.h.seg[5].c1" valueReference="225" description="step sensitivity d h(end) / d seg[5].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 227 -->
+    <ScalarVariable name="J.h.seg[6].c1" valueReference="226" description="step sensitivity d h(end) / d seg[6].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 228 -->
+    <ScalarVariable name="J.h.seg[7].c1" valueReference="227" description="step sensitivity d h(end) / d seg[7].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 229 -->
+    <ScalarVariable name="J.h.seg[8].c1" valueReference="228" description="step sensitivity d h(end) / d seg[8].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 230 -->
+    <ScalarVariable name="J.h.seg[9].c1" valueReference="229" description="step sensitivity d h(end) / d seg[9].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 231 -->
+    <ScalarVariable name="J.h.seg[10].c1" valueReference="230" description="step sensitivity d h(end) / d seg[10].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 232 -->
+    <ScalarVariable name="J.h.seg[11].c1" valueReference="231" description="step sensitivity d h(end) / d seg[11].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 233 -->
+    <ScalarVariable name="J.h.seg[12].c1" valueReference="232" description="step sensitivity d h(end) / d seg[12].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 234 -->
+    <ScalarVariable name="J.h.seg[13].c1" valueReference="233" description="step sensitivity d h(end) / d seg[13].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 235 -->
+    <ScalarVariable name="J.h.seg[14].c1" valueReference="234" description="step sensitivity d h(end) / d seg[14].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 236 -->
+    <ScalarVariable name="J.h.seg[15].c1" valueReference="235" description="step sensitivity d h(end) / d seg[15].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 237 -->
+    <ScalarVariable name="J.h.seg[16].c1" valueReference="236" description="step sensitivity d h(end) / d seg[16].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 238 -->
+    <ScalarVariable name="J.h.seg[17].c1" valueReference="237" description="step sensitivity d h(end) / d seg[17].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 239 -->
+    <ScalarVariable name="J.h.seg[18].c1" valueReference="238" description="step sensitivity d h(end) / d seg[18].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 240 -->
+    <ScalarVariable name="J.h.seg[19].c1" valueReference="239" description="step sensitivity d h(end) / d seg[19].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 241 -->
+    <ScalarVariable name="J.h.seg[20].c1" valueReference="240" description="step sensitivity d h(end) / d seg[20].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 242 -->
+    <ScalarVariable name="J.h.seg[1].c2" valueReference="241" description="step sensitivity d h(end) / d seg[1].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 243 -->
+    <ScalarVariable name="J.h.seg[2].c2" valueReference="242" description="step sensitivity d h(end) / d seg[2].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 244 -->
+    <ScalarVariable name="J.h.seg[3].c2" valueReference="243" description="step sensitivity d h(end) / d seg[3].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 245 -->
+    <ScalarVariable name="J.h.seg[4].c2" valueReference="244" description="step sensitivity d h(end) / d seg[4].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 246 -->
+    <ScalarVariable name="J.h.seg[5].c2" valueReference="245" description="step sensitivity d h(end) / d seg[5].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 247 -->
+    <ScalarVariable name="J.h.seg[6].c2" valueReference="246" description="step sensitivity d h(end) / d seg[6].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 248 -->
+    <ScalarVariable name="J.h.seg[7].c2" valueReference="247" description="step sensitivity d h(end) / d seg[7].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 249 -->
+    <ScalarVariable name="J.h.seg[8].c2" valueReference="248" description="step sensitivity d h(end) / d seg[8].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 250 -->
+    <ScalarVariable name="J.h.seg[9].c2" valueReference="249" description="step sensitivity d h(end) / d seg[9].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 251 -->
+    <ScalarVariable name="J.h.seg[10].c2" valueReference="250" description="step sensitivity d h(end) / d seg[10].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 252 -->
+    <ScalarVariable name="J.h.seg[11].c2" valueReference="251" description="step sensitivity d h(end) / d seg[11].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 253 -->
+    <ScalarVariable name="J.h.seg[12].c2" valueReference="252" description="step sensitivity d h(end) / d seg[12].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 254 -->
+    <ScalarVariable name="J.h.seg[13].c2" valueReference="253" description="step sensitivity d h(end) / d seg[13].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 255 -->
+    <ScalarVariable name="J.h.seg[14].c2" valueReference="254" description="step sensitivity d h(end) / d seg[14].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 256 -->
+    <ScalarVariable name="J.h.seg[15].c2" valueReference="255" description="step sensitivity d h(end) / d seg[15].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 257 -->
+    <ScalarVariable name="J.h.seg[16].c2" valueReference="256" description="step sensitivity d h(end) / d seg[16].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 258 -->
+    <ScalarVariable name="J.h.seg[17].c2" valueReference="257" description="step sensitivity d h(end) / d seg[17].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 259 -->
+    <ScalarVariable name="J.h.seg[18].c2" valueReference="258" description="step sensitivity d h(end) / d seg[18].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 260 -->
+    <ScalarVariable name="J.h.seg[19].c2" valueReference="259" description="step sensitivity d h(end) / d seg[19].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 261 -->
+    <ScalarVariable name="J.h.seg[20].c2" valueReference="260" description="step sensitivity d h(end) / d seg[20].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 262 -->
+    <ScalarVariable name="J.h.seg[1].end_value" valueReference="261" description="step sensitivity d h(end) / d seg[1].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 263 -->
+    <ScalarVariable name="J.h.seg[2].end_value" valueReference="262" description="step sensitivity d h(end) / d seg[2].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 264 -->
+    <ScalarVariable name="J.h.seg[3].end_value" valueReference="263" description="step sensitivity d h(end) / d seg[3].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 265 -->
+    <ScalarVariable name="J.h.seg[4].end_value" valueReference="264" description="step sensitivity d h(end) / d seg[4].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 266 -->
+    <ScalarVariable name="J.h.seg[5].end_value" valueReference="265" description="step sensitivity d h(end) / d seg[5].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 267 -->
+    <ScalarVariable name="J.h.seg[6].end_value" valueReference="266" description="step sensitivity d h(end) / d seg[6].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 268 -->
+    <ScalarVariable name="J.h.seg[7].end_value" valueReference="267" description="step sensitivity d h(end) / d seg[7].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 269 -->
+    <ScalarVariable name="J.h.seg[8].end_value" valueReference="268" description="step sensitivity d h(end) / d seg[8].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 270 -->
+    <ScalarVariable name="J.h.seg[9].end_value" valueReference="269" description="step sensitivity d h(end) / d seg[9].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 271 -->
+    <ScalarVariable name="J.h.seg[10].end_value" valueReference="270" description="step sensitivity d h(end) / d seg[10].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 272 -->
+    <ScalarVariable name="J.h.seg[11].end_value" valueReference="271" description="step sensitivity d h(end) / d seg[11].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 273 -->
+    <ScalarVariable name="J.h.seg[12].end_value" valueReference="272" description="step sensitivity d h(end) / d seg[12].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 274 -->
+    <ScalarVariable name="J.h.seg[13].end_value" valueReference="273" description="step sensitivity d h(end) / d seg[13].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 275 -->
+    <ScalarVariable name="J.h.seg[14].end_value" valueReference="274" description="step sensitivity d h(end) / d seg[14].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 276 -->
+    <ScalarVariable name="J.h.seg[15].end_value" valueReference="275" description="step sensitivity d h(end) / d seg[15].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 277 -->
+    <ScalarVariable name="J.h.seg[16].end_value" valueReference="276" description="step sensitivity d h(end) / d seg[16].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 278 -->
+    <ScalarVariable name="J.h.seg[17].end_value" valueReference="277" description="step sensitivity d h(end) / d seg[17].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 279 -->
+    <ScalarVariable name="J.h.seg[18].end_value" valueReference="278" description="step sensitivity d h(end) / d seg[18].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 280 -->
+    <ScalarVariable name="J.h.seg[19].end_value" valueReference="279" description="step sensitivity d h(end) / d seg[19].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 281 -->
+    <ScalarVariable name="J.h.seg[20].end_value" valueReference="280" description="step sensitivity d h(end) / d seg[20].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 282 -->
+    <ScalarVariable name="J.v.x" valueReference="281" description="step sensitivity d v(end) / d x (m/s per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 283 -->
+    <ScalarVariable name="J.v.h" valueReference="282" description="step sensitivity d v(end) / d h (m/s per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 284 -->
+    <ScalarVariable name="J.v.v" valueReference="283" description="step sensitivity d v(end) / d v (m/s per m/s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 285 -->
+    <ScalarVariable name="J.v.m_f" valueReference="284" description="step sensitivity d v(end) / d m_f (m/s per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 286 -->
+    <ScalarVariable name="J.v.seg_t0" valueReference="285" description="step sensitivity d v(end) / d seg_t0 (m/s per s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 287 -->
+    <ScalarVariable name="J.v.seg_x0" valueReference="286" description="step sensitivity d v(end) / d seg_x0 (m/s per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 288 -->
+    <ScalarVariable name="J.v.seg_h0" valueReference="287" description="step sensitivity d v(end) / d seg_h0 (m/s per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 289 -->
+    <ScalarVariable name="J.v.seg_m_f0" valueReference="288" description="step sensitivity d v(end) / d seg_m_f0 (m/s per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 290 -->
+    <ScalarVariable name="J.v.drag" valueReference="289" description="step sensitivity d v(end) / d drag (m/s per N)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 291 -->
+    <ScalarVariable name="J.v.m_oem" valueReference="290" description="step sensitivity d v(end) / d m_oem (m/s per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 292 -->
+    <ScalarVariable name="J.v.seg[1].c1" valueReference="291" description="step sensitivity d v(end) / d seg[1].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 293 -->
+    <ScalarVariable name="J.v.seg[2].c1" valueReference="292" description="step sensitivity d v(end) / d seg[2].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 294 -->
+    <ScalarVariable name="J.v.seg[3].c1" valueReference="293" description="step sensitivity d v(end) / d seg[3].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 295 -->
+    <ScalarVariable name="J.v.seg[4].c1" valueReference="294" description="step sensitivity d v(end) / d seg[4].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 296 -->
+    <ScalarVariable name="J.v.seg[5].c1" valueReference="295" description="step sensitivity d v(end) / d seg[5].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 297 -->
+    <ScalarVariable name="J.v.seg[6].c1" valueReference="296" description="step sensitivity d v(end) / d seg[6].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 298 -->
+    <ScalarVariable name="J.v.seg[7].c1" valueReference="297" description="step sensitivity d v(end) / d seg[7].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 299 -->
+    <ScalarVariable name="J.v.seg[8].c1" valueReference="298" description="step sensitivity d v(end) / d seg[8].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 300 -->
+    <ScalarVariable name="J.v.seg[9].c1" valueReference="299" description="step sensitivity d v(end) / d seg[9].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 301 -->
+    <ScalarVariable name="J.v.seg[10].c1" valueReference="300" description="step sensitivity d v(end) / d seg[10].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 302 -->
+    <ScalarVariable name="J.v.seg[11].c1" valueReference="301" description="step sensitivity d v(end) / d seg[11].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 303 -->
+    <ScalarVariable name="J.v.seg[12].c1" valueReference="302" description="step sensitivity d v(end) / d seg[12].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 304 -->
+    <ScalarVariable name="J.v.seg[13].c1" valueReference="303" description="step sensitivity d v(end) / d seg[13].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 305 -->
+    <ScalarVariable name="J.v.seg[14].c1" valueReference="304" description="step sensitivity d v(end) / d seg[14].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 306 -->
+    <ScalarVariable name="J.v.seg[15].c1" valueReference="305" description="step sensitivity d v(end) / d seg[15].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 307 -->
+    <ScalarVariable name="J.v.seg[16].c1" valueReference="306" description="step sensitivity d v(end) / d seg[16].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 308 -->
+    <ScalarVariable name="J.v.seg[17].c1" valueReference="307" description="step sensitivity d v(end) / d seg[17].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 309 -->
+    <ScalarVariable name="J.v.seg[18].c1" valueReference="308" description="step sensitivity d v(end) / d seg[18].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 310 -->
+    <ScalarVariable name="J.v.seg[19].c1" valueReference="309" description="step sensitivity d v(end) / d seg[19].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 311 -->
+    <ScalarVariable name="J.v.seg[20].c1" valueReference="310" description="step sensitivity d v(end) / d seg[20].c1 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 312 -->
+    <ScalarVariable name="J.v.seg[1].c2" valueReference="311" description="step sensitivity d v(end) / d seg[1].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 313 -->
+    <ScalarVariable name="J.v.seg[2].c2" valueReference="312" description="step sensitivity d v(end) / d seg[2].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 314 -->
+    <ScalarVariable name="J.v.seg[3].c2" valueReference="313" description="step sensitivity d v(end) / d seg[3].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 315 -->
+    <ScalarVariable name="J.v.seg[4].c2" valueReference="314" description="step sensitivity d v(end) / d seg[4].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 316 -->
+    <ScalarVariable name="J.v.seg[5].c2" valueReference="315" description="step sensitivity d v(end) / d seg[5].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 317 -->
+    <ScalarVariable name="J.v.seg[6].c2" valueReference="316" description="step sensitivity d v(end) / d seg[6].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 318 -->
+    <ScalarVariable name="J.v.seg[7].c2" valueReference="317" description="step sensitivity d v(end) / d seg[7].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 319 -->
+    <ScalarVariable name="J.v.seg[8].c2" valueReference="318" description="step sensitivity d v(end) / d seg[8].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 320 -->
+    <ScalarVariable name="J.v.seg[9].c2" valueReference="319" description="step sensitivity d v(end) / d seg[9].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 321 -->
+    <ScalarVariable name="J.v.seg[10].c2" valueReference="320" description="step sensitivity d v(end) / d seg[10].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 322 -->
+    <ScalarVariable name="J.v.seg[11].c2" valueReference="321" description="step sensitivity d v(end) / d seg[11].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 323 -->
+    <ScalarVariable name="J.v.seg[12].c2" valueReference="322" description="step sensitivity d v(end) / d seg[12].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 324 -->
+    <ScalarVariable name="J.v.seg[13].c2" valueReference="323" description="step sensitivity d v(end) / d seg[13].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 325 -->
+    <ScalarVariable name="J.v.seg[14].c2" valueReference="324" description="step sensitivity d v(end) / d seg[14].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 326 -->
+    <ScalarVariable name="J.v.seg[15].c2" valueReference="325" description="step sensitivity d v(end) / d seg[15].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 327 -->
+    <ScalarVariable name="J.v.seg[16].c2" valueReference="326" description="step sensitivity d v(end) / d seg[16].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 328 -->
+    <ScalarVariable name="J.v.seg[17].c2" valueReference="327" description="step sensitivity d v(end) / d seg[17].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 329 -->
+    <ScalarVariable name="J.v.seg[18].c2" valueReference="328" description="step sensitivity d v(end) / d seg[18].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 330 -->
+    <ScalarVariable name="J.v.seg[19].c2" valueReference="329" description="step sensitivity d v(end) / d seg[19].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 331 -->
+    <ScalarVariable name="J.v.seg[20].c2" valueReference="330" description="step sensitivity d v(end) / d seg[20].c2 (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 332 -->
+    <ScalarVariable name="J.v.seg[1].end_value" valueReference="331" description="step sensitivity d v(end) / d seg[1].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 333 -->
+    <ScalarVariable name="J.v.seg[2].end_value" valueReference="332" description="step sensitivity d v(end) / d seg[2].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 334 -->
+    <ScalarVariable name="J.v.seg[3].end_value" valueReference="333" description="step sensitivity d v(end) / d seg[3].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 335 -->
+    <ScalarVariable name="J.v.seg[4].end_value" valueReference="334" description="step sensitivity d v(end) / d seg[4].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 336 -->
+    <ScalarVariable name="J.v.seg[5].end_value" valueReference="335" description="step sensitivity d v(end) / d seg[5].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 337 -->
+    <ScalarVariable name="J.v.seg[6].end_value" valueReference="336" description="step sensitivity d v(end) / d seg[6].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 338 -->
+    <ScalarVariable name="J.v.seg[7].end_value" valueReference="337" description="step sensitivity d v(end) / d seg[7].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 339 -->
+    <ScalarVariable name="J.v.seg[8].end_value" valueReference="338" description="step sensitivity d v(end) / d seg[8].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 340 -->
+    <ScalarVariable name="J.v.seg[9].end_value" valueReference="339" description="step sensitivity d v(end) / d seg[9].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 341 -->
+    <ScalarVariable name="J.v.seg[10].end_value" valueReference="340" description="step sensitivity d v(end) / d seg[10].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 342 -->
+    <ScalarVariable name="J.v.seg[11].end_value" valueReference="341" description="step sensitivity d v(end) / d seg[11].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 343 -->
+    <ScalarVariable name="J.v.seg[12].end_value" valueReference="342" description="step sensitivity d v(end) / d seg[12].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 344 -->
+    <ScalarVariable name="J.v.seg[13].end_value" valueReference="343" description="step sensitivity d v(end) / d seg[13].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 345 -->
+    <ScalarVariable name="J.v.seg[14].end_value" valueReference="344" description="step sensitivity d v(end) / d seg[14].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 346 -->
+    <ScalarVariable name="J.v.seg[15].end_value" valueReference="345" description="step sensitivity d v(end) / d seg[15].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 347 -->
+    <ScalarVariable name="J.v.seg[16].end_value" valueReference="346" description="step sensitivity d v(end) / d seg[16].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 348 -->
+    <ScalarVariable name="J.v.seg[17].end_value" valueReference="347" description="step sensitivity d v(end) / d seg[17].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 349 -->
+    <ScalarVariable name="J.v.seg[18].end_value" valueReference="348" description="step sensitivity d v(end) / d seg[18].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 350 -->
+    <ScalarVariable name="J.v.seg[19].end_value" valueReference="349" description="step sensitivity d v(end) / d seg[19].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 351 -->
+    <ScalarVariable name="J.v.seg[20].end_value" valueReference="350" description="step sensitivity d v(end) / d seg[20].end_value (m/s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 352 -->
+    <ScalarVariable name="J.m_f.x" valueReference="351" description="step sensitivity d m_f(end) / d x (kg per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 353 -->
+    <ScalarVariable name="J.m_f.h" valueReference="352" description="step sensitivity d m_f(end) / d h (kg per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 354 -->
+    <ScalarVariable name="J.m_f.v" valueReference="353" description="step sensitivity d m_f(end) / d v (kg per m/s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 355 -->
+    <ScalarVariable name="J.m_f.m_f" valueReference="354" description="step sensitivity d m_f(end) / d m_f (kg per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 356 -->
+    <ScalarVariable name="J.m_f.seg_t0" valueReference="355" description="step sensitivity d m_f(end) / d seg_t0 (kg per s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 357 -->
+    <ScalarVariable name="J.m_f.seg_x0" valueReference="356" description="step sensitivity d m_f(end) / d seg_x0 (kg per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 358 -->
+    <ScalarVariable name="J.m_f.seg_h0" valueReference="357" description="step sensitivity d m_f(end) / d seg_h0 (kg per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 359 -->
+    <ScalarVariable name="J.m_f.seg_m_f0" valueReference="358" description="step sensitivity d m_f(end) / d seg_m_f0 (kg per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 360 -->
+    <ScalarVariable name="J.m_f.drag" valueReference="359" description="step sensitivity d m_f(end) / d drag (kg per N)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 361 -->
+    <ScalarVariable name="J.m_f.m_oem" valueReference="360" description="step sensitivity d m_f(end) / d m_oem (kg per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 362 -->
+    <ScalarVariable name="J.m_f.seg[1].c1" valueReference="361" description="step sensitivity d m_f(end) / d seg[1].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 363 -->
+    <ScalarVariable name="J.m_f.seg[2].c1" valueReference="362" description="step sensitivity d m_f(end) / d seg[2].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 364 -->
+    <ScalarVariable name="J.m_f.seg[3].c1" valueReference="363" description="step sensitivity d m_f(end) / d seg[3].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 365 -->
+    <ScalarVariable name="J.m_f.seg[4].c1" valueReference="364" description="step sensitivity d m_f(end) / d seg[4].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 366 -->
+    <ScalarVariable name="J.m_f.seg[5].c1" valueReference="365" description="step sensitivity d m_f(end) / d seg[5].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 367 -->
+    <ScalarVariable name="J.m_f.seg[6].c1" valueReference="366" description="step sensitivity d m_f(end) / d seg[6].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 368 -->
+    <ScalarVariable name="J.m_f.seg[7].c1" valueReference="367" description="step sensitivity d m_f(end) / d seg[7].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 369 -->
+    <ScalarVariable name="J.m_f.seg[8].c1" valueReference="368" description="step sensitivity d m_f(end) / d seg[8].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 370 -->
+    <ScalarVariable name="J.m_f.seg[9].c1" valueReference="369" description="step sensitivity d m_f(end) / d seg[9].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 371 -->
+    <ScalarVariable name="J.m_f.seg[10].c1" valueReference="370" description="step sensitivity d m_f(end) / d seg[10].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 372 -->
+    <ScalarVariable name="J.m_f.seg[11].c1" valueReference="371" description="step sensitivity d m_f(end) / d seg[11].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 373 -->
+    <ScalarVariable name="J.m_f.seg[12].c1" valueReference="372" description="step sensitivity d m_f(end) / d seg[12].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 374 -->
+    <ScalarVariable name="J.m_f.seg[13].c1" valueReference="373" description="step sensitivity d m_f(end) / d seg[13].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 375 -->
+    <ScalarVariable name="J.m_f.seg[14].c1" valueReference="374" description="step sensitivity d m_f(end) / d seg[14].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 376 -->
+    <ScalarVariable name="J.m_f.seg[15].c1" valueReference="375" description="step sensitivity d m_f(end) / d seg[15].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 377 -->
+    <ScalarVariable name="J.m_f.seg[16].c1" valueReference="376" description="step sensitivity d m_f(end) / d seg[16].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 378 -->
+    <ScalarVariable name="J.m_f.seg[17].c1" valueReference="377" description="step sensitivity d m_f(end) / d seg[17].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 379 -->
+    <ScalarVariable name="J.m_f.seg[18].c1" valueReference="378" description="step sensitivity d m_f(end) / d seg[18].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 380 -->
+    <ScalarVariable name="J.m_f.seg[19].c1" valueReference="379" description="step sensitivity d m_f(end) / d seg[19].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 381 -->
+    <ScalarVariable name="J.m_f.seg[20].c1" valueReference="380" description="step sensitivity d m_f(end) / d seg[20].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 382 -->
+    <ScalarVariable name="J.m_f.seg[1].c2" valueReference="381" description="step sensitivity d m_f(end) / d seg[1].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 383 -->
+    <ScalarVariable name="J.m_f.seg[2].c2" valueReference="382" description="step sensitivity d m_f(end) / d seg[2].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 384 -->
+    <ScalarVariable name="J.m_f.seg[3].c2" valueReference="383" description="step sensitivity d m_f(end) / d seg[3].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 385 -->
+    <ScalarVariable name="J.m_f.seg[4].c2" valueReference="384" description="step sensitivity d m_f(end) / d seg[4].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 386 -->
+    <ScalarVariable name="J.m_f.seg[5].c2" valueReference="385" description="step sensitivity d m_f(end) / d seg[5].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 387 -->
+    <ScalarVariable name="J.m_f.seg[6].c2" valueReference="386" description="step sensitivity d m_f(end) / d seg[6].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 388 -->
+    <ScalarVariable name="J.m_f.seg[7].c2" valueReference="387" description="step sensitivity d m_f(end) / d seg[7].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 389 -->
+    <ScalarVariable name="J.m_f.seg[8].c2" valueReference="388" description="step sensitivity d m_f(end) / d seg[8].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 390 -->
+    <ScalarVariable name="J.m_f.seg[9].c2" valueReference="389" description="step sensitivity d m_f(end) / d seg[9].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 391 -->
+    <ScalarVariable name="J.m_f.seg[10].c2" valueReference="390" description="step sensitivity d m_f(end) / d seg[10].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 392 -->
+    <ScalarVariable name="J.m_f.seg[11].c2" valueReference="391" description="step sensitivity d m_f(end) / d seg[11].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 393 -->
+    <ScalarVariable name="J.m_f.seg[12].c2" valueReference="392" description="step sensitivity d m_f(end) / d seg[12].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 394 -->
+    <ScalarVariable name="J.m_f.seg[13].c2" valueReference="393" description="step sensitivity d m_f(end) / d seg[13].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 395 -->
+    <ScalarVariable name="J.m_f.seg[14].c2" valueReference="394" description="step sensitivity d m_f(end) / d seg[14].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 396 -->
+    <ScalarVariable name="J.m_f.seg[15].c2" valueReference="395" description="step sensitivity d m_f(end) / d seg[15].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 397 -->
+    <ScalarVariable name="J.m_f.seg[16].c2" valueReference="396" description="step sensitivity d m_f(end) / d seg[16].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 398 -->
+    <ScalarVariable name="J.m_f.seg[17].c2" valueReference="397" description="step sensitivity d m_f(end) / d seg[17].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 399 -->
+    <ScalarVariable name="J.m_f.seg[18].c2" valueReference="398" description="step sensitivity d m_f(end) / d seg[18].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 400 -->
+    <ScalarVariable name="J.m_f.seg[19].c2" valueReference="399" description="step sensitivity d m_f(end) / d seg[19].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 401 -->
+    <ScalarVariable name="J.m_f.seg[20].c2" valueReference="400" description="step sensitivity d m_f(end) / d seg[20].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 402 -->
+    <ScalarVariable name="J.m_f.seg[1].end_value" valueReference="401" description="step sensitivity d m_f(end) / d seg[1].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 403 -->
+    <ScalarVariable name="J.m_f.seg[2].end_value" valueReference="402" description="step sensitivity d m_f(end) / d seg[2].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 404 -->
+    <ScalarVariable name="J.m_f.seg[3].end_value" valueReference="403" description="step sensitivity d m_f(end) / d seg[3].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 405 -->
+    <ScalarVariable name="J.m_f.seg[4].end_value" valueReference="404" description="step sensitivity d m_f(end) / d seg[4].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 406 -->
+    <ScalarVariable name="J.m_f.seg[5].end_value" valueReference="405" description="step sensitivity d m_f(end) / d seg[5].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 407 -->
+    <ScalarVariable name="J.m_f.seg[6].end_value" valueReference="406" description="step sensitivity d m_f(end) / d seg[6].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 408 -->
+    <ScalarVariable name="J.m_f.seg[7].end_value" valueReference="407" description="step sensitivity d m_f(end) / d seg[7].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 409 -->
+    <ScalarVariable name="J.m_f.seg[8].end_value" valueReference="408" description="step sensitivity d m_f(end) / d seg[8].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 410 -->
+    <ScalarVariable name="J.m_f.seg[9].end_value" valueReference="409" description="step sensitivity d m_f(end) / d seg[9].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 411 -->
+    <ScalarVariable name="J.m_f.seg[10].end_value" valueReference="410" description="step sensitivity d m_f(end) / d seg[10].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 412 -->
+    <ScalarVariable name="J.m_f.seg[11].end_value" valueReference="411" description="step sensitivity d m_f(end) / d seg[11].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 413 -->
+    <ScalarVariable name="J.m_f.seg[12].end_value" valueReference="412" description="step sensitivity d m_f(end) / d seg[12].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 414 -->
+    <ScalarVariable name="J.m_f.seg[13].end_value" valueReference="413" description="step sensitivity d m_f(end) / d seg[13].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 415 -->
+    <ScalarVariable name="J.m_f.seg[14].end_value" valueReference="414" description="step sensitivity d m_f(end) / d seg[14].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 416 -->
+    <ScalarVariable name="J.m_f.seg[15].end_value" valueReference="415" description="step sensitivity d m_f(end) / d seg[15].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 417 -->
+    <ScalarVariable name="J.m_f.seg[16].end_value" valueReference="416" description="step sensitivity d m_f(end) / d seg[16].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 418 -->
+    <ScalarVariable name="J.m_f.seg[17].end_value" valueReference="417" description="step sensitivity d m_f(end) / d seg[17].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 419 -->
+    <ScalarVariable name="J.m_f.seg[18].end_value" valueReference="418" description="step sensitivity d m_f(end) / d seg[18].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 420 -->
+    <ScalarVariable name="J.m_f.seg[19].end_value" valueReference="419" description="step sensitivity d m_f(end) / d seg[19].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 421 -->
+    <ScalarVariable name="J.m_f.seg[20].end_value" valueReference="420" description="step sensitivity d m_f(end) / d seg[20].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 422 -->
+    <ScalarVariable name="J.seg_t0.x" valueReference="421" description="step sensitivity d seg_t0(end) / d x (s per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 423 -->
+    <ScalarVariable name="J.seg_t0.h" valueReference="422" description="step sensitivity d seg_t0(end) / d h (s per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 424 -->
+    <ScalarVariable name="J.seg_t0.v" valueReference="423" description="step sensitivity d seg_t0(end) / d v (s per m/s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 425 -->
+    <ScalarVariable name="J.seg_t0.m_f" valueReference="424" description="step sensitivity d seg_t0(end) / d m_f (s per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 426 -->
+    <ScalarVariable name="J.seg_t0.seg_t0" valueReference="425" description="step sensitivity d seg_t0(end) / d seg_t0 (s per s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 427 -->
+    <ScalarVariable name="J.seg_t0.seg_x0" valueReference="426" description="step sensitivity d seg_t0(end) / d seg_x0 (s per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 428 -->
+    <ScalarVariable name="J.seg_t0.seg_h0" valueReference="427" description="step sensitivity d seg_t0(end) / d seg_h0 (s per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 429 -->
+    <ScalarVariable name="J.seg_t0.seg_m_f0" valueReference="428" description="step sensitivity d seg_t0(end) / d seg_m_f0 (s per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 430 -->
+    <ScalarVariable name="J.seg_t0.drag" valueReference="429" description="step sensitivity d seg_t0(end) / d drag (s per N)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 431 -->
+    <ScalarVariable name="J.seg_t0.m_oem" valueReference="430" description="step sensitivity d seg_t0(end) / d m_oem (s per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 432 -->
+    <ScalarVariable name="J.seg_t0.seg[1].c1" valueReference="431" description="step sensitivity d seg_t0(end) / d seg[1].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 433 -->
+    <ScalarVariable name="J.seg_t0.seg[2].c1" valueReference="432" description="step sensitivity d seg_t0(end) / d seg[2].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 434 -->
+    <ScalarVariable name="J.seg_t0.seg[3].c1" valueReference="433" description="step sensitivity d seg_t0(end) / d seg[3].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 435 -->
+    <ScalarVariable name="J.seg_t0.seg[4].c1" valueReference="434" description="step sensitivity d seg_t0(end) / d seg[4].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 436 -->
+    <ScalarVariable name="J.seg_t0.seg[5].c1" valueReference="435" description="step sensitivity d seg_t0(end) / d seg[5].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 437 -->
+    <ScalarVariable name="J.seg_t0.seg[6].c1" valueReference="436" description="step sensitivity d seg_t0(end) / d seg[6].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 438 -->
+    <ScalarVariable name="J.seg_t0.seg[7].c1" valueReference="437" description="step sensitivity d seg_t0(end) / d seg[7].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 439 -->
+    <ScalarVariable name="J.seg_t0.seg[8].c1" valueReference="438" description="step sensitivity d seg_t0(end) / d seg[8].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 440 -->
+    <ScalarVariable name="J.seg_t0.seg[9].c1" valueReference="439" description="step sensitivity d seg_t0(end) / d seg[9].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 441 -->
+    <ScalarVariable name="J.seg_t0.seg[10].c1" valueReference="440" description="step sensitivity d seg_t0(end) / d seg[10].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 442 -->
+    <ScalarVariable name="J.seg_t0.seg[11].c1" valueReference="441" description="step sensitivity d seg_t0(end) / d seg[11].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 443 -->
+    <ScalarVariable name="J.seg_t0.seg[12].c1" valueReference="442" description="step sensitivity d seg_t0(end) / d seg[12].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 444 -->
+    <ScalarVariable name="J.seg_t0.seg[13].c1" valueReference="443" description="step sensitivity d seg_t0(end) / d seg[13].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 445 -->
+    <ScalarVariable name="J.seg_t0.seg[14].c1" valueReference="444" description="step sensitivity d seg_t0(end) / d seg[14].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 446 -->
+    <ScalarVariable name="J.seg_t0.seg[15].c1" valueReference="445" description="step sensitivity d seg_t0(end) / d seg[15].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 447 -->
+    <ScalarVariable name="J.seg_t0.seg[16].c1" valueReference="446" description="step sensitivity d seg_t0(end) / d seg[16].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 448 -->
+    <ScalarVariable name="J.seg_t0.seg[17].c1" valueReference="447" description="step sensitivity d seg_t0(end) / d seg[17].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 449 -->
+    <ScalarVariable name="J.seg_t0.seg[18].c1" valueReference="448" description="step sensitivity d seg_t0(end) / d seg[18].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 450 -->
+    <ScalarVariable name="J.seg_t0.seg[19].c1" valueReference="449" description="step sensitivity d seg_t0(end) / d seg[19].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 451 -->
+    <ScalarVariable name="J.seg_t0.seg[20].c1" valueReference="450" description="step sensitivity d seg_t0(end) / d seg[20].c1 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 452 -->
+    <ScalarVariable name="J.seg_t0.seg[1].c2" valueReference="451" description="step sensitivity d seg_t0(end) / d seg[1].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 453 -->
+    <ScalarVariable name="J.seg_t0.seg[2].c2" valueReference="452" description="step sensitivity d seg_t0(end) / d seg[2].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 454 -->
+    <ScalarVariable name="J.seg_t0.seg[3].c2" valueReference="453" description="step sensitivity d seg_t0(end) / d seg[3].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 455 -->
+    <ScalarVariable name="J.seg_t0.seg[4].c2" valueReference="454" description="step sensitivity d seg_t0(end) / d seg[4].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 456 -->
+    <ScalarVariable name="J.seg_t0.seg[5].c2" valueReference="455" description="step sensitivity d seg_t0(end) / d seg[5].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 457 -->
+    <ScalarVariable name="J.seg_t0.seg[6].c2" valueReference="456" description="step sensitivity d seg_t0(end) / d seg[6].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 458 -->
+    <ScalarVariable name="J.seg_t0.seg[7].c2" valueReference="457" description="step sensitivity d seg_t0(end) / d seg[7].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 459 -->
+    <ScalarVariable name="J.seg_t0.seg[8].c2" valueReference="458" description="step sensitivity d seg_t0(end) / d seg[8].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 460 -->
+    <ScalarVariable name="J.seg_t0.seg[9].c2" valueReference="459" description="step sensitivity d seg_t0(end) / d seg[9].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 461 -->
+    <ScalarVariable name="J.seg_t0.seg[10].c2" valueReference="460" description="step sensitivity d seg_t0(end) / d seg[10].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 462 -->
+    <ScalarVariable name="J.seg_t0.seg[11].c2" valueReference="461" description="step sensitivity d seg_t0(end) / d seg[11].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 463 -->
+    <ScalarVariable name="J.seg_t0.seg[12].c2" valueReference="462" description="step sensitivity d seg_t0(end) / d seg[12].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 464 -->
+    <ScalarVariable name="J.seg_t0.seg[13].c2" valueReference="463" description="step sensitivity d seg_t0(end) / d seg[13].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 465 -->
+    <ScalarVariable name="J.seg_t0.seg[14].c2" valueReference="464" description="step sensitivity d seg_t0(end) / d seg[14].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 466 -->
+    <ScalarVariable name="J.seg_t0.seg[15].c2" valueReference="465" description="step sensitivity d seg_t0(end) / d seg[15].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 467 -->
+    <ScalarVariable name="J.seg_t0.seg[16].c2" valueReference="466" description="step sensitivity d seg_t0(end) / d seg[16].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 468 -->
+    <ScalarVariable name="J.seg_t0.seg[17].c2" valueReference="467" description="step sensitivity d seg_t0(end) / d seg[17].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 469 -->
+    <ScalarVariable name="J.seg_t0.seg[18].c2" valueReference="468" description="step sensitivity d seg_t0(end) / d seg[18].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 470 -->
+    <ScalarVariable name="J.seg_t0.seg[19].c2" valueReference="469" description="step sensitivity d seg_t0(end) / d seg[19].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 471 -->
+    <ScalarVariable name="J.seg_t0.seg[20].c2" valueReference="470" description="step sensitivity d seg_t0(end) / d seg[20].c2 (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 472 -->
+    <ScalarVariable name="J.seg_t0.seg[1].end_value" valueReference="471" description="step sensitivity d seg_t0(end) / d seg[1].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 473 -->
+    <ScalarVariable name="J.seg_t0.seg[2].end_value" valueReference="472" description="step sensitivity d seg_t0(end) / d seg[2].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 474 -->
+    <ScalarVariable name="J.seg_t0.seg[3].end_value" valueReference="473" description="step sensitivity d seg_t0(end) / d seg[3].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 475 -->
+    <ScalarVariable name="J.seg_t0.seg[4].end_value" valueReference="474" description="step sensitivity d seg_t0(end) / d seg[4].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 476 -->
+    <ScalarVariable name="J.seg_t0.seg[5].end_value" valueReference="475" description="step sensitivity d seg_t0(end) / d seg[5].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 477 -->
+    <ScalarVariable name="J.seg_t0.seg[6].end_value" valueReference="476" description="step sensitivity d seg_t0(end) / d seg[6].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 478 -->
+    <ScalarVariable name="J.seg_t0.seg[7].end_value" valueReference="477" description="step sensitivity d seg_t0(end) / d seg[7].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 479 -->
+    <ScalarVariable name="J.seg_t0.seg[8].end_value" valueReference="478" description="step sensitivity d seg_t0(end) / d seg[8].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 480 -->
+    <ScalarVariable name="J.seg_t0.seg[9].end_value" valueReference="479" description="step sensitivity d seg_t0(end) / d seg[9].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 481 -->
+    <ScalarVariable name="J.seg_t0.seg[10].end_value" valueReference="480" description="step sensitivity d seg_t0(end) / d seg[10].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 482 -->
+    <ScalarVariable name="J.seg_t0.seg[11].end_value" valueReference="481" description="step sensitivity d seg_t0(end) / d seg[11].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 483 -->
+    <ScalarVariable name="J.seg_t0.seg[12].end_value" valueReference="482" description="step sensitivity d seg_t0(end) / d seg[12].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 484 -->
+    <ScalarVariable name="J.seg_t0.seg[13].end_value" valueReference="483" description="step sensitivity d seg_t0(end) / d seg[13].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 485 -->
+    <ScalarVariable name="J.seg_t0.seg[14].end_value" valueReference="484" description="step sensitivity d seg_t0(end) / d seg[14].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 486 -->
+    <ScalarVariable name="J.seg_t0.seg[15].end_value" valueReference="485" description="step sensitivity d seg_t0(end) / d seg[15].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 487 -->
+    <ScalarVariable name="J.seg_t0.seg[16].end_value" valueReference="486" description="step sensitivity d seg_t0(end) / d seg[16].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 488 -->
+    <ScalarVariable name="J.seg_t0.seg[17].end_value" valueReference="487" description="step sensitivity d seg_t0(end) / d seg[17].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 489 -->
+    <ScalarVariable name="J.seg_t0.seg[18].end_value" valueReference="488" description="step sensitivity d seg_t0(end) / d seg[18].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 490 -->
+    <ScalarVariable name="J.seg_t0.seg[19].end_value" valueReference="489" description="step sensitivity d seg_t0(end) / d seg[19].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 491 -->
+    <ScalarVariable name="J.seg_t0.seg[20].end_value" valueReference="490" description="step sensitivity d seg_t0(end) / d seg[20].end_value (s per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 492 -->
+    <ScalarVariable name="J.seg_x0.x" valueReference="491" description="step sensitivity d seg_x0(end) / d x (m per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 493 -->
+    <ScalarVariable name="J.seg_x0.h" valueReference="492" description="step sensitivity d seg_x0(end) / d h (m per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 494 -->
+    <ScalarVariable name="J.seg_x0.v" valueReference="493" description="step sensitivity d seg_x0(end) / d v (m per m/s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 495 -->
+    <ScalarVariable name="J.seg_x0.m_f" valueReference="494" description="step sensitivity d seg_x0(end) / d m_f (m per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 496 -->
+    <ScalarVariable name="J.seg_x0.seg_t0" valueReference="495" description="step sensitivity d seg_x0(end) / d seg_t0 (m per s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 497 -->
+    <ScalarVariable name="J.seg_x0.seg_x0" valueReference="496" description="step sensitivity d seg_x0(end) / d seg_x0 (m per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 498 -->
+    <ScalarVariable name="J.seg_x0.seg_h0" valueReference="497" description="step sensitivity d seg_x0(end) / d seg_h0 (m per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 499 -->
+    <ScalarVariable name="J.seg_x0.seg_m_f0" valueReference="498" description="step sensitivity d seg_x0(end) / d seg_m_f0 (m per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 500 -->
+    <ScalarVariable name="J.seg_x0.drag" valueReference="499" description="step sensitivity d seg_x0(end) / d drag (m per N)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 501 -->
+    <ScalarVariable name="J.seg_x0.m_oem" valueReference="500" description="step sensitivity d seg_x0(end) / d m_oem (m per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 502 -->
+    <ScalarVariable name="J.seg_x0.seg[1].c1" valueReference="501" description="step sensitivity d seg_x0(end) / d seg[1].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 503 -->
+    <ScalarVariable name="J.seg_x0.seg[2].c1" valueReference="502" description="step sensitivity d seg_x0(end) / d seg[2].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 504 -->
+    <ScalarVariable name="J.seg_x0.seg[3].c1" valueReference="503" description="step sensitivity d seg_x0(end) / d seg[3].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 505 -->
+    <ScalarVariable name="J.seg_x0.seg[4].c1" valueReference="504" description="step sensitivity d seg_x0(end) / d seg[4].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 506 -->
+    <ScalarVariable name="J.seg_x0.seg[5].c1" valueReference="505" description="step sensitivity d seg_x0(end) / d seg[5].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 507 -->
+    <ScalarVariable name="J.seg_x0.seg[6].c1" valueReference="506" description="step sensitivity d seg_x0(end) / d seg[6].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 508 -->
+    <ScalarVariable name="J.seg_x0.seg[7].c1" valueReference="507" description="step sensitivity d seg_x0(end) / d seg[7].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 509 -->
+    <ScalarVariable name="J.seg_x0.seg[8].c1" valueReference="508" description="step sensitivity d seg_x0(end) / d seg[8].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 510 -->
+    <ScalarVariable name="J.seg_x0.seg[9].c1" valueReference="509" description="step sensitivity d seg_x0(end) / d seg[9].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 511 -->
+    <ScalarVariable name="J.seg_x0.seg[10].c1" valueReference="510" description="step sensitivity d seg_x0(end) / d seg[10].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 512 -->
+    <ScalarVariable name="J.seg_x0.seg[11].c1" valueReference="511" description="step sensitivity d seg_x0(end) / d seg[11].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 513 -->
+    <ScalarVariable name="J.seg_x0.seg[12].c1" valueReference="512" description="step sensitivity d seg_x0(end) / d seg[12].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 514 -->
+    <ScalarVariable name="J.seg_x0.seg[13].c1" valueReference="513" description="step sensitivity d seg_x0(end) / d seg[13].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 515 -->
+    <ScalarVariable name="J.seg_x0.seg[14].c1" valueReference="514" description="step sensitivity d seg_x0(end) / d seg[14].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 516 -->
+    <ScalarVariable name="J.seg_x0.seg[15].c1" valueReference="515" description="step sensitivity d seg_x0(end) / d seg[15].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 517 -->
+    <ScalarVariable name="J.seg_x0.seg[16].c1" valueReference="516" description="step sensitivity d seg_x0(end) / d seg[16].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 518 -->
+    <ScalarVariable name="J.seg_x0.seg[17].c1" valueReference="517" description="step sensitivity d seg_x0(end) / d seg[17].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 519 -->
+    <ScalarVariable name="J.seg_x0.seg[18].c1" valueReference="518" description="step sensitivity d seg_x0(end) / d seg[18].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 520 -->
+    <ScalarVariable name="J.seg_x0.seg[19].c1" valueReference="519" description="step sensitivity d seg_x0(end) / d seg[19].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 521 -->
+    <ScalarVariable name="J.seg_x0.seg[20].c1" valueReference="520" description="step sensitivity d seg_x0(end) / d seg[20].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 522 -->
+    <ScalarVariable name="J.seg_x0.seg[1].c2" valueReference="521" description="step sensitivity d seg_x0(end) / d seg[1].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 523 -->
+    <ScalarVariable name="J.seg_x0.seg[2].c2" valueReference="522" description="step sensitivity d seg_x0(end) / d seg[2].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 524 -->
+    <ScalarVariable name="J.seg_x0.seg[3].c2" valueReference="523" description="step sensitivity d seg_x0(end) / d seg[3].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 525 -->
+    <ScalarVariable name="J.seg_x0.seg[4].c2" valueReference="524" description="step sensitivity d seg_x0(end) / d seg[4].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 526 -->
+    <ScalarVariable name="J.seg_x0.seg[5].c2" valueReference="525" description="step sensitivity d seg_x0(end) / d seg[5].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 527 -->
+    <ScalarVariable name="J.seg_x0.seg[6].c2" valueReference="526" description="step sensitivity d seg_x0(end) / d seg[6].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 528 -->
+    <ScalarVariable name="J.seg_x0.seg[7].c2" valueReference="527" description="step sensitivity d seg_x0(end) / d seg[7].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 529 -->
+    <ScalarVariable name="J.seg_x0.seg[8].c2" valueReference="528" description="step sensitivity d seg_x0(end) / d seg[8].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 530 -->
+    <ScalarVariable name="J.seg_x0.seg[9].c2" valueReference="529" description="step sensitivity d seg_x0(end) / d seg[9].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 531 -->
+    <ScalarVariable name="J.seg_x0.seg[10].c2" valueReference="530" description="step sensitivity d seg_x0(end) / d seg[10].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 532 -->
+    <ScalarVariable name="J.seg_x0.seg[11].c2" valueReference="531" description="step sensitivity d seg_x0(end) / d seg[11].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 533 -->
+    <ScalarVariable name="J.seg_x0.seg[12].c2" valueReference="532" description="step sensitivity d seg_x0(end) / d seg[12].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 534 -->
+    <ScalarVariable name="J.seg_x0.seg[13].c2" valueReference="533" description="step sensitivity d seg_x0(end) / d seg[13].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 535 -->
+    <ScalarVariable name="J.seg_x0.seg[14].c2" valueReference="534" description="step sensitivity d seg_x0(end) / d seg[14].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 536 -->
+    <ScalarVariable name="J.seg_x0.seg[15].c2" valueReference="535" description="step sensitivity d seg_x0(end) / d seg[15].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 537 -->
+    <ScalarVariable name="J.seg_x0.seg[16].c2" valueReference="536" description="step sensitivity d seg_x0(end) / d seg[16].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 538 -->
+    <ScalarVariable name="J.seg_x0.seg[17].c2" valueReference="537" description="step sensitivity d seg_x0(end) / d seg[17].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 539 -->
+    <ScalarVariable name="J.seg_x0.seg[18].c2" valueReference="538" description="step sensitivity d seg_x0(end) / d seg[18].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 540 -->
+    <ScalarVariable name="J.seg_x0.seg[19].c2" valueReference="539" description="step sensitivity d seg_x0(end) / d seg[19].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 541 -->
+    <ScalarVariable name="J.seg_x0.seg[20].c2" valueReference="540" description="step sensitivity d seg_x0(end) / d seg[20].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 542 -->
+    <ScalarVariable name="J.seg_x0.seg[1].end_value" valueReference="541" description="step sensitivity d seg_x0(end) / d seg[1].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 543 -->
+    <ScalarVariable name="J.seg_x0.seg[2].end_value" valueReference="542" description="step sensitivity d seg_x0(end) / d seg[2].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 544 -->
+    <ScalarVariable name="J.seg_x0.seg[3].end_value" valueReference="543" description="step sensitivity d seg_x0(end) / d seg[3].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 545 -->
+    <ScalarVariable name="J.seg_x0.seg[4].end_value" valueReference="544" description="step sensitivity d seg_x0(end) / d seg[4].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 546 -->
+    <ScalarVariable name="J.seg_x0.seg[5].end_value" valueReference="545" description="step sensitivity d seg_x0(end) / d seg[5].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 547 -->
+    <ScalarVariable name="J.seg_x0.seg[6].end_value" valueReference="546" description="step sensitivity d seg_x0(end) / d seg[6].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 548 -->
+    <ScalarVariable name="J.seg_x0.seg[7].end_value" valueReference="547" description="step sensitivity d seg_x0(end) / d seg[7].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 549 -->
+    <ScalarVariable name="J.seg_x0.seg[8].end_value" valueReference="548" description="step sensitivity d seg_x0(end) / d seg[8].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 550 -->
+    <ScalarVariable name="J.seg_x0.seg[9].end_value" valueReference="549" description="step sensitivity d seg_x0(end) / d seg[9].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 551 -->
+    <ScalarVariable name="J.seg_x0.seg[10].end_value" valueReference="550" description="step sensitivity d seg_x0(end) / d seg[10].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 552 -->
+    <ScalarVariable name="J.seg_x0.seg[11].end_value" valueReference="551" description="step sensitivity d seg_x0(end) / d seg[11].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 553 -->
+    <ScalarVariable name="J.seg_x0.seg[12].end_value" valueReference="552" description="step sensitivity d seg_x0(end) / d seg[12].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 554 -->
+    <ScalarVariable name="J.seg_x0.seg[13].end_value" valueReference="553" description="step sensitivity d seg_x0(end) / d seg[13].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 555 -->
+    <ScalarVariable name="J.seg_x0.seg[14].end_value" valueReference="554" description="step sensitivity d seg_x0(end) / d seg[14].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 556 -->
+    <ScalarVariable name="J.seg_x0.seg[15].end_value" valueReference="555" description="step sensitivity d seg_x0(end) / d seg[15].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 557 -->
+    <ScalarVariable name="J.seg_x0.seg[16].end_value" valueReference="556" description="step sensitivity d seg_x0(end) / d seg[16].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 558 -->
+    <ScalarVariable name="J.seg_x0.seg[17].end_value" valueReference="557" description="step sensitivity d seg_x0(end) / d seg[17].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 559 -->
+    <ScalarVariable name="J.seg_x0.seg[18].end_value" valueReference="558" description="step sensitivity d seg_x0(end) / d seg[18].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 560 -->
+    <ScalarVariable name="J.seg_x0.seg[19].end_value" valueReference="559" description="step sensitivity d seg_x0(end) / d seg[19].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 561 -->
+    <ScalarVariable name="J.seg_x0.seg[20].end_value" valueReference="560" description="step sensitivity d seg_x0(end) / d seg[20].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 562 -->
+    <ScalarVariable name="J.seg_h0.x" valueReference="561" description="step sensitivity d seg_h0(end) / d x (m per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 563 -->
+    <ScalarVariable name="J.seg_h0.h" valueReference="562" description="step sensitivity d seg_h0(end) / d h (m per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 564 -->
+    <ScalarVariable name="J.seg_h0.v" valueReference="563" description="step sensitivity d seg_h0(end) / d v (m per m/s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 565 -->
+    <ScalarVariable name="J.seg_h0.m_f" valueReference="564" description="step sensitivity d seg_h0(end) / d m_f (m per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 566 -->
+    <ScalarVariable name="J.seg_h0.seg_t0" valueReference="565" description="step sensitivity d seg_h0(end) / d seg_t0 (m per s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 567 -->
+    <ScalarVariable name="J.seg_h0.seg_x0" valueReference="566" description="step sensitivity d seg_h0(end) / d seg_x0 (m per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 568 -->
+    <ScalarVariable name="J.seg_h0.seg_h0" valueReference="567" description="step sensitivity d seg_h0(end) / d seg_h0 (m per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 569 -->
+    <ScalarVariable name="J.seg_h0.seg_m_f0" valueReference="568" description="step sensitivity d seg_h0(end) / d seg_m_f0 (m per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 570 -->
+    <ScalarVariable name="J.seg_h0.drag" valueReference="569" description="step sensitivity d seg_h0(end) / d drag (m per N)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 571 -->
+    <ScalarVariable name="J.seg_h0.m_oem" valueReference="570" description="step sensitivity d seg_h0(end) / d m_oem (m per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 572 -->
+    <ScalarVariable name="J.seg_h0.seg[1].c1" valueReference="571" description="step sensitivity d seg_h0(end) / d seg[1].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 573 -->
+    <ScalarVariable name="J.seg_h0.seg[2].c1" valueReference="572" description="step sensitivity d seg_h0(end) / d seg[2].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 574 -->
+    <ScalarVariable name="J.seg_h0.seg[3].c1" valueReference="573" description="step sensitivity d seg_h0(end) / d seg[3].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 575 -->
+    <ScalarVariable name="J.seg_h0.seg[4].c1" valueReference="574" description="step sensitivity d seg_h0(end) / d seg[4].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 576 -->
+    <ScalarVariable name="J.seg_h0.seg[5].c1" valueReference="575" description="step sensitivity d seg_h0(end) / d seg[5].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 577 -->
+    <ScalarVariable name="J.seg_h0.seg[6].c1" valueReference="576" description="step sensitivity d seg_h0(end) / d seg[6].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 578 -->
+    <ScalarVariable name="J.seg_h0.seg[7].c1" valueReference="577" description="step sensitivity d seg_h0(end) / d seg[7].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 579 -->
+    <ScalarVariable name="J.seg_h0.seg[8].c1" valueReference="578" description="step sensitivity d seg_h0(end) / d seg[8].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 580 -->
+    <ScalarVariable name="J.seg_h0.seg[9].c1" valueReference="579" description="step sensitivity d seg_h0(end) / d seg[9].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 581 -->
+    <ScalarVariable name="J.seg_h0.seg[10].c1" valueReference="580" description="step sensitivity d seg_h0(end) / d seg[10].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 582 -->
+    <ScalarVariable name="J.seg_h0.seg[11].c1" valueReference="581" description="step sensitivity d seg_h0(end) / d seg[11].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 583 -->
+    <ScalarVariable name="J.seg_h0.seg[12].c1" valueReference="582" description="step sensitivity d seg_h0(end) / d seg[12].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 584 -->
+    <ScalarVariable name="J.seg_h0.seg[13].c1" valueReference="583" description="step sensitivity d seg_h0(end) / d seg[13].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 585 -->
+    <ScalarVariable name="J.seg_h0.seg[14].c1" valueReference="584" description="step sensitivity d seg_h0(end) / d seg[14].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 586 -->
+    <ScalarVariable name="J.seg_h0.seg[15].c1" valueReference="585" description="step sensitivity d seg_h0(end) / d seg[15].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 587 -->
+    <ScalarVariable name="J.seg_h0.seg[16].c1" valueReference="586" description="step sensitivity d seg_h0(end) / d seg[16].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 588 -->
+    <ScalarVariable name="J.seg_h0.seg[17].c1" valueReference="587" description="step sensitivity d seg_h0(end) / d seg[17].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 589 -->
+    <ScalarVariable name="J.seg_h0.seg[18].c1" valueReference="588" description="step sensitivity d seg_h0(end) / d seg[18].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 590 -->
+    <ScalarVariable name="J.seg_h0.seg[19].c1" valueReference="589" description="step sensitivity d seg_h0(end) / d seg[19].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 591 -->
+    <ScalarVariable name="J.seg_h0.seg[20].c1" valueReference="590" description="step sensitivity d seg_h0(end) / d seg[20].c1 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 592 -->
+    <ScalarVariable name="J.seg_h0.seg[1].c2" valueReference="591" description="step sensitivity d seg_h0(end) / d seg[1].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 593 -->
+    <ScalarVariable name="J.seg_h0.seg[2].c2" valueReference="592" description="step sensitivity d seg_h0(end) / d seg[2].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 594 -->
+    <ScalarVariable name="J.seg_h0.seg[3].c2" valueReference="593" description="step sensitivity d seg_h0(end) / d seg[3].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 595 -->
+    <ScalarVariable name="J.seg_h0.seg[4].c2" valueReference="594" description="step sensitivity d seg_h0(end) / d seg[4].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 596 -->
+    <ScalarVariable name="J.seg_h0.seg[5].c2" valueReference="595" description="step sensitivity d seg_h0(end) / d seg[5].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 597 -->
+    <ScalarVariable name="J.seg_h0.seg[6].c2" valueReference="596" description="step sensitivity d seg_h0(end) / d seg[6].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 598 -->
+    <ScalarVariable name="J.seg_h0.seg[7].c2" valueReference="597" description="step sensitivity d seg_h0(end) / d seg[7].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 599 -->
+    <ScalarVariable name="J.seg_h0.seg[8].c2" valueReference="598" description="step sensitivity d seg_h0(end) / d seg[8].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 600 -->
+    <ScalarVariable name="J.seg_h0.seg[9].c2" valueReference="599" description="step sensitivity d seg_h0(end) / d seg[9].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 601 -->
+    <ScalarVariable name="J.seg_h0.seg[10].c2" valueReference="600" description="step sensitivity d seg_h0(end) / d seg[10].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 602 -->
+    <ScalarVariable name="J.seg_h0.seg[11].c2" valueReference="601" description="step sensitivity d seg_h0(end) / d seg[11].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 603 -->
+    <ScalarVariable name="J.seg_h0.seg[12].c2" valueReference="602" description="step sensitivity d seg_h0(end) / d seg[12].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 604 -->
+    <ScalarVariable name="J.seg_h0.seg[13].c2" valueReference="603" description="step sensitivity d seg_h0(end) / d seg[13].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 605 -->
+    <ScalarVariable name="J.seg_h0.seg[14].c2" valueReference="604" description="step sensitivity d seg_h0(end) / d seg[14].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 606 -->
+    <ScalarVariable name="J.seg_h0.seg[15].c2" valueReference="605" description="step sensitivity d seg_h0(end) / d seg[15].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 607 -->
+    <ScalarVariable name="J.seg_h0.seg[16].c2" valueReference="606" description="step sensitivity d seg_h0(end) / d seg[16].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 608 -->
+    <ScalarVariable name="J.seg_h0.seg[17].c2" valueReference="607" description="step sensitivity d seg_h0(end) / d seg[17].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 609 -->
+    <ScalarVariable name="J.seg_h0.seg[18].c2" valueReference="608" description="step sensitivity d seg_h0(end) / d seg[18].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 610 -->
+    <ScalarVariable name="J.seg_h0.seg[19].c2" valueReference="609" description="step sensitivity d seg_h0(end) / d seg[19].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 611 -->
+    <ScalarVariable name="J.seg_h0.seg[20].c2" valueReference="610" description="step sensitivity d seg_h0(end) / d seg[20].c2 (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 612 -->
+    <ScalarVariable name="J.seg_h0.seg[1].end_value" valueReference="611" description="step sensitivity d seg_h0(end) / d seg[1].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 613 -->
+    <ScalarVariable name="J.seg_h0.seg[2].end_value" valueReference="612" description="step sensitivity d seg_h0(end) / d seg[2].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 614 -->
+    <ScalarVariable name="J.seg_h0.seg[3].end_value" valueReference="613" description="step sensitivity d seg_h0(end) / d seg[3].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 615 -->
+    <ScalarVariable name="J.seg_h0.seg[4].end_value" valueReference="614" description="step sensitivity d seg_h0(end) / d seg[4].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 616 -->
+    <ScalarVariable name="J.seg_h0.seg[5].end_value" valueReference="615" description="step sensitivity d seg_h0(end) / d seg[5].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 617 -->
+    <ScalarVariable name="J.seg_h0.seg[6].end_value" valueReference="616" description="step sensitivity d seg_h0(end) / d seg[6].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 618 -->
+    <ScalarVariable name="J.seg_h0.seg[7].end_value" valueReference="617" description="step sensitivity d seg_h0(end) / d seg[7].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 619 -->
+    <ScalarVariable name="J.seg_h0.seg[8].end_value" valueReference="618" description="step sensitivity d seg_h0(end) / d seg[8].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 620 -->
+    <ScalarVariable name="J.seg_h0.seg[9].end_value" valueReference="619" description="step sensitivity d seg_h0(end) / d seg[9].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 621 -->
+    <ScalarVariable name="J.seg_h0.seg[10].end_value" valueReference="620" description="step sensitivity d seg_h0(end) / d seg[10].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 622 -->
+    <ScalarVariable name="J.seg_h0.seg[11].end_value" valueReference="621" description="step sensitivity d seg_h0(end) / d seg[11].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 623 -->
+    <ScalarVariable name="J.seg_h0.seg[12].end_value" valueReference="622" description="step sensitivity d seg_h0(end) / d seg[12].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 624 -->
+    <ScalarVariable name="J.seg_h0.seg[13].end_value" valueReference="623" description="step sensitivity d seg_h0(end) / d seg[13].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 625 -->
+    <ScalarVariable name="J.seg_h0.seg[14].end_value" valueReference="624" description="step sensitivity d seg_h0(end) / d seg[14].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 626 -->
+    <ScalarVariable name="J.seg_h0.seg[15].end_value" valueReference="625" description="step sensitivity d seg_h0(end) / d seg[15].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 627 -->
+    <ScalarVariable name="J.seg_h0.seg[16].end_value" valueReference="626" description="step sensitivity d seg_h0(end) / d seg[16].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 628 -->
+    <ScalarVariable name="J.seg_h0.seg[17].end_value" valueReference="627" description="step sensitivity d seg_h0(end) / d seg[17].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 629 -->
+    <ScalarVariable name="J.seg_h0.seg[18].end_value" valueReference="628" description="step sensitivity d seg_h0(end) / d seg[18].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 630 -->
+    <ScalarVariable name="J.seg_h0.seg[19].end_value" valueReference="629" description="step sensitivity d seg_h0(end) / d seg[19].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 631 -->
+    <ScalarVariable name="J.seg_h0.seg[20].end_value" valueReference="630" description="step sensitivity d seg_h0(end) / d seg[20].end_value (m per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 632 -->
+    <ScalarVariable name="J.seg_m_f0.x" valueReference="631" description="step sensitivity d seg_m_f0(end) / d x (kg per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 633 -->
+    <ScalarVariable name="J.seg_m_f0.h" valueReference="632" description="step sensitivity d seg_m_f0(end) / d h (kg per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 634 -->
+    <ScalarVariable name="J.seg_m_f0.v" valueReference="633" description="step sensitivity d seg_m_f0(end) / d v (kg per m/s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 635 -->
+    <ScalarVariable name="J.seg_m_f0.m_f" valueReference="634" description="step sensitivity d seg_m_f0(end) / d m_f (kg per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 636 -->
+    <ScalarVariable name="J.seg_m_f0.seg_t0" valueReference="635" description="step sensitivity d seg_m_f0(end) / d seg_t0 (kg per s)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 637 -->
+    <ScalarVariable name="J.seg_m_f0.seg_x0" valueReference="636" description="step sensitivity d seg_m_f0(end) / d seg_x0 (kg per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 638 -->
+    <ScalarVariable name="J.seg_m_f0.seg_h0" valueReference="637" description="step sensitivity d seg_m_f0(end) / d seg_h0 (kg per m)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 639 -->
+    <ScalarVariable name="J.seg_m_f0.seg_m_f0" valueReference="638" description="step sensitivity d seg_m_f0(end) / d seg_m_f0 (kg per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 640 -->
+    <ScalarVariable name="J.seg_m_f0.drag" valueReference="639" description="step sensitivity d seg_m_f0(end) / d drag (kg per N)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 641 -->
+    <ScalarVariable name="J.seg_m_f0.m_oem" valueReference="640" description="step sensitivity d seg_m_f0(end) / d m_oem (kg per kg)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 642 -->
+    <ScalarVariable name="J.seg_m_f0.seg[1].c1" valueReference="641" description="step sensitivity d seg_m_f0(end) / d seg[1].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 643 -->
+    <ScalarVariable name="J.seg_m_f0.seg[2].c1" valueReference="642" description="step sensitivity d seg_m_f0(end) / d seg[2].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 644 -->
+    <ScalarVariable name="J.seg_m_f0.seg[3].c1" valueReference="643" description="step sensitivity d seg_m_f0(end) / d seg[3].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 645 -->
+    <ScalarVariable name="J.seg_m_f0.seg[4].c1" valueReference="644" description="step sensitivity d seg_m_f0(end) / d seg[4].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 646 -->
+    <ScalarVariable name="J.seg_m_f0.seg[5].c1" valueReference="645" description="step sensitivity d seg_m_f0(end) / d seg[5].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 647 -->
+    <ScalarVariable name="J.seg_m_f0.seg[6].c1" valueReference="646" description="step sensitivity d seg_m_f0(end) / d seg[6].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 648 -->
+    <ScalarVariable name="J.seg_m_f0.seg[7].c1" valueReference="647" description="step sensitivity d seg_m_f0(end) / d seg[7].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 649 -->
+    <ScalarVariable name="J.seg_m_f0.seg[8].c1" valueReference="648" description="step sensitivity d seg_m_f0(end) / d seg[8].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 650 -->
+    <ScalarVariable name="J.seg_m_f0.seg[9].c1" valueReference="649" description="step sensitivity d seg_m_f0(end) / d seg[9].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 651 -->
+    <ScalarVariable name="J.seg_m_f0.seg[10].c1" valueReference="650" description="step sensitivity d seg_m_f0(end) / d seg[10].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 652 -->
+    <ScalarVariable name="J.seg_m_f0.seg[11].c1" valueReference="651" description="step sensitivity d seg_m_f0(end) / d seg[11].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 653 -->
+    <ScalarVariable name="J.seg_m_f0.seg[12].c1" valueReference="652" description="step sensitivity d seg_m_f0(end) / d seg[12].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 654 -->
+    <ScalarVariable name="J.seg_m_f0.seg[13].c1" valueReference="653" description="step sensitivity d seg_m_f0(end) / d seg[13].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 655 -->
+    <ScalarVariable name="J.seg_m_f0.seg[14].c1" valueReference="654" description="step sensitivity d seg_m_f0(end) / d seg[14].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 656 -->
+    <ScalarVariable name="J.seg_m_f0.seg[15].c1" valueReference="655" description="step sensitivity d seg_m_f0(end) / d seg[15].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 657 -->
+    <ScalarVariable name="J.seg_m_f0.seg[16].c1" valueReference="656" description="step sensitivity d seg_m_f0(end) / d seg[16].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 658 -->
+    <ScalarVariable name="J.seg_m_f0.seg[17].c1" valueReference="657" description="step sensitivity d seg_m_f0(end) / d seg[17].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 659 -->
+    <ScalarVariable name="J.seg_m_f0.seg[18].c1" valueReference="658" description="step sensitivity d seg_m_f0(end) / d seg[18].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 660 -->
+    <ScalarVariable name="J.seg_m_f0.seg[19].c1" valueReference="659" description="step sensitivity d seg_m_f0(end) / d seg[19].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 661 -->
+    <ScalarVariable name="J.seg_m_f0.seg[20].c1" valueReference="660" description="step sensitivity d seg_m_f0(end) / d seg[20].c1 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 662 -->
+    <ScalarVariable name="J.seg_m_f0.seg[1].c2" valueReference="661" description="step sensitivity d seg_m_f0(end) / d seg[1].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 663 -->
+    <ScalarVariable name="J.seg_m_f0.seg[2].c2" valueReference="662" description="step sensitivity d seg_m_f0(end) / d seg[2].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 664 -->
+    <ScalarVariable name="J.seg_m_f0.seg[3].c2" valueReference="663" description="step sensitivity d seg_m_f0(end) / d seg[3].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 665 -->
+    <ScalarVariable name="J.seg_m_f0.seg[4].c2" valueReference="664" description="step sensitivity d seg_m_f0(end) / d seg[4].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 666 -->
+    <ScalarVariable name="J.seg_m_f0.seg[5].c2" valueReference="665" description="step sensitivity d seg_m_f0(end) / d seg[5].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 667 -->
+    <ScalarVariable name="J.seg_m_f0.seg[6].c2" valueReference="666" description="step sensitivity d seg_m_f0(end) / d seg[6].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 668 -->
+    <ScalarVariable name="J.seg_m_f0.seg[7].c2" valueReference="667" description="step sensitivity d seg_m_f0(end) / d seg[7].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 669 -->
+    <ScalarVariable name="J.seg_m_f0.seg[8].c2" valueReference="668" description="step sensitivity d seg_m_f0(end) / d seg[8].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 670 -->
+    <ScalarVariable name="J.seg_m_f0.seg[9].c2" valueReference="669" description="step sensitivity d seg_m_f0(end) / d seg[9].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 671 -->
+    <ScalarVariable name="J.seg_m_f0.seg[10].c2" valueReference="670" description="step sensitivity d seg_m_f0(end) / d seg[10].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 672 -->
+    <ScalarVariable name="J.seg_m_f0.seg[11].c2" valueReference="671" description="step sensitivity d seg_m_f0(end) / d seg[11].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 673 -->
+    <ScalarVariable name="J.seg_m_f0.seg[12].c2" valueReference="672" description="step sensitivity d seg_m_f0(end) / d seg[12].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 674 -->
+    <ScalarVariable name="J.seg_m_f0.seg[13].c2" valueReference="673" description="step sensitivity d seg_m_f0(end) / d seg[13].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 675 -->
+    <ScalarVariable name="J.seg_m_f0.seg[14].c2" valueReference="674" description="step sensitivity d seg_m_f0(end) / d seg[14].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 676 -->
+    <ScalarVariable name="J.seg_m_f0.seg[15].c2" valueReference="675" description="step sensitivity d seg_m_f0(end) / d seg[15].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 677 -->
+    <ScalarVariable name="J.seg_m_f0.seg[16].c2" valueReference="676" description="step sensitivity d seg_m_f0(end) / d seg[16].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 678 -->
+    <ScalarVariable name="J.seg_m_f0.seg[17].c2" valueReference="677" description="step sensitivity d seg_m_f0(end) / d seg[17].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 679 -->
+    <ScalarVariable name="J.seg_m_f0.seg[18].c2" valueReference="678" description="step sensitivity d seg_m_f0(end) / d seg[18].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 680 -->
+    <ScalarVariable name="J.seg_m_f0.seg[19].c2" valueReference="679" description="step sensitivity d seg_m_f0(end) / d seg[19].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 681 -->
+    <ScalarVariable name="J.seg_m_f0.seg[20].c2" valueReference="680" description="step sensitivity d seg_m_f0(end) / d seg[20].c2 (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 682 -->
+    <ScalarVariable name="J.seg_m_f0.seg[1].end_value" valueReference="681" description="step sensitivity d seg_m_f0(end) / d seg[1].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 683 -->
+    <ScalarVariable name="J.seg_m_f0.seg[2].end_value" valueReference="682" description="step sensitivity d seg_m_f0(end) / d seg[2].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 684 -->
+    <ScalarVariable name="J.seg_m_f0.seg[3].end_value" valueReference="683" description="step sensitivity d seg_m_f0(end) / d seg[3].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 685 -->
+    <ScalarVariable name="J.seg_m_f0.seg[4].end_value" valueReference="684" description="step sensitivity d seg_m_f0(end) / d seg[4].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 686 -->
+    <ScalarVariable name="J.seg_m_f0.seg[5].end_value" valueReference="685" description="step sensitivity d seg_m_f0(end) / d seg[5].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 687 -->
+    <ScalarVariable name="J.seg_m_f0.seg[6].end_value" valueReference="686" description="step sensitivity d seg_m_f0(end) / d seg[6].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 688 -->
+    <ScalarVariable name="J.seg_m_f0.seg[7].end_value" valueReference="687" description="step sensitivity d seg_m_f0(end) / d seg[7].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 689 -->
+    <ScalarVariable name="J.seg_m_f0.seg[8].end_value" valueReference="688" description="step sensitivity d seg_m_f0(end) / d seg[8].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 690 -->
+    <ScalarVariable name="J.seg_m_f0.seg[9].end_value" valueReference="689" description="step sensitivity d seg_m_f0(end) / d seg[9].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 691 -->
+    <ScalarVariable name="J.seg_m_f0.seg[10].end_value" valueReference="690" description="step sensitivity d seg_m_f0(end) / d seg[10].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 692 -->
+    <ScalarVariable name="J.seg_m_f0.seg[11].end_value" valueReference="691" description="step sensitivity d seg_m_f0(end) / d seg[11].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 693 -->
+    <ScalarVariable name="J.seg_m_f0.seg[12].end_value" valueReference="692" description="step sensitivity d seg_m_f0(end) / d seg[12].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 694 -->
+    <ScalarVariable name="J.seg_m_f0.seg[13].end_value" valueReference="693" description="step sensitivity d seg_m_f0(end) / d seg[13].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 695 -->
+    <ScalarVariable name="J.seg_m_f0.seg[14].end_value" valueReference="694" description="step sensitivity d seg_m_f0(end) / d seg[14].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 696 -->
+    <ScalarVariable name="J.seg_m_f0.seg[15].end_value" valueReference="695" description="step sensitivity d seg_m_f0(end) / d seg[15].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 697 -->
+    <ScalarVariable name="J.seg_m_f0.seg[16].end_value" valueReference="696" description="step sensitivity d seg_m_f0(end) / d seg[16].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 698 -->
+    <ScalarVariable name="J.seg_m_f0.seg[17].end_value" valueReference="697" description="step sensitivity d seg_m_f0(end) / d seg[17].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 699 -->
+    <ScalarVariable name="J.seg_m_f0.seg[18].end_value" valueReference="698" description="step sensitivity d seg_m_f0(end) / d seg[18].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 700 -->
+    <ScalarVariable name="J.seg_m_f0.seg[19].end_value" valueReference="699" description="step sensitivity d seg_m_f0(end) / d seg[19].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 701 -->
+    <ScalarVariable name="J.seg_m_f0.seg[20].end_value" valueReference="700" description="step sensitivity d seg_m_f0(end) / d seg[20].end_value (kg per unit)" causality="output" variability="discrete">
+      <Real/>
+    </ScalarVariable>
+    <!-- 702 -->
+    <ScalarVariable name="n_seg" valueReference="701" description="number of segments in the program (1..20)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="15"/>
+    </ScalarVariable>
+    <!-- 703 -->
+    <ScalarVariable name="seg[1].id" valueReference="702" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.1"/>
+    </ScalarVariable>
+    <!-- 704 -->
+    <ScalarVariable name="seg[1].kind" valueReference="703" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 705 -->
+    <ScalarVariable name="seg[1].event" valueReference="704" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 706 -->
+    <ScalarVariable name="seg[2].id" valueReference="705" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.4"/>
+    </ScalarVariable>
+    <!-- 707 -->
+    <ScalarVariable name="seg[2].kind" valueReference="706" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <!-- 708 -->
+    <ScalarVariable name="seg[2].event" valueReference="707" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 709 -->
+    <ScalarVariable name="seg[3].id" valueReference="708" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.5"/>
+    </ScalarVariable>
+    <!-- 710 -->
+    <ScalarVariable name="seg[3].kind" valueReference="709" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 711 -->
+    <ScalarVariable name="seg[3].event" valueReference="710" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 712 -->
+    <ScalarVariable name="seg[4].id" valueReference="711" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.6"/>
+    </ScalarVariable>
+    <!-- 713 -->
+    <ScalarVariable name="seg[4].kind" valueReference="712" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <!-- 714 -->
+    <ScalarVariable name="seg[4].event" valueReference="713" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 715 -->
+    <ScalarVariable name="seg[5].id" valueReference="714" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.7"/>
+    </ScalarVariable>
+    <!-- 716 -->
+    <ScalarVariable name="seg[5].kind" valueReference="715" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 717 -->
+    <ScalarVariable name="seg[5].event" valueReference="716" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4"/>
+    </ScalarVariable>
+    <!-- 718 -->
+    <ScalarVariable name="seg[6].id" valueReference="717" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.8"/>
+    </ScalarVariable>
+    <!-- 719 -->
+    <ScalarVariable name="seg[6].kind" valueReference="718" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4"/>
+    </ScalarVariable>
+    <!-- 720 -->
+    <ScalarVariable name="seg[6].event" valueReference="719" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 721 -->
+    <ScalarVariable name="seg[7].id" valueReference="720" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.9"/>
+    </ScalarVariable>
+    <!-- 722 -->
+    <ScalarVariable name="seg[7].kind" valueReference="721" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <!-- 723 -->
+    <ScalarVariable name="seg[7].event" valueReference="722" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4"/>
+    </ScalarVariable>
+    <!-- 724 -->
+    <ScalarVariable name="seg[8].id" valueReference="723" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.1"/>
+    </ScalarVariable>
+    <!-- 725 -->
+    <ScalarVariable name="seg[8].kind" valueReference="724" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <!-- 726 -->
+    <ScalarVariable name="seg[8].event" valueReference="725" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <!-- 727 -->
+    <ScalarVariable name="seg[9].id" valueReference="726" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.2"/>
+    </ScalarVariable>
+    <!-- 728 -->
+    <ScalarVariable name="seg[9].kind" valueReference="727" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="6"/>
+    </ScalarVariable>
+    <!-- 729 -->
+    <ScalarVariable name="seg[9].event" valueReference="728" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <!-- 730 -->
+    <ScalarVariable name="seg[10].id" valueReference="729" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.3"/>
+    </ScalarVariable>
+    <!-- 731 -->
+    <ScalarVariable name="seg[10].kind" valueReference="730" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="5"/>
+    </ScalarVariable>
+    <!-- 732 -->
+    <ScalarVariable name="seg[10].event" valueReference="731" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="6"/>
+    </ScalarVariable>
+    <!-- 733 -->
+    <ScalarVariable name="seg[11].id" valueReference="732" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4.1"/>
+    </ScalarVariable>
+    <!-- 734 -->
+    <ScalarVariable name="seg[11].kind" valueReference="733" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4"/>
+    </ScalarVariable>
+    <!-- 735 -->
+    <ScalarVariable name="seg[11].event" valueReference="734" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 736 -->
+    <ScalarVariable name="seg[12].id" valueReference="735" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4.2"/>
+    </ScalarVariable>
+    <!-- 737 -->
+    <ScalarVariable name="seg[12].kind" valueReference="736" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 738 -->
+    <ScalarVariable name="seg[12].event" valueReference="737" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 739 -->
+    <ScalarVariable name="seg[13].id" valueReference="738" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4.3"/>
+    </ScalarVariable>
+    <!-- 740 -->
+    <ScalarVariable name="seg[13].kind" valueReference="739" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <!-- 741 -->
+    <ScalarVariable name="seg[13].event" valueReference="740" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 742 -->
+    <ScalarVariable name="seg[14].id" valueReference="741" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4.4"/>
+    </ScalarVariable>
+    <!-- 743 -->
+    <ScalarVariable name="seg[14].kind" valueReference="742" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 744 -->
+    <ScalarVariable name="seg[14].event" valueReference="743" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 745 -->
+    <ScalarVariable name="seg[15].id" valueReference="744" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5.1"/>
+    </ScalarVariable>
+    <!-- 746 -->
+    <ScalarVariable name="seg[15].kind" valueReference="745" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 747 -->
+    <ScalarVariable name="seg[15].event" valueReference="746" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 748 -->
+    <ScalarVariable name="seg[16].id" valueReference="747" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- 749 -->
+    <ScalarVariable name="seg[16].kind" valueReference="748" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 750 -->
+    <ScalarVariable name="seg[16].event" valueReference="749" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 751 -->
+    <ScalarVariable name="seg[17].id" valueReference="750" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- 752 -->
+    <ScalarVariable name="seg[17].kind" valueReference="751" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 753 -->
+    <ScalarVariable name="seg[17].event" valueReference="752" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 754 -->
+    <ScalarVariable name="seg[18].id" valueReference="753" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- 755 -->
+    <ScalarVariable name="seg[18].kind" valueReference="754" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 756 -->
+    <ScalarVariable name="seg[18].event" valueReference="755" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 757 -->
+    <ScalarVariable name="seg[19].id" valueReference="756" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- 758 -->
+    <ScalarVariable name="seg[19].kind" valueReference="757" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 759 -->
+    <ScalarVariable name="seg[19].event" valueReference="758" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 760 -->
+    <ScalarVariable name="seg[20].id" valueReference="759" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- 761 -->
+    <ScalarVariable name="seg[20].kind" valueReference="760" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 762 -->
+    <ScalarVariable name="seg[20].event" valueReference="761" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 763 -->
+    <ScalarVariable name="engine.n" valueReference="762" description="number of engines" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2"/>
+    </ScalarVariable>
+    <!-- 764 -->
+    <ScalarVariable name="engine.thrust_static" valueReference="763" description="static thrust per engine (A320.md: 120 kN)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="120000"/>
+    </ScalarVariable>
+    <!-- 765 -->
+    <ScalarVariable name="engine.lapse_sigma_exponent" valueReference="764" description="thrust lapse: density-ratio exponent" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.75"/>
+    </ScalarVariable>
+    <!-- 766 -->
+    <ScalarVariable name="engine.lapse_a1" valueReference="765" description="thrust lapse: Mach coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.55"/>
+    </ScalarVariable>
+    <!-- 767 -->
+    <ScalarVariable name="engine.lapse_a2" valueReference="766" description="thrust lapse: Mach^2 coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.35"/>
+    </ScalarVariable>
+    <!-- 768 -->
+    <ScalarVariable name="engine.tsfc_ref" valueReference="767" description="TSFC at the reference point (A320.md: 0.545 lb/(lbf h))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/(N.s)" start="1.5437370446471416e-05"/>
+    </ScalarVariable>
+    <!-- 769 -->
+    <ScalarVariable name="engine.tsfc_mach_ref" valueReference="768" description="Mach of the TSFC reference point" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.78"/>
+    </ScalarVariable>
+    <!-- 770 -->
+    <ScalarVariable name="engine.tsfc_altitude_ref" valueReference="769" description="altitude of the TSFC reference point (FL350)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="10668"/>
+    </ScalarVariable>
+    <!-- 771 -->
+    <ScalarVariable name="m_payload" valueReference="770" description="payload (A320.md: maximum 20,000 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="20000"/>
+    </ScalarVariable>
+    <!-- 772 -->
+    <ScalarVariable name="m_reserve" valueReference="771" description="reserve fuel that must remain at landing (assumed typical A320 value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="2700"/>
+    </ScalarVariable>
+    <!-- 773 -->
+    <ScalarVariable name="h0" valueReference="772" description="altitude at the mission start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 774 -->
+    <ScalarVariable name="cas0" valueReference="773" description="CAS at the start, the speed after take-off (about V2 + 15 kt)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="82.31111111111112"/>
+    </ScalarVariable>
+    <!-- 775 -->
+    <ScalarVariable name="use_builtin_polar" valueReference="774" description="0: drag input, 1: built-in parabolic polar, 2: constant L/D" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 776 -->
+    <ScalarVariable name="polar.cd0" valueReference="775" description="zero-lift drag coefficient of the built-in polar" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.022"/>
+    </ScalarVariable>
+    <!-- 777 -->
+    <ScalarVariable name="polar.k" valueReference="776" description="induced drag factor of the built-in polar, 1/(pi A e)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.04"/>
+    </ScalarVariable>
+    <!-- 778 -->
+    <ScalarVariable name="polar.s_ref" valueReference="777" description="reference area of the built-in polar (A320.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="122.41"/>
+    </ScalarVariable>
+    <!-- 779 -->
+    <ScalarVariable name="polar.ld" valueReference="778" description="lift-to-drag ratio of use_builtin_polar = 2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="17"/>
+    </ScalarVariable>
+    <!-- 780 -->
+    <ScalarVariable name="solver.rtol" valueReference="779" description="CVODES relative tolerance" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-10"/>
+    </ScalarVariable>
+    <!-- 781 -->
+    <ScalarVariable name="step_sensitivities" valueReference="780" description="compute the step sensitivities J.* at every step (CVODES forward sensitivities)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 782 -->
+    <ScalarVariable name="solver.max_time" valueReference="781" description="bound on the mission time (a mission that does not end stops here)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="172800"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1024,6 +3268,566 @@
       <Unknown index="139" dependencies=""/>
       <Unknown index="140" dependencies=""/>
       <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
+      <Unknown index="198" dependencies=""/>
+      <Unknown index="199" dependencies=""/>
+      <Unknown index="200" dependencies=""/>
+      <Unknown index="201" dependencies=""/>
+      <Unknown index="202" dependencies=""/>
+      <Unknown index="203" dependencies=""/>
+      <Unknown index="204" dependencies=""/>
+      <Unknown index="205" dependencies=""/>
+      <Unknown index="206" dependencies=""/>
+      <Unknown index="207" dependencies=""/>
+      <Unknown index="208" dependencies=""/>
+      <Unknown index="209" dependencies=""/>
+      <Unknown index="210" dependencies=""/>
+      <Unknown index="211" dependencies=""/>
+      <Unknown index="212" dependencies=""/>
+      <Unknown index="213" dependencies=""/>
+      <Unknown index="214" dependencies=""/>
+      <Unknown index="215" dependencies=""/>
+      <Unknown index="216" dependencies=""/>
+      <Unknown index="217" dependencies=""/>
+      <Unknown index="218" dependencies=""/>
+      <Unknown index="219" dependencies=""/>
+      <Unknown index="220" dependencies=""/>
+      <Unknown index="221" dependencies=""/>
+      <Unknown index="222" dependencies=""/>
+      <Unknown index="223" dependencies=""/>
+      <Unknown index="224" dependencies=""/>
+      <Unknown index="225" dependencies=""/>
+      <Unknown index="226" dependencies=""/>
+      <Unknown index="227" dependencies=""/>
+      <Unknown index="228" dependencies=""/>
+      <Unknown index="229" dependencies=""/>
+      <Unknown index="230" dependencies=""/>
+      <Unknown index="231" dependencies=""/>
+      <Unknown index="232" dependencies=""/>
+      <Unknown index="233" dependencies=""/>
+      <Unknown index="234" dependencies=""/>
+      <Unknown index="235" dependencies=""/>
+      <Unknown index="236" dependencies=""/>
+      <Unknown index="237" dependencies=""/>
+      <Unknown index="238" dependencies=""/>
+      <Unknown index="239" dependencies=""/>
+      <Unknown index="240" dependencies=""/>
+      <Unknown index="241" dependencies=""/>
+      <Unknown index="242" dependencies=""/>
+      <Unknown index="243" dependencies=""/>
+      <Unknown index="244" dependencies=""/>
+      <Unknown index="245" dependencies=""/>
+      <Unknown index="246" dependencies=""/>
+      <Unknown index="247" dependencies=""/>
+      <Unknown index="248" dependencies=""/>
+      <Unknown index="249" dependencies=""/>
+      <Unknown index="250" dependencies=""/>
+      <Unknown index="251" dependencies=""/>
+      <Unknown index="252" dependencies=""/>
+      <Unknown index="253" dependencies=""/>
+      <Unknown index="254" dependencies=""/>
+      <Unknown index="255" dependencies=""/>
+      <Unknown index="256" dependencies=""/>
+      <Unknown index="257" dependencies=""/>
+      <Unknown index="258" dependencies=""/>
+      <Unknown index="259" dependencies=""/>
+      <Unknown index="260" dependencies=""/>
+      <Unknown index="261" dependencies=""/>
+      <Unknown index="262" dependencies=""/>
+      <Unknown index="263" dependencies=""/>
+      <Unknown index="264" dependencies=""/>
+      <Unknown index="265" dependencies=""/>
+      <Unknown index="266" dependencies=""/>
+      <Unknown index="267" dependencies=""/>
+      <Unknown index="268" dependencies=""/>
+      <Unknown index="269" dependencies=""/>
+      <Unknown index="270" dependencies=""/>
+      <Unknown index="271" dependencies=""/>
+      <Unknown index="272" dependencies=""/>
+      <Unknown index="273" dependencies=""/>
+      <Unknown index="274" dependencies=""/>
+      <Unknown index="275" dependencies=""/>
+      <Unknown index="276" dependencies=""/>
+      <Unknown index="277" dependencies=""/>
+      <Unknown index="278" dependencies=""/>
+      <Unknown index="279" dependencies=""/>
+      <Unknown index="280" dependencies=""/>
+      <Unknown index="281" dependencies=""/>
+      <Unknown index="282" dependencies=""/>
+      <Unknown index="283" dependencies=""/>
+      <Unknown index="284" dependencies=""/>
+      <Unknown index="285" dependencies=""/>
+      <Unknown index="286" dependencies=""/>
+      <Unknown index="287" dependencies=""/>
+      <Unknown index="288" dependencies=""/>
+      <Unknown index="289" dependencies=""/>
+      <Unknown index="290" dependencies=""/>
+      <Unknown index="291" dependencies=""/>
+      <Unknown index="292" dependencies=""/>
+      <Unknown index="293" dependencies=""/>
+      <Unknown index="294" dependencies=""/>
+      <Unknown index="295" dependencies=""/>
+      <Unknown index="296" dependencies=""/>
+      <Unknown index="297" dependencies=""/>
+      <Unknown index="298" dependencies=""/>
+      <Unknown index="299" dependencies=""/>
+      <Unknown index="300" dependencies=""/>
+      <Unknown index="301" dependencies=""/>
+      <Unknown index="302" dependencies=""/>
+      <Unknown index="303" dependencies=""/>
+      <Unknown index="304" dependencies=""/>
+      <Unknown index="305" dependencies=""/>
+      <Unknown index="306" dependencies=""/>
+      <Unknown index="307" dependencies=""/>
+      <Unknown index="308" dependencies=""/>
+      <Unknown index="309" dependencies=""/>
+      <Unknown index="310" dependencies=""/>
+      <Unknown index="311" dependencies=""/>
+      <Unknown index="312" dependencies=""/>
+      <Unknown index="313" dependencies=""/>
+      <Unknown index="314" dependencies=""/>
+      <Unknown index="315" dependencies=""/>
+      <Unknown index="316" dependencies=""/>
+      <Unknown index="317" dependencies=""/>
+      <Unknown index="318" dependencies=""/>
+      <Unknown index="319" dependencies=""/>
+      <Unknown index="320" dependencies=""/>
+      <Unknown index="321" dependencies=""/>
+      <Unknown index="322" dependencies=""/>
+      <Unknown index="323" dependencies=""/>
+      <Unknown index="324" dependencies=""/>
+      <Unknown index="325" dependencies=""/>
+      <Unknown index="326" dependencies=""/>
+      <Unknown index="327" dependencies=""/>
+      <Unknown index="328" dependencies=""/>
+      <Unknown index="329" dependencies=""/>
+      <Unknown index="330" dependencies=""/>
+      <Unknown index="331" dependencies=""/>
+      <Unknown index="332" dependencies=""/>
+      <Unknown index="333" dependencies=""/>
+      <Unknown index="334" dependencies=""/>
+      <Unknown index="335" dependencies=""/>
+      <Unknown index="336" dependencies=""/>
+      <Unknown index="337" dependencies=""/>
+      <Unknown index="338" dependencies=""/>
+      <Unknown index="339" dependencies=""/>
+      <Unknown index="340" dependencies=""/>
+      <Unknown index="341" dependencies=""/>
+      <Unknown index="342" dependencies=""/>
+      <Unknown index="343" dependencies=""/>
+      <Unknown index="344" dependencies=""/>
+      <Unknown index="345" dependencies=""/>
+      <Unknown index="346" dependencies=""/>
+      <Unknown index="347" dependencies=""/>
+      <Unknown index="348" dependencies=""/>
+      <Unknown index="349" dependencies=""/>
+      <Unknown index="350" dependencies=""/>
+      <Unknown index="351" dependencies=""/>
+      <Unknown index="352" dependencies=""/>
+      <Unknown index="353" dependencies=""/>
+      <Unknown index="354" dependencies=""/>
+      <Unknown index="355" dependencies=""/>
+      <Unknown index="356" dependencies=""/>
+      <Unknown index="357" dependencies=""/>
+      <Unknown index="358" dependencies=""/>
+      <Unknown index="359" dependencies=""/>
+      <Unknown index="360" dependencies=""/>
+      <Unknown index="361" dependencies=""/>
+      <Unknown index="362" dependencies=""/>
+      <Unknown index="363" dependencies=""/>
+      <Unknown index="364" dependencies=""/>
+      <Unknown index="365" dependencies=""/>
+      <Unknown index="366" dependencies=""/>
+      <Unknown index="367" dependencies=""/>
+      <Unknown index="368" dependencies=""/>
+      <Unknown index="369" dependencies=""/>
+      <Unknown index="370" dependencies=""/>
+      <Unknown index="371" dependencies=""/>
+      <Unknown index="372" dependencies=""/>
+      <Unknown index="373" dependencies=""/>
+      <Unknown index="374" dependencies=""/>
+      <Unknown index="375" dependencies=""/>
+      <Unknown index="376" dependencies=""/>
+      <Unknown index="377" dependencies=""/>
+      <Unknown index="378" dependencies=""/>
+      <Unknown index="379" dependencies=""/>
+      <Unknown index="380" dependencies=""/>
+      <Unknown index="381" dependencies=""/>
+      <Unknown index="382" dependencies=""/>
+      <Unknown index="383" dependencies=""/>
+      <Unknown index="384" dependencies=""/>
+      <Unknown index="385" dependencies=""/>
+      <Unknown index="386" dependencies=""/>
+      <Unknown index="387" dependencies=""/>
+      <Unknown index="388" dependencies=""/>
+      <Unknown index="389" dependencies=""/>
+      <Unknown index="390" dependencies=""/>
+      <Unknown index="391" dependencies=""/>
+      <Unknown index="392" dependencies=""/>
+      <Unknown index="393" dependencies=""/>
+      <Unknown index="394" dependencies=""/>
+      <Unknown index="395" dependencies=""/>
+      <Unknown index="396" dependencies=""/>
+      <Unknown index="397" dependencies=""/>
+      <Unknown index="398" dependencies=""/>
+      <Unknown index="399" dependencies=""/>
+      <Unknown index="400" dependencies=""/>
+      <Unknown index="401" dependencies=""/>
+      <Unknown index="402" dependencies=""/>
+      <Unknown index="403" dependencies=""/>
+      <Unknown index="404" dependencies=""/>
+      <Unknown index="405" dependencies=""/>
+      <Unknown index="406" dependencies=""/>
+      <Unknown index="407" dependencies=""/>
+      <Unknown index="408" dependencies=""/>
+      <Unknown index="409" dependencies=""/>
+      <Unknown index="410" dependencies=""/>
+      <Unknown index="411" dependencies=""/>
+      <Unknown index="412" dependencies=""/>
+      <Unknown index="413" dependencies=""/>
+      <Unknown index="414" dependencies=""/>
+      <Unknown index="415" dependencies=""/>
+      <Unknown index="416" dependencies=""/>
+      <Unknown index="417" dependencies=""/>
+      <Unknown index="418" dependencies=""/>
+      <Unknown index="419" dependencies=""/>
+      <Unknown index="420" dependencies=""/>
+      <Unknown index="421" dependencies=""/>
+      <Unknown index="422" dependencies=""/>
+      <Unknown index="423" dependencies=""/>
+      <Unknown index="424" dependencies=""/>
+      <Unknown index="425" dependencies=""/>
+      <Unknown index="426" dependencies=""/>
+      <Unknown index="427" dependencies=""/>
+      <Unknown index="428" dependencies=""/>
+      <Unknown index="429" dependencies=""/>
+      <Unknown index="430" dependencies=""/>
+      <Unknown index="431" dependencies=""/>
+      <Unknown index="432" dependencies=""/>
+      <Unknown index="433" dependencies=""/>
+      <Unknown index="434" dependencies=""/>
+      <Unknown index="435" dependencies=""/>
+      <Unknown index="436" dependencies=""/>
+      <Unknown index="437" dependencies=""/>
+      <Unknown index="438" dependencies=""/>
+      <Unknown index="439" dependencies=""/>
+      <Unknown index="440" dependencies=""/>
+      <Unknown index="441" dependencies=""/>
+      <Unknown index="442" dependencies=""/>
+      <Unknown index="443" dependencies=""/>
+      <Unknown index="444" dependencies=""/>
+      <Unknown index="445" dependencies=""/>
+      <Unknown index="446" dependencies=""/>
+      <Unknown index="447" dependencies=""/>
+      <Unknown index="448" dependencies=""/>
+      <Unknown index="449" dependencies=""/>
+      <Unknown index="450" dependencies=""/>
+      <Unknown index="451" dependencies=""/>
+      <Unknown index="452" dependencies=""/>
+      <Unknown index="453" dependencies=""/>
+      <Unknown index="454" dependencies=""/>
+      <Unknown index="455" dependencies=""/>
+      <Unknown index="456" dependencies=""/>
+      <Unknown index="457" dependencies=""/>
+      <Unknown index="458" dependencies=""/>
+      <Unknown index="459" dependencies=""/>
+      <Unknown index="460" dependencies=""/>
+      <Unknown index="461" dependencies=""/>
+      <Unknown index="462" dependencies=""/>
+      <Unknown index="463" dependencies=""/>
+      <Unknown index="464" dependencies=""/>
+      <Unknown index="465" dependencies=""/>
+      <Unknown index="466" dependencies=""/>
+      <Unknown index="467" dependencies=""/>
+      <Unknown index="468" dependencies=""/>
+      <Unknown index="469" dependencies=""/>
+      <Unknown index="470" dependencies=""/>
+      <Unknown index="471" dependencies=""/>
+      <Unknown index="472" dependencies=""/>
+      <Unknown index="473" dependencies=""/>
+      <Unknown index="474" dependencies=""/>
+      <Unknown index="475" dependencies=""/>
+      <Unknown index="476" dependencies=""/>
+      <Unknown index="477" dependencies=""/>
+      <Unknown index="478" dependencies=""/>
+      <Unknown index="479" dependencies=""/>
+      <Unknown index="480" dependencies=""/>
+      <Unknown index="481" dependencies=""/>
+      <Unknown index="482" dependencies=""/>
+      <Unknown index="483" dependencies=""/>
+      <Unknown index="484" dependencies=""/>
+      <Unknown index="485" dependencies=""/>
+      <Unknown index="486" dependencies=""/>
+      <Unknown index="487" dependencies=""/>
+      <Unknown index="488" dependencies=""/>
+      <Unknown index="489" dependencies=""/>
+      <Unknown index="490" dependencies=""/>
+      <Unknown index="491" dependencies=""/>
+      <Unknown index="492" dependencies=""/>
+      <Unknown index="493" dependencies=""/>
+      <Unknown index="494" dependencies=""/>
+      <Unknown index="495" dependencies=""/>
+      <Unknown index="496" dependencies=""/>
+      <Unknown index="497" dependencies=""/>
+      <Unknown index="498" dependencies=""/>
+      <Unknown index="499" dependencies=""/>
+      <Unknown index="500" dependencies=""/>
+      <Unknown index="501" dependencies=""/>
+      <Unknown index="502" dependencies=""/>
+      <Unknown index="503" dependencies=""/>
+      <Unknown index="504" dependencies=""/>
+      <Unknown index="505" dependencies=""/>
+      <Unknown index="506" dependencies=""/>
+      <Unknown index="507" dependencies=""/>
+      <Unknown index="508" dependencies=""/>
+      <Unknown index="509" dependencies=""/>
+      <Unknown index="510" dependencies=""/>
+      <Unknown index="511" dependencies=""/>
+      <Unknown index="512" dependencies=""/>
+      <Unknown index="513" dependencies=""/>
+      <Unknown index="514" dependencies=""/>
+      <Unknown index="515" dependencies=""/>
+      <Unknown index="516" dependencies=""/>
+      <Unknown index="517" dependencies=""/>
+      <Unknown index="518" dependencies=""/>
+      <Unknown index="519" dependencies=""/>
+      <Unknown index="520" dependencies=""/>
+      <Unknown index="521" dependencies=""/>
+      <Unknown index="522" dependencies=""/>
+      <Unknown index="523" dependencies=""/>
+      <Unknown index="524" dependencies=""/>
+      <Unknown index="525" dependencies=""/>
+      <Unknown index="526" dependencies=""/>
+      <Unknown index="527" dependencies=""/>
+      <Unknown index="528" dependencies=""/>
+      <Unknown index="529" dependencies=""/>
+      <Unknown index="530" dependencies=""/>
+      <Unknown index="531" dependencies=""/>
+      <Unknown index="532" dependencies=""/>
+      <Unknown index="533" dependencies=""/>
+      <Unknown index="534" dependencies=""/>
+      <Unknown index="535" dependencies=""/>
+      <Unknown index="536" dependencies=""/>
+      <Unknown index="537" dependencies=""/>
+      <Unknown index="538" dependencies=""/>
+      <Unknown index="539" dependencies=""/>
+      <Unknown index="540" dependencies=""/>
+      <Unknown index="541" dependencies=""/>
+      <Unknown index="542" dependencies=""/>
+      <Unknown index="543" dependencies=""/>
+      <Unknown index="544" dependencies=""/>
+      <Unknown index="545" dependencies=""/>
+      <Unknown index="546" dependencies=""/>
+      <Unknown index="547" dependencies=""/>
+      <Unknown index="548" dependencies=""/>
+      <Unknown index="549" dependencies=""/>
+      <Unknown index="550" dependencies=""/>
+      <Unknown index="551" dependencies=""/>
+      <Unknown index="552" dependencies=""/>
+      <Unknown index="553" dependencies=""/>
+      <Unknown index="554" dependencies=""/>
+      <Unknown index="555" dependencies=""/>
+      <Unknown index="556" dependencies=""/>
+      <Unknown index="557" dependencies=""/>
+      <Unknown index="558" dependencies=""/>
+      <Unknown index="559" dependencies=""/>
+      <Unknown index="560" dependencies=""/>
+      <Unknown index="561" dependencies=""/>
+      <Unknown index="562" dependencies=""/>
+      <Unknown index="563" dependencies=""/>
+      <Unknown index="564" dependencies=""/>
+      <Unknown index="565" dependencies=""/>
+      <Unknown index="566" dependencies=""/>
+      <Unknown index="567" dependencies=""/>
+      <Unknown index="568" dependencies=""/>
+      <Unknown index="569" dependencies=""/>
+      <Unknown index="570" dependencies=""/>
+      <Unknown index="571" dependencies=""/>
+      <Unknown index="572" dependencies=""/>
+      <Unknown index="573" dependencies=""/>
+      <Unknown index="574" dependencies=""/>
+      <Unknown index="575" dependencies=""/>
+      <Unknown index="576" dependencies=""/>
+      <Unknown index="577" dependencies=""/>
+      <Unknown index="578" dependencies=""/>
+      <Unknown index="579" dependencies=""/>
+      <Unknown index="580" dependencies=""/>
+      <Unknown index="581" dependencies=""/>
+      <Unknown index="582" dependencies=""/>
+      <Unknown index="583" dependencies=""/>
+      <Unknown index="584" dependencies=""/>
+      <Unknown index="585" dependencies=""/>
+      <Unknown index="586" dependencies=""/>
+      <Unknown index="587" dependencies=""/>
+      <Unknown index="588" dependencies=""/>
+      <Unknown index="589" dependencies=""/>
+      <Unknown index="590" dependencies=""/>
+      <Unknown index="591" dependencies=""/>
+      <Unknown index="592" dependencies=""/>
+      <Unknown index="593" dependencies=""/>
+      <Unknown index="594" dependencies=""/>
+      <Unknown index="595" dependencies=""/>
+      <Unknown index="596" dependencies=""/>
+      <Unknown index="597" dependencies=""/>
+      <Unknown index="598" dependencies=""/>
+      <Unknown index="599" dependencies=""/>
+      <Unknown index="600" dependencies=""/>
+      <Unknown index="601" dependencies=""/>
+      <Unknown index="602" dependencies=""/>
+      <Unknown index="603" dependencies=""/>
+      <Unknown index="604" dependencies=""/>
+      <Unknown index="605" dependencies=""/>
+      <Unknown index="606" dependencies=""/>
+      <Unknown index="607" dependencies=""/>
+      <Unknown index="608" dependencies=""/>
+      <Unknown index="609" dependencies=""/>
+      <Unknown index="610" dependencies=""/>
+      <Unknown index="611" dependencies=""/>
+      <Unknown index="612" dependencies=""/>
+      <Unknown index="613" dependencies=""/>
+      <Unknown index="614" dependencies=""/>
+      <Unknown index="615" dependencies=""/>
+      <Unknown index="616" dependencies=""/>
+      <Unknown index="617" dependencies=""/>
+      <Unknown index="618" dependencies=""/>
+      <Unknown index="619" dependencies=""/>
+      <Unknown index="620" dependencies=""/>
+      <Unknown index="621" dependencies=""/>
+      <Unknown index="622" dependencies=""/>
+      <Unknown index="623" dependencies=""/>
+      <Unknown index="624" dependencies=""/>
+      <Unknown index="625" dependencies=""/>
+      <Unknown index="626" dependencies=""/>
+      <Unknown index="627" dependencies=""/>
+      <Unknown index="628" dependencies=""/>
+      <Unknown index="629" dependencies=""/>
+      <Unknown index="630" dependencies=""/>
+      <Unknown index="631" dependencies=""/>
+      <Unknown index="632" dependencies=""/>
+      <Unknown index="633" dependencies=""/>
+      <Unknown index="634" dependencies=""/>
+      <Unknown index="635" dependencies=""/>
+      <Unknown index="636" dependencies=""/>
+      <Unknown index="637" dependencies=""/>
+      <Unknown index="638" dependencies=""/>
+      <Unknown index="639" dependencies=""/>
+      <Unknown index="640" dependencies=""/>
+      <Unknown index="641" dependencies=""/>
+      <Unknown index="642" dependencies=""/>
+      <Unknown index="643" dependencies=""/>
+      <Unknown index="644" dependencies=""/>
+      <Unknown index="645" dependencies=""/>
+      <Unknown index="646" dependencies=""/>
+      <Unknown index="647" dependencies=""/>
+      <Unknown index="648" dependencies=""/>
+      <Unknown index="649" dependencies=""/>
+      <Unknown index="650" dependencies=""/>
+      <Unknown index="651" dependencies=""/>
+      <Unknown index="652" dependencies=""/>
+      <Unknown index="653" dependencies=""/>
+      <Unknown index="654" dependencies=""/>
+      <Unknown index="655" dependencies=""/>
+      <Unknown index="656" dependencies=""/>
+      <Unknown index="657" dependencies=""/>
+      <Unknown index="658" dependencies=""/>
+      <Unknown index="659" dependencies=""/>
+      <Unknown index="660" dependencies=""/>
+      <Unknown index="661" dependencies=""/>
+      <Unknown index="662" dependencies=""/>
+      <Unknown index="663" dependencies=""/>
+      <Unknown index="664" dependencies=""/>
+      <Unknown index="665" dependencies=""/>
+      <Unknown index="666" dependencies=""/>
+      <Unknown index="667" dependencies=""/>
+      <Unknown index="668" dependencies=""/>
+      <Unknown index="669" dependencies=""/>
+      <Unknown index="670" dependencies=""/>
+      <Unknown index="671" dependencies=""/>
+      <Unknown index="672" dependencies=""/>
+      <Unknown index="673" dependencies=""/>
+      <Unknown index="674" dependencies=""/>
+      <Unknown index="675" dependencies=""/>
+      <Unknown index="676" dependencies=""/>
+      <Unknown index="677" dependencies=""/>
+      <Unknown index="678" dependencies=""/>
+      <Unknown index="679" dependencies=""/>
+      <Unknown index="680" dependencies=""/>
+      <Unknown index="681" dependencies=""/>
+      <Unknown index="682" dependencies=""/>
+      <Unknown index="683" dependencies=""/>
+      <Unknown index="684" dependencies=""/>
+      <Unknown index="685" dependencies=""/>
+      <Unknown index="686" dependencies=""/>
+      <Unknown index="687" dependencies=""/>
+      <Unknown index="688" dependencies=""/>
+      <Unknown index="689" dependencies=""/>
+      <Unknown index="690" dependencies=""/>
+      <Unknown index="691" dependencies=""/>
+      <Unknown index="692" dependencies=""/>
+      <Unknown index="693" dependencies=""/>
+      <Unknown index="694" dependencies=""/>
+      <Unknown index="695" dependencies=""/>
+      <Unknown index="696" dependencies=""/>
+      <Unknown index="697" dependencies=""/>
+      <Unknown index="698" dependencies=""/>
+      <Unknown index="699" dependencies=""/>
+      <Unknown index="700" dependencies=""/>
+      <Unknown index="701" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="64"/>
@@ -1104,6 +3908,566 @@
       <Unknown index="139"/>
       <Unknown index="140"/>
       <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
+      <Unknown index="198"/>
+      <Unknown index="199"/>
+      <Unknown index="200"/>
+      <Unknown index="201"/>
+      <Unknown index="202"/>
+      <Unknown index="203"/>
+      <Unknown index="204"/>
+      <Unknown index="205"/>
+      <Unknown index="206"/>
+      <Unknown index="207"/>
+      <Unknown index="208"/>
+      <Unknown index="209"/>
+      <Unknown index="210"/>
+      <Unknown index="211"/>
+      <Unknown index="212"/>
+      <Unknown index="213"/>
+      <Unknown index="214"/>
+      <Unknown index="215"/>
+      <Unknown index="216"/>
+      <Unknown index="217"/>
+      <Unknown index="218"/>
+      <Unknown index="219"/>
+      <Unknown index="220"/>
+      <Unknown index="221"/>
+      <Unknown index="222"/>
+      <Unknown index="223"/>
+      <Unknown index="224"/>
+      <Unknown index="225"/>
+      <Unknown index="226"/>
+      <Unknown index="227"/>
+      <Unknown index="228"/>
+      <Unknown index="229"/>
+      <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
+      <Unknown index="235"/>
+      <Unknown index="236"/>
+      <Unknown index="237"/>
+      <Unknown index="238"/>
+      <Unknown index="239"/>
+      <Unknown index="240"/>
+      <Unknown index="241"/>
+      <Unknown index="242"/>
+      <Unknown index="243"/>
+      <Unknown index="244"/>
+      <Unknown index="245"/>
+      <Unknown index="246"/>
+      <Unknown index="247"/>
+      <Unknown index="248"/>
+      <Unknown index="249"/>
+      <Unknown index="250"/>
+      <Unknown index="251"/>
+      <Unknown index="252"/>
+      <Unknown index="253"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+      <Unknown index="296"/>
+      <Unknown index="297"/>
+      <Unknown index="298"/>
+      <Unknown index="299"/>
+      <Unknown index="300"/>
+      <Unknown index="301"/>
+      <Unknown index="302"/>
+      <Unknown index="303"/>
+      <Unknown index="304"/>
+      <Unknown index="305"/>
+      <Unknown index="306"/>
+      <Unknown index="307"/>
+      <Unknown index="308"/>
+      <Unknown index="309"/>
+      <Unknown index="310"/>
+      <Unknown index="311"/>
+      <Unknown index="312"/>
+      <Unknown index="313"/>
+      <Unknown index="314"/>
+      <Unknown index="315"/>
+      <Unknown index="316"/>
+      <Unknown index="317"/>
+      <Unknown index="318"/>
+      <Unknown index="319"/>
+      <Unknown index="320"/>
+      <Unknown index="321"/>
+      <Unknown index="322"/>
+      <Unknown index="323"/>
+      <Unknown index="324"/>
+      <Unknown index="325"/>
+      <Unknown index="326"/>
+      <Unknown index="327"/>
+      <Unknown index="328"/>
+      <Unknown index="329"/>
+      <Unknown index="330"/>
+      <Unknown index="331"/>
+      <Unknown index="332"/>
+      <Unknown index="333"/>
+      <Unknown index="334"/>
+      <Unknown index="335"/>
+      <Unknown index="336"/>
+      <Unknown index="337"/>
+      <Unknown index="338"/>
+      <Unknown index="339"/>
+      <Unknown index="340"/>
+      <Unknown index="341"/>
+      <Unknown index="342"/>
+      <Unknown index="343"/>
+      <Unknown index="344"/>
+      <Unknown index="345"/>
+      <Unknown index="346"/>
+      <Unknown index="347"/>
+      <Unknown index="348"/>
+      <Unknown index="349"/>
+      <Unknown index="350"/>
+      <Unknown index="351"/>
+      <Unknown index="352"/>
+      <Unknown index="353"/>
+      <Unknown index="354"/>
+      <Unknown index="355"/>
+      <Unknown index="356"/>
+      <Unknown index="357"/>
+      <Unknown index="358"/>
+      <Unknown index="359"/>
+      <Unknown index="360"/>
+      <Unknown index="361"/>
+      <Unknown index="362"/>
+      <Unknown index="363"/>
+      <Unknown index="364"/>
+      <Unknown index="365"/>
+      <Unknown index="366"/>
+      <Unknown index="367"/>
+      <Unknown index="368"/>
+      <Unknown index="369"/>
+      <Unknown index="370"/>
+      <Unknown index="371"/>
+      <Unknown index="372"/>
+      <Unknown index="373"/>
+      <Unknown index="374"/>
+      <Unknown index="375"/>
+      <Unknown index="376"/>
+      <Unknown index="377"/>
+      <Unknown index="378"/>
+      <Unknown index="379"/>
+      <Unknown index="380"/>
+      <Unknown index="381"/>
+      <Unknown index="382"/>
+      <Unknown index="383"/>
+      <Unknown index="384"/>
+      <Unknown index="385"/>
+      <Unknown index="386"/>
+      <Unknown index="387"/>
+      <Unknown index="388"/>
+      <Unknown index="389"/>
+      <Unknown index="390"/>
+      <Unknown index="391"/>
+      <Unknown index="392"/>
+      <Unknown index="393"/>
+      <Unknown index="394"/>
+      <Unknown index="395"/>
+      <Unknown index="396"/>
+      <Unknown index="397"/>
+      <Unknown index="398"/>
+      <Unknown index="399"/>
+      <Unknown index="400"/>
+      <Unknown index="401"/>
+      <Unknown index="402"/>
+      <Unknown index="403"/>
+      <Unknown index="404"/>
+      <Unknown index="405"/>
+      <Unknown index="406"/>
+      <Unknown index="407"/>
+      <Unknown index="408"/>
+      <Unknown index="409"/>
+      <Unknown index="410"/>
+      <Unknown index="411"/>
+      <Unknown index="412"/>
+      <Unknown index="413"/>
+      <Unknown index="414"/>
+      <Unknown index="415"/>
+      <Unknown index="416"/>
+      <Unknown index="417"/>
+      <Unknown index="418"/>
+      <Unknown index="419"/>
+      <Unknown index="420"/>
+      <Unknown index="421"/>
+      <Unknown index="422"/>
+      <Unknown index="423"/>
+      <Unknown index="424"/>
+      <Unknown index="425"/>
+      <Unknown index="426"/>
+      <Unknown index="427"/>
+      <Unknown index="428"/>
+      <Unknown index="429"/>
+      <Unknown index="430"/>
+      <Unknown index="431"/>
+      <Unknown index="432"/>
+      <Unknown index="433"/>
+      <Unknown index="434"/>
+      <Unknown index="435"/>
+      <Unknown index="436"/>
+      <Unknown index="437"/>
+      <Unknown index="438"/>
+      <Unknown index="439"/>
+      <Unknown index="440"/>
+      <Unknown index="441"/>
+      <Unknown index="442"/>
+      <Unknown index="443"/>
+      <Unknown index="444"/>
+      <Unknown index="445"/>
+      <Unknown index="446"/>
+      <Unknown index="447"/>
+      <Unknown index="448"/>
+      <Unknown index="449"/>
+      <Unknown index="450"/>
+      <Unknown index="451"/>
+      <Unknown index="452"/>
+      <Unknown index="453"/>
+      <Unknown index="454"/>
+      <Unknown index="455"/>
+      <Unknown index="456"/>
+      <Unknown index="457"/>
+      <Unknown index="458"/>
+      <Unknown index="459"/>
+      <Unknown index="460"/>
+      <Unknown index="461"/>
+      <Unknown index="462"/>
+      <Unknown index="463"/>
+      <Unknown index="464"/>
+      <Unknown index="465"/>
+      <Unknown index="466"/>
+      <Unknown index="467"/>
+      <Unknown index="468"/>
+      <Unknown index="469"/>
+      <Unknown index="470"/>
+      <Unknown index="471"/>
+      <Unknown index="472"/>
+      <Unknown index="473"/>
+      <Unknown index="474"/>
+      <Unknown index="475"/>
+      <Unknown index="476"/>
+      <Unknown index="477"/>
+      <Unknown index="478"/>
+      <Unknown index="479"/>
+      <Unknown index="480"/>
+      <Unknown index="481"/>
+      <Unknown index="482"/>
+      <Unknown index="483"/>
+      <Unknown index="484"/>
+      <Unknown index="485"/>
+      <Unknown index="486"/>
+      <Unknown index="487"/>
+      <Unknown index="488"/>
+      <Unknown index="489"/>
+      <Unknown index="490"/>
+      <Unknown index="491"/>
+      <Unknown index="492"/>
+      <Unknown index="493"/>
+      <Unknown index="494"/>
+      <Unknown index="495"/>
+      <Unknown index="496"/>
+      <Unknown index="497"/>
+      <Unknown index="498"/>
+      <Unknown index="499"/>
+      <Unknown index="500"/>
+      <Unknown index="501"/>
+      <Unknown index="502"/>
+      <Unknown index="503"/>
+      <Unknown index="504"/>
+      <Unknown index="505"/>
+      <Unknown index="506"/>
+      <Unknown index="507"/>
+      <Unknown index="508"/>
+      <Unknown index="509"/>
+      <Unknown index="510"/>
+      <Unknown index="511"/>
+      <Unknown index="512"/>
+      <Unknown index="513"/>
+      <Unknown index="514"/>
+      <Unknown index="515"/>
+      <Unknown index="516"/>
+      <Unknown index="517"/>
+      <Unknown index="518"/>
+      <Unknown index="519"/>
+      <Unknown index="520"/>
+      <Unknown index="521"/>
+      <Unknown index="522"/>
+      <Unknown index="523"/>
+      <Unknown index="524"/>
+      <Unknown index="525"/>
+      <Unknown index="526"/>
+      <Unknown index="527"/>
+      <Unknown index="528"/>
+      <Unknown index="529"/>
+      <Unknown index="530"/>
+      <Unknown index="531"/>
+      <Unknown index="532"/>
+      <Unknown index="533"/>
+      <Unknown index="534"/>
+      <Unknown index="535"/>
+      <Unknown index="536"/>
+      <Unknown index="537"/>
+      <Unknown index="538"/>
+      <Unknown index="539"/>
+      <Unknown index="540"/>
+      <Unknown index="541"/>
+      <Unknown index="542"/>
+      <Unknown index="543"/>
+      <Unknown index="544"/>
+      <Unknown index="545"/>
+      <Unknown index="546"/>
+      <Unknown index="547"/>
+      <Unknown index="548"/>
+      <Unknown index="549"/>
+      <Unknown index="550"/>
+      <Unknown index="551"/>
+      <Unknown index="552"/>
+      <Unknown index="553"/>
+      <Unknown index="554"/>
+      <Unknown index="555"/>
+      <Unknown index="556"/>
+      <Unknown index="557"/>
+      <Unknown index="558"/>
+      <Unknown index="559"/>
+      <Unknown index="560"/>
+      <Unknown index="561"/>
+      <Unknown index="562"/>
+      <Unknown index="563"/>
+      <Unknown index="564"/>
+      <Unknown index="565"/>
+      <Unknown index="566"/>
+      <Unknown index="567"/>
+      <Unknown index="568"/>
+      <Unknown index="569"/>
+      <Unknown index="570"/>
+      <Unknown index="571"/>
+      <Unknown index="572"/>
+      <Unknown index="573"/>
+      <Unknown index="574"/>
+      <Unknown index="575"/>
+      <Unknown index="576"/>
+      <Unknown index="577"/>
+      <Unknown index="578"/>
+      <Unknown index="579"/>
+      <Unknown index="580"/>
+      <Unknown index="581"/>
+      <Unknown index="582"/>
+      <Unknown index="583"/>
+      <Unknown index="584"/>
+      <Unknown index="585"/>
+      <Unknown index="586"/>
+      <Unknown index="587"/>
+      <Unknown index="588"/>
+      <Unknown index="589"/>
+      <Unknown index="590"/>
+      <Unknown index="591"/>
+      <Unknown index="592"/>
+      <Unknown index="593"/>
+      <Unknown index="594"/>
+      <Unknown index="595"/>
+      <Unknown index="596"/>
+      <Unknown index="597"/>
+      <Unknown index="598"/>
+      <Unknown index="599"/>
+      <Unknown index="600"/>
+      <Unknown index="601"/>
+      <Unknown index="602"/>
+      <Unknown index="603"/>
+      <Unknown index="604"/>
+      <Unknown index="605"/>
+      <Unknown index="606"/>
+      <Unknown index="607"/>
+      <Unknown index="608"/>
+      <Unknown index="609"/>
+      <Unknown index="610"/>
+      <Unknown index="611"/>
+      <Unknown index="612"/>
+      <Unknown index="613"/>
+      <Unknown index="614"/>
+      <Unknown index="615"/>
+      <Unknown index="616"/>
+      <Unknown index="617"/>
+      <Unknown index="618"/>
+      <Unknown index="619"/>
+      <Unknown index="620"/>
+      <Unknown index="621"/>
+      <Unknown index="622"/>
+      <Unknown index="623"/>
+      <Unknown index="624"/>
+      <Unknown index="625"/>
+      <Unknown index="626"/>
+      <Unknown index="627"/>
+      <Unknown index="628"/>
+      <Unknown index="629"/>
+      <Unknown index="630"/>
+      <Unknown index="631"/>
+      <Unknown index="632"/>
+      <Unknown index="633"/>
+      <Unknown index="634"/>
+      <Unknown index="635"/>
+      <Unknown index="636"/>
+      <Unknown index="637"/>
+      <Unknown index="638"/>
+      <Unknown index="639"/>
+      <Unknown index="640"/>
+      <Unknown index="641"/>
+      <Unknown index="642"/>
+      <Unknown index="643"/>
+      <Unknown index="644"/>
+      <Unknown index="645"/>
+      <Unknown index="646"/>
+      <Unknown index="647"/>
+      <Unknown index="648"/>
+      <Unknown index="649"/>
+      <Unknown index="650"/>
+      <Unknown index="651"/>
+      <Unknown index="652"/>
+      <Unknown index="653"/>
+      <Unknown index="654"/>
+      <Unknown index="655"/>
+      <Unknown index="656"/>
+      <Unknown index="657"/>
+      <Unknown index="658"/>
+      <Unknown index="659"/>
+      <Unknown index="660"/>
+      <Unknown index="661"/>
+      <Unknown index="662"/>
+      <Unknown index="663"/>
+      <Unknown index="664"/>
+      <Unknown index="665"/>
+      <Unknown index="666"/>
+      <Unknown index="667"/>
+      <Unknown index="668"/>
+      <Unknown index="669"/>
+      <Unknown index="670"/>
+      <Unknown index="671"/>
+      <Unknown index="672"/>
+      <Unknown index="673"/>
+      <Unknown index="674"/>
+      <Unknown index="675"/>
+      <Unknown index="676"/>
+      <Unknown index="677"/>
+      <Unknown index="678"/>
+      <Unknown index="679"/>
+      <Unknown index="680"/>
+      <Unknown index="681"/>
+      <Unknown index="682"/>
+      <Unknown index="683"/>
+      <Unknown index="684"/>
+      <Unknown index="685"/>
+      <Unknown index="686"/>
+      <Unknown index="687"/>
+      <Unknown index="688"/>
+      <Unknown index="689"/>
+      <Unknown index="690"/>
+      <Unknown index="691"/>
+      <Unknown index="692"/>
+      <Unknown index="693"/>
+      <Unknown index="694"/>
+      <Unknown index="695"/>
+      <Unknown index="696"/>
+      <Unknown index="697"/>
+      <Unknown index="698"/>
+      <Unknown index="699"/>
+      <Unknown index="700"/>
+      <Unknown index="701"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

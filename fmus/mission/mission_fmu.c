@@ -4,6 +4,11 @@
  * Value references (in declaration order): inputs (drag, m_oem, m_fuel0, then seg[j].c1, .c2, .end_value
  * for j = 1..MSN_MAX_SEG: the mission design variables), outputs (flight state, per-segment records,
  * step sensitivities), parameters (segment program, engine, masses, polar, solver).
+ * Step sensitivities J.<row>.<col> (after each fmi2DoStep): rows z = (x, h, v, m_f, seg_t0, seg_x0,
+ * seg_h0, seg_m_f0), the states and the current segment's start values (carried state its end event
+ * refers to); columns the same z at the step start, then the inputs held over the step (drag, m_oem,
+ * seg[j].c1/c2/end_value). d/d m_fuel0 is the m_f column of the first step. Before the first step J is
+ * [I | 0]. Outputs (not states) are functions of z and the inputs: chain with fmi2GetDirectionalDerivative.
  * Time: the mission clock starts at the first fmi2DoStep (mission time = FMU time - start time). Before
  * it, outputs show the start state (altitude h0, CAS cas0, fuel m_fuel0) evaluated with the first
  * integrated segment's equations; the program is checked at fmi2ExitInitializationMode. The leading
@@ -44,6 +49,8 @@ typedef struct msn_fmu_state {
     int seg_index; /* 1-based current segment (n_seg when finished) */
     int finished;
     double rec_time[MSN_MAX_SEG], rec_dist[MSN_MAX_SEG], rec_fuel[MSN_MAX_SEG]; /* s, m, kg */
+    double jac[MSN_NZ][MSN_NC]; /* step sensitivities d z(end)/d col (msn_flight.h), SI */
+    int sens_on;                /* parameter: compute them */
     /* internal */
     int started;
     double t_origin; /* s, FMU time of the mission start */
@@ -58,7 +65,30 @@ typedef struct msn_fmu_state {
 #define VR_SEGIDX (VR_OUT0 + O_N)
 #define VR_FINISHED (VR_SEGIDX + 1)
 #define VR_REC0 (VR_FINISHED + 1)
-#define VR_PAR0 (VR_REC0 + 3 * MSN_MAX_SEG)
+#define VR_JAC0 (VR_REC0 + 3 * MSN_MAX_SEG)
+#define VR_PAR0 (VR_JAC0 + MSN_NZ * MSN_NC)
+
+static const char *const z_name[MSN_NZ] = {"x", "h", "v", "m_f", "seg_t0", "seg_x0", "seg_h0", "seg_m_f0"};
+static const char *const z_unit[MSN_NZ] = {"m", "m", "m/s", "kg", "s", "m", "m", "kg"};
+
+/* name and unit of sensitivity column c */
+static void col_name(int c, char *buf, size_t n, const char **unit)
+{
+    if (c < MSN_NZ) {
+        snprintf(buf, n, "%s", z_name[c]);
+        *unit = z_unit[c];
+    } else if (c == MSN_COL_DRAG) {
+        snprintf(buf, n, "drag");
+        *unit = "N";
+    } else if (c == MSN_COL_OEM) {
+        snprintf(buf, n, "m_oem");
+        *unit = "kg";
+    } else {
+        int q = c - MSN_COL_C1(0), j = q % MSN_MAX_SEG, w = q / MSN_MAX_SEG;
+        snprintf(buf, n, "seg[%d].%s", j + 1, w == 0 ? "c1" : w == 1 ? "c2" : "end_value");
+        *unit = NULL;
+    }
+}
 
 typedef struct out_info {
     const char *name, *unit, *display, *description;
@@ -109,6 +139,9 @@ static void default_state(msn_fmu_state *s)
     s->ld = m.ld;
     s->rtol = m.rtol;
     s->max_time = m.max_time;
+    s->sens_on = 1;
+    for (int r = 0; r < MSN_NZ; ++r)
+        s->jac[r][r] = 1.0;
     s->drag = 0.0;
     s->m_oem = m.m_oem;
     s->m_fuel0 = m.m_fuel0;
@@ -202,6 +235,20 @@ static int mission_describe(fmu_vars *v)
         vr = fmu_add_real(v, name, offsetof(msn_fmu_state, rec_fuel) + (size_t)j * sizeof(double), FMU_OUTPUT,
                           FMU_DISCRETE, FMU_INITIAL_DEFAULT, 0.0, "kg", "fuel burnt in the segment so far");
     }
+    if (vr != VR_JAC0 - 1)
+        return -1;
+    /* step sensitivities J.<row>.<column>: d row(end of step) / d column (start-of-step state or input) */
+    for (int r = 0; r < MSN_NZ; ++r)
+        for (int c = 0; c < MSN_NC; ++c) {
+            char cn[40];
+            const char *cu;
+            col_name(c, cn, sizeof cn, &cu);
+            snprintf(name, sizeof name, "J.%s.%s", z_name[r], cn);
+            snprintf(desc, sizeof desc, "step sensitivity d %s(end) / d %s (%s per %s)", z_name[r], cn, z_unit[r],
+                     cu ? cu : "unit");
+            vr = fmu_add_real(v, name, offsetof(msn_fmu_state, jac) + ((size_t)r * MSN_NC + (size_t)c) * sizeof(double),
+                              FMU_OUTPUT, FMU_DISCRETE, FMU_INITIAL_DEFAULT, 0.0, NULL, desc);
+        }
     if (vr != VR_PAR0 - 1)
         return -1;
 
@@ -244,6 +291,8 @@ static int mission_describe(fmu_vars *v)
     SP(s_ref, "polar.s_ref", "m2", "reference area of the built-in polar (A320.md)");
     SP(ld, "polar.ld", NULL, "lift-to-drag ratio of use_builtin_polar = 2");
     SP(rtol, "solver.rtol", NULL, "CVODES relative tolerance");
+    fmu_add_boolean(v, "step_sensitivities", offsetof(msn_fmu_state, sens_on), FMU_PARAMETER, FMU_FIXED, FMU_EXACT,
+                    d.sens_on, "compute the step sensitivities J.* at every step (CVODES forward sensitivities)");
     SP(max_time, "solver.max_time", "s", "bound on the mission time (a mission that does not end stops here)");
     return 0;
 }
@@ -267,28 +316,18 @@ static void work_free(void *work)
     msn_solver_free(&s);
 }
 
-/* The plain start state before the first step (no instant segment applied), evaluated with the first
- * integrated segment. */
-static void prestart_fstate(const msn_mission *m, msn_fstate *f)
-{
-    memset(f, 0, sizeof *f);
-    f->y[1] = m->h0;
-    f->y[2] = atm_tas_from_cas(m->cas0, m->h0);
-    f->y[3] = m->m_fuel0;
-    f->s0 = (msn_seg_start){0.0, 0.0, m->h0, m->m_fuel0};
-    int j = 0;
-    while (j < m->n_seg - 1 && m->seg[j].kind == MSN_SEG_WEIGHT_FRACTION)
-        ++j;
-    f->seg = j;
-    f->pending = 1;
-}
-
-/* Index of the segment whose equations give the outputs, or -1 (landed / nothing to evaluate). */
+/* Index of the segment whose equations give the outputs, or -1 (landed / nothing to evaluate). A pending
+ * segment (before the start: the first one) is represented by the first integrated segment from it. */
 static int eval_segment(const msn_mission *m, const msn_fstate *f)
 {
-    if (f->finished || f->seg >= m->n_seg || m->seg[f->seg].kind == MSN_SEG_WEIGHT_FRACTION)
+    if (f->finished || f->seg >= m->n_seg)
         return -1;
-    return f->seg;
+    int j = f->seg;
+    while (f->pending && j < m->n_seg && m->seg[j].kind == MSN_SEG_WEIGHT_FRACTION)
+        ++j;
+    if (j >= m->n_seg || m->seg[j].kind == MSN_SEG_WEIGHT_FRACTION)
+        return -1;
+    return j;
 }
 
 static fmu_status mission_calculate(void *state, void *work, const fmu_env *env)
@@ -298,12 +337,9 @@ static fmu_status mission_calculate(void *state, void *work, const fmu_env *env)
     msn_mission m;
     to_mission(s, &m);
     char err[512];
-    if (!s->started) {
-        if (msn_mission_check(&m, err, sizeof err) != 0) {
-            fmu_log(env, FMU_ERROR, "logStatusError", "Mission: %s", err);
-            return FMU_ERROR;
-        }
-        prestart_fstate(&m, &s->fs);
+    if (!s->started && msn_fstate_init(&m, &s->fs, err, sizeof err) != 0) {
+        fmu_log(env, FMU_ERROR, "logStatusError", "Mission: %s", err);
+        return FMU_ERROR;
     }
     const msn_fstate *f = &s->fs;
     double *o = s->out;
@@ -363,10 +399,16 @@ static fmu_status mission_do_step(void *state, void *work, double t, double h, c
         fmu_log(env, FMU_ERROR, "logStatusError", "Mission: the mission stopped at an earlier error");
         return FMU_ERROR;
     }
+    if (msn_solver_enable_sens(sol, s->sens_on) != 0) {
+        fmu_log(env, FMU_ERROR, "logStatusError", "Mission: out of memory for the step sensitivities");
+        return FMU_ERROR;
+    }
     if (msn_flight_advance(sol, &m, &s->fs, s->drag, t + h - s->t_origin, err, sizeof err) != 0) {
         fmu_log(env, FMU_ERROR, "logStatusError", "Mission: %s", err);
         return FMU_ERROR;
     }
+    if (s->sens_on)
+        memcpy(s->jac, msn_solver_sens(sol), sizeof s->jac);
     return FMU_OK;
 }
 

@@ -4,6 +4,8 @@
  *  - FMU state rollback and serialisation reproduce a step bit for bit;
  *  - directional derivatives equal central differences through fmi2SetReal/fmi2GetReal (before the start
  *    and in several segments, drag input mode);
+ *  - the step sensitivities J.* equal central differences of whole steps (rollback with FMU states) on the
+ *    first step (initial fuel) and on steps containing segment switches;
  *  - a nonsensical program fails at fmi2ExitInitializationMode, an unreachable event at fmi2DoStep, both
  *    with fmi2Error and a message naming the segment.
  * Usage: test_mission_fmu <path to Mission.fmu>
@@ -86,6 +88,60 @@ static void check_dirder(mst_fmu *f, const char **in, const double *step, int n_
             CHECK_REL(dd[o], fd, 1e-5, 1e-9 * fabs(ref) / step[k] + 1e-12, what);
         }
     }
+}
+
+static const char *zrow[4] = {"x", "h", "v", "m_f"};
+static const char *zout[4] = {"distance", "altitude", "tas", "fuel"};
+
+/* J.<row>.<input> after the step [t, t + h] against central differences in `input` (state rolled back) */
+static void check_step_sens(mst_fmu *f, double t, double h, const char **inputs, const char **cols,
+                            const double *steps, int n, const char *where)
+{
+    mst_fmu_state *s0 = NULL;
+    unsigned vz[4], vj[4];
+    mst_type ty;
+    for (int r = 0; r < 4; ++r)
+        mst_fmu_vr(f, zout[r], &vz[r], &ty);
+    CHECK(mst_fmu_get_state(f, &s0) == fmi2OK, "get state before the step");
+    CHECK(mst_fmu_do_step(f, t, h) == fmi2OK, "nominal step");
+    double jac[8][4], seg_after = get(f, "segment");
+    for (int k = 0; k < n; ++k) {
+        char nm[96];
+        for (int r = 0; r < 4; ++r) {
+            snprintf(nm, sizeof nm, "J.%s.%s", zrow[r], cols[k]);
+            CHECK(mst_fmu_vr(f, nm, &vj[r], &ty) == 0, nm);
+        }
+        mst_fmu_get_real(f, vj, 4, jac[k]);
+    }
+    for (int k = 0; k < n; ++k) {
+        double zp[4], zm[4], zq[4], x0;
+        CHECK(mst_fmu_set_state(f, s0) == fmi2OK, "roll back");
+        x0 = get(f, inputs[k]);
+        /* at idle (thrust setting 0, a bound) J is the right derivative: one-sided second-order
+         * difference (-3 z(0) + 4 z(e) - z(2e))/(2e) */
+        int one_sided = x0 == 0.0 && strstr(inputs[k], ".c2") != NULL;
+        for (int sign = 0; sign < 2 + one_sided; ++sign) {
+            double e = one_sided ? (sign == 0 ? steps[k] : sign == 1 ? 0.0 : 2.0 * steps[k])
+                                 : (sign ? -steps[k] : steps[k]);
+            CHECK(mst_fmu_set_state(f, s0) == fmi2OK, "roll back");
+            CHECK(mst_fmu_set_by_name(f, inputs[k], x0 + e) == fmi2OK, "perturb input");
+            CHECK(mst_fmu_do_step(f, t, h) == fmi2OK, "perturbed step");
+            CHECK(get(f, "segment") == seg_after, "perturbed step ends in the same segment");
+            mst_fmu_get_real(f, vz, 4, sign == 0 ? zp : sign == 1 ? zm : zq);
+        }
+        for (int r = 0; r < 4; ++r) {
+            double fd = one_sided ? (-3.0 * zm[r] + 4.0 * zp[r] - zq[r]) / (2.0 * steps[k])
+                                  : (zp[r] - zm[r]) / (2.0 * steps[k]);
+            char what[160];
+            snprintf(what, sizeof what, "%s: J.%s.%s", where, zrow[r], cols[k]);
+            /* rtol 1e-12 flights: difference noise ~1e-12 |z|/e; truncation O(e^2) */
+            CHECK_ABS(jac[k][r], fd, 1e-4 * fabs(fd) + 1e-9 * (fabs(zp[r]) + 1.0) / steps[k], what);
+        }
+    }
+    /* leave the instance after the nominal step */
+    CHECK(mst_fmu_set_state(f, s0) == fmi2OK, "roll back");
+    CHECK(mst_fmu_do_step(f, t, h) == fmi2OK, "nominal step again");
+    mst_fmu_free_state(f, &s0);
 }
 
 int main(int argc, char **argv)
@@ -193,6 +249,57 @@ int main(int argc, char **argv)
         check_dirder(f, in, st, 4, where);
     }
     mst_fmu_free(&f);
+
+    /* step sensitivities against whole-step central differences (drag input 45 kN, rtol 1e-12) */
+    {
+        mst_callbacks cb = {log_cb, NULL, 0};
+        f = mst_fmu_load(path, &cb, err, sizeof err);
+        CHECK(f != NULL, "load");
+        CHECK(mst_fmu_instantiate(f, "mission") == fmi2OK && mst_fmu_setup(f, 0.0, 0, 0.0) == fmi2OK, "inst");
+        CHECK(mst_fmu_set_by_name(f, "solver.rtol", 1e-12) == fmi2OK, "set rtol");
+        CHECK(mst_fmu_enter_init(f) == fmi2OK, "enter init");
+        CHECK(mst_fmu_set_by_name(f, "drag", 45.0e3) == fmi2OK, "set drag");
+        CHECK(mst_fmu_exit_init(f) == fmi2OK, "exit init");
+        /* first step: the take-off weight fraction and the initial fuel */
+        const char *in0[] = {"m_fuel0", "seg[1].c1", "seg[1].end_value", "seg[2].c2", "drag", "m_oem"};
+        const char *col0[] = {"m_f", "seg[1].c1", "seg[1].end_value", "seg[2].c2", "drag", "m_oem"};
+        const double st0[] = {1.0, 1e-6, 0.5, 1e-5, 10.0, 1.0};
+        check_step_sens(f, 0.0, 20.0, in0, col0, st0, 6, "first step");
+        /* steps containing the ends of 2.5 (altitude), 3.1 (fuel ratio), 3.3 (distance), 4.1 (CAS) */
+        msn_mission md;
+        msn_mission_default(&md);
+        msn_fstate rd;
+        CHECK(msn_fstate_init(&md, &rd, err, sizeof err) == 0 && msn_flight_run(sol, &md, &rd, 45.0e3, err, sizeof err) == 0,
+              "core flight with the drag input");
+        const int ends[] = {2, 7, 9, 10};
+        double tt = 20.0;
+        for (int e = 0; e < 4; ++e) {
+            int j = ends[e];
+            double ta = floor(rd.rec[j].t1 / 20.0) * 20.0;
+            if (rd.rec[j].t1 - ta < 2.0 || ta + 20.0 - rd.rec[j].t1 < 2.0)
+                ta -= 10.0; /* keep the switch inside, away from the step ends */
+            int rc = fmi2OK;
+            while (tt < ta - 1e-9 && rc == fmi2OK) {
+                double hh = fmin(20.0, ta - tt);
+                rc = mst_fmu_do_step(f, tt, hh);
+                tt += hh;
+            }
+            char c2a[32], eva[32], c2b[32], where[64];
+            snprintf(c2a, sizeof c2a, "seg[%d].c2", j + 1);
+            snprintf(eva, sizeof eva, "seg[%d].end_value", j + 1);
+            snprintf(c2b, sizeof c2b, "seg[%d].c2", j + 2);
+            snprintf(where, sizeof where, "step with the end of segment %g", md.seg[j].id);
+            const char *in[] = {"drag", "m_oem", c2a, eva, c2b};
+            double ev = 1e-6 * fabs(md.seg[j].value) + 1e-4;
+            /* the Mach of a cruise (c2) is held from the segment start: its column is zero, FD too */
+            const double st[] = {10.0, 1.0, 1e-5, ev, 1e-5};
+            int seg_before = (int)get(f, "segment");
+            check_step_sens(f, tt, 20.0, in, in, st, 5, where);
+            CHECK((int)get(f, "segment") > seg_before, "the step contains a switch");
+            tt += 20.0;
+        }
+        mst_fmu_free(&f);
+    }
 
     /* a nonsensical program: negative thrust setting of segment 2.5 */
     f = start(path, 1, 0.0);
