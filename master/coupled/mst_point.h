@@ -1,0 +1,57 @@
+/* mst_point.h: one trimmed aeroelastic flight point: Gauss-Seidel fixed point between Aerodynamics and
+ * Structure (with Aitken relaxation) inside a Newton trim on (alpha, delta_e) that drives Trim's
+ * normal-force and pitching-moment residuals to zero, the Jacobian from the units' directional derivatives.
+ *
+ * A point that does not converge returns non-zero with a message holding its residual history; it never
+ * returns a silent wrong answer (out->converged is 0 and err says why).
+ */
+#ifndef MST_POINT_H
+#define MST_POINT_H
+
+#include <stddef.h>
+
+#include "mst_system.h"
+
+typedef struct mst_point_in {
+    double mach;        /* - */
+    double altitude;    /* m */
+    double gamma;       /* rad, flight path angle */
+    double accel;       /* m/s^2, along the path */
+    double nz;          /* -, load factor demand normal to the path (steady: cos gamma) */
+    double payload;     /* kg */
+    double fuel;        /* kg, total on board */
+    double thrust;      /* N, total; used when thrust_from_trim is 0 */
+    int thrust_from_trim; /* 1: thrust = Trim's thrust_required (iterated with the trim) */
+} mst_point_in;
+
+typedef struct mst_point_settings {
+    double fsi_tol;       /* m and rad: max change of any station motion between FSI iterations */
+    int fsi_max_iter;
+    double trim_tol;      /* relative: |R_n| / (m g) and |R_m| / (m g c_ref) */
+    int trim_max_iter;
+} mst_point_settings;
+
+/* Defaults: fsi_tol 1e-9, fsi_max_iter 50, trim_tol 1e-9, trim_max_iter 30. */
+void mst_point_settings_default(mst_point_settings *s);
+
+typedef struct mst_point_out {
+    double alpha, delta_e;          /* rad */
+    double lift, drag;              /* N */
+    double pitching_moment;         /* N m about the reference point */
+    double thrust;                  /* N, used in the balance */
+    double thrust_required;         /* N */
+    double m_total, x_cg;           /* kg, m */
+    double tip_deflection;          /* m */
+    double tip_twist;               /* rad */
+    double residual_normal;         /* N, final */
+    double residual_moment;         /* N m, final */
+    int trim_iterations;
+    int fsi_iterations;             /* summed over the trim iterations */
+    int converged;
+} mst_point_out;
+
+/* Solves one point, starting from the units' current inputs (warm start). Returns 0 on convergence. */
+int mst_point_trim(mst_system *s, const mst_point_in *in, const mst_point_settings *set, mst_point_out *out,
+                   char *err, size_t err_len);
+
+#endif

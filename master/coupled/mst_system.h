@@ -1,0 +1,31 @@
+/* mst_system.h: the four units of a case loaded, parameterised and connected, ready for analyses.
+ *
+ * mst_system_open loads each FMU of the case (from fmu_dir, default the build's fmus/ directory),
+ * checks every connection and parameter against the FMUs' model descriptions (existing variable, right
+ * causality: output -> input, parameter value inside its declared min/max: each a clear error naming the
+ * case file, the entry and the value), instantiates, applies the parameters and initialises. Connections
+ * are applied by mst_system_transfer (copy every connected output to its input). Ownership: the caller
+ * owns the system (mst_system_close frees the FMUs and sets the pointer to NULL); units returned by
+ * mst_system_unit belong to the system.
+ */
+#ifndef MST_SYSTEM_H
+#define MST_SYSTEM_H
+
+#include <stddef.h>
+
+#include "mst_case.h"
+#include "mst_fmu.h"
+
+typedef struct mst_system mst_system;
+
+mst_system *mst_system_open(const mst_case *c, const char *fmu_dir, const mst_callbacks *cb, char *err,
+                            size_t err_len);
+void mst_system_close(mst_system **s);
+
+/* The unit playing a role (MST_ROLE_*), or NULL if the case has none. */
+mst_fmu *mst_system_unit(mst_system *s, const char *role);
+
+/* Copies every connected output of unit `from_role` to its connected inputs. Returns an fmi2Status. */
+int mst_system_transfer(mst_system *s, const char *from_role);
+
+#endif
