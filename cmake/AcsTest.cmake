@@ -10,6 +10,12 @@ function(acs_add_test)
     set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
   endif()
   if(T_VALGRIND AND VALGRIND_EXECUTABLE AND NOT AEROCOSIM_SANITIZE)
+    # add_test resolves a target name only as the first word: do it here for the valgrind command line.
+    list(GET T_COMMAND 0 exe)
+    if(TARGET ${exe})
+      list(REMOVE_AT T_COMMAND 0)
+      list(INSERT T_COMMAND 0 $<TARGET_FILE:${exe}>)
+    endif()
     add_test(NAME valgrind.${T_NAME}
              COMMAND ${VALGRIND_EXECUTABLE} --quiet --error-exitcode=97 --leak-check=full
                      --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
