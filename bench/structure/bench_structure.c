@@ -1,10 +1,14 @@
 /* bench_structure.c: wing-box timings: assembly + KLU factorisation, one load-set solve with criteria,
  * and the direct sensitivities of every output w.r.t. all 266 design variables (one multi-RHS solve).
- * Prints times, the DOF count and ratios; no assertions (benchmarks never fail). */
+ * Prints times (minimum over blocks: the machine is shared), the DOF count and ratios; no assertions. */
+#include <math.h>
 #include <stdio.h>
 #include <time.h>
 
 #include "fem_a320.h"
+
+/* The machine is shared: every time is the minimum over BLOCKS blocks of the mean over a block. */
+#define BLOCKS 7
 
 static double now(void)
 {
@@ -32,30 +36,30 @@ int main(void)
     pf_a320(&ac);
     fem_a320_elliptic_load(&ac.wing, 2.5, FEM_A320_MTOW, load);
 
-    const int n_fac = 2000, n_sol = 5000, n_sens = 50;
-    double t0 = now();
-    for (int i = 0; i < n_fac; ++i) fem_wing_set_design(w, x, err, sizeof err);
-    const double t_fac = (now() - t0) / n_fac;
-
+    const int n_fac = 300, n_sol = 500, n_sens = 5;
+    double t_fac = 1e30, t_sol = 1e30, t_sens = 1e30, t_lsens = 1e30;
     static fem_result r;
-    t0 = now();
-    for (int i = 0; i < n_sol; ++i) fem_wing_analyse(w, load, 2.5, 3000.0, &r, err, sizeof err);
-    const double t_sol = (now() - t0) / n_sol;
-
-    static fem_seed seeds[FEM_NX];
+    static fem_seed seeds[FEM_NX], lseeds[FEM_N_DOF];
     static fem_result dr[FEM_NX];
     for (int k = 0; k < FEM_NX; ++k) seeds[k].dx[k] = 1.0;
-    t0 = now();
-    for (int i = 0; i < n_sens; ++i) fem_wing_derivative(w, load, 2.5, 3000.0, &r, FEM_NX, seeds, dr, err, sizeof err);
-    const double t_sens = (now() - t0) / n_sens;
-
-    /* One load-derivative seed per station load component (d outputs / d loads). */
-    static fem_seed lseeds[FEM_N_DOF];
     for (int k = 0; k < FEM_N_DOF; ++k) lseeds[k].dload[k] = 1.0;
-    t0 = now();
-    for (int i = 0; i < n_sens; ++i)
-        fem_wing_derivative(w, load, 2.5, 3000.0, &r, FEM_N_DOF, lseeds, dr, err, sizeof err);
-    const double t_lsens = (now() - t0) / n_sens;
+    for (int b = 0; b < BLOCKS; ++b) {
+        double t0 = now();
+        for (int i = 0; i < n_fac; ++i) fem_wing_set_design(w, x, err, sizeof err);
+        t_fac = fmin(t_fac, (now() - t0) / n_fac);
+        t0 = now();
+        for (int i = 0; i < n_sol; ++i) fem_wing_analyse(w, load, 2.5, 3000.0, &r, err, sizeof err);
+        t_sol = fmin(t_sol, (now() - t0) / n_sol);
+        t0 = now();
+        for (int i = 0; i < n_sens; ++i)
+            fem_wing_derivative(w, load, 2.5, 3000.0, &r, FEM_NX, seeds, dr, err, sizeof err);
+        t_sens = fmin(t_sens, (now() - t0) / n_sens);
+        /* One seed per station load component (d outputs / d loads). */
+        t0 = now();
+        for (int i = 0; i < n_sens; ++i)
+            fem_wing_derivative(w, load, 2.5, 3000.0, &r, FEM_N_DOF, lseeds, dr, err, sizeof err);
+        t_lsens = fmin(t_lsens, (now() - t0) / n_sens);
+    }
 
     printf("structure benchmark (a320 box, %d elements, %d free DOFs, %d design variables, %d criteria)\n",
            FEM_N_ELEM, FEM_N_FREE, FEM_NX, FEM_NC);

@@ -186,3 +186,26 @@ void fem_beam_dstrain(const fem_elem *el, const fem_props *p, const fem_props *d
         for (int k = 0; k < 12; ++k) dg4[i] += b[i][k] * (vb[k] + dvb[k]);
     }
 }
+
+void fem_beam_local(const fem_elem *el, const double *u, double *v) { to_local(el, u, v); }
+
+void fem_beam_dstrain_ends(const fem_elem *el, const fem_props *p, const fem_props *dp, const double *v,
+                           const double *du, double dg[2][4])
+{
+    double dv[12];
+    to_local(el, du, dv);
+    /* Offset DOFs: d(vbar) = T dv + dT v; only the axial components carry the offset. */
+    const double a0 = dv[0] + p->zeta_c * dv[4] - p->xi_c * dv[5] + dp->zeta_c * v[4] - dp->xi_c * v[5];
+    const double a6 = dv[6] + p->zeta_c * dv[10] - p->xi_c * dv[11] + dp->zeta_c * v[10] - dp->xi_c * v[11];
+    const double l = el->len, il = 1.0 / l, il2 = il * il;
+    for (int end = 0; end < 2; ++end) {
+        /* Hermite second derivatives at x = s / L = 0 or 1 (b_matrix). */
+        const double x = (double)end;
+        const double n1 = (-6.0 + 12.0 * x) * il2, n2 = (-4.0 + 6.0 * x) * il;
+        const double n3 = (6.0 - 12.0 * x) * il2, n4 = (-2.0 + 6.0 * x) * il;
+        dg[end][0] = (a6 - a0) * il;
+        dg[end][1] = (dv[9] - dv[3]) * il;
+        dg[end][2] = -n1 * dv[2] + n2 * dv[4] - n3 * dv[8] + n4 * dv[10];
+        dg[end][3] = n1 * dv[1] + n2 * dv[5] + n3 * dv[7] + n4 * dv[11];
+    }
+}

@@ -44,4 +44,10 @@ void fem_beam_strain(const fem_elem *el, const fem_props *p, const double *u, do
 void fem_beam_dstrain(const fem_elem *el, const fem_props *p, const fem_props *dp, const double *u,
                       const double *du, double s, double dg4[4]);
 
+/* Fast form of fem_beam_dstrain at both ends (s = 0 and s = L) for one element: v = the element's local
+ * displacements (R u, 12, from fem_beam_local) of the linearisation point, du in body axes. */
+void fem_beam_local(const fem_elem *el, const double *u, double *v);
+void fem_beam_dstrain_ends(const fem_elem *el, const fem_props *p, const fem_props *dp, const double *v,
+                           const double *du, double dg[2][4]);
+
 #endif

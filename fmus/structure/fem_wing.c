@@ -42,6 +42,14 @@ struct fem_wing {
     double last_u[FEM_N_DOF];
     double ks_pt[FEM_NC][N_PT];
     double ks_glob[FEM_NC];
+    /* Linearisation of the last analysis for the derivatives: per point and kind, KS weight x d(g)/d(s, tau,
+     * t, a) (tau's change includes the thickness change); value strains at the element ends. */
+    double coef[FEM_N_ELEM][FEM_N_WALL][N_PT][3][4];
+    double g_end[FEM_N_ELEM][2][4];
+    double tau_v[FEM_N_ELEM][2][FEM_N_WALL];
+    double v_loc[FEM_N_ELEM][12];   /* local element displacements of the last analysis */
+    double dm_dx[FEM_NX];           /* kg per unit x_k: d(m_elem)/dx_k (geometry only) */
+    int x_elem[FEM_NX];             /* element of x_k */
     /* KLU: fixed compressed-column pattern of K over the free DOFs */
     int ap[FEM_N_FREE + 1];
     int ai[FEM_N_FREE * 18];
@@ -103,6 +111,13 @@ fem_wing *fem_wing_create(const fem_wing_def *def, char *err, size_t err_len)
         w->rib_mass[e] = def->mat.rho * def->rib_t_eq * w->sg[e].a_enc * w->el[e].len / def->rib_pitch;
         w->tank_total += def->tank_vol[e];
     }
+    for (int e = 0; e < FEM_N_ELEM; ++e)
+        for (int j = 0; j < FEM_N_XE; ++j) {
+            const int k = fem_x_index(e, j);
+            const double v = j < FEM_N_WALL ? w->sg[e].len[j] : (double)w->sg[e].n_str[j - FEM_N_WALL];
+            w->dm_dx[k] = (1.0 + def->fastener_frac) * def->mat.rho * w->el[e].len * v;
+            w->x_elem[k] = e;
+        }
     w->eng_node = -1;
     if (def->engine_mass > 0.0) {
         for (int i = 0; i + 1 < FEM_N_NODE; ++i)
@@ -170,18 +185,6 @@ double fem_wing_sec_mass(const fem_wing *w)
     double m = 0.0;
     for (int e = 0; e < FEM_N_ELEM; ++e) m += w->def.sec_mass[e];
     return m;
-}
-
-/* d(m_elem[e]) along a seed dx (kg). */
-static double elem_dmass(const fem_wing *w, int e, const double *dx)
-{
-    double dxe[FEM_N_XE];
-    for (int j = 0; j < FEM_N_XE; ++j) dxe[j] = dx[fem_x_index(e, j)];
-    const fem_sgeom *g = &w->sg[e];
-    double dv = 0.0;
-    for (int k = 0; k < FEM_N_WALL; ++k) dv += g->len[k] * dxe[k];
-    for (int p = 0; p < FEM_N_SKIN; ++p) dv += g->n_str[p] * dxe[FEM_N_WALL + p];
-    return (1.0 + w->def.fastener_frac) * w->def.mat.rho * w->el[e].len * dv;
 }
 
 int fem_wing_set_design(fem_wing *w, const double *x, char *err, size_t err_len)
@@ -277,8 +280,11 @@ static void dload_vector(const fem_wing *w, const double *load, double nz, doubl
     double ms[FEM_N_NODE], mf[FEM_N_NODE];
     fem_wing_node_mass(w, fuel, ms, mf);
     memcpy(df, s->dload, FEM_N_DOF * sizeof(double));
+    double dme[FEM_N_ELEM] = {0};
+    for (int k = 0; k < FEM_NX; ++k)
+        if (s->dx[k] != 0.0) dme[w->x_elem[k]] += w->dm_dx[k] * s->dx[k];
     for (int e = 0; e < FEM_N_ELEM; ++e) {
-        const double dm = elem_dmass(w, e, s->dx);
+        const double dm = dme[e];
         const double dmf = w->tank_total > 0.0 ? s->dfuel * w->def.tank_vol[e] / w->tank_total : 0.0;
         const double d = -nz * FEM_G * 0.5 * (dm + dmf);
         df[6 * e + 2] += d;
@@ -349,6 +355,29 @@ static void point_crit(const fem_wing *w, const fem_sgeom *g, int wall, const do
         d->panel = m->sf * (-ds) / scr + m->sf * s * 2.0 * dt / (t * scr) + 2.0 * rs * m->sf * (dtau / tcr - tau * 2.0 * dt / (t * tcr));
         d->str = m->sf * (-ds) / se + m->sf * s * da / (a * se);
     }
+}
+
+/* Coefficients of the point criteria's derivatives w.r.t. (s, tau, t, a): dg = c . (ds, dtau, dt, da), the
+ * same formulas as point_crit's derivative, for the three kinds. */
+static void point_coef(const fem_wing *w, const fem_sgeom *g, int wall, const double *xe, double s, double tau,
+                       double c[3][4])
+{
+    const fem_material *m = &w->def.mat;
+    memset(c, 0, 12 * sizeof(double));
+    const double vm = sqrt(s * s + 3.0 * tau * tau + 1.0);
+    c[0][0] = m->sf * s / (vm * m->sigma_y);
+    c[0][1] = m->sf * 3.0 * tau / (vm * m->sigma_y);
+    if (wall >= FEM_N_SKIN) return;
+    const double t = xe[wall], a = xe[FEM_N_WALL + wall], b = g->bay[wall], ar = w->def.rib_pitch;
+    const double plate = M_PI * M_PI * m->e_mod / (12.0 * (1.0 - m->nu * m->nu)) * (t / b) * (t / b);
+    const double scr = 4.0 * plate, tcr = (5.34 + 4.0 * (b / ar) * (b / ar)) * plate;
+    const double rs = m->sf * tau / tcr;
+    c[1][0] = -m->sf / scr;
+    c[1][1] = 2.0 * rs * m->sf / tcr;
+    c[1][2] = m->sf * s * 2.0 / (t * scr) - 2.0 * rs * m->sf * tau * 2.0 / (t * tcr);
+    const double se = M_PI * M_PI * m->e_mod * str_shape * a / (ar * ar);
+    c[2][0] = -m->sf / se;
+    c[2][3] = m->sf * s / (a * se);
 }
 
 /* KS aggregate and its weights. */
@@ -436,6 +465,8 @@ void fem_wing_wall_stress(const fem_wing *w, const fem_result *r, int e, int wal
 static void criteria(fem_wing *w, const double *u, fem_result *r, const double *du, const double *dx,
                      fem_result *dr)
 {
+    if (!du) /* zero the panel and stringer coefficients of the webs, which have no such criteria */
+        memset(w->coef, 0, sizeof w->coef);
     const double rho = w->def.ks_rho;
     static const int n_kind[3] = {FEM_NC_VM, FEM_NC_PANEL, FEM_NC_STR};
     const int off[3] = {0, FEM_NC_VM, FEM_NC_VM + FEM_NC_PANEL};
@@ -448,6 +479,12 @@ static void criteria(fem_wing *w, const double *u, fem_result *r, const double *
             fem_section_dprops(&w->sg[e], w->xe[e], &w->pr[e], dxe, &dp);
         }
         elem_stress(w, e, u, du, du ? &dp : NULL, s, tau, ds, dtau);
+        if (!du) {
+            fem_beam_local(&w->el[e], u + 6 * e, w->v_loc[e]);
+            fem_beam_strain(&w->el[e], &w->pr[e], u + 6 * e, 0.0, w->g_end[e][0]);
+            fem_beam_strain(&w->el[e], &w->pr[e], u + 6 * e, w->el[e].len, w->g_end[e][1]);
+            memcpy(w->tau_v[e], tau, sizeof tau);
+        }
         for (int wl = 0; wl < FEM_N_WALL; ++wl) {
             double gv[3][N_PT], gd[3][N_PT];
             int np = 0;
@@ -472,8 +509,14 @@ static void criteria(fem_wing *w, const double *u, fem_result *r, const double *
             for (int kind = 0; kind < 3; ++kind) {
                 if (kind > 0 && wl >= FEM_N_SKIN) continue;
                 const int idx = off[kind] + e * (kind ? FEM_N_SKIN : FEM_N_WALL) + wl;
-                if (!du)
+                if (!du) {
                     r->crit[idx] = ks_agg(gv[kind], N_PT, rho, w->ks_pt[idx]);
+                    for (int pt = 0; pt < N_PT; ++pt) {
+                        double c[3][4];
+                        point_coef(w, &w->sg[e], wl, w->xe[e], s[pt / 2][wl][pt % 2], tau[pt / 2][wl], c);
+                        for (int q = 0; q < 4; ++q) w->coef[e][wl][pt][kind][q] = w->ks_pt[idx][pt] * c[kind][q];
+                    }
+                }
                 else {
                     double d = 0.0;
                     for (int i = 0; i < N_PT; ++i) d += w->ks_pt[idx][i] * gd[kind][i];
@@ -495,6 +538,71 @@ static void criteria(fem_wing *w, const double *u, fem_result *r, const double *
     if (!du) {
         memcpy(w->last_u, u, sizeof w->last_u);
         w->have_ks = 1;
+    }
+}
+
+/* Derivatives of the criteria for a seed (du, dx) from the stored linearisation (fast path of criteria()
+ * with du != NULL: same results, no transcendental functions or divisions per point). */
+static void criteria_deriv(const fem_wing *w, const double *du, const double *dx, fem_result *dr)
+{
+    const double E = w->def.mat.e_mod, G = w->def.mat.g_mod;
+    const int off[3] = {0, FEM_NC_VM, FEM_NC_VM + FEM_NC_PANEL};
+    for (int e = 0; e < FEM_N_ELEM; ++e) {
+        const fem_elem *el = &w->el[e];
+        const fem_props *p = &w->pr[e];
+        const fem_sgeom *g = &w->sg[e];
+        double dxe[FEM_N_XE];
+        int any = 0;
+        for (int j = 0; j < FEM_N_XE; ++j) {
+            dxe[j] = dx[fem_x_index(e, j)];
+            any |= dxe[j] != 0.0;
+        }
+        fem_props dp;
+        if (any) fem_section_dprops(g, w->xe[e], p, dxe, &dp);
+        else memset(&dp, 0, sizeof dp);
+        double dg[2][4];
+        fem_beam_dstrain_ends(el, p, &dp, w->v_loc[e], du + 6 * e, dg);
+        const double (*gv)[4] = w->g_end[e];
+        const double k2p = (gv[1][2] - gv[0][2]) / el->len, k3p = (gv[1][3] - gv[0][3]) / el->len;
+        const double dk2p = (dg[1][2] - dg[0][2]) / el->len, dk3p = (dg[1][3] - dg[0][3]) / el->len;
+        const double dv3 = E * (dp.i_zz * k2p + p->i_zz * dk2p - dp.i_xz * k3p - p->i_xz * dk3p);
+        const double dv2 = -E * (-dp.i_xz * k2p - p->i_xz * dk2p + dp.i_xx * k3p + p->i_xx * dk3p);
+        const double dqv = dv3 / (g->h_front + g->h_rear), dqh = dv2 / (2.0 * g->width);
+        double acc[FEM_N_WALL][3];
+        memset(acc, 0, sizeof acc);
+        for (int end = 0; end < 2; ++end) {
+            const double dqt = G * (dp.j * gv[end][1] + p->j * dg[end][1]) / (2.0 * g->a_enc);
+            for (int wl = 0; wl < FEM_N_WALL; ++wl) {
+                double dq;
+                if (wl == FEM_W_FRONT) dq = dqv + dqt;
+                else if (wl == FEM_W_REAR) dq = dqv - dqt;
+                else if (wl < FEM_N_CP) dq = dqh - dqt;
+                else dq = dqh + dqt;
+                const double t = w->xe[e][wl], dt = dxe[wl];
+                const double dtau = (dq - w->tau_v[e][end][wl] * dt) / t;
+                const double da = wl < FEM_N_SKIN ? dxe[FEM_N_WALL + wl] : 0.0;
+                for (int k = 0; k < 2; ++k) {
+                    const double *pt = k ? g->pb[wl] : g->pa[wl];
+                    const double dz = pt[1] - p->zeta_c, dxi = pt[0] - p->xi_c;
+                    const double ds = E * (dg[end][0] + dg[end][2] * dz - dg[end][3] * dxi - gv[end][2] * dp.zeta_c +
+                                           gv[end][3] * dp.xi_c);
+                    const double (*c)[4] = w->coef[e][wl][2 * end + k];
+                    for (int kind = 0; kind < 3; ++kind)
+                        acc[wl][kind] += c[kind][0] * ds + c[kind][1] * dtau + c[kind][2] * dt + c[kind][3] * da;
+                }
+            }
+        }
+        for (int wl = 0; wl < FEM_N_WALL; ++wl)
+            for (int kind = 0; kind < 3; ++kind) {
+                if (kind > 0 && wl >= FEM_N_SKIN) continue;
+                dr->crit[off[kind] + e * (kind ? FEM_N_SKIN : FEM_N_WALL) + wl] = acc[wl][kind];
+            }
+    }
+    static const int n_kind[3] = {FEM_NC_VM, FEM_NC_PANEL, FEM_NC_STR};
+    for (int kind = 0; kind < 3; ++kind) {
+        double d = 0.0;
+        for (int i = 0; i < n_kind[kind]; ++i) d += w->ks_glob[off[kind] + i] * dr->crit[off[kind] + i];
+        dr->ks[kind] = d;
     }
 }
 
@@ -573,11 +681,11 @@ int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel,
             const double *duc = du + (size_t)c * FEM_N_DOF;
             memcpy(d->u, duc, sizeof d->u);
             d->mass = 0.0;
-            for (int e = 0; e < FEM_N_ELEM; ++e) d->mass += elem_dmass(w, e, seeds[c].dx);
+            for (int k = 0; k < FEM_NX; ++k) d->mass += w->dm_dx[k] * seeds[c].dx[k];
             d->tip_defl = duc[6 * (FEM_N_NODE - 1) + 2];
             d->tip_twist = duc[6 * (FEM_N_NODE - 1) + 4];
             memset(d->reaction, 0, sizeof d->reaction);
-            criteria(w, r->u, NULL, duc, seeds[c].dx, d);
+            criteria_deriv(w, duc, seeds[c].dx, d);
         }
     free(rhs);
     free(du);
