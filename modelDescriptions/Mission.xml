@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{c3230bbb-b310-1828-8bc4-b2e93fab210d}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{f92941b4-f58f-049f-1fa3-8d6d8180053a}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mission" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -3180,7 +3180,7 @@
       <Real start="1e-10"/>
     </ScalarVariable>
     <!-- 781 -->
-    <ScalarVariable name="step_sensitivities" valueReference="780" description="compute the step sensitivities J.* at every step (CVODES forward sensitivities)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="step_sensitivities" valueReference="780" description="compute the step sensitivities J.* at every step (CVODES forward sensitivities; tunable: off, J.* keep their last values)" causality="parameter" variability="tunable" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- 782 -->

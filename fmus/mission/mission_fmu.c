@@ -291,8 +291,9 @@ static int mission_describe(fmu_vars *v)
     SP(s_ref, "polar.s_ref", "m2", "reference area of the built-in polar (A320.md)");
     SP(ld, "polar.ld", NULL, "lift-to-drag ratio of use_builtin_polar = 2");
     SP(rtol, "solver.rtol", NULL, "CVODES relative tolerance");
-    fmu_add_boolean(v, "step_sensitivities", offsetof(msn_fmu_state, sens_on), FMU_PARAMETER, FMU_FIXED, FMU_EXACT,
-                    d.sens_on, "compute the step sensitivities J.* at every step (CVODES forward sensitivities)");
+    fmu_add_boolean(v, "step_sensitivities", offsetof(msn_fmu_state, sens_on), FMU_PARAMETER, FMU_TUNABLE, FMU_EXACT,
+                    d.sens_on, "compute the step sensitivities J.* at every step (CVODES forward sensitivities; "
+                    "tunable: off, J.* keep their last values)");
     SP(max_time, "solver.max_time", "s", "bound on the mission time (a mission that does not end stops here)");
     return 0;
 }

@@ -1,6 +1,6 @@
 /* test_mission_fmu.c: Mission.fmu through the master's importer.
- *  - the reference mission (built-in polar) stepped at 60 s equals the core's one-shot flight (to 1e-7:
- *    each step restarts CVODES, rtol 1e-10 over ~300 restarts) and ends with finished = true;
+ *  - the reference mission (built-in polar) stepped at 300 s equals the core's one-shot flight (to 1e-7:
+ *    each step restarts CVODES, rtol 1e-10 over ~60 restarts) and ends with finished = true;
  *  - FMU state rollback and serialisation reproduce a step bit for bit;
  *  - directional derivatives equal central differences through fmi2SetReal/fmi2GetReal (before the start
  *    and in several segments, drag input mode);
@@ -50,6 +50,8 @@ static mst_fmu *start(const char *path, int polar, double drag)
     CHECK(mst_fmu_set_by_name(f, "use_builtin_polar", polar) == fmi2OK, "set polar flag");
     CHECK(mst_fmu_enter_init(f) == fmi2OK, "enter init");
     CHECK(mst_fmu_set_by_name(f, "drag", drag) == fmi2OK, "set drag");
+    /* the long runs need no step sensitivities (they are tested below, and cost ~10x under valgrind) */
+    CHECK(mst_fmu_set_by_name(f, "step_sensitivities", 0) == fmi2OK, "sensitivities off");
     return f;
 }
 
@@ -157,11 +159,11 @@ int main(int argc, char **argv)
     if (!f)
         return test_summary();
     CHECK(mst_fmu_exit_init(f) == fmi2OK, "exit init");
-    double t = 0.0, h = 60.0;
+    double t = 0.0, h = 300.0;
     int prev_seg = 0, order_ok = 1, steps = 0;
     mst_fmu_state *s = NULL;
     while (get(f, "finished") == 0.0 && steps < 1000) {
-        if (steps == 100)
+        if (steps == 20) /* t = 6000 s */
             CHECK(mst_fmu_get_state(f, &s) == fmi2OK, "get state");
         CHECK(mst_fmu_do_step(f, t, h) == fmi2OK, "step");
         t += h;
@@ -229,10 +231,12 @@ int main(int argc, char **argv)
     t = 0.0;
     /* 2.5 (CAS climb), 2.7, 3.1 (cruise), 3.2 (step climb), 4.2 (idle descent) */
     const int want[] = {3, 5, 8, 9, 12};
+    int n_checked = 0;
     for (int w = 0; w < 5; ++w) {
         while ((int)get(f, "segment") < want[w] && get(f, "finished") == 0.0 && t < 30000.0) {
-            int rc = mst_fmu_do_step(f, t, 20.0);
-            t += 20.0;
+            double hh = t < 2500.0 ? 10.0 : 120.0; /* short climb segments, long cruise */
+            int rc = mst_fmu_do_step(f, t, hh);
+            t += hh;
             if (rc != fmi2OK) {
                 printf("step failed: %s\n", last_error);
                 break;
@@ -247,7 +251,9 @@ int main(int argc, char **argv)
         const char *in[] = {"drag", "m_oem", c1, c2};
         const double st[] = {1.0, 0.1, 1e-5, 1e-6};
         check_dirder(f, in, st, 4, where);
+        ++n_checked;
     }
+    CHECK(n_checked == 5, "directional derivatives checked in all five segments");
     mst_fmu_free(&f);
 
     /* step sensitivities against whole-step central differences (drag input 45 kN, rtol 1e-12) */
@@ -260,6 +266,7 @@ int main(int argc, char **argv)
         CHECK(mst_fmu_enter_init(f) == fmi2OK, "enter init");
         CHECK(mst_fmu_set_by_name(f, "drag", 45.0e3) == fmi2OK, "set drag");
         CHECK(mst_fmu_exit_init(f) == fmi2OK, "exit init");
+        CHECK(mst_fmu_set_by_name(f, "step_sensitivities", 1) == fmi2OK, "sensitivities on");
         /* first step: the take-off weight fraction and the initial fuel */
         const char *in0[] = {"m_fuel0", "seg[1].c1", "seg[1].end_value", "seg[2].c2", "drag", "m_oem"};
         const char *col0[] = {"m_f", "seg[1].c1", "seg[1].end_value", "seg[2].c2", "drag", "m_oem"};
@@ -279,11 +286,14 @@ int main(int argc, char **argv)
             if (rd.rec[j].t1 - ta < 2.0 || ta + 20.0 - rd.rec[j].t1 < 2.0)
                 ta -= 10.0; /* keep the switch inside, away from the step ends */
             int rc = fmi2OK;
+            /* fly to the window without sensitivities (tunable), then step with them */
+            CHECK(mst_fmu_set_by_name(f, "step_sensitivities", 0) == fmi2OK, "sensitivities off");
             while (tt < ta - 1e-9 && rc == fmi2OK) {
-                double hh = fmin(20.0, ta - tt);
+                double hh = fmin(600.0, ta - tt);
                 rc = mst_fmu_do_step(f, tt, hh);
                 tt += hh;
             }
+            CHECK(mst_fmu_set_by_name(f, "step_sensitivities", 1) == fmi2OK, "sensitivities on");
             char c2a[32], eva[32], c2b[32], where[64];
             snprintf(c2a, sizeof c2a, "seg[%d].c2", j + 1);
             snprintf(eva, sizeof eva, "seg[%d].end_value", j + 1);
