@@ -291,6 +291,34 @@ static void fmu_state(void)
     log_sink_clear(&sink);
     CHECK(F.DeSerializeFMUstate(c, (const fmi2Byte *)w, n, &z) == fmi2Error, "payload corruption rejected");
     CHECK(log_sink_find(&sink, "checksum mismatch", NULL) >= 0, "checksum message");
+    /* a re-checksummed payload with an impossible state-machine value (first payload word) */
+    size_t L = strlen("AcsDecay");
+    memcpy(w, b, n);
+    w[62 + L] = 0xFF;
+    fix_checksum(w, n);
+    log_sink_clear(&sink);
+    CHECK(F.DeSerializeFMUstate(c, (const fmi2Byte *)w, n, &z) == fmi2Error, "invalid state-machine value rejected");
+    CHECK(log_sink_find(&sink, "invalid state-machine value", NULL) >= 0, "state-machine message");
+    /* random byte strings of random lengths, and random edits of a valid one: rejected, never a crash
+     * (under valgrind/ASan any out-of-bounds read would show) */
+    unsigned long long seed = 12345;
+    int all_random = 1;
+    for (int trial = 0; trial < 500; ++trial) {
+        size_t len = (size_t)((test_rand(&seed) + 1.0) * 0.5 * (double)(n + 1));
+        memcpy(w, b, n);
+        if (trial % 2)
+            for (size_t i = 0; i < len && i < n; ++i)
+                w[i] = (unsigned char)(test_rand(&seed) * 128 + 128);
+        else
+            w[(size_t)((test_rand(&seed) + 1.0) * 0.5 * (double)(n - 1))] ^= 0x5A;
+        if (len > n)
+            len = n;
+        if (trial % 2 == 0)
+            len = n;
+        if (F.DeSerializeFMUstate(c, (const fmi2Byte *)w, len, &z) != fmi2Error || z != NULL)
+            all_random = 0;
+    }
+    CHECK(all_random, "500 random / randomly edited byte strings rejected");
     CHECK(F.DeSerializeFMUstate(c, NULL, n, &z) == fmi2Error, "NULL bytes rejected");
     CHECK(F.DeSerializeFMUstate(c, (const fmi2Byte *)b, n, NULL) == fmi2Error, "NULL state pointer rejected");
 
