@@ -211,7 +211,10 @@ static fmu_status aero_directional_derivative(void *state, void *work, const siz
         pd[known[j]] += dv_known[j];
     }
     vlm_out dout;
-    vlm_model_tangent(&w->m, &din, &dout);
+    if (vlm_model_tangent(&w->m, &din, &dout)) {
+        fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: out of memory for the Mach derivatives of the lattice");
+        return FMU_ERROR;
+    }
     const double *po = (const double *)&dout;
     for (size_t i = 0; i < n_unknown; ++i) {
         if (unknown[i] < AERO_VR_OUT0 || unknown[i] >= AERO_VR_PAR0) {

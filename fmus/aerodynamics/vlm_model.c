@@ -246,17 +246,19 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
     return 0;
 }
 
-void vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
+int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
 {
     const vlm_in *in = &m->last;
     const int n = m->g.n_panel, ns = m->g.n_strip;
-    if (!m->have_dg) {
+    if (din->mach != 0.0 && !m->have_dg) {
+        if (vlm_system_mach_derivatives(&m->sys, &m->g)) return -1;
         for (int k = 0; k < n; ++k) m->dAg[k] = 0.0;
         for (int k = 0; k < 3 * n; ++k) m->dBg[k] = 0.0;
         vlm_dA_times(&m->sys, m->gamma, m->dAg);
         vlm_induced(&m->sys, m->gamma, m->dBg, 1);
         m->have_dg = 1;
     }
+    const int use_dg = din->mach != 0.0;
     double *dg = m->work, *dW = dg + n, *dF = dW + 3 * n, *dth = dF + 3 * n, *dgs = dth + 3 * n;
     const double M = in->mach, V = m->V, rho = m->rho;
     const double drho = m->drho * din->alt;
@@ -279,14 +281,15 @@ void vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
         } else
             for (int c = 0; c < 3; ++c) dn2[c] = dn1[c];
         const double dU[3] = {dVinf[0] - dq * (p->c[2] - zr), 0.0, dVinf[2] + dq * (p->c[0] - xr)};
-        dg[k] = -dot(dU, &m->nrm[3 * k]) - dot(&m->U[3 * k], dn2) - dbeta * m->dAg[k];
+        dg[k] = -dot(dU, &m->nrm[3 * k]) - dot(&m->U[3 * k], dn2) - (use_dg ? dbeta * m->dAg[k] : 0.0);
     }
     vlm_system_solve(&m->sys, dg, 1);
     for (int k = 0; k < n; ++k) {
         const vlm_panel *p = &m->g.panel[k];
-        dW[3 * k] = dVinf[0] - dq * (p->f[2] - zr) + dbeta * m->dBg[3 * k];
-        dW[3 * k + 1] = dbeta * m->dBg[3 * k + 1];
-        dW[3 * k + 2] = dVinf[2] + dq * (p->f[0] - xr) + dbeta * m->dBg[3 * k + 2];
+        const double *dbg = &m->dBg[3 * k];
+        dW[3 * k] = dVinf[0] - dq * (p->f[2] - zr) + (use_dg ? dbeta * dbg[0] : 0.0);
+        dW[3 * k + 1] = use_dg ? dbeta * dbg[1] : 0.0;
+        dW[3 * k + 2] = dVinf[2] + dq * (p->f[0] - xr) + (use_dg ? dbeta * dbg[2] : 0.0);
     }
     vlm_induced(&m->sys, dg, dW, 0);
     for (int k = 0; k < n; ++k) {
@@ -359,4 +362,5 @@ void vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
         const double dgi = m->span_w[i] * dga + (1.0 - m->span_w[i]) * dgb;
         dout->cl_c[i] = 2.0 / V * dgi - 2.0 * g / (V * V) * dV;
     }
+    return 0;
 }

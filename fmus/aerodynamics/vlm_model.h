@@ -101,7 +101,9 @@ void vlm_model_free(vlm_model *m);
  * Returns 0, or -1 with a message (Mach or altitude out of range, singular system). */
 int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size_t err_len);
 
-/* Tangent of the outputs for the input perturbation din at the inputs of the last successful eval. */
-void vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout);
+/* Tangent of the outputs for the input perturbation din at the inputs of the last successful eval.
+ * The first tangent with a Mach component after a new factorisation assembles dA/dbeta, dB/dbeta.
+ * Returns 0, or -1 if that assembly ran out of memory. */
+int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout);
 
 #endif

@@ -27,10 +27,13 @@ static void seg(const cplx p[3], const cplx p1[3], const cplx p2[3], cplx v[3])
     }
     const cplx c[3] = {r1[1] * r2[2] - r1[2] * r2[1], r1[2] * r2[0] - r1[0] * r2[2], r1[0] * r2[1] - r1[1] * r2[0]};
     const cplx c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-    const cplx l0 = r0[0] * r0[0] + r0[1] * r0[1] + r0[2] * r0[2];
-    if (creal(c2) <= 1e-20 * creal(l0) * creal(l0)) return;
-    const cplx n1 = csqrt(r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]);
-    const cplx n2 = csqrt(r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2]);
+    const cplx q1 = r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2], q2 = r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2];
+    /* On (or within round-off of) the segment's line the velocity is zero: |r1 x r2| <= 1e-10 |r1| |r2|.
+     * The test must be relative to |r1| |r2|, not to the segment length: a force point on the far
+     * extension of a short collinear segment (same chordwise row, straight wing panel) otherwise gets
+     * round-off / round-off. */
+    if (creal(c2) <= 1e-20 * creal(q1) * creal(q2)) return;
+    const cplx n1 = csqrt(q1), n2 = csqrt(q2);
     const cplx k = (r0[0] * (r1[0] / n1 - r2[0] / n2) + r0[1] * (r1[1] / n1 - r2[1] / n2) +
                     r0[2] * (r1[2] / n1 - r2[2] / n2)) / c2;
     for (int i = 0; i < 3; ++i) v[i] += k * c[i];
@@ -63,6 +66,55 @@ static void horseshoe(const double x[3], const double a[3], const double b[3], c
         seg(p, qb, qa, v);
         semi(p, qa, 1.0, v);
         semi(p, qb, -1.0, v);
+    }
+    const double f = 1.0 / (4.0 * M_PI);
+    v[0] *= f / beta;
+    v[1] *= f;
+    v[2] *= f;
+}
+
+/* Real-arithmetic twins of seg / semi / horseshoe (the factorisation path; same formulas and cut-offs). */
+static void seg_r(const double p[3], const double p1[3], const double p2[3], double v[3])
+{
+    double r1[3], r2[3], r0[3];
+    for (int i = 0; i < 3; ++i) {
+        r1[i] = p[i] - p1[i];
+        r2[i] = p[i] - p2[i];
+        r0[i] = p2[i] - p1[i];
+    }
+    const double c[3] = {r1[1] * r2[2] - r1[2] * r2[1], r1[2] * r2[0] - r1[0] * r2[2], r1[0] * r2[1] - r1[1] * r2[0]};
+    const double c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    const double q1 = r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2], q2 = r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2];
+    if (c2 <= 1e-20 * q1 * q2) return;
+    const double n1 = sqrt(q1), n2 = sqrt(q2);
+    const double k = (r0[0] * (r1[0] / n1 - r2[0] / n2) + r0[1] * (r1[1] / n1 - r2[1] / n2) +
+                      r0[2] * (r1[2] / n1 - r2[2] / n2)) / c2;
+    for (int i = 0; i < 3; ++i) v[i] += k * c[i];
+}
+
+static void semi_r(const double p[3], const double a[3], double sign, double v[3])
+{
+    const double rx = p[0] - a[0], ry = p[1] - a[1], rz = p[2] - a[2];
+    const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
+    if (d2 <= 1e-20 * r2) return;
+    const double k = sign * (1.0 + rx / sqrt(r2)) / d2;
+    v[1] += -k * rz;
+    v[2] += k * ry;
+}
+
+static void horseshoe_r(const double x[3], const double a[3], const double b[3], double beta, int image, double v[3])
+{
+    const double p[3] = {x[0] / beta, x[1], x[2]};
+    const double pa[3] = {a[0] / beta, a[1], a[2]}, pb[3] = {b[0] / beta, b[1], b[2]};
+    v[0] = v[1] = v[2] = 0.0;
+    seg_r(p, pa, pb, v);
+    semi_r(p, pb, 1.0, v);
+    semi_r(p, pa, -1.0, v);
+    if (image) {
+        const double qa[3] = {pa[0], -a[1], a[2]}, qb[3] = {pb[0], -b[1], b[2]};
+        seg_r(p, qb, qa, v);
+        semi_r(p, qa, 1.0, v);
+        semi_r(p, qb, -1.0, v);
     }
     const double f = 1.0 / (4.0 * M_PI);
     v[0] *= f / beta;
@@ -109,12 +161,10 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
     const int n = g->n_panel, ns = g->n_strip;
     const size_t nn = (size_t)n * (size_t)n;
     s->lu = malloc(nn * sizeof(double));
-    s->dA = malloc(nn * sizeof(double));
     s->B = malloc(3 * nn * sizeof(double));
-    s->dB = malloc(3 * nn * sizeof(double));
     s->Q = malloc((size_t)ns * (size_t)ns * sizeof(double));
     s->ipiv = malloc((size_t)n * sizeof(int));
-    if (!s->lu || !s->dA || !s->B || !s->dB || !s->Q || !s->ipiv) {
+    if (!s->lu || !s->B || !s->Q || !s->ipiv) {
         vlm_system_free(s);
         snprintf(err, err_len, "vlm: out of memory for the %d x %d influence matrices", n, n);
         return -1;
@@ -122,21 +172,16 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
     s->n = n;
     s->ns = ns;
     s->beta = sqrt(1.0 - mach * mach);
-    const cplx beta = s->beta + VLM_H_CS * I;
+    s->image = image;
     for (int j = 0; j < n; ++j) {
         const vlm_panel *pj = &g->panel[j];
         for (int i = 0; i < n; ++i) {
             const vlm_panel *pi = &g->panel[i];
-            cplx v[3];
-            horseshoe(pi->c, pj->a, pj->b, beta, image, v);
-            const cplx aij = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
-            s->lu[(size_t)j * n + i] = creal(aij);
-            s->dA[(size_t)i * n + j] = cimag(aij) / VLM_H_CS;
-            horseshoe(pi->f, pj->a, pj->b, beta, image, v);
-            for (int c = 0; c < 3; ++c) {
-                s->B[((size_t)c * n + i) * n + j] = creal(v[c]);
-                s->dB[((size_t)c * n + i) * n + j] = cimag(v[c]) / VLM_H_CS;
-            }
+            double v[3];
+            horseshoe_r(pi->c, pj->a, pj->b, s->beta, image, v);
+            s->lu[(size_t)j * n + i] = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
+            horseshoe_r(pi->f, pj->a, pj->b, s->beta, image, v);
+            for (int c = 0; c < 3; ++c) s->B[((size_t)c * n + i) * n + j] = v[c];
         }
     }
     for (int m = 0; m < ns; ++m) {
@@ -166,6 +211,35 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
         snprintf(err, err_len, "vlm: influence matrix is singular (dgetrf info %d) for %d panels at Mach %g", info, n, mach);
         vlm_system_free(s);
         return -1;
+    }
+    return 0;
+}
+
+int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g)
+{
+    if (s->dA) return 0;
+    const int n = s->n;
+    const size_t nn = (size_t)n * (size_t)n;
+    s->dA = malloc(nn * sizeof(double));
+    s->dB = malloc(3 * nn * sizeof(double));
+    if (!s->dA || !s->dB) {
+        free(s->dA);
+        free(s->dB);
+        s->dA = s->dB = NULL;
+        return -1;
+    }
+    const cplx beta = s->beta + VLM_H_CS * I;
+    for (int j = 0; j < n; ++j) {
+        const vlm_panel *pj = &g->panel[j];
+        for (int i = 0; i < n; ++i) {
+            const vlm_panel *pi = &g->panel[i];
+            cplx v[3];
+            horseshoe(pi->c, pj->a, pj->b, beta, s->image, v);
+            const cplx aij = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
+            s->dA[(size_t)i * n + j] = cimag(aij) / VLM_H_CS;
+            horseshoe(pi->f, pj->a, pj->b, beta, s->image, v);
+            for (int c = 0; c < 3; ++c) s->dB[((size_t)c * n + i) * n + j] = cimag(v[c]) / VLM_H_CS;
+        }
     }
     return 0;
 }

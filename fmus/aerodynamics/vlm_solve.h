@@ -24,9 +24,10 @@
  *   segment P1 -> P2 at P: v = (r1 x r2)/|r1 x r2|^2 r0 . (r1/|r1| - r2/|r2|) / (4 pi),
  *   semi-infinite from A along +x: v = (x_hat x r)/|x_hat x r|^2 (1 + r_x/|r|) / (4 pi),  r = P - A,
  *   horseshoe = segment(a, b) + semi(b) - semi(a); image: a, b mirrored, orientation reversed.
- * Points on a vortex line (|r1 x r2| below 1e-10 of the segment length squared) get no velocity from it.
+ * Points on a vortex line (|r1 x r2| <= 1e-10 |r1| |r2|, the sine of the angle the segment subtends) get
+ * no velocity from it; semi-infinite lines likewise (|x_hat x r| <= 1e-10 |r|).
  *
- * Mach derivatives. dA/dbeta and dB/dbeta are computed with the complex step (the kernel is evaluated
+ * Mach derivatives. dA/dbeta and dB/dbeta are computed (on demand) with the complex step (the kernel is evaluated
  * in complex arithmetic at beta + i h, h = 1e-20; imag / h is the derivative to round-off, with no
  * truncation or cancellation error, i.e. forward-mode algorithmic differentiation of the kernel).
  *
@@ -48,9 +49,10 @@ typedef struct vlm_system {
     double beta;    /* sqrt(1 - M^2) of the factorisation */
     double *lu;     /* n x n, column-major LU of A (dgetrf) */
     int *ipiv;
-    double *dA;     /* n x n, row-major dA/dbeta */
+    int image;      /* 1: symmetry images included */
+    double *dA;     /* n x n, row-major dA/dbeta; NULL until vlm_system_mach_derivatives */
     double *B;      /* 3 x n x n, row-major: B[(c n + i) n + j] = component c of v at force point i of unit Gamma_j */
-    double *dB;     /* its derivative w.r.t. beta */
+    double *dB;     /* its derivative w.r.t. beta; NULL until vlm_system_mach_derivatives */
     double *Q;      /* ns x ns, row-major Trefftz form */
 } vlm_system;
 
@@ -60,12 +62,17 @@ typedef struct vlm_system {
 int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, char *err, size_t err_len);
 void vlm_system_free(vlm_system *s);
 
+/* Computes dA/dbeta and dB/dbeta (complex step) if not yet there: about four times the cost of the
+ * real assembly, so it is done only when a Mach derivative is asked for. Returns 0 or -1 (no memory). */
+int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g);
+
 /* Solves A x = b in place for nrhs right-hand sides stored one after another (n each). */
 int vlm_system_solve(const vlm_system *s, double *b, int nrhs);
 
-/* w (3 n, force-point velocities, interleaved x y z per panel) += B gamma; with dB, w += dB gamma. */
+/* w (3 n, force-point velocities, interleaved x y z per panel) += B gamma; with use_dB, w += dB gamma
+ * (requires vlm_system_mach_derivatives). */
 void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB);
-/* y (n) += dA/dbeta gamma. */
+/* y (n) += dA/dbeta gamma (requires vlm_system_mach_derivatives). */
 void vlm_dA_times(const vlm_system *s, const double *gamma, double *y);
 /* Trefftz form g1^T Q g2 over strip circulations. */
 double vlm_trefftz(const vlm_system *s, const double *g1, const double *g2);

@@ -3,13 +3,17 @@
  * For the A320 lattice at two flight states (M 0.78 / 10.668 km with q, delta_e and random station
  * motions; M 0.5 / 3 km, troposphere, so that the speed of sound varies with altitude), the tangent for
  * seed directions (Mach only, altitude only, alpha only, delta_e only, q only, station motions only, and
- * three random combinations of all inputs; test_rand) is compared with the central difference
- * (f(x + h d) - f(x - h d)) / 2h, h = 1e-4 in the scaled direction (inputs scaled to their natural size:
- * Mach 0.01, altitude 100 m, angles 0.01 rad, q 0.01 rad/s, displacements 0.01 m / 0.01 rad). The
- * outputs are smooth there (wave drag is C3 at M_crit; no branch is crossed), so the truncation
- * error is ~h^2 |f'''| ~ 1e-8 relative and the round-off ~1e-16 / h ~ 1e-12: the required agreement is
- * 1e-6 relative to max(|fd|, 1e-6 x the largest derivative of the same output group), the floor covering
- * components that vanish by symmetry (e.g. fy at an unswept station) where only round-off remains.
+ * three random combinations of all inputs; test_rand) is compared with the Richardson-extrapolated
+ * central difference (4 D(h/2) - D(h)) / 3, D(h) = (f(x + h d) - f(x - h d)) / 2h, h = 0.1 in the scaled
+ * direction (inputs scaled to their natural size: Mach 0.01, altitude 100 m, angles 0.01 rad, q 0.01
+ * rad/s, displacements 0.01 m / 0.01 rad, so the largest step is 1e-3 in Mach): truncation O(h^4)
+ * ~1e-10, round-off ~1e-16 |f| / 1e-3. (A plain central difference with a small step is what exposed a
+ * kernel bug: force points on the far extension of a collinear bound segment got round-off / round-off
+ * velocities; fixed in vlm_solve.c, and the tangent agrees to ~1e-9 since.) The outputs are smooth over
+ * the step (wave drag is C3 at M_crit). Required agreement: 1e-6 relative to max(|fd|, 1e-6 x the
+ * largest derivative of the same output group), the floor covering components that vanish by symmetry,
+ * where only round-off remains. Lattice: the FMU's spanwise division (so the same collinear and kink
+ * configurations occur) with fewer chordwise panels (5 on the wing, 3 on the HTP) for a fast test.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -40,25 +44,35 @@ static int group_of(int j)
 
 static void check_dir(vlm_model *m, const vlm_in *x, const vlm_in *d, const char *what)
 {
-    const double h = 1e-4;
-    vlm_in xp = *x, xm = *x;
-    double *pp = (double *)&xp, *pm = (double *)&xm;
-    const double *pd = (const double *)d, *px = (const double *)x;
-    for (int i = 0; i < N_IN; ++i) {
-        pp[i] = px[i] + h * pd[i];
-        pm[i] = px[i] - h * pd[i];
+    const double h = 0.1;
+    double cd[2][N_OUT];
+    for (int r = 0; r < 2; ++r) {
+        const double hr = r == 0 ? h : 0.5 * h;
+        vlm_in xp = *x, xm = *x;
+        double *pp = (double *)&xp, *pm = (double *)&xm;
+        const double *pd = (const double *)d, *px = (const double *)x;
+        for (int i = 0; i < N_IN; ++i) {
+            pp[i] = px[i] + hr * pd[i];
+            pm[i] = px[i] - hr * pd[i];
+        }
+        vlm_out op, om;
+        if (eval(m, &xp, &op) || eval(m, &xm, &om)) {
+            ++test_n_fail;
+            return;
+        }
+        for (int j = 0; j < N_OUT; ++j) cd[r][j] = (((double *)&op)[j] - ((double *)&om)[j]) / (2.0 * hr);
     }
-    vlm_out op, om, o0, dt;
-    if (eval(m, &xp, &op) || eval(m, &xm, &om) || eval(m, x, &o0)) {
+    vlm_out o0, dt;
+    if (eval(m, x, &o0)) {
         ++test_n_fail;
         return;
     }
     vlm_model_tangent(m, d, &dt);
-    const double *a = (const double *)&op, *b = (const double *)&om, *t = (const double *)&dt;
+    const double *t = (const double *)&dt;
     double fd[N_OUT], gmax[128];
     for (int g = 0; g < 128; ++g) gmax[g] = 0.0;
     for (int j = 0; j < N_OUT; ++j) {
-        fd[j] = (a[j] - b[j]) / (2.0 * h);
+        fd[j] = (4.0 * cd[1][j] - cd[0][j]) / 3.0;
         const int g = group_of(j) % 128;
         gmax[g] = fmax(gmax[g], fabs(fd[j]));
     }
@@ -82,7 +96,10 @@ int main(void)
 {
     pf_aircraft ac;
     pf_a320(&ac);
-    vlm_mesh mesh = {2, 4, 8, 4, 6, 3}; /* a small lattice: the algebra is the same, the test fast */
+    vlm_mesh mesh;
+    vlm_mesh_default(&mesh);
+    mesh.nc_wing = 5;
+    mesh.nc_htp = 3;
     vlm_model m;
     char err[256];
     if (vlm_model_init(&m, &ac, &mesh, err, sizeof err)) {
