@@ -62,7 +62,8 @@ int main(void)
     /* the issue's number, 4591.5 km, is printed to 5 digits (rounding 1.1e-5 relative) and uses rho
      * 0.36392, V 230.155 given to 5-6 digits */
     CHECK_REL(f.y[0], 4591.5e3, 1.2e-5, 1.0, "issue 3's 4,591.5 km");
-    printf("arctangent range: %.4f km (closed form %.4f km)\n", f.y[0] * 1e-3, r * 1e-3);
+    printf("arctangent range: %.6f km (closed form %.6f km, rel. error %.2e; rho %.6f kg/m^3, V %.4f m/s)\n",
+           f.y[0] * 1e-3, r * 1e-3, fabs(f.y[0] - r) / r, a.rho, v);
 
     /* Breguet for constant L/D = 17 */
     cruise_mission(&m, h, mach);
@@ -75,7 +76,8 @@ int main(void)
     /* exact closed form of the same ODE: 1e-9 leaves room for rtol 1e-13 over ~1e4 steps */
     CHECK_REL(f.y[0], rb, 1e-9, 1.0, "Breguet range");
     CHECK_REL(f.t, rb / f.y[2], 1e-9, 1.0, "Breguet time");
-    printf("Breguet range: %.4f km (closed form %.4f km)\n", f.y[0] * 1e-3, rb * 1e-3);
+    printf("Breguet range: %.6f km (closed form %.6f km, rel. error %.2e)\n", f.y[0] * 1e-3, rb * 1e-3,
+           fabs(f.y[0] - rb) / rb);
 
     /* drag input (held constant): fuel flow c D, so distance V (m1 - m2)/(c D) */
     cruise_mission(&m, h, mach);

@@ -4,9 +4,10 @@
  * requirement), fuel never increases, time and distance never decrease. Plausibility bands for an
  * A320-class aircraft on this mission (not tuned to our output):
  *  - time to the initial cruise level (segments 2.4-2.9): 20-30 min (A320.md);
- *  - trip fuel for ~4,000-4,500 km: 11-15 t; an A320ceo burns about 2.5-3.2 t/h in cruise at ~70 t
- *    (Airbus A320 performance data: about 2.4-2.6 t/h at 60-65 t) plus ~2 t for climb: about 3 t per
- *    1,000 km at max payload;
+ *  - trip fuel for ~4,000-4,500 km: 11-15 t. Band from commonly quoted A320ceo figures (cruise fuel
+ *    flow about 2.3-2.7 t/h at 60-75 t, climb about 1.5-2 t): about 4.9 h of cruise plus climb gives
+ *    13-15 t, minus the idle descent; widened to 11-15 t. Order-of-magnitude band, not a certified
+ *    performance source;
  *  - block time 4.5-6 h (4,300 km at ~450 kt cruise plus climb and descent);
  *  - cruise L/D 15-18 (SPEC.md: about 16-18, our polar's maximum 16.9 is not reached exactly at cruise CL).
  */
