@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Structure" guid="{5f450596-df34-2703-bcc1-e06e3ac862fa}" description="Starboard wing box of an A320-class aircraft as a clamped Euler-Bernoulli beam (19 elements on the 20 wing stations): 266 patch-wise design variables (114 skin thicknesses, 38 spar web thicknesses, 114 stringer areas), station loads with inertia relief (structure, fuel, engine), station motions, half-wing mass, von Mises and buckling criteria with exact derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Structure" guid="{4a052729-c784-f9f3-4396-6329dab4a876}" description="Starboard wing box of an A320-class aircraft as a clamped Euler-Bernoulli beam (19 elements on the 20 wing stations): 266 patch-wise design variables (114 skin thicknesses, 38 spar web thicknesses, 114 stringer areas), station loads with inertia relief (structure, fuel, engine), station motions, half-wing mass, von Mises and buckling criteria with exact derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Structure" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -55,7 +55,7 @@
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="x[3]" valueReference="3" description="lower skin, front panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0149"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.015000000000000001"/>
     </ScalarVariable>
     <!-- 5 -->
     <ScalarVariable name="x[4]" valueReference="4" description="lower skin, middle panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -71,7 +71,7 @@
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="x[7]" valueReference="7" description="upper skin, middle panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006500000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0068000000000000005"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="x[8]" valueReference="8" description="upper skin, rear panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -79,7 +79,7 @@
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="x[9]" valueReference="9" description="lower skin, front panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0195"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0196"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="x[10]" valueReference="10" description="lower skin, middle panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -87,11 +87,11 @@
     </ScalarVariable>
     <!-- 12 -->
     <ScalarVariable name="x[11]" valueReference="11" description="lower skin, rear panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0049"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.005"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="x[12]" valueReference="12" description="upper skin, front panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.023200000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0235"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="x[13]" valueReference="13" description="upper skin, middle panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -103,11 +103,11 @@
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="x[15]" valueReference="15" description="lower skin, front panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0221"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0224"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="x[16]" valueReference="16" description="lower skin, middle panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.009000000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0091"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="x[17]" valueReference="17" description="lower skin, rear panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -115,7 +115,7 @@
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="x[18]" valueReference="18" description="upper skin, front panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0263"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0267"/>
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="x[19]" valueReference="19" description="upper skin, middle panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -123,15 +123,15 @@
     </ScalarVariable>
     <!-- 21 -->
     <ScalarVariable name="x[20]" valueReference="20" description="upper skin, rear panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0059"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="x[21]" valueReference="21" description="lower skin, front panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.025400000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0258"/>
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="x[22]" valueReference="22" description="lower skin, middle panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0074"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0077"/>
     </ScalarVariable>
     <!-- 24 -->
     <ScalarVariable name="x[23]" valueReference="23" description="lower skin, rear panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -139,23 +139,23 @@
     </ScalarVariable>
     <!-- 25 -->
     <ScalarVariable name="x[24]" valueReference="24" description="upper skin, front panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.028900000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.029400000000000003"/>
     </ScalarVariable>
     <!-- 26 -->
     <ScalarVariable name="x[25]" valueReference="25" description="upper skin, middle panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0058000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0059"/>
     </ScalarVariable>
     <!-- 27 -->
     <ScalarVariable name="x[26]" valueReference="26" description="upper skin, rear panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0054"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0055000000000000005"/>
     </ScalarVariable>
     <!-- 28 -->
     <ScalarVariable name="x[27]" valueReference="27" description="lower skin, front panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.028200000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.028800000000000003"/>
     </ScalarVariable>
     <!-- 29 -->
     <ScalarVariable name="x[28]" valueReference="28" description="lower skin, middle panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006200000000000001"/>
     </ScalarVariable>
     <!-- 30 -->
     <ScalarVariable name="x[29]" valueReference="29" description="lower skin, rear panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -163,7 +163,7 @@
     </ScalarVariable>
     <!-- 31 -->
     <ScalarVariable name="x[30]" valueReference="30" description="upper skin, front panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.026500000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0273"/>
     </ScalarVariable>
     <!-- 32 -->
     <ScalarVariable name="x[31]" valueReference="31" description="upper skin, middle panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -175,11 +175,11 @@
     </ScalarVariable>
     <!-- 34 -->
     <ScalarVariable name="x[33]" valueReference="33" description="lower skin, front panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0261"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.027200000000000002"/>
     </ScalarVariable>
     <!-- 35 -->
     <ScalarVariable name="x[34]" valueReference="34" description="lower skin, middle panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0056"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0051"/>
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="x[35]" valueReference="35" description="lower skin, rear panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -187,7 +187,7 @@
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="x[36]" valueReference="36" description="upper skin, front panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0235"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.024300000000000002"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="x[37]" valueReference="37" description="upper skin, middle panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -199,11 +199,11 @@
     </ScalarVariable>
     <!-- 40 -->
     <ScalarVariable name="x[39]" valueReference="39" description="lower skin, front panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0233"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0245"/>
     </ScalarVariable>
     <!-- 41 -->
     <ScalarVariable name="x[40]" valueReference="40" description="lower skin, middle panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0059"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0051"/>
     </ScalarVariable>
     <!-- 42 -->
     <ScalarVariable name="x[41]" valueReference="41" description="lower skin, rear panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -211,7 +211,7 @@
     </ScalarVariable>
     <!-- 43 -->
     <ScalarVariable name="x[42]" valueReference="42" description="upper skin, front panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0216"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0224"/>
     </ScalarVariable>
     <!-- 44 -->
     <ScalarVariable name="x[43]" valueReference="43" description="upper skin, middle panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -223,11 +223,11 @@
     </ScalarVariable>
     <!-- 46 -->
     <ScalarVariable name="x[45]" valueReference="45" description="lower skin, front panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.021500000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0227"/>
     </ScalarVariable>
     <!-- 47 -->
     <ScalarVariable name="x[46]" valueReference="46" description="lower skin, middle panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0056"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
     </ScalarVariable>
     <!-- 48 -->
     <ScalarVariable name="x[47]" valueReference="47" description="lower skin, rear panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -235,7 +235,7 @@
     </ScalarVariable>
     <!-- 49 -->
     <ScalarVariable name="x[48]" valueReference="48" description="upper skin, front panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0195"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.020200000000000003"/>
     </ScalarVariable>
     <!-- 50 -->
     <ScalarVariable name="x[49]" valueReference="49" description="upper skin, middle panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -247,11 +247,11 @@
     </ScalarVariable>
     <!-- 52 -->
     <ScalarVariable name="x[51]" valueReference="51" description="lower skin, front panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0195"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0207"/>
     </ScalarVariable>
     <!-- 53 -->
     <ScalarVariable name="x[52]" valueReference="52" description="lower skin, middle panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0054"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0045000000000000005"/>
     </ScalarVariable>
     <!-- 54 -->
     <ScalarVariable name="x[53]" valueReference="53" description="lower skin, rear panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -259,7 +259,7 @@
     </ScalarVariable>
     <!-- 55 -->
     <ScalarVariable name="x[54]" valueReference="54" description="upper skin, front panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0171"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0178"/>
     </ScalarVariable>
     <!-- 56 -->
     <ScalarVariable name="x[55]" valueReference="55" description="upper skin, middle panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -267,15 +267,15 @@
     </ScalarVariable>
     <!-- 57 -->
     <ScalarVariable name="x[56]" valueReference="56" description="upper skin, rear panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0049"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
     </ScalarVariable>
     <!-- 58 -->
     <ScalarVariable name="x[57]" valueReference="57" description="lower skin, front panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0173"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0184"/>
     </ScalarVariable>
     <!-- 59 -->
     <ScalarVariable name="x[58]" valueReference="58" description="lower skin, middle panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0051"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.004200000000000001"/>
     </ScalarVariable>
     <!-- 60 -->
     <ScalarVariable name="x[59]" valueReference="59" description="lower skin, rear panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -283,7 +283,7 @@
     </ScalarVariable>
     <!-- 61 -->
     <ScalarVariable name="x[60]" valueReference="60" description="upper skin, front panel thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.013000000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0134"/>
     </ScalarVariable>
     <!-- 62 -->
     <ScalarVariable name="x[61]" valueReference="61" description="upper skin, middle panel thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -295,11 +295,11 @@
     </ScalarVariable>
     <!-- 64 -->
     <ScalarVariable name="x[63]" valueReference="63" description="lower skin, front panel thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0135"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0143"/>
     </ScalarVariable>
     <!-- 65 -->
     <ScalarVariable name="x[64]" valueReference="64" description="lower skin, middle panel thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0055000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
     </ScalarVariable>
     <!-- 66 -->
     <ScalarVariable name="x[65]" valueReference="65" description="lower skin, rear panel thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -307,7 +307,7 @@
     </ScalarVariable>
     <!-- 67 -->
     <ScalarVariable name="x[66]" valueReference="66" description="upper skin, front panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.010400000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0108"/>
     </ScalarVariable>
     <!-- 68 -->
     <ScalarVariable name="x[67]" valueReference="67" description="upper skin, middle panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -319,11 +319,11 @@
     </ScalarVariable>
     <!-- 70 -->
     <ScalarVariable name="x[69]" valueReference="69" description="lower skin, front panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0111"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0119"/>
     </ScalarVariable>
     <!-- 71 -->
     <ScalarVariable name="x[70]" valueReference="70" description="lower skin, middle panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0051"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0043"/>
     </ScalarVariable>
     <!-- 72 -->
     <ScalarVariable name="x[71]" valueReference="71" description="lower skin, rear panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -331,7 +331,7 @@
     </ScalarVariable>
     <!-- 73 -->
     <ScalarVariable name="x[72]" valueReference="72" description="upper skin, front panel thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0077"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0079"/>
     </ScalarVariable>
     <!-- 74 -->
     <ScalarVariable name="x[73]" valueReference="73" description="upper skin, middle panel thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -343,11 +343,11 @@
     </ScalarVariable>
     <!-- 76 -->
     <ScalarVariable name="x[75]" valueReference="75" description="lower skin, front panel thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0086"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0091"/>
     </ScalarVariable>
     <!-- 77 -->
     <ScalarVariable name="x[76]" valueReference="76" description="lower skin, middle panel thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.004"/>
     </ScalarVariable>
     <!-- 78 -->
     <ScalarVariable name="x[77]" valueReference="77" description="lower skin, rear panel thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -355,7 +355,7 @@
     </ScalarVariable>
     <!-- 79 -->
     <ScalarVariable name="x[78]" valueReference="78" description="upper skin, front panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0054"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0055000000000000005"/>
     </ScalarVariable>
     <!-- 80 -->
     <ScalarVariable name="x[79]" valueReference="79" description="upper skin, middle panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -367,11 +367,11 @@
     </ScalarVariable>
     <!-- 82 -->
     <ScalarVariable name="x[81]" valueReference="81" description="lower skin, front panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0063"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0066"/>
     </ScalarVariable>
     <!-- 83 -->
     <ScalarVariable name="x[82]" valueReference="82" description="lower skin, middle panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0037"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0035"/>
     </ScalarVariable>
     <!-- 84 -->
     <ScalarVariable name="x[83]" valueReference="83" description="lower skin, rear panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -391,7 +391,7 @@
     </ScalarVariable>
     <!-- 88 -->
     <ScalarVariable name="x[87]" valueReference="87" description="lower skin, front panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0047"/>
     </ScalarVariable>
     <!-- 89 -->
     <ScalarVariable name="x[88]" valueReference="88" description="lower skin, middle panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -499,135 +499,135 @@
     </ScalarVariable>
     <!-- 115 -->
     <ScalarVariable name="x[114]" valueReference="114" description="front spar web thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0146"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0126"/>
     </ScalarVariable>
     <!-- 116 -->
     <ScalarVariable name="x[115]" valueReference="115" description="rear spar web thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.012100000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0142"/>
     </ScalarVariable>
     <!-- 117 -->
     <ScalarVariable name="x[116]" valueReference="116" description="front spar web thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0148"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0112"/>
     </ScalarVariable>
     <!-- 118 -->
     <ScalarVariable name="x[117]" valueReference="117" description="rear spar web thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.011300000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.014"/>
     </ScalarVariable>
     <!-- 119 -->
     <ScalarVariable name="x[118]" valueReference="118" description="front spar web thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0149"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.010700000000000001"/>
     </ScalarVariable>
     <!-- 120 -->
     <ScalarVariable name="x[119]" valueReference="119" description="rear spar web thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0112"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0137"/>
     </ScalarVariable>
     <!-- 121 -->
     <ScalarVariable name="x[120]" valueReference="120" description="front spar web thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0149"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.010100000000000001"/>
     </ScalarVariable>
     <!-- 122 -->
     <ScalarVariable name="x[121]" valueReference="121" description="rear spar web thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0095"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0118"/>
     </ScalarVariable>
     <!-- 123 -->
     <ScalarVariable name="x[122]" valueReference="122" description="front spar web thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0173"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0112"/>
     </ScalarVariable>
     <!-- 124 -->
     <ScalarVariable name="x[123]" valueReference="123" description="rear spar web thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.008"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0109"/>
     </ScalarVariable>
     <!-- 125 -->
     <ScalarVariable name="x[124]" valueReference="124" description="front spar web thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.020900000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.013600000000000001"/>
     </ScalarVariable>
     <!-- 126 -->
     <ScalarVariable name="x[125]" valueReference="125" description="rear spar web thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0071"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.011000000000000001"/>
     </ScalarVariable>
     <!-- 127 -->
     <ScalarVariable name="x[126]" valueReference="126" description="front spar web thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0198"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0137"/>
     </ScalarVariable>
     <!-- 128 -->
     <ScalarVariable name="x[127]" valueReference="127" description="rear spar web thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.007"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0106"/>
     </ScalarVariable>
     <!-- 129 -->
     <ScalarVariable name="x[128]" valueReference="128" description="front spar web thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0187"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.013000000000000001"/>
     </ScalarVariable>
     <!-- 130 -->
     <ScalarVariable name="x[129]" valueReference="129" description="rear spar web thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0064"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0099"/>
     </ScalarVariable>
     <!-- 131 -->
     <ScalarVariable name="x[130]" valueReference="130" description="front spar web thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0176"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0123"/>
     </ScalarVariable>
     <!-- 132 -->
     <ScalarVariable name="x[131]" valueReference="131" description="rear spar web thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0059"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0092"/>
     </ScalarVariable>
     <!-- 133 -->
     <ScalarVariable name="x[132]" valueReference="132" description="front spar web thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.016300000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.011600000000000001"/>
     </ScalarVariable>
     <!-- 134 -->
     <ScalarVariable name="x[133]" valueReference="133" description="rear spar web thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0054"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0085"/>
     </ScalarVariable>
     <!-- 135 -->
     <ScalarVariable name="x[134]" valueReference="134" description="front spar web thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.015000000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0117"/>
     </ScalarVariable>
     <!-- 136 -->
     <ScalarVariable name="x[135]" valueReference="135" description="rear spar web thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0054"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0078000000000000005"/>
     </ScalarVariable>
     <!-- 137 -->
     <ScalarVariable name="x[136]" valueReference="136" description="front spar web thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0135"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0108"/>
     </ScalarVariable>
     <!-- 138 -->
     <ScalarVariable name="x[137]" valueReference="137" description="rear spar web thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.007"/>
     </ScalarVariable>
     <!-- 139 -->
     <ScalarVariable name="x[138]" valueReference="138" description="front spar web thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.012"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0099"/>
     </ScalarVariable>
     <!-- 140 -->
     <ScalarVariable name="x[139]" valueReference="139" description="rear spar web thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0043"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0061"/>
     </ScalarVariable>
     <!-- 141 -->
     <ScalarVariable name="x[140]" valueReference="140" description="front spar web thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0103"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0088"/>
     </ScalarVariable>
     <!-- 142 -->
     <ScalarVariable name="x[141]" valueReference="141" description="rear spar web thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0034000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
     </ScalarVariable>
     <!-- 143 -->
     <ScalarVariable name="x[142]" valueReference="142" description="front spar web thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.008"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006900000000000001"/>
     </ScalarVariable>
     <!-- 144 -->
     <ScalarVariable name="x[143]" valueReference="143" description="rear spar web thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0022"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0029000000000000002"/>
     </ScalarVariable>
     <!-- 145 -->
     <ScalarVariable name="x[144]" valueReference="144" description="front spar web thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0026000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0023"/>
     </ScalarVariable>
     <!-- 146 -->
     <ScalarVariable name="x[145]" valueReference="145" description="rear spar web thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0012000000000000001"/>
     </ScalarVariable>
     <!-- 147 -->
     <ScalarVariable name="x[146]" valueReference="146" description="front spar web thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0017000000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0016"/>
     </ScalarVariable>
     <!-- 148 -->
     <ScalarVariable name="x[147]" valueReference="147" description="rear spar web thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -675,7 +675,7 @@
     </ScalarVariable>
     <!-- 159 -->
     <ScalarVariable name="x[158]" valueReference="158" description="area of each stringer on the upper skin, front panel, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00025499999999999996"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000254"/>
     </ScalarVariable>
     <!-- 160 -->
     <ScalarVariable name="x[159]" valueReference="159" description="area of each stringer on the upper skin, middle panel, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -703,11 +703,11 @@
     </ScalarVariable>
     <!-- 166 -->
     <ScalarVariable name="x[165]" valueReference="165" description="area of each stringer on the upper skin, middle panel, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000233"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000234"/>
     </ScalarVariable>
     <!-- 167 -->
     <ScalarVariable name="x[166]" valueReference="166" description="area of each stringer on the upper skin, rear panel, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000214"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000215"/>
     </ScalarVariable>
     <!-- 168 -->
     <ScalarVariable name="x[167]" valueReference="167" description="area of each stringer on the lower skin, front panel, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -719,7 +719,7 @@
     </ScalarVariable>
     <!-- 170 -->
     <ScalarVariable name="x[169]" valueReference="169" description="area of each stringer on the lower skin, rear panel, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.9e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.8e-05"/>
     </ScalarVariable>
     <!-- 171 -->
     <ScalarVariable name="x[170]" valueReference="170" description="area of each stringer on the upper skin, front panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -727,11 +727,11 @@
     </ScalarVariable>
     <!-- 172 -->
     <ScalarVariable name="x[171]" valueReference="171" description="area of each stringer on the upper skin, middle panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00022799999999999999"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00022899999999999998"/>
     </ScalarVariable>
     <!-- 173 -->
     <ScalarVariable name="x[172]" valueReference="172" description="area of each stringer on the upper skin, rear panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000203"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000205"/>
     </ScalarVariable>
     <!-- 174 -->
     <ScalarVariable name="x[173]" valueReference="173" description="area of each stringer on the lower skin, front panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -743,7 +743,7 @@
     </ScalarVariable>
     <!-- 176 -->
     <ScalarVariable name="x[175]" valueReference="175" description="area of each stringer on the lower skin, rear panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.7e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.6e-05"/>
     </ScalarVariable>
     <!-- 177 -->
     <ScalarVariable name="x[176]" valueReference="176" description="area of each stringer on the upper skin, front panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -751,11 +751,11 @@
     </ScalarVariable>
     <!-- 178 -->
     <ScalarVariable name="x[177]" valueReference="177" description="area of each stringer on the upper skin, middle panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000222"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000223"/>
     </ScalarVariable>
     <!-- 179 -->
     <ScalarVariable name="x[178]" valueReference="178" description="area of each stringer on the upper skin, rear panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000192"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000195"/>
     </ScalarVariable>
     <!-- 180 -->
     <ScalarVariable name="x[179]" valueReference="179" description="area of each stringer on the lower skin, front panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -767,7 +767,7 @@
     </ScalarVariable>
     <!-- 182 -->
     <ScalarVariable name="x[181]" valueReference="181" description="area of each stringer on the lower skin, rear panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.499999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.4e-05"/>
     </ScalarVariable>
     <!-- 183 -->
     <ScalarVariable name="x[182]" valueReference="182" description="area of each stringer on the upper skin, front panel, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -775,11 +775,11 @@
     </ScalarVariable>
     <!-- 184 -->
     <ScalarVariable name="x[183]" valueReference="183" description="area of each stringer on the upper skin, middle panel, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00021999999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00022099999999999998"/>
     </ScalarVariable>
     <!-- 185 -->
     <ScalarVariable name="x[184]" valueReference="184" description="area of each stringer on the upper skin, rear panel, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000188"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00018899999999999999"/>
     </ScalarVariable>
     <!-- 186 -->
     <ScalarVariable name="x[185]" valueReference="185" description="area of each stringer on the lower skin, front panel, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -803,7 +803,7 @@
     </ScalarVariable>
     <!-- 191 -->
     <ScalarVariable name="x[190]" valueReference="190" description="area of each stringer on the upper skin, rear panel, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000186"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000187"/>
     </ScalarVariable>
     <!-- 192 -->
     <ScalarVariable name="x[191]" valueReference="191" description="area of each stringer on the lower skin, front panel, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -823,7 +823,7 @@
     </ScalarVariable>
     <!-- 196 -->
     <ScalarVariable name="x[195]" valueReference="195" description="area of each stringer on the upper skin, middle panel, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00021899999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00021999999999999998"/>
     </ScalarVariable>
     <!-- 197 -->
     <ScalarVariable name="x[196]" valueReference="196" description="area of each stringer on the upper skin, rear panel, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -883,11 +883,11 @@
     </ScalarVariable>
     <!-- 211 -->
     <ScalarVariable name="x[210]" valueReference="210" description="area of each stringer on the lower skin, middle panel, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.8e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.9e-05"/>
     </ScalarVariable>
     <!-- 212 -->
     <ScalarVariable name="x[211]" valueReference="211" description="area of each stringer on the lower skin, rear panel, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.499999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.6e-05"/>
     </ScalarVariable>
     <!-- 213 -->
     <ScalarVariable name="x[212]" valueReference="212" description="area of each stringer on the upper skin, front panel, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -927,7 +927,7 @@
     </ScalarVariable>
     <!-- 222 -->
     <ScalarVariable name="x[221]" valueReference="221" description="area of each stringer on the lower skin, front panel, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000101"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000102"/>
     </ScalarVariable>
     <!-- 223 -->
     <ScalarVariable name="x[222]" valueReference="222" description="area of each stringer on the lower skin, middle panel, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -939,15 +939,15 @@
     </ScalarVariable>
     <!-- 225 -->
     <ScalarVariable name="x[224]" valueReference="224" description="area of each stringer on the upper skin, front panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000251"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000252"/>
     </ScalarVariable>
     <!-- 226 -->
     <ScalarVariable name="x[225]" valueReference="225" description="area of each stringer on the upper skin, middle panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00021799999999999999"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00021899999999999998"/>
     </ScalarVariable>
     <!-- 227 -->
     <ScalarVariable name="x[226]" valueReference="226" description="area of each stringer on the upper skin, rear panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000185"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000186"/>
     </ScalarVariable>
     <!-- 228 -->
     <ScalarVariable name="x[227]" valueReference="227" description="area of each stringer on the lower skin, front panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -955,23 +955,23 @@
     </ScalarVariable>
     <!-- 229 -->
     <ScalarVariable name="x[228]" valueReference="228" description="area of each stringer on the lower skin, middle panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.9e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.999999999999999e-05"/>
     </ScalarVariable>
     <!-- 230 -->
     <ScalarVariable name="x[229]" valueReference="229" description="area of each stringer on the lower skin, rear panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.7e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.8e-05"/>
     </ScalarVariable>
     <!-- 231 -->
     <ScalarVariable name="x[230]" valueReference="230" description="area of each stringer on the upper skin, front panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000245"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000247"/>
     </ScalarVariable>
     <!-- 232 -->
     <ScalarVariable name="x[231]" valueReference="231" description="area of each stringer on the upper skin, middle panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000213"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000214"/>
     </ScalarVariable>
     <!-- 233 -->
     <ScalarVariable name="x[232]" valueReference="232" description="area of each stringer on the upper skin, rear panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00017999999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00018199999999999998"/>
     </ScalarVariable>
     <!-- 234 -->
     <ScalarVariable name="x[233]" valueReference="233" description="area of each stringer on the lower skin, front panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -991,15 +991,15 @@
     </ScalarVariable>
     <!-- 238 -->
     <ScalarVariable name="x[237]" valueReference="237" description="area of each stringer on the upper skin, middle panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000197"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000198"/>
     </ScalarVariable>
     <!-- 239 -->
     <ScalarVariable name="x[238]" valueReference="238" description="area of each stringer on the upper skin, rear panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000169"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00017099999999999998"/>
     </ScalarVariable>
     <!-- 240 -->
     <ScalarVariable name="x[239]" valueReference="239" description="area of each stringer on the lower skin, front panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.999999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000101"/>
     </ScalarVariable>
     <!-- 241 -->
     <ScalarVariable name="x[240]" valueReference="240" description="area of each stringer on the lower skin, middle panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -1019,7 +1019,7 @@
     </ScalarVariable>
     <!-- 245 -->
     <ScalarVariable name="x[244]" valueReference="244" description="area of each stringer on the upper skin, rear panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00012299999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000124"/>
     </ScalarVariable>
     <!-- 246 -->
     <ScalarVariable name="x[245]" valueReference="245" description="area of each stringer on the lower skin, front panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -1027,7 +1027,7 @@
     </ScalarVariable>
     <!-- 247 -->
     <ScalarVariable name="x[246]" valueReference="246" description="area of each stringer on the lower skin, middle panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="7.3e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="7.4e-05"/>
     </ScalarVariable>
     <!-- 248 -->
     <ScalarVariable name="x[247]" valueReference="247" description="area of each stringer on the lower skin, rear panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">

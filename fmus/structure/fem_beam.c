@@ -95,28 +95,33 @@ static void to_body(const fem_elem *el, const double *v, double *u)
         }
 }
 
-/* Offset map T (centroid axial DOF): vbar = T v; with (xi, zeta) = centroid, or its change for dT. */
-static void offset(double xi, double zeta, const double *v, double *vbar, int identity)
+/* Offset map T: vbar = T v, axial DOF at the centroid, transverse DOFs at the shear centre (rigid section:
+ * u_point = u + th x d). With the offsets of p, or of dp (identity = 0) for dT. */
+static void offset(const fem_props *p, const double *v, double *vbar, int identity)
 {
     if (identity)
         memcpy(vbar, v, 12 * sizeof(double));
     else
         memset(vbar, 0, 12 * sizeof(double));
-    vbar[0] += zeta * v[4] - xi * v[5];
-    vbar[6] += zeta * v[10] - xi * v[11];
+    for (int n = 0; n < 12; n += 6) {
+        vbar[n + 0] += p->zeta_c * v[n + 4] - p->xi_c * v[n + 5];
+        vbar[n + 1] -= p->zeta_s * v[n + 3];
+        vbar[n + 2] += p->xi_s * v[n + 3];
+    }
 }
 
 /* Transpose of offset: out = T^T f. */
-static void offset_t(double xi, double zeta, const double *f, double *out, int identity)
+static void offset_t(const fem_props *p, const double *f, double *out, int identity)
 {
     if (identity)
         memcpy(out, f, 12 * sizeof(double));
     else
         memset(out, 0, 12 * sizeof(double));
-    out[4] += zeta * f[0];
-    out[5] -= xi * f[0];
-    out[10] += zeta * f[6];
-    out[11] -= xi * f[6];
+    for (int n = 0; n < 12; n += 6) {
+        out[n + 4] += p->zeta_c * f[n + 0];
+        out[n + 5] -= p->xi_c * f[n + 0];
+        out[n + 3] += -p->zeta_s * f[n + 1] + p->xi_s * f[n + 2];
+    }
 }
 
 void fem_beam_stiffness(const fem_elem *el, const fem_props *p, double e_mod, double g_mod, double *k)
@@ -128,9 +133,9 @@ void fem_beam_stiffness(const fem_elem *el, const fem_props *p, double e_mod, do
         double u[12] = {0}, v[12], vb[12], f[12], fl[12], col[12];
         u[j] = 1.0;
         to_local(el, u, v);
-        offset(p->xi_c, p->zeta_c, v, vb, 1);
+        offset(p, v, vb, 1);
         kbar_mul(el->len, d, vb, f);
-        offset_t(p->xi_c, p->zeta_c, f, fl, 1);
+        offset_t(p, f, fl, 1);
         to_body(el, fl, col);
         for (int i = 0; i < 12; ++i) k[12 * i + j] = col[i];
     }
@@ -147,15 +152,15 @@ void fem_beam_dk_mul(const fem_elem *el, const fem_props *p, const fem_props *dp
     d_matrix(dp, e_mod, g_mod, dd);
     double v[12], vb[12], dvb[12], f[12], df1[12], df2[12], r[12], t1[12], t2[12];
     to_local(el, u, v);
-    offset(p->xi_c, p->zeta_c, v, vb, 1);
-    offset(dp->xi_c, dp->zeta_c, v, dvb, 0);
+    offset(p, v, vb, 1);
+    offset(dp, v, dvb, 0);
     /* d(G^T Kbar G) u = dT^T Kbar vb + T^T dKbar vb + T^T Kbar dT v. */
     kbar_mul(el->len, d, vb, f);
     kbar_mul(el->len, dd, vb, df1);
     kbar_mul(el->len, d, dvb, df2);
     for (int i = 0; i < 12; ++i) df1[i] += df2[i];
-    offset_t(dp->xi_c, dp->zeta_c, f, t1, 0);
-    offset_t(p->xi_c, p->zeta_c, df1, t2, 1);
+    offset_t(dp, f, t1, 0);
+    offset_t(p, df1, t2, 1);
     for (int i = 0; i < 12; ++i) r[i] = t1[i] + t2[i];
     to_body(el, r, out);
 }
@@ -164,7 +169,7 @@ void fem_beam_strain(const fem_elem *el, const fem_props *p, const double *u, do
 {
     double v[12], vb[12], b[4][12];
     to_local(el, u, v);
-    offset(p->xi_c, p->zeta_c, v, vb, 1);
+    offset(p, v, vb, 1);
     b_matrix(el->len, s, b);
     for (int i = 0; i < 4; ++i) {
         g4[i] = 0.0;
@@ -178,8 +183,8 @@ void fem_beam_dstrain(const fem_elem *el, const fem_props *p, const fem_props *d
     double v[12], dv[12], vb[12], dvb[12], b[4][12];
     to_local(el, u, v);
     to_local(el, du, dv);
-    offset(dp->xi_c, dp->zeta_c, v, dvb, 0);
-    offset(p->xi_c, p->zeta_c, dv, vb, 1);
+    offset(dp, v, dvb, 0);
+    offset(p, dv, vb, 1);
     b_matrix(el->len, s, b);
     for (int i = 0; i < 4; ++i) {
         dg4[i] = 0.0;
@@ -192,20 +197,21 @@ void fem_beam_local(const fem_elem *el, const double *u, double *v) { to_local(e
 void fem_beam_dstrain_ends(const fem_elem *el, const fem_props *p, const fem_props *dp, const double *v,
                            const double *du, double dg[2][4])
 {
-    double dv[12];
+    double dv[12], t[12], dt[12];
     to_local(el, du, dv);
-    /* Offset DOFs: d(vbar) = T dv + dT v; only the axial components carry the offset. */
-    const double a0 = dv[0] + p->zeta_c * dv[4] - p->xi_c * dv[5] + dp->zeta_c * v[4] - dp->xi_c * v[5];
-    const double a6 = dv[6] + p->zeta_c * dv[10] - p->xi_c * dv[11] + dp->zeta_c * v[10] - dp->xi_c * v[11];
+    /* d(vbar) = T dv + dT v. */
+    offset(p, dv, t, 1);
+    offset(dp, v, dt, 0);
+    for (int k = 0; k < 12; ++k) t[k] += dt[k];
     const double l = el->len, il = 1.0 / l, il2 = il * il;
     for (int end = 0; end < 2; ++end) {
         /* Hermite second derivatives at x = s / L = 0 or 1 (b_matrix). */
         const double x = (double)end;
         const double n1 = (-6.0 + 12.0 * x) * il2, n2 = (-4.0 + 6.0 * x) * il;
         const double n3 = (6.0 - 12.0 * x) * il2, n4 = (-2.0 + 6.0 * x) * il;
-        dg[end][0] = (a6 - a0) * il;
-        dg[end][1] = (dv[9] - dv[3]) * il;
-        dg[end][2] = -n1 * dv[2] + n2 * dv[4] - n3 * dv[8] + n4 * dv[10];
-        dg[end][3] = n1 * dv[1] + n2 * dv[5] + n3 * dv[7] + n4 * dv[11];
+        dg[end][0] = (t[6] - t[0]) * il;
+        dg[end][1] = (t[9] - t[3]) * il;
+        dg[end][2] = -n1 * t[2] + n2 * t[4] - n3 * t[8] + n4 * t[10];
+        dg[end][3] = n1 * t[1] + n2 * t[5] + n3 * t[7] + n4 * t[11];
     }
 }

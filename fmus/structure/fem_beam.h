@@ -10,10 +10,12 @@
  * at nodes this is the exact Euler-Bernoulli solution (moments linear, shear and torque constant in an
  * element), hence the cantilever closed forms to round-off. Shear deformation is neglected (slender box:
  * span / box height > 15 everywhere on the a320 wing).
- * Node DOFs are (u, th) of the reference-axis point in body axes. Axial load acts at the centroid through a
- * rigid offset u1c = u1 + th2 zeta_c - th3 xi_c (so extension and bending stay uncoupled and exact for
- * an offset centroid); bending and torsion act about the reference axis: the box's shear-centre offset
- * from the mid-box line is neglected (documented limitation; a few % of the box width on the a320).
+ * Node DOFs are (u, th) of the reference-axis point in body axes. The element itself lives on the section's
+ * elastic lines through rigid offsets (as a NASTRAN CBEAM with neutral-axis and shear-centre offsets): the
+ * axial DOF at the centroid, u1c = u1 + th2 zeta_c - th3 xi_c (extension and bending uncoupled and exact for
+ * an offset centroid), the transverse DOFs at the shear centre, u2s = u2 - th1 zeta_s, u3s = u3 + th1 xi_s
+ * (a shear force through the shear centre bends without twisting; the Euler-Bernoulli constraint holds
+ * for the shear-centre line). Rotations are common to the rigid section.
  * Units: SI (m, rad, N, Pa).
  */
 #ifndef FEM_BEAM_H

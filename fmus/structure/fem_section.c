@@ -98,6 +98,9 @@ static void raw_sums(const fem_sgeom *g, const double *xe, const double *dxe, do
     }
 }
 
+static double shear_moment(const fem_sgeom *g, const double *xe, const fem_props *p, const double *dxe,
+                           const fem_props *dp, double sx, double sz, double *dmom);
+
 void fem_section_props(const fem_sgeom *g, const double *xe, fem_props *p)
 {
     double s[6], ds[6], b, db;
@@ -111,6 +114,7 @@ void fem_section_props(const fem_sgeom *g, const double *xe, fem_props *p)
     p->i_zz = s[4] - s[0] * p->zeta_c * p->zeta_c;
     p->i_xz = s[5] - s[0] * p->xi_c * p->zeta_c;
     p->j = 4.0 * g->a_enc * g->a_enc / b;
+    fem_section_shear_centre(g, xe, p, &p->xi_s, &p->zeta_s);
 }
 
 void fem_section_dprops(const fem_sgeom *g, const double *xe, const fem_props *p, const double *dxe,
@@ -127,4 +131,88 @@ void fem_section_dprops(const fem_sgeom *g, const double *xe, const fem_props *p
     dp->i_zz = ds[4] - 2.0 * p->zeta_c * ds[2] + p->zeta_c * p->zeta_c * ds[0];
     dp->i_xz = ds[5] - p->xi_c * ds[2] - p->zeta_c * ds[1] + p->xi_c * p->zeta_c * ds[0];
     dp->j = -p->j * db / b;
+    double dm;
+    shear_moment(g, xe, p, dxe, dp, 0.0, 1.0, &dm);
+    dp->xi_s = dm;
+    shear_moment(g, xe, p, dxe, dp, 1.0, 0.0, &dm);
+    dp->zeta_s = -dm;
+}
+
+/* Moment about the origin of the closed-cell shear flow for a unit shear (sx, sz), and its derivative along
+ * (dxe, dp) when dxe != NULL (forward differentiation of every line). */
+static double shear_moment(const fem_sgeom *g, const double *xe, const fem_props *p, const double *dxe,
+                           const fem_props *dp, double sx, double sz, double *dmom)
+{
+    /* Megson's coefficients with x = xi, y = zeta: q_b = -az Q_zeta - ax Q_xi. */
+    const double ixx = p->i_zz, iyy = p->i_xx, ixy = p->i_xz, det = ixx * iyy - ixy * ixy;
+    const double az = (sz * iyy - sx * ixy) / det, ax = (sx * ixx - sz * ixy) / det;
+    double daz = 0.0, dax = 0.0;
+    if (dxe) {
+        const double dixx = dp->i_zz, diyy = dp->i_xx, dixy = dp->i_xz;
+        const double ddet = dixx * iyy + ixx * diyy - 2.0 * ixy * dixy;
+        daz = ((sz * diyy - sx * dixy) - az * ddet) / det;
+        dax = ((sx * dixx - sz * dixy) - ax * ddet) / det;
+    }
+    /* Contour: upper skin front -> rear, rear web top -> bottom, lower skin rear -> front, front web up. */
+    static const int order[FEM_N_WALL] = {0, 1, 2, FEM_W_REAR, 5, 4, 3, FEM_W_FRONT};
+    static const int reversed[FEM_N_WALL] = {0, 0, 0, 1, 1, 1, 1, 0};
+    double q = 0.0, m_b = 0.0, phi = 0.0, inv_t = 0.0, a2 = 0.0;
+    double dq = 0.0, dm_b = 0.0, dphi = 0.0, dinv_t = 0.0;
+    const double dxc = dxe ? dp->xi_c : 0.0, dzc = dxe ? dp->zeta_c : 0.0;
+    for (int k = 0; k < FEM_N_WALL; ++k) {
+        const int w = order[k], rev = reversed[k];
+        const double *a = rev ? g->pb[w] : g->pa[w], *b = rev ? g->pa[w] : g->pb[w];
+        const double t = xe[w], len = g->len[w], dt = dxe ? dxe[w] : 0.0;
+        const int n = w < FEM_N_SKIN ? g->n_str[w] : 0;
+        const double area = w < FEM_N_SKIN ? xe[FEM_N_WALL + w] : 0.0;
+        const double darea = (w < FEM_N_SKIN && dxe) ? dxe[FEM_N_WALL + w] : 0.0;
+        const double ux = (b[0] - a[0]) / len, uz = (b[1] - a[1]) / len;
+        const double arm = a[0] * uz - a[1] * ux; /* x dy - y dx per unit length, constant on the wall */
+        a2 += arm * len;
+        inv_t += len / t;
+        dinv_t -= len * dt / (t * t);
+        /* Pieces between booms: boom j sits at (j + 1/2) / n of the wall (in the wall's own direction). */
+        double f0 = 0.0;
+        for (int j = 0; j <= n; ++j) {
+            const double f1 = j < n ? (j + 0.5) / n : 1.0;
+            const double l = (f1 - f0) * len;
+            const double xa = a[0] + (b[0] - a[0]) * f0 - p->xi_c, za = a[1] + (b[1] - a[1]) * f0 - p->zeta_c;
+            /* q(s) = q - t (az (za s + uz s^2/2) + ax (xa s + ux s^2/2)), s in [0, l]. */
+            const double cm_z = za * 0.5 * l + uz * l * l / 8.0, cm_x = xa * 0.5 * l + ux * l * l / 8.0;
+            const double c1_z = za * l + uz * l * l / 2.0, c1_x = xa * l + ux * l * l / 2.0;
+            const double qm = q - t * (az * cm_z + ax * cm_x);
+            const double q1 = q - t * (az * c1_z + ax * c1_x);
+            const double iq = l * (q + 4.0 * qm + q1) / 6.0;
+            m_b += arm * iq;
+            phi += iq / t;
+            if (dxe) {
+                /* d(za) = -d(zeta_c), d(xa) = -d(xi_c). */
+                const double dqm = dq - dt * (az * cm_z + ax * cm_x) -
+                                   t * (daz * cm_z + dax * cm_x - az * dzc * 0.5 * l - ax * dxc * 0.5 * l);
+                const double dq1 = dq - dt * (az * c1_z + ax * c1_x) - t * (daz * c1_z + dax * c1_x - az * dzc * l - ax * dxc * l);
+                const double diq = l * (dq + 4.0 * dqm + dq1) / 6.0;
+                dm_b += arm * diq;
+                dphi += diq / t - iq * dt / (t * t);
+                dq = dq1;
+            }
+            q = q1;
+            if (j < n) {
+                const double xb = a[0] + (b[0] - a[0]) * f1 - p->xi_c, zb = a[1] + (b[1] - a[1]) * f1 - p->zeta_c;
+                q -= area * (az * zb + ax * xb);
+                if (dxe) dq -= darea * (az * zb + ax * xb) + area * (daz * zb + dax * xb - az * dzc - ax * dxc);
+            }
+            f0 = f1;
+        }
+    }
+    const double q0 = -phi / inv_t;
+    if (dxe) *dmom = dm_b + (-dphi / inv_t + phi * dinv_t / (inv_t * inv_t)) * a2;
+    return m_b + q0 * a2;
+}
+
+void fem_section_shear_centre(const fem_sgeom *g, const double *xe, const fem_props *p, double *xi_s,
+                              double *zeta_s)
+{
+    /* A vertical unit force at xi_s has moment xi_s about the origin; a chordwise one at zeta_s has -zeta_s. */
+    *xi_s = shear_moment(g, xe, p, NULL, NULL, 0.0, 1.0, NULL);
+    *zeta_s = -shear_moment(g, xe, p, NULL, NULL, 1.0, 0.0, NULL);
 }

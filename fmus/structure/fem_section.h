@@ -57,6 +57,7 @@ typedef struct fem_props {
     double i_zz;          /* m^4, int (zeta - zeta_c)^2 dA (vertical bending, about e2) */
     double i_xz;          /* m^4, product of inertia about the centroid */
     double j;             /* m^4, Bredt-Batho torsion constant */
+    double xi_s, zeta_s;  /* m, shear centre (fem_section_shear_centre) */
     double vol_per_len;   /* m^2, material volume per unit length incl. stringers (= area) */
 } fem_props;
 
@@ -64,12 +65,22 @@ typedef struct fem_props {
  * box is degenerate (non-positive width or heights). */
 int fem_sgeom_init(fem_sgeom *g, const fem_box *box, double stringer_pitch);
 
-/* Properties for the section variables xe[FEM_N_XE]: xe[0..FEM_N_WALL-1] wall thicknesses (m),
+/* Properties (shear centre included) for the section variables xe[FEM_N_XE]: xe[0..FEM_N_WALL-1] wall thicknesses (m),
  * xe[FEM_N_WALL + p] stringer area on skin panel p (m^2). Thicknesses must be > 0. */
 void fem_section_props(const fem_sgeom *g, const double *xe, fem_props *p);
 
 /* Directional derivative dp of the properties along dxe (exact, linear in dxe). */
 void fem_section_dprops(const fem_sgeom *g, const double *xe, const fem_props *p, const double *dxe,
                         fem_props *dp);
+
+/* Shear centre (xi_s, zeta_s) in section coordinates (m): the point where a transverse shear force twists
+ * nothing. Closed cell: open-section shear flow q_b = -A_z Q_z - A_x Q_x (unsymmetric bending, walls and
+ * stringer booms carry direct stress; Megson, Aircraft Structures, ch. 16-17) from a cut at the front-upper
+ * corner, plus the closing flow q_0 = -(oint q_b / t ds) / (oint ds / t) of zero twist; the moment of q about
+ * the origin gives the line of action. q_b is quadratic between booms on a straight wall, so Simpson's rule
+ * integrates it exactly. fem_section_props fills p->xi_s, p->zeta_s with it (and fem_section_dprops their
+ * exact derivatives, by forward differentiation of the same integration). */
+void fem_section_shear_centre(const fem_sgeom *g, const double *xe, const fem_props *p, double *xi_s,
+                              double *zeta_s);
 
 #endif

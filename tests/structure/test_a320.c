@@ -83,6 +83,21 @@ int main(void)
     CHECK(ratio > 2.0 && ratio < 3.5, "2.5 g / 1 g tip deflection ratio");
     CHECK(r[1].tip_twist < -1.0 * M_PI / 180 && r[1].tip_twist > -6.0 * M_PI / 180, "2.5 g tip washout 1..6 deg");
     CHECK(r[3].tip_defl < 0.0 && r[3].tip_twist > 0.0, "-1 g: tip down, twist nose up");
+    /* How far the elastic axis (shear centres) sits from the mid-box reference axis (report only). */
+    double worst = 0.0;
+    int we = 0;
+    for (int e = 0; e < FEM_N_ELEM; ++e) {
+        double xe[FEM_N_XE], xs, zs;
+        for (int j = 0; j < FEM_N_XE; ++j) xe[j] = x[fem_x_index(e, j)];
+        const fem_sgeom *g = fem_wing_sgeom(w, e);
+        fem_section_shear_centre(g, xe, fem_wing_props(w, e), &xs, &zs);
+        const double off = fabs(xs - 0.5 * (g->box.xi_f + g->box.xi_r)) / g->width;
+        if (off > worst) {
+            worst = off;
+            we = e;
+        }
+    }
+    printf("shear centre offset from the mid-box line: max %.1f %% of the box width (element %d)\n", 100 * worst, we);
     fem_wing_free(&w);
     return test_summary();
 }

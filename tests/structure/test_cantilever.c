@@ -170,8 +170,48 @@ static void run(const double dir[3], const char *tag)
     fem_wing_free(&w);
 }
 
+/* Unequal webs (front 9 mm, rear 3 mm): the shear centre sits forward of the mid-box axis by xi_s (the
+ * section's value; its closed form is checked in structure.section). A tip force P e3 at the node (the
+ * reference axis) is a force through the shear centre plus the torque -xi_s P about e1:
+ *   twist = -xi_s P L / (G J),  deflection of the shear-centre line = P L^3 / (3 E I_zz);
+ * adding the torque +xi_s P e1 at the node makes the load pass through the shear centre: zero twist.
+ * Tolerance 1e-9 (exact element, round-off only). */
+static void run_offset(void)
+{
+    char err[256];
+    const double dir[3] = {0.0, 1.0, 0.0};
+    fem_wing_def def;
+    make_def(&def, dir);
+    fem_wing *w = fem_wing_create(&def, err, sizeof err);
+    CHECK(w != NULL, err);
+    if (!w) return;
+    double x[FEM_NX];
+    make_x(x);
+    for (int e = 0; e < FEM_N_ELEM; ++e) {
+        x[fem_x_index(e, FEM_W_FRONT)] = 9e-3;
+        x[fem_x_index(e, FEM_W_REAR)] = 3e-3;
+    }
+    CHECK(fem_wing_set_design(w, x, err, sizeof err) == 0, err);
+    const fem_props *p = fem_wing_props(w, 3);
+    CHECK(p->xi_s > 0.05, "shear centre forward of the axis, toward the thick web");
+    const int tip = 6 * (FEM_N_NODE - 1);
+    const double P = 1e5;
+    double load[FEM_N_DOF] = {0};
+    fem_result r;
+    load[tip + 2] = P; /* e3 = +z, e2 = -x, e1 = +y for this axis */
+    CHECK(fem_wing_analyse(w, load, 0.0, 0.0, &r, err, sizeof err) == 0, err);
+    CHECK_REL(r.u[tip + 4], -p->xi_s * P * LEN / (G * p->j), 1e-9, 0.0, "offset load: twist -xi_s P L/(G J)");
+    CHECK_REL(r.u[tip + 2] + p->xi_s * r.u[tip + 4], P * LEN * LEN * LEN / (3 * E * p->i_zz), 1e-9, 0.0,
+              "offset load: shear-centre line deflection P L^3/(3 E I)");
+    load[tip + 4] = p->xi_s * P;
+    CHECK(fem_wing_analyse(w, load, 0.0, 0.0, &r, err, sizeof err) == 0, err);
+    CHECK_ABS(r.u[tip + 4], 0.0, 1e-9 * p->xi_s * P * LEN / (G * p->j), "load through the shear centre: no twist");
+    fem_wing_free(&w);
+}
+
 int main(void)
 {
+    run_offset();
     const double straight[3] = {0.0, 1.0, 0.0};
     const double sw = 25.0 * M_PI / 180.0, dh = 5.0 * M_PI / 180.0;
     const double swept[3] = {sin(sw) * cos(dh), cos(sw) * cos(dh), sin(dh)};
