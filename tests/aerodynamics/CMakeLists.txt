@@ -11,5 +11,7 @@ if(TARGET fmu_Aerodynamics AND TARGET acs_import)
   add_executable(test_aero_fmu test_aero_fmu.c)
   target_link_libraries(test_aero_fmu acs_import acs_aero)
   add_dependencies(test_aero_fmu fmu_Aerodynamics)
-  acs_add_test(NAME aero.fmu COMMAND $<TARGET_FILE:test_aero_fmu> ${AEROCOSIM_FMU_DIR}/Aerodynamics.fmu VALGRIND)
+  acs_add_test(NAME aero.fmu COMMAND $<TARGET_FILE:test_aero_fmu> ${AEROCOSIM_FMU_DIR}/Aerodynamics.fmu)
+  acs_add_test(NAME aero.fmu.memory COMMAND $<TARGET_FILE:test_aero_fmu> ${AEROCOSIM_FMU_DIR}/Aerodynamics.fmu memory
+               VALGRIND)
 endif()

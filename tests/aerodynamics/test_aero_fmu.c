@@ -10,7 +10,10 @@
  * drag_friction depends on exactly mach and altitude, lift on the 5 flight inputs and the 60 station
  * rotations; (5) FMU state get/set and serialise/deserialise reproduce the outputs bit for bit;
  * (6) an input outside its range (mach 0.97) is refused with fmi2Error.
- * Usage: test_aero_fmu <path to Aerodynamics.fmu>
+ * Usage: test_aero_fmu <path to Aerodynamics.fmu> [memory]
+ * "memory" (the run under valgrind) skips (1) and the difference reference of (2), which only repeat
+ * factorisations, and keeps one directional derivative with every input seeded (Mach included, so the
+ * complex-step assembly runs) and every other call path.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -53,9 +56,10 @@ static int set_in(mst_fmu *f, const vlm_in *x) { return mst_fmu_set_real(f, vin,
 int main(int argc, char **argv)
 {
     if (argc < 2) {
-        printf("usage: test_aero_fmu Aerodynamics.fmu\n");
+        printf("usage: test_aero_fmu Aerodynamics.fmu [memory]\n");
         return 2;
     }
+    const int quick = argc > 2 && strcmp(argv[2], "memory") == 0;
     mst_callbacks cb = {log_cb, NULL, 0};
     char err[512];
     mst_fmu *f = mst_fmu_load(argv[1], &cb, err, sizeof err);
@@ -108,6 +112,7 @@ int main(int argc, char **argv)
     CHECK(mst_fmu_get_real(f, vout, N_OUT, out) == 0, "get outputs");
 
     /* (1) the core */
+    if (!quick) {
     pf_aircraft ac;
     pf_a320(&ac);
     vlm_mesh mesh;
@@ -122,6 +127,7 @@ int main(int argc, char **argv)
         if (!(fabs(out[j] - pr[j]) <= 1e-12 * fmax(group_max(pr, j), 1e-300))) ++n_diff;
     CHECK(n_diff == 0, "FMU outputs equal the core's");
     vlm_model_free(&m);
+    }
 
     /* (2) directional derivatives vs central differences through set/get */
     vlm_in d;
@@ -132,6 +138,7 @@ int main(int argc, char **argv)
     CHECK(mst_fmu_dirder(f, vout, N_OUT, vin, N_IN, pd, dv) == 0, "directional derivative");
     const double h = 0.1;
     vlm_in xp = x, xm = x;
+    if (!quick) {
     double cdiff[2][N_OUT];
     for (int r = 0; r < 2; ++r) {
         const double hr = r == 0 ? h : 0.5 * h;
@@ -155,6 +162,11 @@ int main(int argc, char **argv)
     }
     printf("directional derivative vs central differences: worst relative error %.2e\n", worst);
     CHECK(n_bad == 0, "directional derivatives match central differences");
+    } else
+        for (int i = 0; i < N_IN; ++i) {
+            ((double *)&xp)[i] = ((double *)&x)[i] + h * pd[i];
+            ((double *)&xm)[i] = ((double *)&x)[i] - h * pd[i];
+        }
 
     /* (3) translation: zero derivative */
     set_in(f, &x);
