@@ -234,7 +234,7 @@ int main(int argc, char **argv)
     int n_checked = 0;
     for (int w = 0; w < 5; ++w) {
         while ((int)get(f, "segment") < want[w] && get(f, "finished") == 0.0 && t < 30000.0) {
-            double hh = t < 2500.0 ? 10.0 : 120.0; /* short climb segments, long cruise */
+            double hh = t < 2500.0 ? 30.0 : 300.0; /* short climb segments, long cruise */
             int rc = mst_fmu_do_step(f, t, hh);
             t += hh;
             if (rc != fmi2OK) {
