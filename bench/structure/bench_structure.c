@@ -36,8 +36,8 @@ int main(void)
     pf_a320(&ac);
     fem_a320_elliptic_load(&ac.wing, 2.5, FEM_A320_MTOW, load);
 
-    const int n_fac = 300, n_sol = 500, n_sens = 5;
-    double t_fac = 1e30, t_sol = 1e30, t_sens = 1e30, t_lsens = 1e30;
+    const int n_fac = 300, n_sol = 500, n_sens = 10;
+    double t_fac = 1e30, t_sol = 1e30, t_sens = 1e30, t_lsens = 1e30, t_table = 1e30;
     static fem_result r;
     static fem_seed seeds[FEM_NX], lseeds[FEM_N_DOF];
     static fem_result dr[FEM_NX];
@@ -50,6 +50,11 @@ int main(void)
         t0 = now();
         for (int i = 0; i < n_sol; ++i) fem_wing_analyse(w, load, 2.5, 3000.0, &r, err, sizeof err);
         t_sol = fmin(t_sol, (now() - t0) / n_sol);
+        /* The first derivative call after a design change also builds the per-variable section-derivative
+         * table (a per-design cost): time it apart, with a single seed. */
+        t0 = now();
+        fem_wing_derivative(w, load, 2.5, 3000.0, &r, 1, seeds, dr, err, sizeof err);
+        t_table = fmin(t_table, now() - t0);
         t0 = now();
         for (int i = 0; i < n_sens; ++i)
             fem_wing_derivative(w, load, 2.5, 3000.0, &r, FEM_NX, seeds, dr, err, sizeof err);
@@ -64,6 +69,7 @@ int main(void)
     printf("structure benchmark (a320 box, %d elements, %d free DOFs, %d design variables, %d criteria)\n",
            FEM_N_ELEM, FEM_N_FREE, FEM_NX, FEM_NC);
     printf("  assembly + KLU factorisation (per design)      %9.1f us\n", 1e6 * t_fac);
+    printf("  first derivative call after a design change (table + 1 seed) %7.1f us\n", 1e6 * t_table);
     printf("  load set: solve + criteria                         %9.1f us\n", 1e6 * t_sol);
     printf("  sensitivities, all %d design variables (all outputs) %7.1f us  (%.2f us per variable)\n", FEM_NX,
            1e6 * t_sens, 1e6 * t_sens / FEM_NX);

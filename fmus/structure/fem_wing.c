@@ -50,6 +50,8 @@ struct fem_wing {
     double v_loc[FEM_N_ELEM][12];   /* local element displacements of the last analysis */
     double dm_dx[FEM_NX];           /* kg per unit x_k: d(m_elem)/dx_k (geometry only) */
     int x_elem[FEM_NX];             /* element of x_k */
+    int have_dp_unit;               /* dp_unit valid for the current design */
+    fem_props dp_unit[FEM_NX];      /* d(section properties)/dx_k (properties are linear maps of dx) */
     /* KLU: fixed compressed-column pattern of K over the free DOFs */
     int ap[FEM_N_FREE + 1];
     int ai[FEM_N_FREE * 18];
@@ -231,6 +233,7 @@ int fem_wing_set_design(fem_wing *w, const double *x, char *err, size_t err_len)
     }
     w->have_design = 1;
     w->have_ks = 0;
+    w->have_dp_unit = 0;
     return 0;
 }
 
@@ -541,9 +544,42 @@ static void criteria(fem_wing *w, const double *u, fem_result *r, const double *
     }
 }
 
+/* Section-property derivative of element e along dxe from the per-variable table (exact: dprops is linear
+ * in dxe). The table is built on the first derivative request after a design change. */
+static void table_dprops(fem_wing *w, int e, const double *dxe, fem_props *dp)
+{
+    memset(dp, 0, sizeof *dp);
+    for (int j = 0; j < FEM_N_XE; ++j) {
+        if (dxe[j] == 0.0) continue;
+        const fem_props *u = &w->dp_unit[fem_x_index(e, j)];
+        const double c = dxe[j];
+        dp->area += c * u->area;
+        dp->vol_per_len += c * u->vol_per_len;
+        dp->xi_c += c * u->xi_c;
+        dp->zeta_c += c * u->zeta_c;
+        dp->i_xx += c * u->i_xx;
+        dp->i_zz += c * u->i_zz;
+        dp->i_xz += c * u->i_xz;
+        dp->j += c * u->j;
+        dp->xi_s += c * u->xi_s;
+        dp->zeta_s += c * u->zeta_s;
+    }
+}
+
+static void build_dp_table(fem_wing *w)
+{
+    for (int e = 0; e < FEM_N_ELEM; ++e)
+        for (int j = 0; j < FEM_N_XE; ++j) {
+            double dxe[FEM_N_XE] = {0};
+            dxe[j] = 1.0;
+            fem_section_dprops(&w->sg[e], w->xe[e], &w->pr[e], dxe, &w->dp_unit[fem_x_index(e, j)]);
+        }
+    w->have_dp_unit = 1;
+}
+
 /* Derivatives of the criteria for a seed (du, dx) from the stored linearisation (fast path of criteria()
  * with du != NULL: same results, no transcendental functions or divisions per point). */
-static void criteria_deriv(const fem_wing *w, const double *du, const double *dx, fem_result *dr)
+static void criteria_deriv(fem_wing *w, const double *du, const double *dx, fem_result *dr)
 {
     const double E = w->def.mat.e_mod, G = w->def.mat.g_mod;
     const int off[3] = {0, FEM_NC_VM, FEM_NC_VM + FEM_NC_PANEL};
@@ -558,11 +594,11 @@ static void criteria_deriv(const fem_wing *w, const double *du, const double *dx
             any |= dxe[j] != 0.0;
         }
         fem_props dp;
-        if (any) fem_section_dprops(g, w->xe[e], p, dxe, &dp);
+        if (any) table_dprops(w, e, dxe, &dp);
         else memset(&dp, 0, sizeof dp);
         double dg[2][4];
         fem_beam_dstrain_ends(el, p, &dp, w->v_loc[e], du + 6 * e, dg);
-        const double (*gv)[4] = w->g_end[e];
+        double (*gv)[4] = w->g_end[e];
         const double k2p = (gv[1][2] - gv[0][2]) / el->len, k3p = (gv[1][3] - gv[0][3]) / el->len;
         const double dk2p = (dg[1][2] - dg[0][2]) / el->len, dk3p = (dg[1][3] - dg[0][3]) / el->len;
         const double dv3 = E * (dp.i_zz * k2p + p->i_zz * dk2p - dp.i_xz * k3p - p->i_xz * dk3p);
@@ -586,7 +622,7 @@ static void criteria_deriv(const fem_wing *w, const double *du, const double *dx
                     const double dz = pt[1] - p->zeta_c, dxi = pt[0] - p->xi_c;
                     const double ds = E * (dg[end][0] + dg[end][2] * dz - dg[end][3] * dxi - gv[end][2] * dp.zeta_c +
                                            gv[end][3] * dp.xi_c);
-                    const double (*c)[4] = w->coef[e][wl][2 * end + k];
+                    double (*c)[4] = w->coef[e][wl][2 * end + k];
                     for (int kind = 0; kind < 3; ++kind)
                         acc[wl][kind] += c[kind][0] * ds + c[kind][1] * dtau + c[kind][2] * dt + c[kind][3] * da;
                 }
@@ -646,6 +682,7 @@ int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel,
         return -1;
     }
     if (n <= 0) return 0;
+    if (!w->have_dp_unit) build_dp_table(w);
     double *rhs = malloc(sizeof(double) * FEM_N_DOF * (size_t)n);
     double *du = malloc(sizeof(double) * FEM_N_DOF * (size_t)n);
     if (!rhs || !du) {
@@ -669,7 +706,7 @@ int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel,
             if (!any) continue;
             fem_props dp;
             double out[12];
-            fem_section_dprops(&w->sg[e], w->xe[e], &w->pr[e], dxe, &dp);
+            table_dprops(w, e, dxe, &dp);
             fem_beam_dk_mul(&w->el[e], &w->pr[e], &dp, m->e_mod, m->g_mod, r->u + 6 * e, out);
             for (int k = 0; k < 12; ++k) b[6 * e + k] -= out[k];
         }
