@@ -1,0 +1,439 @@
+/* mst_mission.c: the coupled mission's stepping (Euler and Heun in the drag coupling, mst_mission.h).
+ *
+ * Invariants: communication times are t_start + n h from the integer step counter (never accumulated);
+ * the drag input of the unit equals the D recorded for the current row when a step starts (Euler) or the
+ * trapezoidal mean (Heun corrector); after a Heun predictor the unit is rolled back to the step's start
+ * state, which restores its inputs too (an FMU state holds the whole instance).
+ */
+#include "mst_mission.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fmi2_types.h"
+
+enum {
+    P_ALT, P_MACH, P_TAS, P_CAS, P_GAMMA, P_ACCEL, P_NZ, P_MASS, P_FUEL, P_THRUST, P_FF, P_DIST, P_TIME, P_TRIP, P_N
+};
+static const char *const p_name[P_N] = {"altitude", "mach",   "tas",       "cas",      "gamma",
+                                        "acceleration", "load_factor", "mass", "fuel",  "thrust",
+                                        "fuel_flow", "distance", "mission_time", "trip_fuel"};
+
+typedef struct mst_mission_ctx {
+    mst_fmu *f;
+    const mst_mission_settings *set;
+    mst_mission_aero_fn aero;
+    void *aero_user;
+    mst_mission_result *res;
+    unsigned vr[P_N], vr_drag, vr_seg, vr_fin;
+    char *err;
+    size_t err_len;
+} mst_mission_ctx;
+
+void mst_mission_settings_default(mst_mission_settings *s)
+{
+    memset(s, 0, sizeof *s);
+    s->scheme = MST_MISSION_EULER;
+    s->n_steps = 100;
+    s->loop_tol = 1e-10;
+    s->loop_max_iter = 10;
+}
+
+void mst_mission_result_free(mst_mission_result *res)
+{
+    if (!res)
+        return;
+    free(res->rows);
+    memset(res, 0, sizeof *res);
+}
+
+static int lookup(mst_mission_ctx *c, const char *name, unsigned *vr)
+{
+    mst_type t;
+    if (mst_fmu_vr(c->f, name, vr, &t) != 0) {
+        snprintf(c->err, c->err_len, "mission: the Mission unit has no variable \"%s\"", name);
+        return -1;
+    }
+    return 0;
+}
+
+/* Reads the unit's flight outputs into row (aero fields untouched). */
+static int read_row(mst_mission_ctx *c, mst_mission_row *r, int *finished)
+{
+    double v[P_N];
+    int seg = 0, fin = 0;
+    if (mst_fmu_get_real(c->f, c->vr, P_N, v) > fmi2Warning || mst_fmu_get_integer(c->f, &c->vr_seg, 1, &seg) > fmi2Warning ||
+        mst_fmu_get_boolean(c->f, &c->vr_fin, 1, &fin) > fmi2Warning) {
+        snprintf(c->err, c->err_len, "mission: reading the Mission unit's outputs failed");
+        return -1;
+    }
+    r->altitude = v[P_ALT];
+    r->mach = v[P_MACH];
+    r->tas = v[P_TAS];
+    r->cas = v[P_CAS];
+    r->gamma = v[P_GAMMA];
+    r->accel = v[P_ACCEL];
+    r->nz = v[P_NZ];
+    r->mass = v[P_MASS];
+    r->fuel = v[P_FUEL];
+    r->thrust = v[P_THRUST];
+    r->fuel_flow = v[P_FF];
+    r->distance = v[P_DIST];
+    r->time = v[P_TIME];
+    r->segment = seg;
+    if (finished)
+        *finished = fin;
+    return 0;
+}
+
+static int set_drag(mst_mission_ctx *c, double d)
+{
+    if (mst_fmu_set_real(c->f, &c->vr_drag, 1, &d) > fmi2Warning) {
+        snprintf(c->err, c->err_len, "mission: setting the drag input %g N failed", d);
+        return -1;
+    }
+    return 0;
+}
+
+/* The drag at the current state: the fixed point D = A(outputs(D)) from the guess d0. On return the unit's
+ * drag input is D and *r holds the outputs at D with the analysis' results. */
+static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
+{
+    double d = d0;
+    for (int it = 0; it < c->set->loop_max_iter; ++it) {
+        if (set_drag(c, d) != 0 || read_row(c, r, NULL) != 0)
+            return -1;
+        mst_mission_point p = {r->time, r->mach,  r->altitude, r->tas,    r->gamma,     r->accel,
+                               r->nz,   r->mass,  r->fuel,     r->thrust, r->fuel_flow, r->segment};
+        mst_mission_aero a = {NAN, NAN, NAN, NAN, 0, 0};
+        char msg[2048];
+        msg[0] = '\0';
+        int rc = c->aero(c->aero_user, &p, &a, msg, sizeof msg);
+        ++c->res->n_aero_evals;
+        c->res->fsi_iterations += a.fsi_iterations;
+        c->res->trim_iterations += a.trim_iterations;
+        if (rc != 0 || !isfinite(a.drag)) {
+            snprintf(c->err, c->err_len,
+                     "mission: the aerodynamic analysis failed at t = %.1f s (segment %d, altitude %.1f m, Mach %.4f, "
+                     "fuel %.1f kg): %s",
+                     r->time, r->segment, r->altitude, r->mach, r->fuel,
+                     rc != 0 ? msg : "drag is not a finite number");
+            return -1;
+        }
+        r->drag = a.drag;
+        r->lift = a.lift;
+        r->alpha = a.alpha;
+        r->delta_e = a.delta_e;
+        if (fabs(a.drag - d) <= c->set->loop_tol * fabs(a.drag)) {
+            /* leave the unit at D itself (its outputs move by at most loop_tol relative) */
+            if (set_drag(c, a.drag) != 0)
+                return -1;
+            double keep[4] = {r->drag, r->lift, r->alpha, r->delta_e};
+            if (read_row(c, r, NULL) != 0)
+                return -1;
+            r->drag = keep[0];
+            r->lift = keep[1];
+            r->alpha = keep[2];
+            r->delta_e = keep[3];
+            return 0;
+        }
+        d = a.drag;
+    }
+    snprintf(c->err, c->err_len,
+             "mission: drag and Mission outputs did not agree to %g after %d analyses at t = %.1f s (segment %d): "
+             "last drag %.6g N",
+             c->set->loop_tol, c->set->loop_max_iter, r->time, r->segment, d);
+    return -1;
+}
+
+static int push_row(mst_mission_result *res, const mst_mission_row *r)
+{
+    if (res->n_rows == res->cap_rows) {
+        size_t cap = res->cap_rows ? 2 * res->cap_rows : 256;
+        mst_mission_row *p = realloc(res->rows, cap * sizeof *p);
+        if (!p)
+            return -1;
+        res->rows = p;
+        res->cap_rows = cap;
+    }
+    res->rows[res->n_rows++] = *r;
+    return 0;
+}
+
+static int do_step(mst_mission_ctx *c, double t, double h)
+{
+    int st = mst_fmu_do_step(c->f, t, h);
+    if (st > fmi2Warning) {
+        snprintf(c->err, c->err_len, "mission: Mission fmi2DoStep(t = %.3f s, h = %.3f s) returned status %d", t, h,
+                 st);
+        return -1;
+    }
+    return 0;
+}
+
+/* Per-segment records and totals from the finished unit. */
+static int read_summary(mst_mission_ctx *c)
+{
+    mst_mission_result *res = c->res;
+    double n_seg = 0.0;
+    if (mst_fmu_get_by_name(c->f, "n_seg", &n_seg) > fmi2Warning || n_seg < 1 || n_seg > MST_MISSION_MAX_SEG) {
+        snprintf(c->err, c->err_len, "mission: cannot read the Mission unit's n_seg (%g)", n_seg);
+        return -1;
+    }
+    res->n_seg = (int)n_seg;
+    double t0 = 0.0;
+    for (int j = 0; j < res->n_seg; ++j) {
+        char name[64];
+        double id = 0.0, kind = 0.0, v[3] = {0.0, 0.0, 0.0};
+        static const char *const field[3] = {"duration", "distance", "fuel_burnt"};
+        snprintf(name, sizeof name, "seg[%d].id", j + 1);
+        int st = mst_fmu_get_by_name(c->f, name, &id);
+        snprintf(name, sizeof name, "seg[%d].kind", j + 1);
+        st |= mst_fmu_get_by_name(c->f, name, &kind);
+        for (int k = 0; k < 3; ++k) {
+            snprintf(name, sizeof name, "seg[%d].%s", j + 1, field[k]);
+            st |= mst_fmu_get_by_name(c->f, name, &v[k]);
+        }
+        if (st > fmi2Warning) {
+            snprintf(c->err, c->err_len, "mission: cannot read the record of segment %d", j + 1);
+            return -1;
+        }
+        mst_mission_segment *s = &res->seg[j];
+        snprintf(s->id, sizeof s->id, "%.1f", id);
+        s->kind = (int)kind;
+        s->time = v[0];
+        s->distance = v[1];
+        s->fuel = v[2];
+        s->t_start = t0;
+        t0 += v[0];
+        s->t_end = t0;
+    }
+    return 0;
+}
+
+static void quiet_log(void *user, const char *instance, int status, const char *category, const char *message)
+{
+    (void)user;
+    (void)instance;
+    (void)status;
+    (void)category;
+    (void)message;
+}
+
+int mst_mission_estimate_time(mst_fmu *f, const mst_callbacks *cb, double *t_est, char *err, size_t err_len)
+{
+    mst_callbacks quiet = {quiet_log, NULL, 0};
+    mst_fmu *g = mst_fmu_load(mst_fmu_path(f), cb ? cb : &quiet, err, err_len);
+    if (!g)
+        return -1;
+    const mst_md *md = mst_fmu_md(f);
+    int rc = -1;
+    double max_time = 0.0, v = 0.0, fin = 0.0;
+    if (mst_fmu_instantiate(g, "mission_time_estimate") > fmi2Warning || mst_fmu_setup(g, 0.0, 0, 0.0) > fmi2Warning) {
+        snprintf(err, err_len, "mission: the time-estimate instance of %s did not instantiate", mst_fmu_path(f));
+        goto done;
+    }
+    /* copy the program: every numeric parameter and input, parameters before initialisation */
+    for (size_t i = 0; i < md->n_vars; ++i) {
+        const mst_var *x = &md->vars[i];
+        if ((x->causality != MST_PARAMETER && x->causality != MST_INPUT) || x->type == MST_STRING ||
+            x->variability == MST_CONSTANT)
+            continue;
+        if (mst_fmu_get_by_name(f, x->name, &v) > fmi2Warning || mst_fmu_set_by_name(g, x->name, v) > fmi2Warning) {
+            snprintf(err, err_len, "mission: copying %s to the time-estimate instance failed", x->name);
+            goto done;
+        }
+    }
+    if (mst_fmu_set_by_name(g, "use_builtin_polar", 1) > fmi2Warning ||
+        mst_fmu_set_by_name(g, "step_sensitivities", 0) > fmi2Warning || mst_fmu_enter_init(g) > fmi2Warning ||
+        mst_fmu_exit_init(g) > fmi2Warning || mst_fmu_get_by_name(g, "solver.max_time", &max_time) > fmi2Warning) {
+        snprintf(err, err_len, "mission: the time-estimate instance (built-in polar) did not initialise");
+        goto done;
+    }
+    if (mst_fmu_do_step(g, 0.0, max_time) > fmi2Warning || mst_fmu_get_by_name(g, "finished", &fin) > fmi2Warning ||
+        fin != 1.0 || mst_fmu_get_by_name(g, "mission_time", t_est) > fmi2Warning || !(*t_est > 0.0)) {
+        snprintf(err, err_len,
+                 "mission: the program flown with the built-in polar (for the step size) did not end within %.0f s",
+                 max_time);
+        goto done;
+    }
+    rc = 0;
+done:
+    mst_fmu_free(&g);
+    return rc;
+}
+
+int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aero_fn aero, void *aero_user,
+                    mst_mission_result *res, char *err, size_t err_len)
+{
+    memset(res, 0, sizeof *res);
+    mst_mission_ctx c = {f, set, aero, aero_user, res, {0}, 0, 0, 0, err, err_len};
+    mst_fmu_state *sn = NULL;
+    if (set->n_steps < 1 || !(set->loop_tol > 0.0) || set->loop_max_iter < 1) {
+        snprintf(err, err_len, "mission: steps %d must be >= 1, loop tolerance %g > 0, loop iterations %d >= 1",
+                 set->n_steps, set->loop_tol, set->loop_max_iter);
+        return -1;
+    }
+    for (int k = 0; k < P_N; ++k)
+        if (lookup(&c, p_name[k], &c.vr[k]) != 0)
+            return -1;
+    if (lookup(&c, "drag", &c.vr_drag) || lookup(&c, "segment", &c.vr_seg) || lookup(&c, "finished", &c.vr_fin))
+        return -1;
+    if (mst_fmu_get_by_name(f, "m_oem", &res->m_oem) > fmi2Warning ||
+        mst_fmu_get_by_name(f, "m_payload", &res->m_payload) > fmi2Warning ||
+        mst_fmu_get_by_name(f, "m_reserve", &res->m_reserve) > fmi2Warning ||
+        mst_fmu_get_by_name(f, "m_fuel0", &res->m_fuel0) > fmi2Warning) {
+        snprintf(err, err_len, "mission: cannot read the Mission unit's masses");
+        return -1;
+    }
+    res->mass_start = res->m_oem + res->m_payload + res->m_fuel0;
+
+    int rc = -1, fin = 0;
+    mst_mission_row row, row_p;
+    memset(&row, 0, sizeof row);
+    memset(&row_p, 0, sizeof row_p);
+    /* Start step: the unit applies the leading instant segments (the take-off weight fraction, which also
+     * lifts the aircraft to its end altitude) at the start of its first step, so a point evaluated before
+     * it would see the wrong altitude and mass and put an O(1) drag error on the whole first step (a
+     * first-order term in every scheme). A 1 ms first step applies them; the drag held over it is the
+     * guess L/D = 17 (SPEC.md's cruise range), which moves the state by O(1e-3 s x its effect). */
+    const double dt0 = 1e-3;
+    if (set_drag(&c, res->mass_start * 9.80665 / 17.0) != 0 || do_step(&c, set->t_start, dt0) != 0 ||
+        read_row(&c, &row, &fin) != 0)
+        goto done;
+    if (fin) {
+        snprintf(err, err_len, "mission: the program ended within its first %g s", dt0);
+        goto done;
+    }
+    if (eval_point(&c, res->mass_start * 9.80665 / 17.0, &row) != 0)
+        goto done;
+    if (set->t_est > 0.0)
+        res->t_est = set->t_est;
+    else if (mst_mission_estimate_time(f, set->cb, &res->t_est, err, err_len) != 0)
+        goto done;
+    res->h = res->t_est / set->n_steps;
+    const double h = res->h;
+    /* a coupled mission cannot take many more steps than the estimate: its time differs by tens of % at most */
+    const long max_steps = 4L * set->n_steps + 100;
+    long n = 0;
+    fin = 0;
+    while (!fin) {
+        if (n >= max_steps) {
+            snprintf(err, err_len, "mission: not finished after %ld steps of %.3f s (estimated time %.1f s)", n, h,
+                     res->t_est);
+            goto done;
+        }
+        if (push_row(res, &row) != 0) {
+            snprintf(err, err_len, "mission: out of memory for the time history (%zu rows)", res->n_rows);
+            goto done;
+        }
+        double t = set->t_start + dt0 + (double)n * h;
+        if (set->scheme == MST_MISSION_HEUN) {
+            if (mst_fmu_get_state(f, &sn) > fmi2Warning) {
+                snprintf(err, err_len, "mission: fmi2GetFMUstate failed at t = %.1f s", t);
+                goto done;
+            }
+            if (do_step(&c, t, h) != 0 || read_row(&c, &row_p, &fin) != 0)
+                goto done;
+            double d_end = row.drag;
+            if (!fin) {
+                if (eval_point(&c, row.drag, &row_p) != 0)
+                    goto done;
+                d_end = row_p.drag;
+            }
+            if (mst_fmu_set_state(f, sn) > fmi2Warning) {
+                snprintf(err, err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.1f s", t);
+                goto done;
+            }
+            if (set_drag(&c, 0.5 * (row.drag + d_end)) != 0)
+                goto done;
+            row_p.drag = d_end; /* the next point's guess */
+        } else {
+            row_p.drag = row.drag;
+        }
+        if (do_step(&c, t, h) != 0 || read_row(&c, &row, &fin) != 0)
+            goto done;
+        ++n;
+        if (!fin && eval_point(&c, row_p.drag, &row) != 0)
+            goto done;
+        if (set->progress)
+            set->progress(set->progress_user, res->t_est > 0.0 ? row.time / res->t_est : 1.0);
+    }
+    row.drag = row.lift = row.alpha = row.delta_e = NAN;
+    if (push_row(res, &row) != 0) {
+        snprintf(err, err_len, "mission: out of memory for the time history");
+        goto done;
+    }
+    res->n_steps = (int)n;
+    double trip = 0.0;
+    if (mst_fmu_get_by_name(f, "trip_fuel", &trip) > fmi2Warning) {
+        snprintf(err, err_len, "mission: cannot read trip_fuel");
+        goto done;
+    }
+    res->trip_fuel = trip;
+    res->block_time = row.time;
+    res->range = row.distance;
+    res->mass_end = row.mass;
+    if (read_summary(&c) != 0)
+        goto done;
+    rc = 0;
+done:
+    mst_fmu_free_state(f, &sn);
+    if (rc != 0) {
+        long evals = res->n_aero_evals;
+        mst_mission_result_free(res);
+        res->n_aero_evals = evals;
+    }
+    return rc;
+}
+
+void mst_mission_interp(const mst_mission_result *res, double t, mst_mission_row *row)
+{
+    const mst_mission_row *r = res->rows;
+    size_t n = res->n_rows;
+    if (n == 0) {
+        memset(row, 0, sizeof *row);
+        return;
+    }
+    if (t <= r[0].time || n == 1) {
+        *row = r[0];
+        return;
+    }
+    if (t >= r[n - 1].time) {
+        *row = r[n - 1];
+        return;
+    }
+    size_t lo = 0, hi = n - 1; /* r[lo].time <= t < r[hi].time */
+    while (hi - lo > 1) {
+        size_t mid = (lo + hi) / 2;
+        if (r[mid].time <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    const mst_mission_row *a = &r[lo], *b = &r[hi];
+    double w = (b->time > a->time) ? (t - a->time) / (b->time - a->time) : 0.0;
+#define LERP(f) row->f = a->f + w * (b->f - a->f)
+    LERP(time);
+    LERP(distance);
+    LERP(altitude);
+    LERP(mach);
+    LERP(tas);
+    LERP(cas);
+    LERP(gamma);
+    LERP(accel);
+    LERP(nz);
+    LERP(mass);
+    LERP(fuel);
+    LERP(thrust);
+    LERP(fuel_flow);
+#undef LERP
+    /* the analysis' values are not interpolated across the end row (NAN there) */
+    row->drag = isfinite(b->drag) ? a->drag + w * (b->drag - a->drag) : a->drag;
+    row->lift = isfinite(b->lift) ? a->lift + w * (b->lift - a->lift) : a->lift;
+    row->alpha = isfinite(b->alpha) ? a->alpha + w * (b->alpha - a->alpha) : a->alpha;
+    row->delta_e = isfinite(b->delta_e) ? a->delta_e + w * (b->delta_e - a->delta_e) : a->delta_e;
+    row->segment = w < 0.5 ? a->segment : b->segment;
+}

@@ -1,0 +1,137 @@
+/* mst_mission.h: sequential co-simulation of Mission.fmu with an aerodynamic analysis at every
+ * communication point (the fully coupled mission), explicit and second-order coupling schemes.
+ *
+ * Coupling variable: the drag D (N), a Mission.fmu input held constant over each fmi2DoStep. At a
+ * communication point the aerodynamic analysis (a callback: the trimmed aeroelastic point of mst_point.h
+ * in the real mission, any drag model in tests) maps the flight state (Mach, altitude, flight path angle,
+ * acceleration, load factor, fuel, thrust) to D. Some of Mission's outputs depend on its drag input
+ * (thrust in cruise, flight path angle in climbs), so D at a point is a fixed point
+ * D = A(state, outputs(D)), iterated from the previous value to a relative tolerance (loop_tol).
+ * Schemes, with step h = T_est / N (T_est below):
+ *   EULER  D_n = A(s_n) held over [t_n, t_n + h] (forward Euler in the coupling, as the study):
+ *          coupling error O(h) globally.
+ *   HEUN   predictor: step with D_n to s*, D* = A(s*); roll the FMU back (fmi2Get/SetFMUstate) and
+ *          re-step with the trapezoidal mean (D_n + D*) / 2. The mean of a smooth D(t) over the step is
+ *          (D(t_n) + D(t_n + h)) / 2 + O(h^2) and D* - D(t_n + h) = O(h^2) (the predictor's state error),
+ *          so the local error is O(h^3) and the global coupling error O(h^2). Two evaluations per step.
+ *          A step that contains a segment switch sees a jump of D (gamma, thrust); a fixed number of such
+ *          steps adds O(h) x (jump) locally, i.e. a small first-order term with the jump as its constant.
+ *          The step that ends the mission uses D_n (there is no flight after the end).
+ * Mission.fmu integrates within a step with CVODES and switches segments exactly at their events, so the
+ * communication grid need not know the segments. T_est: the mission time of the same program flown by a
+ * second instance of the unit with its built-in parabolic polar (every parameter and input copied, one
+ * fmi2DoStep), so N fixes the step count to within the polar's accuracy (a few %). A held constant drag
+ * would not do: the take-off drag held to FL 330 makes the climbs unreachable.
+ * The first step is a 1 ms start step that applies the unit's leading instant segments (take-off weight
+ * fraction) before the first analysis; the grid is then t_start + 1 ms + n h and the time history starts
+ * after take-off.
+ * The Mission unit must be initialised (fmi2ExitInitializationMode done) and not yet stepped; m_oem and
+ * m_fuel0 are set by the caller (mst_mission_coupled.h does that from the structure's mass).
+ * Ownership: results are owned by the caller (mst_mission_result_free); nothing is printed (progress goes
+ * through the optional progress callback).
+ */
+#ifndef MST_MISSION_H
+#define MST_MISSION_H
+
+#include <stddef.h>
+
+#include "mst_fmu.h"
+
+#define MST_MISSION_MAX_SEG 20
+
+typedef enum { MST_MISSION_EULER = 0, MST_MISSION_HEUN = 1 } mst_mission_scheme;
+
+/* The flight state handed to the aerodynamic analysis (Mission.fmu's outputs at a communication point). */
+typedef struct mst_mission_point {
+    double time;      /* s, mission time */
+    double mach;      /* - */
+    double altitude;  /* m */
+    double tas;       /* m/s */
+    double gamma;     /* rad */
+    double accel;     /* m/s^2, along the path */
+    double nz;        /* -, load factor L/(m g) */
+    double mass;      /* kg */
+    double fuel;      /* kg */
+    double thrust;    /* N, total along the path */
+    double fuel_flow; /* kg/s */
+    int segment;      /* 1-based */
+} mst_mission_point;
+
+/* What the analysis returns. drag is required; the rest is recorded (NAN where the model has none). */
+typedef struct mst_mission_aero {
+    double drag;    /* N */
+    double lift;    /* N */
+    double alpha;   /* rad */
+    double delta_e; /* rad */
+    int fsi_iterations, trim_iterations;
+} mst_mission_aero;
+
+/* Returns 0 on success; non-zero stops the mission with err (which should name the point and why). */
+typedef int (*mst_mission_aero_fn)(void *user, const mst_mission_point *p, mst_mission_aero *a, char *err,
+                                   size_t err_len);
+/* Progress: fraction of the estimated mission time done (0..1). */
+typedef void (*mst_mission_progress_fn)(void *user, double fraction);
+
+typedef struct mst_mission_settings {
+    mst_mission_scheme scheme;
+    int n_steps;       /* communication steps per (estimated) mission, >= 1 */
+    double loop_tol;   /* relative change of D ending the drag/output fixed point at a point */
+    int loop_max_iter; /* evaluations per point at most */
+    double t_start;    /* s, the unit's FMU time at the mission start (fmi2SetupExperiment's startTime) */
+    double t_est;      /* s, > 0: use this mission-time estimate (fixes h = t_est / n_steps) */
+    const mst_callbacks *cb; /* logger for the estimating instance (NULL: its messages are dropped) */
+    mst_mission_progress_fn progress;
+    void *progress_user;
+} mst_mission_settings;
+
+/* Defaults: EULER, 100 steps, loop_tol 1e-10, loop_max_iter 10, t_start 0, no progress. */
+void mst_mission_settings_default(mst_mission_settings *s);
+
+/* One row of the time history: a communication point (the last row is the end of the mission). */
+typedef struct mst_mission_row {
+    double time, distance, altitude, mach, tas, cas; /* s, m, m, -, m/s, m/s */
+    double gamma, accel, nz;                         /* rad, m/s^2, - */
+    double mass, fuel, thrust, fuel_flow;            /* kg, kg, N, kg/s */
+    double drag, lift, alpha, delta_e;               /* N, N, rad, rad (drag held from here; NAN at the end) */
+    int segment;
+} mst_mission_row;
+
+typedef struct mst_mission_segment {
+    char id[16];                  /* the study's id, e.g. "3.1" */
+    int kind;                     /* Mission.fmu's seg[j].kind (5 = cruise) */
+    double time, distance, fuel;  /* s, m, kg spent in the segment */
+    double t_start, t_end;        /* s, mission time at the segment's start and end */
+} mst_mission_segment;
+
+typedef struct mst_mission_result {
+    mst_mission_row *rows;
+    size_t n_rows, cap_rows;
+    mst_mission_segment seg[MST_MISSION_MAX_SEG];
+    int n_seg;
+    double trip_fuel;  /* kg, m_fuel0 - fuel at the end */
+    double block_time; /* s, mission time at the end (take-off to landing as the program defines them) */
+    double range;      /* m, ground distance at the end */
+    double mass_start, mass_end; /* kg, aircraft mass before the first segment and at the end */
+    double m_oem, m_payload, m_reserve, m_fuel0; /* kg, as the unit flew them */
+    double h;          /* s, communication step */
+    double t_est;      /* s, estimated mission time that fixed h */
+    int n_steps;       /* communication steps taken */
+    long n_aero_evals; /* aerodynamic analyses (all schemes, loop iterations included) */
+    long fsi_iterations, trim_iterations; /* summed over the analyses */
+} mst_mission_result;
+
+/* The estimated mission time T_est (see above): a second instance of f's FMU with the built-in polar.
+ * Returns 0 on success, else err says why. */
+int mst_mission_estimate_time(mst_fmu *f, const mst_callbacks *cb, double *t_est, char *err, size_t err_len);
+
+/* Flies the mission. Returns 0 on success; otherwise err says what failed (the point's message, the FMU
+ * status) and res holds nothing (it is freed). The unit is left in whatever state the failure left it. */
+int mst_mission_run(mst_fmu *mission, const mst_mission_settings *set, mst_mission_aero_fn aero, void *aero_user,
+                    mst_mission_result *res, char *err, size_t err_len);
+
+void mst_mission_result_free(mst_mission_result *res);
+
+/* The state at mission time t, linearly interpolated in the time history (clamped to its ends). */
+void mst_mission_interp(const mst_mission_result *res, double t, mst_mission_row *row);
+
+#endif

@@ -1,0 +1,18 @@
+# --- coupled mission (mst_mission*): stepping on Mission.fmu alone, the coupled mission, its CLI ---
+if(TARGET fmu_Mission AND TARGET acs_import)
+  if(TARGET acs_coupled)
+    set(acs_mission_lib acs_coupled)
+  else()
+    # until the coupled library exists: the stepping sources alone (they need only the importer)
+    add_library(acs_mission_stepping STATIC ${PROJECT_SOURCE_DIR}/master/coupled/mst_mission.c)
+    target_include_directories(acs_mission_stepping PUBLIC ${PROJECT_SOURCE_DIR}/master/coupled)
+    target_link_libraries(acs_mission_stepping PUBLIC acs_import m)
+    set(acs_mission_lib acs_mission_stepping)
+  endif()
+  add_executable(test_mission_polar test_mission_polar.c)
+  target_link_libraries(test_mission_polar PRIVATE ${acs_mission_lib} acs_physics)
+  add_dependencies(test_mission_polar fmu_Mission)
+  acs_add_test(NAME coupled.mission.polar COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu)
+  acs_add_test(NAME coupled.mission.polar_quick COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu quick
+               VALGRIND)
+endif()
