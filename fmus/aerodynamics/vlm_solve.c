@@ -252,28 +252,34 @@ int vlm_system_solve(const vlm_system *s, double *b, int nrhs)
     return info == 0 ? 0 : -1;
 }
 
+/* row . x with four independent partial sums (the compiler may not reassociate one sum, so a single
+ * accumulator would serialise on the add latency; the result differs from it only in rounding). */
+static double dot_row(const double *row, const double *x, int n)
+{
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    int j = 0;
+    for (; j + 4 <= n; j += 4) {
+        a0 += row[j] * x[j];
+        a1 += row[j + 1] * x[j + 1];
+        a2 += row[j + 2] * x[j + 2];
+        a3 += row[j + 3] * x[j + 3];
+    }
+    for (; j < n; ++j) a0 += row[j] * x[j];
+    return (a0 + a1) + (a2 + a3);
+}
+
 void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB)
 {
     const int n = s->n;
     const double *M = use_dB ? s->dB : s->B;
     for (int c = 0; c < 3; ++c)
-        for (int i = 0; i < n; ++i) {
-            const double *row = M + ((size_t)c * n + i) * n;
-            double acc = 0.0;
-            for (int j = 0; j < n; ++j) acc += row[j] * gamma[j];
-            w[3 * i + c] += acc;
-        }
+        for (int i = 0; i < n; ++i) w[3 * i + c] += dot_row(M + ((size_t)c * n + i) * n, gamma, n);
 }
 
 void vlm_dA_times(const vlm_system *s, const double *gamma, double *y)
 {
     const int n = s->n;
-    for (int i = 0; i < n; ++i) {
-        const double *row = s->dA + (size_t)i * n;
-        double acc = 0.0;
-        for (int j = 0; j < n; ++j) acc += row[j] * gamma[j];
-        y[i] += acc;
-    }
+    for (int i = 0; i < n; ++i) y[i] += dot_row(s->dA + (size_t)i * n, gamma, n);
 }
 
 double vlm_trefftz(const vlm_system *s, const double *g1, const double *g2)

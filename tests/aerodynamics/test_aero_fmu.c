@@ -25,8 +25,7 @@
 #define N_IN ((int)(sizeof(vlm_in) / sizeof(double)))
 #define N_OUT ((int)(sizeof(vlm_out) / sizeof(double)))
 
-static void log_cb(void *user, const char *instance, int status, const char *category, const char *message)
-{
+static void log_cb(void *user, const char *instance, int status, const char *category, const char *message) {
     (void)user;
     (void)instance;
     (void)status;
@@ -36,25 +35,25 @@ static void log_cb(void *user, const char *instance, int status, const char *cat
 
 static unsigned vin[N_IN], vout[N_OUT];
 
-static int group_of(int j)
-{
-    if (j < 6 * PF_N_ST) return j % 6;
-    if (j >= N_OUT - PF_N_ST) return 100;
+static int group_of(int j) {
+    if (j < 6 * PF_N_ST)
+        return j % 6;
+    if (j >= N_OUT - PF_N_ST)
+        return 100;
     return 10 + j;
 }
 
-static double group_max(const double *v, int j)
-{
+static double group_max(const double *v, int j) {
     double m = 0.0;
     for (int k = 0; k < N_OUT; ++k)
-        if (group_of(k) == group_of(j)) m = fmax(m, fabs(v[k]));
+        if (group_of(k) == group_of(j))
+            m = fmax(m, fabs(v[k]));
     return m;
 }
 
 static int set_in(mst_fmu *f, const vlm_in *x) { return mst_fmu_set_real(f, vin, N_IN, (const double *)x); }
 
-int main(int argc, char **argv)
-{
+int main(int argc, char **argv) {
     if (argc < 2) {
         printf("usage: test_aero_fmu Aerodynamics.fmu [memory]\n");
         return 2;
@@ -69,9 +68,11 @@ int main(int argc, char **argv)
     }
     /* value references by name, in the core's order */
     static const char *const sc_in[5] = {"mach", "altitude", "alpha", "delta_e", "q"};
-    static const char *const dn[6] = {"ux", "uy", "uz", "rx", "ry", "rz"}, *const ln[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
-    static const char *const sc_out[11] = {"lift", "drag", "drag_induced", "drag_induced_nearfield", "drag_friction",
-                                           "drag_wave", "pitching_moment", "CL", "CD", "Cm", "lift_htp"};
+    static const char *const dn[6] = {"ux", "uy", "uz", "rx", "ry", "rz"}, *const ln[6] = {"fx", "fy", "fz",
+                                                                                           "mx", "my", "mz"};
+    static const char *const sc_out[11] = {
+        "lift", "drag", "drag_induced", "drag_induced_nearfield", "drag_friction", "drag_wave", "pitching_moment", "CL",
+        "CD",   "Cm",   "lift_htp"};
     char name[64];
     int found = 1;
     mst_type t;
@@ -106,62 +107,69 @@ int main(int argc, char **argv)
     x.delta_e = -0.02;
     x.q = 0.02;
     for (int i = 0; i < PF_N_ST; ++i)
-        for (int c = 0; c < 6; ++c) x.disp[i][c] = 0.01 * test_rand(&seed);
+        for (int c = 0; c < 6; ++c)
+            x.disp[i][c] = 0.01 * test_rand(&seed);
     CHECK(set_in(f, &x) == 0, "set inputs");
     double out[N_OUT];
     CHECK(mst_fmu_get_real(f, vout, N_OUT, out) == 0, "get outputs");
 
     /* (1) the core */
     if (!quick) {
-    pf_aircraft ac;
-    pf_a320(&ac);
-    vlm_mesh mesh;
-    vlm_mesh_default(&mesh);
-    vlm_model m;
-    if (vlm_model_init(&m, &ac, &mesh, err, sizeof err)) return 1;
-    vlm_out ref;
-    CHECK(vlm_model_eval(&m, &x, &ref, err, sizeof err) == 0, "core evaluates");
-    const double *pr = (const double *)&ref;
-    int n_diff = 0;
-    for (int j = 0; j < N_OUT; ++j)
-        if (!(fabs(out[j] - pr[j]) <= 1e-12 * fmax(group_max(pr, j), 1e-300))) ++n_diff;
-    CHECK(n_diff == 0, "FMU outputs equal the core's");
-    vlm_model_free(&m);
+        pf_aircraft ac;
+        pf_a320(&ac);
+        vlm_mesh mesh;
+        vlm_mesh_default(&mesh);
+        vlm_model m;
+        if (vlm_model_init(&m, &ac, &mesh, err, sizeof err))
+            return 1;
+        vlm_out ref;
+        CHECK(vlm_model_eval(&m, &x, &ref, err, sizeof err) == 0, "core evaluates");
+        const double *pr = (const double *)&ref;
+        int n_diff = 0;
+        for (int j = 0; j < N_OUT; ++j)
+            if (!(fabs(out[j] - pr[j]) <= 1e-12 * fmax(group_max(pr, j), 1e-300)))
+                ++n_diff;
+        CHECK(n_diff == 0, "FMU outputs equal the core's");
+        vlm_model_free(&m);
     }
 
     /* (2) directional derivatives vs central differences through set/get */
     vlm_in d;
     double *pd = (double *)&d;
     const double scale[5] = {0.01, 100.0, 0.01, 0.01, 0.01};
-    for (int i = 0; i < N_IN; ++i) pd[i] = (i < 5 ? scale[i] : 0.01) * test_rand(&seed);
+    for (int i = 0; i < N_IN; ++i)
+        pd[i] = (i < 5 ? scale[i] : 0.01) * test_rand(&seed);
     double dv[N_OUT], op[N_OUT], om[N_OUT];
     CHECK(mst_fmu_dirder(f, vout, N_OUT, vin, N_IN, pd, dv) == 0, "directional derivative");
     const double h = 0.1;
     vlm_in xp = x, xm = x;
     if (!quick) {
-    double cdiff[2][N_OUT];
-    for (int r = 0; r < 2; ++r) {
-        const double hr = r == 0 ? h : 0.5 * h;
-        for (int i = 0; i < N_IN; ++i) {
-            ((double *)&xp)[i] = ((double *)&x)[i] + hr * pd[i];
-            ((double *)&xm)[i] = ((double *)&x)[i] - hr * pd[i];
+        double cdiff[2][N_OUT];
+        for (int r = 0; r < 2; ++r) {
+            const double hr = r == 0 ? h : 0.5 * h;
+            for (int i = 0; i < N_IN; ++i) {
+                ((double *)&xp)[i] = ((double *)&x)[i] + hr * pd[i];
+                ((double *)&xm)[i] = ((double *)&x)[i] - hr * pd[i];
+            }
+            set_in(f, &xp);
+            mst_fmu_get_real(f, vout, N_OUT, op);
+            set_in(f, &xm);
+            mst_fmu_get_real(f, vout, N_OUT, om);
+            for (int j = 0; j < N_OUT; ++j)
+                cdiff[r][j] = (op[j] - om[j]) / (2 * hr);
         }
-        set_in(f, &xp);
-        mst_fmu_get_real(f, vout, N_OUT, op);
-        set_in(f, &xm);
-        mst_fmu_get_real(f, vout, N_OUT, om);
-        for (int j = 0; j < N_OUT; ++j) cdiff[r][j] = (op[j] - om[j]) / (2 * hr);
-    }
-    double fd[N_OUT], worst = 0.0;
-    for (int j = 0; j < N_OUT; ++j) fd[j] = (4.0 * cdiff[1][j] - cdiff[0][j]) / 3.0;
-    int n_bad = 0;
-    for (int j = 0; j < N_OUT; ++j) {
-        const double e = fabs(dv[j] - fd[j]) / fmax(fabs(fd[j]), fmax(1e-6 * group_max(fd, j), 1e-300));
-        worst = fmax(worst, e);
-        if (!(e <= 1e-6)) ++n_bad;
-    }
-    printf("directional derivative vs central differences: worst relative error %.2e\n", worst);
-    CHECK(n_bad == 0, "directional derivatives match central differences");
+        double fd[N_OUT], worst = 0.0;
+        for (int j = 0; j < N_OUT; ++j)
+            fd[j] = (4.0 * cdiff[1][j] - cdiff[0][j]) / 3.0;
+        int n_bad = 0;
+        for (int j = 0; j < N_OUT; ++j) {
+            const double e = fabs(dv[j] - fd[j]) / fmax(fabs(fd[j]), fmax(1e-6 * group_max(fd, j), 1e-300));
+            worst = fmax(worst, e);
+            if (!(e <= 1e-6))
+                ++n_bad;
+        }
+        printf("directional derivative vs central differences: worst relative error %.2e\n", worst);
+        CHECK(n_bad == 0, "directional derivatives match central differences");
     } else
         for (int i = 0; i < N_IN; ++i) {
             ((double *)&xp)[i] = ((double *)&x)[i] + h * pd[i];
@@ -174,7 +182,8 @@ int main(int argc, char **argv)
     const double one = 1.0;
     CHECK(mst_fmu_dirder(f, vout, N_OUT, &ktr, 1, &one, dv) == 0, "derivative w.r.t. a translation");
     double mx = 0.0;
-    for (int j = 0; j < N_OUT; ++j) mx = fmax(mx, fabs(dv[j]));
+    for (int j = 0; j < N_OUT; ++j)
+        mx = fmax(mx, fabs(dv[j]));
     CHECK_ABS(mx, 0.0, 0.0, "station translations do not change the aerodynamics");
 
     /* (4) ModelStructure */
@@ -193,7 +202,8 @@ int main(int argc, char **argv)
             int only_rot = 1;
             for (size_t q = 0; q < u->n_deps; ++q) {
                 const char *nm = md->vars[u->deps[q] - 1].name;
-                if (strstr(nm, "].u")) only_rot = 0;
+                if (strstr(nm, "].u"))
+                    only_rot = 0;
             }
             CHECK(only_rot, "lift does not depend on station translations");
         }

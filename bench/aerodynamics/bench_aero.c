@@ -1,0 +1,104 @@
+/* bench_aero.c: cost of the A320 lattice: factorisation, a new flight state, all directional derivatives.
+ *
+ * Prints the panel count; the time to assemble and LU-factorise the influence matrices (once per Mach
+ * number); the time of the on-demand Mach-derivative (complex-step) assembly; the time per evaluation
+ * with new alpha, delta_e, q and station motions at the same Mach (back-substitution, induced velocities,
+ * forces, drag, loads); the time per tangent and for the 125 tangents of all inputs (the full Jacobian
+ * column by column); and their ratios to one evaluation. Goal: a new flight state well under 1 ms at
+ * about 500 panels. Optional argument: repetitions (default 200). The machine may be shared, so the
+ * per-state and Jacobian times are the fastest of several batches.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "vlm_model.h"
+
+static double now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+int main(int argc, char **argv)
+{
+    const int reps = argc > 1 ? atoi(argv[1]) : 200;
+    pf_aircraft ac;
+    pf_a320(&ac);
+    vlm_mesh mesh;
+    vlm_mesh_default(&mesh);
+    vlm_model m;
+    char err[256];
+    if (vlm_model_init(&m, &ac, &mesh, err, sizeof err)) {
+        printf("%s\n", err);
+        return 1;
+    }
+    vlm_in in;
+    memset(&in, 0, sizeof in);
+    in.mach = 0.78;
+    in.alt = 10668.0;
+    in.alpha = 0.025;
+    vlm_out out;
+    double t0 = now();
+    const int nf = 5;
+    for (int k = 0; k < nf; ++k) {
+        in.mach = 0.78 + 1e-3 * k; /* a new Mach number: assembly + LU each time */
+        if (vlm_model_eval(&m, &in, &out, err, sizeof err)) {
+            printf("%s\n", err);
+            return 1;
+        }
+    }
+    const double t_fact = (now() - t0) / nf;
+    t0 = now();
+    vlm_system_mach_derivatives(&m.sys, &m.g);
+    const double t_dmach = now() - t0;
+
+    /* the machine is shared: report the fastest of 10 batches (mean within a batch) */
+    unsigned long long s = 12345;
+    double t_eval = 1e30;
+    for (int b = 0; b < 10; ++b) {
+        t0 = now();
+        const int nb = reps / 10 > 1 ? reps / 10 : 1;
+        for (int r = 0; r < nb; ++r) {
+            s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+            const double u = (double)(s >> 11) / 9007199254740992.0;
+            in.alpha = 0.02 + 0.02 * u;
+            in.delta_e = -0.02 * u;
+            in.q = 0.01 * u;
+            for (int i = 0; i < PF_N_ST; ++i) in.disp[i][4] = 1e-3 * u * i;
+            vlm_model_eval(&m, &in, &out, err, sizeof err);
+        }
+        const double t = (now() - t0) / nb;
+        if (t < t_eval) t_eval = t;
+    }
+
+    const int nin = (int)(sizeof(vlm_in) / sizeof(double));
+    vlm_in d;
+    vlm_out dout;
+    double t_jac = 1e30;
+    for (int b = 0; b < 5; ++b) {
+        t0 = now();
+        for (int j = 0; j < nin; ++j) {
+            memset(&d, 0, sizeof d);
+            ((double *)&d)[j] = 1.0;
+            vlm_model_tangent(&m, &d, &dout);
+        }
+        const double t = now() - t0;
+        if (t < t_jac) t_jac = t;
+    }
+    printf("panels %d (wing %d x %d, HTP %d x %d), strips %d\n", m.g.n_panel,
+           mesh.ns_in + mesh.ns_mid + mesh.ns_out, mesh.nc_wing, mesh.ns_htp, mesh.nc_htp, m.g.n_strip);
+    printf("assembly + LU factorisation (new Mach):  %9.3f ms\n", 1e3 * t_fact);
+    printf("Mach-derivative assembly (on demand):    %9.3f ms  (%.1f x factorisation)\n", 1e3 * t_dmach,
+           t_dmach / t_fact);
+    printf("new flight state (same Mach):            %9.3f ms  (factorisation / state = %.0f)\n", 1e3 * t_eval,
+           t_fact / t_eval);
+    printf("one directional derivative:              %9.3f ms  (%.2f x a state)\n", 1e3 * t_jac / nin,
+           t_jac / nin / t_eval);
+    printf("all %d directional derivatives:         %9.3f ms  (%.1f x a state)\n", nin, 1e3 * t_jac,
+           t_jac / t_eval);
+    vlm_model_free(&m);
+    return 0;
+}
