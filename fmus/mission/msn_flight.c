@@ -1,6 +1,7 @@
 /* msn_flight.c: CVODES integration of the segment program with exact event switches (see msn_flight.h).
  *
- * Method: Adams-Moulton (non-stiff point-mass dynamics) with Newton iteration on a dense 4x4 system,
+ * Method: Adams-Moulton (non-stiff point-mass dynamics) with Newton iteration on a dense 4x4 system
+ * (exact Jacobian from msn_jac.h),
  * relative tolerance m->rtol, absolute tolerances rtol x (1 km, 100 m, 10 m/s, 100 kg), the state
  * scales at which an error is negligible. Root functions (index: meaning):
  *   0: q - q_end, the end event       1: dir * dq/dt - rate_min (> 0 while the event is approached)
@@ -104,6 +105,27 @@ static int sens_rhs(int ns, sunrealtype t, N_Vector y, N_Vector ydot, N_Vector *
     return 0;
 }
 
+/* Newton-iteration Jacobian df/dy, exact (msn_jac.h), instead of CVODES' difference quotients */
+static int jac_fn(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *ud, N_Vector t1, N_Vector t2,
+                  N_Vector t3)
+{
+    (void)fy;
+    (void)t1;
+    (void)t2;
+    (void)t3;
+    msn_solver *s = ud;
+    msn_point_jac j;
+    if (msn_point_jacobian(s->m, &s->m->seg[s->f->seg], &s->f->s0, s->drag, t, N_VGetArrayPointer(y), &j, s->rhs_err,
+                           sizeof s->rhs_err) != 0) {
+        s->rhs_failed = 1;
+        return 1;
+    }
+    for (int r = 0; r < MSN_NY; ++r)
+        for (int k = 0; k < MSN_NY; ++k)
+            SM_ELEMENT_D(J, r, k) = j.dy[r][k];
+    return 0;
+}
+
 static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
 {
     msn_solver *s = ud;
@@ -146,7 +168,7 @@ int msn_solver_create(msn_solver **out, char *err, size_t n)
     s->ls = SUNLinSol_Dense(s->y, s->a, s->ctx);
     if (!s->a || !s->ls || CVodeSetLinearSolver(s->cv, s->ls, s->a) != CV_SUCCESS)
         goto fail;
-    if (CVodeSetUserData(s->cv, s) != CV_SUCCESS || CVodeRootInit(s->cv, MSN_NROOT, roots) != CV_SUCCESS ||
+    if (CVodeSetJacFn(s->cv, jac_fn) != CV_SUCCESS || CVodeSetUserData(s->cv, s) != CV_SUCCESS || CVodeRootInit(s->cv, MSN_NROOT, roots) != CV_SUCCESS ||
         CVodeSetMaxNumSteps(s->cv, 200000) != CV_SUCCESS || CVodeSetNoInactiveRootWarn(s->cv) != CV_SUCCESS)
         goto fail;
     *out = s;
