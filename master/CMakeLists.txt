@@ -5,3 +5,6 @@ target_link_libraries(acs_import PUBLIC LibXml2::LibXml2 PkgConfig::MINIZIP ${CM
 
 add_executable(aerocosim main.c mst_cli_simulate.c mst_cli_check.c)
 target_link_libraries(aerocosim PRIVATE acs_import)
+
+# The coupled master (case files, trimmed aeroelastic points, load cases, jig, mission).
+add_subdirectory(coupled)

@@ -36,4 +36,57 @@ const char *mst_case_dir(const mst_case *c);
 size_t mst_case_n_load_cases(const mst_case *c);
 const mst_load_case *mst_case_load_case(const mst_case *c, size_t i);
 
+/* ---- Added by the case/system/point owner (declarations only added, none changed). ---- */
+
+/* Analysis settings of case.json "settings" (SI after parsing; the file names units in its keys). */
+typedef struct mst_case_settings {
+    double fsi_tol;          /* m and rad: max change of any station motion between FSI iterations */
+    int fsi_max_iter;
+    double trim_tol;         /* relative: |R_n| / (m g) and |R_m| / (m g c_ref) */
+    int trim_max_iter;
+    double alpha_max;        /* rad: |alpha| beyond this is outside the linear lattice's range (error) */
+    double delta_e_max;      /* rad: same for the HTP incidence */
+    double rotation_max;     /* rad: a station rotation beyond this is outside the small-rotation transfer */
+    int coupled_jacobian;    /* 1: trim Jacobian through the converged FSI (tangent sweeps); 0: rigid aero */
+} mst_case_settings;
+
+/* One parameter value of case.json "parameters.<role>.<name>" (value SI; "value_deg" converted). */
+typedef struct mst_case_param {
+    char role[16];
+    char name[128];
+    double value;
+    char source[256];
+} mst_case_param;
+
+/* One connection "from_role.from_var -> to_role.to_var"; a name ending in "[*]" is a wildcard over the
+ * index (and any ".member" after it) of every matching variable of the source unit. */
+typedef struct mst_case_connection {
+    char from_role[16], from_var[128];
+    char to_role[16], to_var[128];
+    int wildcard;
+    char text[300];   /* the entry as written, for messages */
+} mst_case_connection;
+
+/* Path of case.json (for messages). */
+const char *mst_case_file(const mst_case *c);
+/* FMU file name of a role (relative to the fmu directory), or NULL if the case has no such role. */
+const char *mst_case_fmu_file(const mst_case *c, const char *role);
+const mst_case_settings *mst_case_get_settings(const mst_case *c);
+size_t mst_case_n_params(const mst_case *c);
+const mst_case_param *mst_case_param_at(const mst_case *c, size_t i);
+size_t mst_case_n_connections(const mst_case *c);
+const mst_case_connection *mst_case_connection_at(const mst_case *c, size_t i);
+/* Full path of the reference mission file (mission.json), or NULL if the case names none. */
+const char *mst_case_mission_file(const mst_case *c);
+/* A number of case.json "settings.mission" (free-form for the mission analysis): 0 and *v if present. */
+int mst_case_mission_setting(const mst_case *c, const char *key, double *v);
+/* Jig twist of the wing's defining sections (centreline, kink, tip; rad) from jig.json if the case names
+ * one and it exists: returns 1 and fills jig[3]; 0 if the case has no jig yet. */
+int mst_case_jig(const mst_case *c, double jig[3]);
+/* Full path of the jig file named by the case (whether or not it exists yet), or NULL. */
+const char *mst_case_jig_file(const mst_case *c);
+/* Aircraft mass data of case.json "aircraft" (kg): MTOW and OWE of the initial design. */
+double mst_case_mtow(const mst_case *c);
+double mst_case_owe(const mst_case *c);
+
 #endif

@@ -54,4 +54,17 @@ typedef struct mst_point_out {
 int mst_point_trim(mst_system *s, const mst_point_in *in, const mst_point_settings *set, mst_point_out *out,
                    char *err, size_t err_len);
 
+/* ---- Added (declarations only): ---- */
+/* Tolerances and iteration limits from the case's settings. */
+void mst_point_settings_from_case(const mst_case *c, mst_point_settings *s);
+
+typedef struct mst_point_stats {
+    int tangent_sweeps;     /* Gauss-Seidel sweeps of the coupled tangent (0 with the rigid Jacobian) */
+    char history[3000];     /* the trim residual history */
+} mst_point_stats;
+
+/* mst_point_trim with iteration statistics (stats may be NULL). */
+int mst_point_trim_ex(mst_system *s, const mst_point_in *in, const mst_point_settings *set, mst_point_out *out,
+                      mst_point_stats *stats, char *err, size_t err_len);
+
 #endif

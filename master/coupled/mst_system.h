@@ -28,4 +28,10 @@ mst_fmu *mst_system_unit(mst_system *s, const char *role);
 /* Copies every connected output of unit `from_role` to its connected inputs. Returns an fmi2Status. */
 int mst_system_transfer(mst_system *s, const char *from_role);
 
+/* ---- Added (declarations only): ---- */
+/* The case the system was opened from (not owned). */
+const mst_case *mst_system_case(const mst_system *s);
+/* Value reference of a variable of a role's unit by name; 0, or -1 if the role or the name is unknown. */
+int mst_system_vr(const mst_system *s, const char *role, const char *name, unsigned *vr);
+
 #endif

@@ -1,18 +1,14 @@
-# --- coupled mission (mst_mission*): stepping on Mission.fmu alone, the coupled mission, its CLI ---
-if(TARGET fmu_Mission AND TARGET acs_import)
-  if(TARGET acs_coupled)
-    set(acs_mission_lib acs_coupled)
-  else()
-    # until the coupled library exists: the stepping sources alone (they need only the importer)
-    add_library(acs_mission_stepping STATIC ${PROJECT_SOURCE_DIR}/master/coupled/mst_mission.c)
-    target_include_directories(acs_mission_stepping PUBLIC ${PROJECT_SOURCE_DIR}/master/coupled)
-    target_link_libraries(acs_mission_stepping PUBLIC acs_import m)
-    set(acs_mission_lib acs_mission_stepping)
-  endif()
-  add_executable(test_mission_polar test_mission_polar.c)
-  target_link_libraries(test_mission_polar PRIVATE ${acs_mission_lib} acs_physics)
-  add_dependencies(test_mission_polar fmu_Mission)
-  acs_add_test(NAME coupled.mission.polar COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu)
-  acs_add_test(NAME coupled.mission.polar_quick COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu quick
-               VALGRIND)
-endif()
+# Tests of the coupled master ("coupled.*"): case validation, the trimmed aeroelastic point, load cases,
+# jig twist. Part 2 appends its test_mission* lines at the end.
+set(COUPLED_CASE ${PROJECT_SOURCE_DIR}/cases/a320)
+set(COUPLED_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${COUPLED_WORK})
+
+add_executable(test_coupled_point test_point.c)
+target_link_libraries(test_coupled_point acs_coupled m)
+acs_add_test(NAME coupled.point COMMAND test_coupled_point ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} VALGRIND)
+
+add_executable(test_coupled_case test_case.c)
+target_link_libraries(test_coupled_case acs_coupled)
+acs_add_test(NAME coupled.case COMMAND test_coupled_case ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/case VALGRIND)
+file(MAKE_DIRECTORY ${COUPLED_WORK}/case)
