@@ -14,4 +14,9 @@ if(TARGET fmu_Aerodynamics AND TARGET acs_import)
   acs_add_test(NAME aero.fmu COMMAND $<TARGET_FILE:test_aero_fmu> ${AEROCOSIM_FMU_DIR}/Aerodynamics.fmu)
   acs_add_test(NAME aero.fmu.memory COMMAND $<TARGET_FILE:test_aero_fmu> ${AEROCOSIM_FMU_DIR}/Aerodynamics.fmu memory
                VALGRIND)
+  if(TARGET aerocosim)
+    # the FMU runs in the master's stand-alone simulator (as in any FMI tool) and writes its CSV
+    acs_add_test(NAME aero.simulate COMMAND $<TARGET_FILE:aerocosim> simulate ${AEROCOSIM_FMU_DIR}/Aerodynamics.fmu
+                 --start alpha=0.03 --output ${CMAKE_CURRENT_BINARY_DIR}/aero_simulate.csv)
+  endif()
 endif()

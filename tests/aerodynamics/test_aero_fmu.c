@@ -9,7 +9,8 @@
  * (3) a station translation has zero derivative, as the ModelStructure declares; (4) ModelStructure:
  * drag_friction depends on exactly mach and altitude, lift on the 5 flight inputs and the 60 station
  * rotations; (5) FMU state get/set and serialise/deserialise reproduce the outputs bit for bit;
- * (6) an input outside its range (mach 0.97) is refused with fmi2Error.
+ * (6) an input outside its range (mach 0.97) is refused with fmi2Error; (7) a new jig twist (parameter)
+ * rebuilds the lattice: outputs equal the core's built with that twist.
  * Usage: test_aero_fmu <path to Aerodynamics.fmu> [memory]
  * "memory" (the run under valgrind) skips (1) and the difference reference of (2), which only repeat
  * factorisations, and keeps one directional derivative with every input seeded (Mach included, so the
@@ -28,9 +29,8 @@
 static void log_cb(void *user, const char *instance, int status, const char *category, const char *message) {
     (void)user;
     (void)instance;
-    (void)status;
     (void)category;
-    (void)message;
+    if (status >= 3 && getenv("AERO_TEST_LOG")) printf("log: %s\n", message);
 }
 
 static unsigned vin[N_IN], vout[N_OUT];
@@ -234,7 +234,34 @@ int main(int argc, char **argv) {
     mst_fmu_free_state(f, &st);
     mst_fmu_free_state(f, &st2);
 
-    /* (6) range */
+
+    /* (7) jig twist parameter: a new tip twist rebuilds the lattice; outputs equal the core's with it */
+    if (!quick) {
+        unsigned vtw;
+        CHECK(mst_fmu_vr(f, "jig_twist[2]", &vtw, &t) == 0, "jig_twist[2] found");
+        pf_aircraft ac;
+        pf_a320(&ac);
+        const double tw = ac.wing.sec[2].twist + 1.0 * M_PI / 180.0;
+        CHECK(mst_fmu_set_real(f, &vtw, 1, &tw) == 0, "set the tip jig twist");
+        set_in(f, &x);
+        CHECK(mst_fmu_get_real(f, vout, N_OUT, o2) == 0, "outputs with the new twist");
+        ac.wing.sec[2].twist = tw;
+        vlm_mesh mesh;
+        vlm_mesh_default(&mesh);
+        vlm_model m;
+        vlm_out ref;
+        if (vlm_model_init(&m, &ac, &mesh, err, sizeof err) == 0 && vlm_model_eval(&m, &x, &ref, err, sizeof err) == 0) {
+            const double *pr = (const double *)&ref;
+            int nd = 0;
+            for (int j = 0; j < N_OUT; ++j)
+                if (!(fabs(o2[j] - pr[j]) <= 1e-12 * fmax(group_max(pr, j), 1e-300))) ++nd;
+            CHECK(nd == 0, "outputs with a new jig twist equal the core's");
+            CHECK(o2[6 * PF_N_ST] > o1[6 * PF_N_ST], "more tip incidence, more lift");
+        } else
+            CHECK(0, "core with the new twist");
+        vlm_model_free(&m);
+    }
+    /* (6) range (last: an error puts the FMU in its error state) */
     const double bad = 0.97;
     CHECK(mst_fmu_set_real(f, &vin[0], 1, &bad) >= 3, "mach 0.97 refused");
     mst_fmu_free(&f);
