@@ -293,9 +293,7 @@ static int st_dep(size_t out, size_t in, int tank_last)
 static int st_depends(const fmu_vars *vars, size_t output_vr, size_t input_vr)
 {
     (void)vars;
-    static int tank_last = -2; /* a constant of the a320 geometry, computed once */
-    if (tank_last == -2) tank_last = tank_last_elem();
-    return st_dep(output_vr, input_vr, tank_last);
+    return st_dep(output_vr, input_vr, tank_last_elem()); /* no cache: no mutable global state */
 }
 
 /* Adds dv to the seed component of input vr. */

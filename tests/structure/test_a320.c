@@ -13,8 +13,11 @@
  * Expectations and their sources:
  *   - every KS criterion <= 0 in every case: the initial design must be feasible (SPEC.md);
  *   - half-wing structural mass: public A320 figures are ~8-9 t for both wings including the centre box and
- *     all secondary structure (issue 5, DESIGN.md); our half wing (outboard of the side of body, static
- *     strength and stability only, no fatigue or damage-tolerance sizing) must lie in 2.5..4.5 t;
+ *     all secondary structure (issue 5), i.e. ~4.25 t per side. Our half wing stops at the side of body (no
+ *     centre box) and is sized for static strength and stability only (no fatigue, damage tolerance,
+ *     cut-outs or non-optimum factor beyond the 10 % fastener allowance), so it must come out below that
+ *     and above half of it: 0.5..1.05 x 4.25 t = 2.1..4.5 t. This is a weak check (a wide band); the
+ *     measured value and its ratio to the public figure are printed;
  *   - 1 g tip deflection a few % of the semi-span (1.5..8 % of 17.035 m), the 2.5 g one 2..3.5 times it
  *     (linear structure; inertia relief and load shape differ between the cases);
  *   - tip twist nose down under positive g (bending of a swept-back box washes the tip out), 1..6 deg at 2.5 g.
@@ -77,7 +80,9 @@ int main(void)
     }
     printf("half-wing structural mass %.1f kg: box %.1f (+%.0f %% fasteners), ribs %.1f, LE/TE secondary %.1f\n",
            r[0].mass, fem_wing_box_mass(w), 100 * def.fastener_frac, fem_wing_rib_mass(w), fem_wing_sec_mass(w));
-    CHECK(r[0].mass > 2500.0 && r[0].mass < 4500.0, "half-wing mass in the public A320-class range");
+    printf("  = %.2f of the public ~4.25 t per side (8-9 t both wings incl. centre box and secondary structure)\n",
+           r[0].mass / 4250.0);
+    CHECK(r[0].mass > 0.5 * 4250.0 && r[0].mass < 1.05 * 4250.0, "half-wing mass between half and all of the public figure");
     CHECK(r[0].tip_defl > 0.015 * 17.035 && r[0].tip_defl < 0.08 * 17.035, "1 g tip deflection a few % of semi-span");
     const double ratio = r[1].tip_defl / r[0].tip_defl;
     CHECK(ratio > 2.0 && ratio < 3.5, "2.5 g / 1 g tip deflection ratio");
