@@ -21,6 +21,7 @@
  *    two integrate the same wake differently), and the induced drag bounded below by the elliptic value
  *    CL^2 / (pi A) / 1.0 up to 2 % (a twisted, cranked wing with a tail cannot beat e = 1 by more than
  *    the discretisation error seen in test_elliptic).
+ *  - the span load cl c integrated over the stations gives the exposed half wing's lift (3 %, see there).
  * Printed: the numbers, and the drag break-down.
  */
 #include "test_util.h"
@@ -134,7 +135,19 @@ int main(void)
     CHECK(o.drag_induced / (q * ac.s_ref) > 0.98 * cdi_ell, "induced drag not below the elliptic bound");
     double sum = 0.0;
     for (int i = 0; i < PF_N_ST; ++i) sum += o.load[i][2];
-    printf("sum of station fz %.0f N (half wing exposed), half lift %.0f N\n", sum, 0.5 * o.lift);
+    /* span load: q_inf times the trapezoid integral of cl c over the stations (side of body to tip) is the
+     * lift of the exposed half wing; the station loads carry the same force (sum fz, plus the fx share
+     * normal to the stream). 3 %: the trapezoid rule on 20 stations with the square-root fall to zero at
+     * the tip, and cl c counts the free-stream Kutta-Joukowski term only (no induced-velocity term). */
+    double icl = 0.0;
+    for (int i = 0; i + 1 < PF_N_ST; ++i)
+        icl += 0.5 * (o.cl_c[i] + o.cl_c[i + 1]) * (m.st.p[i + 1][1] - m.st.p[i][1]);
+    double sfx = 0.0;
+    for (int i = 0; i < PF_N_ST; ++i) sfx += o.load[i][0];
+    const double l_exposed = sum * cos(in.alpha) - sfx * sin(in.alpha);
+    printf("sum of station fz %.0f N (exposed half wing), half lift %.0f N, q int(cl c) %.0f N\n", sum, 0.5 * o.lift,
+           q * icl);
+    CHECK_REL(q * icl, l_exposed, 0.03, 1.0, "span load integrates to the exposed-wing lift");
     vlm_model_free(&m);
     return test_summary();
 }
