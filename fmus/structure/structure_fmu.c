@@ -97,7 +97,7 @@ static int tank_last_elem(void)
 
 static int st_describe(fmu_vars *v)
 {
-    static double x0[FEM_NX];
+    double x0[FEM_NX]; /* 2 kB: on the stack, no shared mutable state between instances */
     char err[256], name[64], desc[256];
     if (fem_a320_initial_design(x0, err, sizeof err) != 0) return -1;
     pf_aircraft ac;
