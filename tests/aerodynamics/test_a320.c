@@ -21,6 +21,7 @@
  *    two integrate the same wake differently), and the induced drag bounded below by the elliptic value
  *    CL^2 / (pi A) / 1.0 up to 2 % (a twisted, cranked wing with a tail cannot beat e = 1 by more than
  *    the discretisation error seen in test_elliptic).
+ *  - a uniform nose-up station rotation ry adds lift, less than the same alpha change (sign guard).
  *  - the span load cl c integrated over the stations gives the exposed half wing's lift (3 %, see there).
  * Printed: the numbers, and the drag break-down.
  */
@@ -148,6 +149,20 @@ int main(void)
     printf("sum of station fz %.0f N (exposed half wing), half lift %.0f N, q int(cl c) %.0f N\n", sum, 0.5 * o.lift,
            q * icl);
     CHECK_REL(q * icl, l_exposed, 0.03, 1.0, "span load integrates to the exposed-wing lift");
+    /* sign convention of the station rotations (the structure coupling relies on it): ry > 0 turns the
+     * leading edge up (right-handed about +y with x aft), so a uniform ry = delta on every station adds
+     * lift; less than an alpha change of delta would (that also turns the carry-through and the HTP). */
+    vlm_out orot, oal;
+    const double dl = 1e-3, a_c = in.alpha;
+    for (int i = 0; i < PF_N_ST; ++i) in.disp[i][4] = dl;
+    vlm_model_eval(&m, &in, &orot, err, sizeof err);
+    for (int i = 0; i < PF_N_ST; ++i) in.disp[i][4] = 0.0;
+    in.alpha = a_c + dl;
+    vlm_model_eval(&m, &in, &oal, err, sizeof err);
+    printf("lift gain: all stations ry +%g rad %.0f N, alpha +%g rad %.0f N\n", dl, orot.lift - o.lift, dl,
+           oal.lift - o.lift);
+    CHECK(orot.lift - o.lift > 0.0 && orot.lift - o.lift < oal.lift - o.lift, "station ry > 0 is nose up");
+    CHECK(orot.load[PF_N_ST - 2][2] > o.load[PF_N_ST - 2][2], "outboard station fz grows with ry > 0");
     vlm_model_free(&m);
     return test_summary();
 }
