@@ -68,13 +68,13 @@ int main(void)
 
     printf("structure benchmark (a320 box, %d elements, %d free DOFs, %d design variables, %d criteria)\n",
            FEM_N_ELEM, FEM_N_FREE, FEM_NX, FEM_NC);
-    printf("  assembly + KLU factorisation (per design)      %9.1f us\n", 1e6 * t_fac);
-    printf("  first derivative call after a design change (table + 1 seed) %7.1f us\n", 1e6 * t_table);
-    printf("  load set: solve + criteria                         %9.1f us\n", 1e6 * t_sol);
-    printf("  sensitivities, all %d design variables (all outputs) %7.1f us  (%.2f us per variable)\n", FEM_NX,
+    printf("  assembly + KLU factorisation (per design)            %9.1f us\n", 1e6 * t_fac);
+    printf("  first derivative call after a design change (table + 1 seed) %9.1f us\n", 1e6 * t_table);
+    printf("  load set: solve + all criteria                       %9.1f us\n", 1e6 * t_sol);
+    printf("  sensitivities of all outputs, all %d design variables %9.1f us  (%.2f us per variable)\n", FEM_NX,
            1e6 * t_sens, 1e6 * t_sens / FEM_NX);
-    printf("  sensitivities, all %d station load components       %7.1f us\n", FEM_N_DOF, 1e6 * t_lsens);
-    printf("  new load set with all design sensitivities           %7.3f ms  (goal < 5 ms)\n", 1e3 * (t_sol + t_sens));
+    printf("  sensitivities of all outputs, all %d station loads    %9.1f us\n", FEM_N_DOF, 1e6 * t_lsens);
+    printf("  new load set with all design sensitivities           %9.3f ms  (goal < 5 ms)\n", 1e3 * (t_sol + t_sens));
     printf("  ratio sensitivities / solve %.1f, factorisation / solve %.2f\n", t_sens / t_sol, t_fac / t_sol);
     fem_wing_free(&w);
     return 0;
