@@ -8,3 +8,4 @@ target_link_libraries(aerocosim PRIVATE acs_import)
 
 # The coupled master (case files, trimmed aeroelastic points, load cases, jig, mission).
 add_subdirectory(coupled)
+target_link_libraries(aerocosim PRIVATE acs_coupled)

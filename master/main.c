@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "mst_cli.h"
+#include "mst_commands.h"
 
 typedef struct mst_command {
     const char *name;
@@ -14,6 +15,9 @@ typedef struct mst_command {
 static const mst_command mst_commands[] = {
     {"simulate", mst_cli_simulate, mst_cli_simulate_help, "run one FMI 2.0 Co-Simulation FMU and write a CSV"},
     {"check", mst_cli_check, mst_cli_check_help, "check an FMU (or a modelDescription.xml) against FMI 2.0 rules"},
+    {"loads", mst_cmd_loads, mst_cmd_loads_help, "trim the case's load cases aeroelastically; criteria, deflections, SVG"},
+    {"jig", mst_cmd_jig, mst_cmd_jig_help, "set the case's jig twist from the target 1 g cruise twist"},
+    /* "mission" (mst_cmd_mission, master/coupled/mst_cli_mission*.c): part 2 adds its line here */
 };
 static const size_t mst_n_commands = sizeof mst_commands / sizeof mst_commands[0];
 

@@ -4,7 +4,20 @@ add_library(acs_coupled STATIC
   mst_case.c
   mst_system.c
   mst_point.c
+  mst_svg.c
+  mst_cmd_common.c
+  mst_cmd_loads.c
+  mst_cmd_jig.c
+  # part 2: the coupled mission
   mst_mission.c
+  mst_mission_program.c
+  mst_mission_coupled.c
+  mst_mission_samples.c
+  mst_mission_out.c
+  mst_cli_mission.c
 )
 target_include_directories(acs_coupled PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(acs_coupled PUBLIC acs_import acs_physics acs_cjson m)
+# Commands find the FMUs here unless --fmu-dir or $AEROCOSIM_FMU_DIR says otherwise.
+set_property(SOURCE mst_cmd_common.c APPEND PROPERTY COMPILE_DEFINITIONS MST_DEFAULT_FMU_DIR="${AEROCOSIM_FMU_DIR}")
+set_property(SOURCE mst_cli_mission.c APPEND PROPERTY COMPILE_DEFINITIONS MST_DEFAULT_FMU_DIR="${AEROCOSIM_FMU_DIR}")

@@ -37,6 +37,8 @@ struct mst_case {
     int has_jig;
     double jig[3];            /* rad */
     double mtow, owe;         /* kg */
+    int has_jig_state;
+    mst_jig_state js;
     char *mission_keys;       /* settings.mission: names, '\0'-separated, with values below */
     double *mission_vals;
     size_t n_mission;
@@ -453,6 +455,44 @@ out:
     return rc;
 }
 
+static int mst_parse_jig_state(mst_case *c, const cJSON *js, char *err, size_t err_len)
+{
+    static const char *const keys[] = {"mach", "fl", "payload_kg", "fuel_kg", "target_twist_deg", "source", NULL};
+    double fl = 0;
+    char src[256];
+    if (!cJSON_IsObject(js)) return mst_errf(err, err_len, "%s: jig_state: must be an object", c->file), -1;
+    if (mst_check_keys(js, keys, c->file, "jig_state", err, err_len) ||
+        mst_get_number(js, "mach", 1, 0.05, 0.95, &c->js.mach, c->file, "jig_state", err, err_len) ||
+        mst_get_number(js, "fl", 1, 0, 500, &fl, c->file, "jig_state", err, err_len) ||
+        mst_get_number(js, "payload_kg", 1, 0, 1e6, &c->js.payload, c->file, "jig_state", err, err_len) ||
+        mst_get_number(js, "fuel_kg", 1, 0, 1e6, &c->js.fuel, c->file, "jig_state", err, err_len) ||
+        mst_get_string(js, "source", 1, src, sizeof src, c->file, "jig_state", err, err_len))
+        return -1;
+    c->js.altitude = fl * 100.0 * MST_FT;
+    const cJSON *a = cJSON_GetObjectItemCaseSensitive(js, "target_twist_deg");
+    if (!cJSON_IsArray(a) || cJSON_GetArraySize(a) != 3) {
+        mst_errf(err, err_len, "%s: jig_state.target_twist_deg: must be 3 numbers (centreline, kink, tip)", c->file);
+        return -1;
+    }
+    for (int k = 0; k < 3; ++k) {
+        const cJSON *v = cJSON_GetArrayItem(a, k);
+        if (!cJSON_IsNumber(v) || fabs(v->valuedouble) > 20) {
+            mst_errf(err, err_len, "%s: jig_state.target_twist_deg[%d]: must be a number within +-20 deg", c->file, k);
+            return -1;
+        }
+        c->js.target[k] = v->valuedouble * MST_DEG;
+    }
+    c->has_jig_state = 1;
+    return 0;
+}
+
+int mst_case_jig_state(const mst_case *c, mst_jig_state *js)
+{
+    if (!c->has_jig_state) return -1;
+    *js = c->js;
+    return 0;
+}
+
 mst_case *mst_case_load(const char *case_dir, char *err, size_t err_len)
 {
     if (err && err_len) err[0] = '\0';
@@ -474,7 +514,7 @@ mst_case *mst_case_load(const char *case_dir, char *err, size_t err_len)
     }
     int ok = 0;
     static const char *const top[] = {"fmus", "connections", "parameters", "load_cases", "mission", "jig", "settings",
-                                      "aircraft", NULL};
+                                      "aircraft", "jig_state", NULL};
     if (mst_check_keys(root, top, c->file, "top level", err, err_len)) goto out;
     const cJSON *fmus = cJSON_GetObjectItemCaseSensitive(root, "fmus");
     if (!cJSON_IsObject(fmus)) {
@@ -505,6 +545,8 @@ mst_case *mst_case_load(const char *case_dir, char *err, size_t err_len)
         }
     }
     if (mst_parse_settings(c, cJSON_GetObjectItemCaseSensitive(root, "settings"), err, err_len)) goto out;
+    const cJSON *js = cJSON_GetObjectItemCaseSensitive(root, "jig_state");
+    if (js && mst_parse_jig_state(c, js, err, err_len)) goto out;
     const cJSON *conns = cJSON_GetObjectItemCaseSensitive(root, "connections");
     if (!conns) {
         mst_errf(err, err_len, "%s: missing array \"connections\"", c->file);

@@ -89,4 +89,15 @@ const char *mst_case_jig_file(const mst_case *c);
 double mst_case_mtow(const mst_case *c);
 double mst_case_owe(const mst_case *c);
 
+/* The jig-twist state of case.json "jig_state" (A320.md: the target 1 g cruise twist at a mid-cruise
+ * state). Returns 0 and fills the values (SI; target[3] in rad at centreline, kink, tip), -1 if absent. */
+typedef struct mst_jig_state {
+    double mach;       /* - */
+    double altitude;   /* m */
+    double payload;    /* kg */
+    double fuel;       /* kg */
+    double target[3];  /* rad */
+} mst_jig_state;
+int mst_case_jig_state(const mst_case *c, mst_jig_state *js);
+
 #endif

@@ -97,13 +97,15 @@ static int set_drag(mst_mission_ctx *c, double d)
     return 0;
 }
 
-/* The drag at the current state: the fixed point D = A(outputs(D)) from the guess d0. On return the unit's
- * drag input is D and *r holds the outputs at D with the analysis' results. */
+/* The drag at the current state: the fixed point D = A(outputs(D)) from the guess d0, secant-accelerated
+ * (A depends on D only weakly, through thrust and the flight path angle: the plain iteration contracts
+ * by that small factor, the secant step removes its linear part). On return the unit's drag input is D
+ * and *r holds the outputs at D with the analysis' results. */
 static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
 {
-    double d = d0;
+    double x = d0, x_prev = NAN, y_prev = NAN;
     for (int it = 0; it < c->set->loop_max_iter; ++it) {
-        if (set_drag(c, d) != 0 || read_row(c, r, NULL) != 0)
+        if (set_drag(c, x) != 0 || read_row(c, r, NULL) != 0)
             return -1;
         mst_mission_point p = {r->time, r->mach,  r->altitude, r->tas,    r->gamma,     r->accel,
                                r->nz,   r->mass,  r->fuel,     r->thrust, r->fuel_flow, r->segment};
@@ -126,9 +128,10 @@ static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
         r->lift = a.lift;
         r->alpha = a.alpha;
         r->delta_e = a.delta_e;
-        if (fabs(a.drag - d) <= c->set->loop_tol * fabs(a.drag)) {
-            /* leave the unit at D itself (its outputs move by at most loop_tol relative) */
-            if (set_drag(c, a.drag) != 0)
+        const double y = a.drag;
+        if (fabs(y - x) <= c->set->loop_tol * fabs(y)) {
+            /* hold A's answer; the outputs at it move by at most loop_tol relative */
+            if (set_drag(c, y) != 0)
                 return -1;
             double keep[4] = {r->drag, r->lift, r->alpha, r->delta_e};
             if (read_row(c, r, NULL) != 0)
@@ -139,13 +142,32 @@ static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
             r->delta_e = keep[3];
             return 0;
         }
-        d = a.drag;
+        double x_next = y;
+        if (isfinite(x_prev) && x != x_prev) {
+            double slope = (y - y_prev) / (x - x_prev);
+            if (fabs(slope) < 0.5) /* a contraction: the secant root of y(x) - x */
+                x_next = x + (y - x) / (1.0 - slope);
+        }
+        x_prev = x;
+        y_prev = y;
+        x = x_next;
     }
     snprintf(c->err, c->err_len,
              "mission: drag and Mission outputs did not agree to %g after %d analyses at t = %.1f s (segment %d): "
              "last drag %.6g N",
-             c->set->loop_tol, c->set->loop_max_iter, r->time, r->segment, d);
+             c->set->loop_tol, c->set->loop_max_iter, r->time, r->segment, x);
     return -1;
+}
+
+/* The guess for the next point's drag: linear extrapolation of the last two rows in the same segment. */
+static double guess_next(const mst_mission_result *res, const mst_mission_row *cur, double t_next)
+{
+    if (res->n_rows < 2)
+        return cur->drag;
+    const mst_mission_row *a = &res->rows[res->n_rows - 2], *b = &res->rows[res->n_rows - 1];
+    if (a->segment != b->segment || !(b->time > a->time))
+        return cur->drag;
+    return b->drag + (b->drag - a->drag) * (t_next - b->time) / (b->time - a->time);
 }
 
 static int push_row(mst_mission_result *res, const mst_mission_row *r)
@@ -339,7 +361,7 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
                 goto done;
             double d_end = row.drag;
             if (!fin) {
-                if (eval_point(&c, row.drag, &row_p) != 0)
+                if (eval_point(&c, guess_next(res, &row, row_p.time), &row_p) != 0)
                     goto done;
                 d_end = row_p.drag;
             }
@@ -351,7 +373,7 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
                 goto done;
             row_p.drag = d_end; /* the next point's guess */
         } else {
-            row_p.drag = row.drag;
+            row_p.drag = guess_next(res, &row, row.time + h);
         }
         if (do_step(&c, t, h) != 0 || read_row(&c, &row, &fin) != 0)
             goto done;

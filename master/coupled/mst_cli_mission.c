@@ -1,0 +1,303 @@
+/* mst_cli_mission.c: `aerocosim mission <case>`: the fully coupled reference mission, its sample points and
+ * Breguet range, and (--convergence) trip fuel against the number of communication steps per scheme.
+ *
+ * Convergence table: N = N0, 2 N0, 4 N0, ... for Euler and Heun, every run with the same step rule
+ * h = T_est / N; the reference is Heun at 4 x the largest N (its own error, second order, is about 1/16 of
+ * Heun's at the largest N). Observed order between successive N: log2(e(N) / e(2N)).
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "fmi2_types.h"
+#include "mst_case.h"
+#include "mst_commands.h"
+#include "mst_mission.h"
+#include "mst_mission_coupled.h"
+#include "mst_mission_out.h"
+#include "mst_mission_program.h"
+#include "mst_mission_samples.h"
+#include "mst_system.h"
+
+#ifndef MST_DEFAULT_FMU_DIR
+#define MST_DEFAULT_FMU_DIR "fmus"
+#endif
+
+void mst_cmd_mission_help(void)
+{
+    printf("usage: aerocosim mission <case dir> [--scheme euler|heun] [--steps N] [--out DIR] [--fmu-dir DIR]\n"
+           "                         [--convergence] [--verbose]\n"
+           "The fully coupled mission of the case (mission.json): Mission.fmu stepped N times, a trimmed\n"
+           "aeroelastic point at every communication point feeding its drag, the structure's mass in the OEM.\n"
+           "  --scheme       euler: drag held from the start of each step (as the study); heun (default): predictor,\n"
+           "                 drag at the predicted end, rollback, re-step with the mean drag (second order)\n"
+           "  --steps N      communication steps per mission (default 100)\n"
+           "  --out DIR      results folder (default out/<case name>-mission), written completely or not at all\n"
+           "  --fmu-dir DIR  where the FMUs are (default $AEROCOSIM_FMU_DIR, else the build's fmus/)\n"
+           "  --convergence  also trip fuel against N for both schemes against a fine Heun reference\n"
+           "Writes history.csv, segments.csv, samples_n<n>.csv, profile.svg, summary.txt (and convergence.csv);\n"
+           "prints trip fuel, block time, range, the segment table, the sample points and Breguet ranges.\n");
+}
+
+static void cli_log(void *user, const char *instance, int status, const char *category, const char *message)
+{
+    const int verbose = user ? *(const int *)user : 0;
+    (void)category;
+    if (status < fmi2Error && !verbose)
+        return;
+    fprintf(stderr, "[%s] status %d: %s\n", instance ? instance : "-", status, message);
+}
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+typedef struct progress_state {
+    int last; /* last tenth printed */
+    const char *what;
+} progress_state;
+
+static void progress(void *user, double fraction)
+{
+    progress_state *p = user;
+    int tenth = (int)floor(fraction * 10.0);
+    if (tenth > p->last && tenth <= 10) {
+        p->last = tenth;
+        fprintf(stderr, "%s: %d %%\n", p->what, 10 * tenth);
+    }
+}
+
+/* One coupled mission from a fresh Mission unit. */
+static int fly(mst_system *s, const mst_mission_program *prog, mst_mission_scheme scheme, int n, double t_est,
+               int show_progress, const mst_callbacks *cb, mst_mission_coupled *mc, mst_mission_result *res,
+               char *err, size_t err_len)
+{
+    if (mst_mission_coupled_prepare(s, prog, mc, err, err_len) != 0)
+        return -1;
+    mst_mission_settings set;
+    mst_mission_settings_default(&set);
+    set.scheme = scheme;
+    set.n_steps = n;
+    set.t_est = t_est;
+    set.cb = cb;
+    char what[96];
+    snprintf(what, sizeof what, "mission (%s, %d steps)", scheme == MST_MISSION_HEUN ? "heun" : "euler", n);
+    progress_state ps = {0, what};
+    if (show_progress) {
+        set.progress = progress;
+        set.progress_user = &ps;
+    }
+    return mst_mission_run(mc->mission, &set, mst_mission_coupled_aero, mc, res, err, err_len);
+}
+
+/* Appends printf output to a growing string. */
+static void sappend(char **buf, size_t *len, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    int k = vsnprintf(NULL, 0, fmt, ap);
+    va_end(ap);
+    if (k < 0)
+        return;
+    char *b = realloc(*buf, *len + (size_t)k + 1);
+    if (!b)
+        return;
+    *buf = b;
+    va_start(ap, fmt);
+    vsnprintf(b + *len, (size_t)k + 1, fmt, ap);
+    va_end(ap);
+    *len += (size_t)k;
+}
+
+static int convergence(mst_system *s, const mst_mission_program *prog, double t_est, const mst_callbacks *cb,
+                       char **csv, char **text, char *err, size_t err_len)
+{
+    static const int ns[] = {25, 50, 100, 200, 400};
+    enum { NN = sizeof ns / sizeof ns[0] };
+    const int n_ref = 4 * ns[NN - 1];
+    double trip[2][NN], secs[2][NN], ref = 0.0;
+    long evals[2][NN];
+    mst_mission_coupled mc;
+    mst_mission_result res;
+    fprintf(stderr, "convergence: reference heun at %d steps\n", n_ref);
+    if (fly(s, prog, MST_MISSION_HEUN, n_ref, t_est, 1, cb, &mc, &res, err, err_len) != 0)
+        return -1;
+    ref = res.trip_fuel;
+    mst_mission_result_free(&res);
+    for (int sc = 0; sc < 2; ++sc)
+        for (int i = 0; i < NN; ++i) {
+            fprintf(stderr, "convergence: %s at %d steps\n", sc ? "heun" : "euler", ns[i]);
+            double t0 = now_s();
+            if (fly(s, prog, sc ? MST_MISSION_HEUN : MST_MISSION_EULER, ns[i], t_est, 0, cb, &mc, &res, err,
+                    err_len) != 0)
+                return -1;
+            secs[sc][i] = now_s() - t0;
+            trip[sc][i] = res.trip_fuel;
+            evals[sc][i] = res.n_aero_evals;
+            mst_mission_result_free(&res);
+        }
+    size_t lc = 0, lt = 0;
+    sappend(csv, &lc, "# reference: heun at %d steps, trip fuel %.6f kg\n", n_ref, ref);
+    sappend(csv, &lc, "scheme,steps,trip_fuel_kg,error_kg,observed_order,analyses,seconds\n");
+    sappend(text, &lt, "  convergence of trip fuel (reference: heun at %d steps, %.4f kg)\n", n_ref, ref);
+    sappend(text, &lt, "  scheme  steps   trip fuel [kg]   error [kg]  order  analyses  time [s]\n");
+    for (int sc = 0; sc < 2; ++sc)
+        for (int i = 0; i < NN; ++i) {
+            double e = fabs(trip[sc][i] - ref);
+            double p = i > 0 ? log(fabs(trip[sc][i - 1] - ref) / e) / log((double)ns[i] / ns[i - 1]) : NAN;
+            const char *name = sc ? "heun" : "euler";
+            sappend(csv, &lc, "%s,%d,%.6f,%.6e,", name, ns[i], trip[sc][i], e);
+            if (isfinite(p))
+                sappend(csv, &lc, "%.4f", p);
+            sappend(csv, &lc, ",%ld,%.4f\n", evals[sc][i], secs[sc][i]);
+            if (isfinite(p))
+                sappend(text, &lt, "  %-6s %6d %16.4f %12.4e %6.2f %9ld %9.3f\n", name, ns[i], trip[sc][i], e, p,
+                        evals[sc][i], secs[sc][i]);
+            else
+                sappend(text, &lt, "  %-6s %6d %16.4f %12.4e %6s %9ld %9.3f\n", name, ns[i], trip[sc][i], e, "-",
+                        evals[sc][i], secs[sc][i]);
+        }
+    return (*csv && *text) ? 0 : (snprintf(err, err_len, "out of memory"), -1);
+}
+
+int mst_cmd_mission(int argc, char **argv)
+{
+    const char *case_dir = NULL, *out_dir = NULL, *fmu_dir = NULL;
+    int steps = 100, conv = 0, verbose = 0;
+    mst_mission_scheme scheme = MST_MISSION_HEUN;
+    for (int i = 1; i < argc; ++i) {
+        if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
+            mst_cmd_mission_help();
+            return 0;
+        } else if (!strcmp(argv[i], "--scheme") && i + 1 < argc) {
+            ++i;
+            if (!strcmp(argv[i], "euler"))
+                scheme = MST_MISSION_EULER;
+            else if (!strcmp(argv[i], "heun"))
+                scheme = MST_MISSION_HEUN;
+            else {
+                fprintf(stderr, "aerocosim mission: --scheme \"%s\": must be euler or heun\n", argv[i]);
+                return 2;
+            }
+        } else if (!strcmp(argv[i], "--steps") && i + 1 < argc) {
+            char *end = NULL;
+            long v = strtol(argv[++i], &end, 10);
+            if (!end || *end || v < 1 || v > 1000000) {
+                fprintf(stderr, "aerocosim mission: --steps \"%s\": must be an integer in 1..1000000\n", argv[i]);
+                return 2;
+            }
+            steps = (int)v;
+        } else if (!strcmp(argv[i], "--out") && i + 1 < argc)
+            out_dir = argv[++i];
+        else if (!strcmp(argv[i], "--fmu-dir") && i + 1 < argc)
+            fmu_dir = argv[++i];
+        else if (!strcmp(argv[i], "--convergence"))
+            conv = 1;
+        else if (!strcmp(argv[i], "--verbose"))
+            verbose = 1;
+        else if (argv[i][0] != '-' && !case_dir)
+            case_dir = argv[i];
+        else {
+            fprintf(stderr, "aerocosim mission: unexpected argument \"%s\"\n", argv[i]);
+            mst_cmd_mission_help();
+            return 2;
+        }
+    }
+    if (!case_dir) {
+        fprintf(stderr, "aerocosim mission: missing the case directory\n");
+        mst_cmd_mission_help();
+        return 2;
+    }
+    if (!fmu_dir)
+        fmu_dir = getenv("AEROCOSIM_FMU_DIR");
+    if (!fmu_dir)
+        fmu_dir = MST_DEFAULT_FMU_DIR;
+    char out_buf[4096];
+    if (!out_dir) {
+        /* out/<last path component of the case>-mission */
+        char tmp[2048];
+        snprintf(tmp, sizeof tmp, "%s", case_dir);
+        size_t l = strlen(tmp);
+        while (l > 1 && tmp[l - 1] == '/')
+            tmp[--l] = '\0';
+        const char *base = strrchr(tmp, '/');
+        snprintf(out_buf, sizeof out_buf, "out/%s-mission", base ? base + 1 : tmp);
+        out_dir = out_buf;
+    }
+
+    char err[8192];
+    int rc = 1;
+    mst_case *c = NULL;
+    mst_system *s = NULL;
+    mst_mission_result res;
+    memset(&res, 0, sizeof res);
+    mst_mission_sample samples[MST_MISSION_MAX_SAMPLE_SETS][64];
+    mst_mission_report rep;
+    memset(&rep, 0, sizeof rep);
+    char *csv = NULL, *text = NULL;
+    mst_callbacks cb = {cli_log, &verbose, 0};
+    mst_mission_program prog;
+
+    c = mst_case_load(case_dir, err, sizeof err);
+    if (!c)
+        goto fail;
+    const char *mfile = mst_case_mission_file(c);
+    if (!mfile) {
+        snprintf(err, sizeof err, "%s: the case names no mission file", mst_case_file(c));
+        goto fail;
+    }
+    if (mst_mission_program_load(mfile, &prog, err, sizeof err) != 0)
+        goto fail;
+    for (int k = 0; k < prog.n_sample_sets; ++k)
+        if (prog.n_samples[k] > 64) {
+            snprintf(err, sizeof err, "%s: sample_points.n[%d] = %d: at most 64 here", mfile, k, prog.n_samples[k]);
+            goto fail;
+        }
+    fprintf(stderr, "mission: opening the case %s (FMUs from %s)\n", case_dir, fmu_dir);
+    s = mst_system_open(c, fmu_dir, &cb, err, sizeof err);
+    if (!s)
+        goto fail;
+    mst_mission_coupled mc;
+    double t0 = now_s();
+    if (fly(s, &prog, scheme, steps, 0.0, 1, &cb, &mc, &res, err, sizeof err) != 0)
+        goto fail;
+    rep.seconds = now_s() - t0;
+    rep.res = &res;
+    rep.scheme = scheme == MST_MISSION_HEUN ? "heun" : "euler";
+    rep.n_sets = prog.n_sample_sets;
+    for (int k = 0; k < prog.n_sample_sets; ++k) {
+        rep.n[k] = prog.n_samples[k];
+        rep.samples[k] = samples[k];
+        if (mst_mission_samples(&res, prog.n_samples[k], mst_mission_coupled_aero, &mc, samples[k], &rep.breguet[k],
+                                err, sizeof err) != 0)
+            goto fail;
+    }
+    if (conv) {
+        if (convergence(s, &prog, res.t_est, &cb, &csv, &text, err, sizeof err) != 0)
+            goto fail;
+        rep.convergence_csv = csv;
+        rep.convergence_text = text;
+    }
+    if (mst_mission_write(out_dir, &rep, err, sizeof err) != 0)
+        goto fail;
+    mst_mission_print_summary(stdout, &rep);
+    printf("results in %s/\n", out_dir);
+    rc = 0;
+    goto done;
+fail:
+    fprintf(stderr, "aerocosim mission: %s\n", err);
+    fprintf(stderr, "aerocosim mission: nothing written\n");
+done:
+    free(csv);
+    free(text);
+    mst_mission_result_free(&res);
+    mst_system_close(&s);
+    mst_case_free(&c);
+    return rc;
+}

@@ -1,0 +1,21 @@
+/* mst_commands.h: the coupled master's subcommands of `aerocosim` (loads, jig; mission by part 2).
+ *
+ * Each takes its own argv (argv[0] = the command name). Exit status: 0 success, 1 failure (message on
+ * stderr), 2 usage error. Results go to files and a short table on stdout; progress lines on stderr.
+ */
+#ifndef MST_COMMANDS_H
+#define MST_COMMANDS_H
+
+/* aerocosim loads <case dir> [--out DIR] [--fmu-dir DIR]: the case's load cases trimmed and aeroelastic. */
+int mst_cmd_loads(int argc, char **argv);
+void mst_cmd_loads_help(void);
+
+/* aerocosim jig <case dir> [--fmu-dir DIR]: sets the case's jig twist (writes <case>/jig.json). */
+int mst_cmd_jig(int argc, char **argv);
+void mst_cmd_jig_help(void);
+
+/* aerocosim mission <case dir> ...: the coupled reference mission (implemented by part 2 in its own file). */
+int mst_cmd_mission(int argc, char **argv);
+void mst_cmd_mission_help(void);
+
+#endif

@@ -1,0 +1,42 @@
+/* mst_mission_coupled.h: the fully coupled mission's glue: a case's Mission unit set up from mission.json
+ * with the structure's mass in its operating empty mass, and the trimmed aeroelastic point (mst_point.h)
+ * as the mission's aerodynamic analysis (an mst_mission_aero_fn).
+ *
+ * Masses (A320.md): OEM = m_owe_ref + 2 (m_wing_half - m_wing_half_ref): the initial design's OWE moves by
+ * twice the half-wing change (Trim's parameters m_owe_ref, m_wing_half_ref; Structure's output mass of the
+ * current design); initial fuel = take-off mass - payload - OEM (mission.json start.tow_kg: the
+ * payload-range corner), which must lie in (reserve, tank capacity].
+ * Point inputs from Mission's outputs: Mach, altitude, flight path angle, acceleration, load factor, fuel
+ * on board; payload from the program; thrust as Mission gives it (along the path; Trim takes it along the
+ * engine axis: the two differ by cos(alpha + tilt), below 0.1 % in cruise, and thrust enters the trim only
+ * through its small moment and normal component).
+ */
+#ifndef MST_MISSION_COUPLED_H
+#define MST_MISSION_COUPLED_H
+
+#include <stddef.h>
+
+#include "mst_mission.h"
+#include "mst_mission_program.h"
+#include "mst_point.h"
+#include "mst_system.h"
+
+typedef struct mst_mission_coupled {
+    mst_system *sys;         /* not owned */
+    mst_fmu *mission;        /* the system's Mission unit (not owned) */
+    mst_point_settings pset; /* from the case's settings */
+    double payload;          /* kg */
+    double m_wing_half, m_wing_half_ref, m_owe_ref; /* kg */
+    double m_oem, m_fuel0;   /* kg, as set on the Mission unit */
+} mst_mission_coupled;
+
+/* (Re)initialises the system's Mission unit for a fresh mission: fmi2Reset, the case's mission-role
+ * parameters, the program of p, the drag input mode, then OEM and initial fuel as above. Call before every
+ * mst_mission_run. Returns 0, or -1 with err. */
+int mst_mission_coupled_prepare(mst_system *s, const mst_mission_program *p, mst_mission_coupled *mc, char *err,
+                                size_t err_len);
+
+/* The mst_mission_aero_fn: user is an mst_mission_coupled. One trimmed aeroelastic point. */
+int mst_mission_coupled_aero(void *user, const mst_mission_point *p, mst_mission_aero *a, char *err, size_t err_len);
+
+#endif

@@ -1,0 +1,43 @@
+/* mst_mission_program.h: a case's mission.json (segment program, start masses, sample points) read,
+ * validated and applied to a Mission unit.
+ *
+ * Format (cases/a320/mission.json): "segments": [{"id": "2.4", "kind": ..., <constants>, "end": {<event>}}],
+ * "start": {"payload_kg", "tow_kg"}, "sample_points": {"n": [2, 6]}; keys starting with "_" are comments.
+ * Units are named in the keys and converted once here: fl (flight level, 100 ft), delta_fl, cas_kt,
+ * distance_km, time_s, climb_rate_m_s. Kinds map to Mission.fmu's seg[j].kind (fmus/mission/README.md):
+ *   weight_fraction 1 (wf) | acceleration, deceleration 2 (climb_rate_m_s, thrust_setting)
+ *   climb_cas, descent_cas 3 (cas_kt, thrust_setting) | climb_mach, descent_mach 4 (mach, thrust_setting)
+ *   cruise 5 (climb_rate_m_s = 0, mach) | climb_rate_mach 6 (climb_rate_m_s, mach)
+ * End events map to seg[j].event: fl 1, delta_fl 2, cas_kt 3, mach 4, fuel_ratio 5, distance_km 6, time_s 7.
+ * Every error names the file, the segment and the value: "cases/a320/mission.json: segments[3] (2.6):
+ * thrust_setting 1.4 must be in [0, 1]".
+ */
+#ifndef MST_MISSION_PROGRAM_H
+#define MST_MISSION_PROGRAM_H
+
+#include <stddef.h>
+
+#include "mst_fmu.h"
+#include "mst_mission.h"
+
+#define MST_MISSION_MAX_SAMPLE_SETS 4
+
+typedef struct mst_mission_program {
+    int n_seg;
+    char id[MST_MISSION_MAX_SEG][16];
+    int kind[MST_MISSION_MAX_SEG], event[MST_MISSION_MAX_SEG];
+    double c1[MST_MISSION_MAX_SEG], c2[MST_MISSION_MAX_SEG], end_value[MST_MISSION_MAX_SEG]; /* SI */
+    double payload; /* kg */
+    double tow;     /* kg, take-off mass: initial fuel = tow - payload - OEM */
+    int n_sample_sets;
+    int n_samples[MST_MISSION_MAX_SAMPLE_SETS];
+} mst_mission_program;
+
+/* Reads and validates path. Returns 0, or -1 with err. */
+int mst_mission_program_load(const char *path, mst_mission_program *p, char *err, size_t err_len);
+
+/* Sets the program on a Mission unit that is instantiated and not yet initialised (parameters n_seg,
+ * seg[j].id/kind/event, inputs seg[j].c1/c2/end_value, m_payload). Returns 0, or -1 with err. */
+int mst_mission_program_apply(mst_fmu *mission, const mst_mission_program *p, char *err, size_t err_len);
+
+#endif
