@@ -30,6 +30,7 @@ typedef struct mst_mission_ctx {
     unsigned vr[P_N], vr_drag, vr_seg, vr_fin;
     char *err;
     size_t err_len;
+    double slope; /* latest secant estimate of dA/dD at a point (NAN: none yet) */
 } mst_mission_ctx;
 
 void mst_mission_settings_default(mst_mission_settings *s)
@@ -37,7 +38,7 @@ void mst_mission_settings_default(mst_mission_settings *s)
     memset(s, 0, sizeof *s);
     s->scheme = MST_MISSION_EULER;
     s->n_steps = 100;
-    s->loop_tol = 1e-10;
+    s->loop_tol = 1e-9;
     s->loop_max_iter = 10;
 }
 
@@ -129,7 +130,15 @@ static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
         r->alpha = a.alpha;
         r->delta_e = a.delta_e;
         const double y = a.drag;
-        if (fabs(y - x) <= c->set->loop_tol * fabs(y)) {
+        if (isfinite(x_prev) && x != x_prev) {
+            double sl = (y - y_prev) / (x - x_prev);
+            if (fabs(sl) < 0.5)
+                c->slope = sl;
+        }
+        /* error of y against the fixed point: |s / (1 - s)| |y - x| with the contraction s = dA/dD (the
+         * latest secant slope, also from earlier points: it changes slowly along the mission) */
+        double s_est = isfinite(c->slope) ? fabs(c->slope / (1.0 - c->slope)) : 1.0;
+        if (s_est * fabs(y - x) <= c->set->loop_tol * fabs(y) || y == x) {
             /* hold A's answer; the outputs at it move by at most loop_tol relative */
             if (set_drag(c, y) != 0)
                 return -1;
@@ -143,11 +152,8 @@ static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
             return 0;
         }
         double x_next = y;
-        if (isfinite(x_prev) && x != x_prev) {
-            double slope = (y - y_prev) / (x - x_prev);
-            if (fabs(slope) < 0.5) /* a contraction: the secant root of y(x) - x */
-                x_next = x + (y - x) / (1.0 - slope);
-        }
+        if (isfinite(c->slope)) /* a contraction: the secant root of y(x) - x */
+            x_next = x + (y - x) / (1.0 - c->slope);
         x_prev = x;
         y_prev = y;
         x = x_next;
@@ -291,7 +297,7 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
                     mst_mission_result *res, char *err, size_t err_len)
 {
     memset(res, 0, sizeof *res);
-    mst_mission_ctx c = {f, set, aero, aero_user, res, {0}, 0, 0, 0, err, err_len};
+    mst_mission_ctx c = {f, set, aero, aero_user, res, {0}, 0, 0, 0, err, err_len, NAN};
     mst_fmu_state *sn = NULL;
     if (set->n_steps < 1 || !(set->loop_tol > 0.0) || set->loop_max_iter < 1) {
         snprintf(err, err_len, "mission: steps %d must be >= 1, loop tolerance %g > 0, loop iterations %d >= 1",

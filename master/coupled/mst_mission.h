@@ -6,7 +6,9 @@
  * in the real mission, any drag model in tests) maps the flight state (Mach, altitude, flight path angle,
  * acceleration, load factor, fuel, thrust) to D. Some of Mission's outputs depend on its drag input
  * (thrust in cruise, flight path angle in climbs), so D at a point is a fixed point
- * D = A(state, outputs(D)), iterated from the previous value to a relative tolerance (loop_tol).
+ * D = A(state, outputs(D)), iterated (secant-accelerated, from the value extrapolated along the segment)
+ * until the estimated error of D, |s / (1 - s)| |A(D_k) - D_k| with s = dA/dD from the secant, is below
+ * loop_tol relative (s is about 3e-3 for the a320 case: thrust moves the trim only slightly).
  * Schemes, with step h = T_est / N (T_est below):
  *   EULER  D_n = A(s_n) held over [t_n, t_n + h] (forward Euler in the coupling, as the study):
  *          coupling error O(h) globally.
@@ -75,7 +77,7 @@ typedef void (*mst_mission_progress_fn)(void *user, double fraction);
 typedef struct mst_mission_settings {
     mst_mission_scheme scheme;
     int n_steps;       /* communication steps per (estimated) mission, >= 1 */
-    double loop_tol;   /* relative change of D ending the drag/output fixed point at a point */
+    double loop_tol;   /* relative estimated error of D ending the drag/output fixed point at a point */
     int loop_max_iter; /* evaluations per point at most */
     double t_start;    /* s, the unit's FMU time at the mission start (fmi2SetupExperiment's startTime) */
     double t_est;      /* s, > 0: use this mission-time estimate (fixes h = t_est / n_steps) */
@@ -84,7 +86,7 @@ typedef struct mst_mission_settings {
     void *progress_user;
 } mst_mission_settings;
 
-/* Defaults: EULER, 100 steps, loop_tol 1e-10, loop_max_iter 10, t_start 0, no progress. */
+/* Defaults: EULER, 100 steps, loop_tol 1e-9, loop_max_iter 10, t_start 0, no progress. */
 void mst_mission_settings_default(mst_mission_settings *s);
 
 /* One row of the time history: a communication point (the last row is the end of the mission). */

@@ -12,3 +12,13 @@ add_executable(test_coupled_case test_case.c)
 target_link_libraries(test_coupled_case acs_coupled)
 acs_add_test(NAME coupled.case COMMAND test_coupled_case ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/case VALGRIND)
 file(MAKE_DIRECTORY ${COUPLED_WORK}/case)
+
+# --- part 2: the coupled mission (mst_mission*) ---
+if(TARGET fmu_Mission)
+  add_executable(test_mission_polar test_mission_polar.c)
+  target_link_libraries(test_mission_polar PRIVATE acs_coupled acs_physics)
+  add_dependencies(test_mission_polar fmu_Mission)
+  acs_add_test(NAME coupled.mission.polar COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu)
+  acs_add_test(NAME coupled.mission.polar_quick COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu quick
+               VALGRIND)
+endif()
