@@ -99,7 +99,8 @@ static void raw_sums(const fem_sgeom *g, const double *xe, const double *dxe, do
 }
 
 static double shear_moment(const fem_sgeom *g, const double *xe, const fem_props *p, const double *dxe,
-                           const fem_props *dp, double sx, double sz, double *dmom);
+                           const fem_props *dp, double sx, double sz, double *dmom, double qe[FEM_N_WALL][2],
+                           double dqe[FEM_N_WALL][2]);
 
 void fem_section_props(const fem_sgeom *g, const double *xe, fem_props *p)
 {
@@ -132,16 +133,18 @@ void fem_section_dprops(const fem_sgeom *g, const double *xe, const fem_props *p
     dp->i_xz = ds[5] - p->xi_c * ds[2] - p->zeta_c * ds[1] + p->xi_c * p->zeta_c * ds[0];
     dp->j = -p->j * db / b;
     double dm;
-    shear_moment(g, xe, p, dxe, dp, 0.0, 1.0, &dm);
+    shear_moment(g, xe, p, dxe, dp, 0.0, 1.0, &dm, NULL, NULL);
     dp->xi_s = dm;
-    shear_moment(g, xe, p, dxe, dp, 1.0, 0.0, &dm);
+    shear_moment(g, xe, p, dxe, dp, 1.0, 0.0, &dm, NULL, NULL);
     dp->zeta_s = -dm;
 }
 
 /* Moment about the origin of the closed-cell shear flow for a unit shear (sx, sz), and its derivative along
- * (dxe, dp) when dxe != NULL (forward differentiation of every line). */
+ * (dxe, dp) when dxe != NULL (forward differentiation of every line). With qe != NULL also the flow at the
+ * two end points of every wall, positive from pa to pb (and its derivative into dqe when dxe != NULL). */
 static double shear_moment(const fem_sgeom *g, const double *xe, const fem_props *p, const double *dxe,
-                           const fem_props *dp, double sx, double sz, double *dmom)
+                           const fem_props *dp, double sx, double sz, double *dmom, double qe[FEM_N_WALL][2],
+                           double dqe[FEM_N_WALL][2])
 {
     /* Megson's coefficients with x = xi, y = zeta: q_b = -az Q_zeta - ax Q_xi. */
     const double ixx = p->i_zz, iyy = p->i_xx, ixy = p->i_xz, det = ixx * iyy - ixy * ixy;
@@ -171,6 +174,9 @@ static double shear_moment(const fem_sgeom *g, const double *xe, const fem_props
         a2 += arm * len;
         inv_t += len / t;
         dinv_t -= len * dt / (t * t);
+        /* Contour-direction flow at the wall's first point (its own pa, or pb when reversed). */
+        if (qe) qe[w][rev] = rev ? -q : q;
+        if (qe && dxe) dqe[w][rev] = rev ? -dq : dq;
         /* Pieces between booms: boom j sits at (j + 1/2) / n of the wall (in the wall's own direction). */
         double f0 = 0.0;
         for (int j = 0; j <= n; ++j) {
@@ -203,16 +209,37 @@ static double shear_moment(const fem_sgeom *g, const double *xe, const fem_props
             }
             f0 = f1;
         }
+        if (qe) qe[w][!rev] = rev ? -q : q;
+        if (qe && dxe) dqe[w][!rev] = rev ? -dq : dq;
     }
     const double q0 = -phi / inv_t;
-    if (dxe) *dmom = dm_b + (-dphi / inv_t + phi * dinv_t / (inv_t * inv_t)) * a2;
+    const double dq0 = dxe ? -dphi / inv_t + phi * dinv_t / (inv_t * inv_t) : 0.0;
+    if (dxe) *dmom = dm_b + dq0 * a2;
+    if (qe)
+        for (int w = 0; w < FEM_N_WALL; ++w) {
+            const double sg = fem_section_wall_ccw(w);
+            for (int k = 0; k < 2; ++k) {
+                qe[w][k] += sg * q0;
+                if (dxe) dqe[w][k] += sg * dq0;
+            }
+        }
     return m_b + q0 * a2;
+}
+
+int fem_section_wall_ccw(int wall) { return (wall < FEM_N_CP || wall == FEM_W_FRONT) ? 1 : -1; }
+
+void fem_section_shear_flow(const fem_sgeom *g, const double *xe, const fem_props *p, const double *dxe,
+                            const fem_props *dp, double q[2][FEM_N_WALL][2], double dq[2][FEM_N_WALL][2])
+{
+    double dm;
+    shear_moment(g, xe, p, dxe, dp, 1.0, 0.0, &dm, q[0], dxe ? dq[0] : NULL);
+    shear_moment(g, xe, p, dxe, dp, 0.0, 1.0, &dm, q[1], dxe ? dq[1] : NULL);
 }
 
 void fem_section_shear_centre(const fem_sgeom *g, const double *xe, const fem_props *p, double *xi_s,
                               double *zeta_s)
 {
     /* A vertical unit force at xi_s has moment xi_s about the origin; a chordwise one at zeta_s has -zeta_s. */
-    *xi_s = shear_moment(g, xe, p, NULL, NULL, 0.0, 1.0, NULL);
-    *zeta_s = -shear_moment(g, xe, p, NULL, NULL, 1.0, 0.0, NULL);
+    *xi_s = shear_moment(g, xe, p, NULL, NULL, 0.0, 1.0, NULL, NULL, NULL);
+    *zeta_s = -shear_moment(g, xe, p, NULL, NULL, 1.0, 0.0, NULL, NULL, NULL);
 }

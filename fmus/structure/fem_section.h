@@ -83,4 +83,14 @@ void fem_section_dprops(const fem_sgeom *g, const double *xe, const fem_props *p
 void fem_section_shear_centre(const fem_sgeom *g, const double *xe, const fem_props *p, double *xi_s,
                               double *zeta_s);
 
+/* +1 if the wall's own direction (pa -> pb) runs counterclockwise round the cell in the (xi, zeta) plane
+ * (positive about e1, the sense of a positive torsion flow), -1 otherwise. */
+int fem_section_wall_ccw(int wall);
+
+/* Shear flow (N/m per N of shear) at the two end points (pa, pb) of every wall, positive from pa to pb, for a
+ * unit chordwise (q[0]) and a unit vertical (q[1]) shear force acting through the shear centre (zero twist):
+ * the same open + closing flow as the shear centre. With dxe != NULL also the exact derivatives dq. */
+void fem_section_shear_flow(const fem_sgeom *g, const double *xe, const fem_props *p, const double *dxe,
+                            const fem_props *dp, double q[2][FEM_N_WALL][2], double dq[2][FEM_N_WALL][2]);
+
 #endif

@@ -46,12 +46,15 @@ struct fem_wing {
      * t, a) (tau's change includes the thickness change); value strains at the element ends. */
     double coef[FEM_N_ELEM][FEM_N_WALL][N_PT][3][4];
     double g_end[FEM_N_ELEM][2][4];
-    double tau_v[FEM_N_ELEM][2][FEM_N_WALL];
+    double tau_v[FEM_N_ELEM][2][FEM_N_WALL][2];
+    double v23[FEM_N_ELEM][2];      /* N, shear forces (V2, V3) of the last analysis */
     double v_loc[FEM_N_ELEM][12];   /* local element displacements of the last analysis */
     double dm_dx[FEM_NX];           /* kg per unit x_k: d(m_elem)/dx_k (geometry only) */
     int x_elem[FEM_NX];             /* element of x_k */
     int have_dp_unit;               /* dp_unit valid for the current design */
     fem_props dp_unit[FEM_NX];      /* d(section properties)/dx_k (properties are linear maps of dx) */
+    double dq_unit[FEM_NX][2][FEM_N_WALL][2]; /* d(unit shear flows)/dx_k */
+    double qhat[FEM_N_ELEM][2][FEM_N_WALL][2]; /* unit shear flows at the wall end points (1/m) */
     /* KLU: fixed compressed-column pattern of K over the free DOFs */
     int ap[FEM_N_FREE + 1];
     int ai[FEM_N_FREE * 18];
@@ -204,6 +207,7 @@ int fem_wing_set_design(fem_wing *w, const double *x, char *err, size_t err_len)
     for (int e = 0; e < FEM_N_ELEM; ++e) {
         for (int j = 0; j < FEM_N_XE; ++j) w->xe[e][j] = x[fem_x_index(e, j)];
         fem_section_props(&w->sg[e], w->xe[e], &w->pr[e]);
+        fem_section_shear_flow(&w->sg[e], w->xe[e], &w->pr[e], NULL, NULL, w->qhat[e], NULL);
         fem_beam_stiffness(&w->el[e], &w->pr[e], m->e_mod, m->g_mod, w->kel[e]);
         w->m_elem[e] = (1.0 + w->def.fastener_frac) * m->rho * w->pr[e].vol_per_len * w->el[e].len +
                        w->rib_mass[e] + w->def.sec_mass[e];
@@ -323,62 +327,33 @@ static int solve(fem_wing *w, int n, const double *b, double *u, char *err, size
 
 /* ---- criteria ---- */
 
-/* Point values (v) and, for a seed, derivatives (d) of the three criteria at one wall end point.
- * Inputs: stress s, shear stress tau and their derivatives; xe / dxe section variables. */
-typedef struct crit_pt {
-    double vm, panel, str;
-} crit_pt;
-
 static const double str_shape = 5.0 / 6.0; /* I_s / A_s^2 of the Z stringer (fem_wing.h) */
 
-static void point_crit(const fem_wing *w, const fem_sgeom *g, int wall, const double *xe, const double *dxe,
-                       double s, double tau, double ds, double dtau, crit_pt *v, crit_pt *d)
-{
-    const fem_material *m = &w->def.mat;
-    /* von Mises with a 1 Pa floor inside the root so that an unloaded wall stays differentiable. */
-    const double vm = sqrt(s * s + 3.0 * tau * tau + 1.0);
-    v->vm = m->sf * vm / m->sigma_y - 1.0;
-    if (d) d->vm = m->sf * (s * ds + 3.0 * tau * dtau) / (vm * m->sigma_y);
-    if (wall >= FEM_N_SKIN) {
-        v->panel = v->str = 0.0;
-        if (d) d->panel = d->str = 0.0;
-        return;
-    }
-    const double t = xe[wall], a = xe[FEM_N_WALL + wall], b = g->bay[wall], ar = w->def.rib_pitch;
-    const double plate = M_PI * M_PI * m->e_mod / (12.0 * (1.0 - m->nu * m->nu)) * (t / b) * (t / b);
-    const double kc = 4.0, ks = 5.34 + 4.0 * (b / ar) * (b / ar);
-    const double scr = kc * plate, tcr = ks * plate;
-    const double rs = m->sf * tau / tcr;
-    v->panel = m->sf * (-s) / scr + rs * rs - 1.0;
-    const double se = M_PI * M_PI * m->e_mod * str_shape * a / (ar * ar);
-    v->str = m->sf * (-s) / se - 1.0;
-    if (d) {
-        const double dt = dxe[wall], da = dxe[FEM_N_WALL + wall];
-        /* s_cr, tau_cr ~ t^2: d(1/s_cr) = -2 dt / (t s_cr); s_e ~ a. */
-        d->panel = m->sf * (-ds) / scr + m->sf * s * 2.0 * dt / (t * scr) + 2.0 * rs * m->sf * (dtau / tcr - tau * 2.0 * dt / (t * tcr));
-        d->str = m->sf * (-ds) / se + m->sf * s * da / (a * se);
-    }
-}
-
-/* Coefficients of the point criteria's derivatives w.r.t. (s, tau, t, a): dg = c . (ds, dtau, dt, da), the
- * same formulas as point_crit's derivative, for the three kinds. */
-static void point_coef(const fem_wing *w, const fem_sgeom *g, int wall, const double *xe, double s, double tau,
-                       double c[3][4])
+/* The three criteria at one point (g[0] von Mises, g[1] panel, g[2] stringer) and the coefficients of their
+ * derivatives w.r.t. (s, tau, t, a): dg = c . (ds, dtau, dt, da). Webs have no panel/stringer criteria. */
+static void point_crit(const fem_wing *w, const fem_sgeom *g, int wall, const double *xe, double s, double tau,
+                       double v[3], double c[3][4])
 {
     const fem_material *m = &w->def.mat;
     memset(c, 0, 12 * sizeof(double));
+    /* von Mises with a 1 Pa floor inside the root so that an unloaded wall stays differentiable. */
     const double vm = sqrt(s * s + 3.0 * tau * tau + 1.0);
+    v[0] = m->sf * vm / m->sigma_y - 1.0;
     c[0][0] = m->sf * s / (vm * m->sigma_y);
     c[0][1] = m->sf * 3.0 * tau / (vm * m->sigma_y);
+    v[1] = v[2] = 0.0;
     if (wall >= FEM_N_SKIN) return;
     const double t = xe[wall], a = xe[FEM_N_WALL + wall], b = g->bay[wall], ar = w->def.rib_pitch;
     const double plate = M_PI * M_PI * m->e_mod / (12.0 * (1.0 - m->nu * m->nu)) * (t / b) * (t / b);
     const double scr = 4.0 * plate, tcr = (5.34 + 4.0 * (b / ar) * (b / ar)) * plate;
     const double rs = m->sf * tau / tcr;
+    v[1] = m->sf * (-s) / scr + rs * rs - 1.0;
+    /* s_cr, tau_cr ~ t^2: d(1/s_cr)/dt = -2 / (t s_cr). */
     c[1][0] = -m->sf / scr;
     c[1][1] = 2.0 * rs * m->sf / tcr;
     c[1][2] = m->sf * s * 2.0 / (t * scr) - 2.0 * rs * m->sf * tau * 2.0 / (t * tcr);
-    const double se = M_PI * M_PI * m->e_mod * str_shape * a / (ar * ar);
+    const double se = M_PI * M_PI * m->e_mod * str_shape * a / (ar * ar); /* ~ a */
+    v[2] = m->sf * (-s) / se - 1.0;
     c[2][0] = -m->sf / se;
     c[2][3] = m->sf * s / (a * se);
 }
@@ -398,55 +373,33 @@ static double ks_agg(const double *g, int n, double rho, double *wts)
     return gm + log(sum) / rho;
 }
 
-/* Stresses at the wall end points of element e at its ends; with a seed (du, dp, dxe) also derivatives.
- * s[end][wall][pt], tau[end][wall] (same at both end points of a wall). */
-static void elem_stress(const fem_wing *w, int e, const double *u, const double *du, const fem_props *dp,
-                        double s[2][FEM_N_WALL][2], double tau[2][FEM_N_WALL], double ds[2][FEM_N_WALL][2],
-                        double dtau[2][FEM_N_WALL])
+/* Stresses of element e at the wall end points of both element ends: s[end][wall][k], tau[end][wall][k]
+ * (k = 0 at pa, 1 at pb). Also the end strains g[end][4] and the shear forces v[2] = (V2, V3). Shear flow:
+ * V2 q_x + V3 q_z (unit flows of fem_section_shear_flow, through the shear centre) + the torsion flow
+ * M1 / (2 A_enc) circulating (M1 is the torque about the shear centre). */
+static void elem_stress(const fem_wing *w, int e, const double *u, double s[2][FEM_N_WALL][2],
+                        double tau[2][FEM_N_WALL][2], double gend[2][4], double v[2])
 {
     const fem_elem *el = &w->el[e];
     const fem_props *p = &w->pr[e];
     const fem_sgeom *g = &w->sg[e];
     const double E = w->def.mat.e_mod, G = w->def.mat.g_mod;
-    const double *ue = u + 6 * e, *due = du ? du + 6 * e : NULL;
-    double g0[4], g1[4], dg0[4] = {0}, dg1[4] = {0};
-    fem_beam_strain(el, p, ue, 0.0, g0);
-    fem_beam_strain(el, p, ue, el->len, g1);
-    if (due) {
-        fem_beam_dstrain(el, p, dp, ue, due, 0.0, dg0);
-        fem_beam_dstrain(el, p, dp, ue, due, el->len, dg1);
-    }
+    fem_beam_strain(el, p, u + 6 * e, 0.0, gend[0]);
+    fem_beam_strain(el, p, u + 6 * e, el->len, gend[1]);
     /* Curvature gradients (constant in the element) give the shear forces V3 = dM2/ds, V2 = -dM3/ds. */
-    const double k2p = (g1[2] - g0[2]) / el->len, k3p = (g1[3] - g0[3]) / el->len;
-    const double dk2p = (dg1[2] - dg0[2]) / el->len, dk3p = (dg1[3] - dg0[3]) / el->len;
-    const double v3 = E * (p->i_zz * k2p - p->i_xz * k3p), v2 = -E * (-p->i_xz * k2p + p->i_xx * k3p);
-    double dv3 = 0.0, dv2 = 0.0, dm1[2] = {0, 0};
-    if (due) {
-        dv3 = E * (dp->i_zz * k2p + p->i_zz * dk2p - dp->i_xz * k3p - p->i_xz * dk3p);
-        dv2 = -E * (-dp->i_xz * k2p - p->i_xz * dk2p + dp->i_xx * k3p + p->i_xx * dk3p);
-    }
-    const double qv = v3 / (g->h_front + g->h_rear), qh = v2 / (2.0 * g->width);
-    const double dqv = dv3 / (g->h_front + g->h_rear), dqh = dv2 / (2.0 * g->width);
+    const double k2p = (gend[1][2] - gend[0][2]) / el->len, k3p = (gend[1][3] - gend[0][3]) / el->len;
+    v[1] = E * (p->i_zz * k2p - p->i_xz * k3p);
+    v[0] = -E * (-p->i_xz * k2p + p->i_xx * k3p);
     for (int end = 0; end < 2; ++end) {
-        const double *gg = end ? g1 : g0, *dgg = end ? dg1 : dg0;
-        const double m1 = G * p->j * gg[1];
-        if (due) dm1[end] = G * (dp->j * gg[1] + p->j * dgg[1]);
-        const double qt = m1 / (2.0 * g->a_enc), dqt = dm1[end] / (2.0 * g->a_enc);
+        const double *gg = gend[end];
+        const double qt = G * p->j * gg[1] / (2.0 * g->a_enc);
         for (int wl = 0; wl < FEM_N_WALL; ++wl) {
-            double q, dq;
-            if (wl == FEM_W_FRONT) { q = qv + qt; dq = dqv + dqt; }
-            else if (wl == FEM_W_REAR) { q = qv - qt; dq = dqv - dqt; }
-            else if (wl < FEM_N_CP) { q = qh - qt; dq = dqh - dqt; }
-            else { q = qh + qt; dq = dqh + dqt; }
-            const double t = w->xe[e][wl];
-            tau[end][wl] = q / t;
-            if (due) dtau[end][wl] = dq / t; /* the thickness change is added by the caller */
+            const double t = w->xe[e][wl], sg = fem_section_wall_ccw(wl);
             for (int k = 0; k < 2; ++k) {
                 const double *pt = k ? g->pb[wl] : g->pa[wl];
                 const double dz = pt[1] - p->zeta_c, dxi = pt[0] - p->xi_c;
                 s[end][wl][k] = E * (gg[0] + gg[2] * dz - gg[3] * dxi);
-                if (due)
-                    ds[end][wl][k] = E * (dgg[0] + dgg[2] * dz - dgg[3] * dxi - gg[2] * dp->zeta_c + gg[3] * dp->xi_c);
+                tau[end][wl][k] = (v[0] * w->qhat[e][0][wl][k] + v[1] * w->qhat[e][1][wl][k] + sg * qt) / t;
             }
         }
     }
@@ -454,104 +407,61 @@ static void elem_stress(const fem_wing *w, int e, const double *u, const double 
 
 void fem_wing_wall_stress(const fem_wing *w, const fem_result *r, int e, int wall, double s[4], double tau[4])
 {
-    double sv[2][FEM_N_WALL][2], tv[2][FEM_N_WALL], ds[2][FEM_N_WALL][2], dt[2][FEM_N_WALL];
-    elem_stress(w, e, r->u, NULL, NULL, sv, tv, ds, dt);
+    double sv[2][FEM_N_WALL][2], tv[2][FEM_N_WALL][2], gend[2][4], v[2];
+    elem_stress(w, e, r->u, sv, tv, gend, v);
     for (int end = 0; end < 2; ++end)
         for (int k = 0; k < 2; ++k) {
             s[2 * end + k] = sv[end][wall][k];
-            tau[2 * end + k] = tv[end][wall];
+            tau[2 * end + k] = tv[end][wall][k];
         }
 }
 
-/* Criteria of all patches into r and their KS weights into w (value mode: du == NULL), or, for a seed
- * (du, dx), their derivatives into dr with the stored weights (the KS derivative is linear in them). */
-static void criteria(fem_wing *w, const double *u, fem_result *r, const double *du, const double *dx,
-                     fem_result *dr)
+/* Criteria of all patches into r; stores in w the linearisation that criteria_deriv uses (KS weights times
+ * point-criterion coefficients, end strains, shear stresses, shear forces). */
+static void criteria(fem_wing *w, const double *u, fem_result *r)
 {
-    if (!du) /* zero the panel and stringer coefficients of the webs, which have no such criteria */
-        memset(w->coef, 0, sizeof w->coef);
+    memset(w->coef, 0, sizeof w->coef); /* webs: no panel or stringer coefficients */
     const double rho = w->def.ks_rho;
     static const int n_kind[3] = {FEM_NC_VM, FEM_NC_PANEL, FEM_NC_STR};
     const int off[3] = {0, FEM_NC_VM, FEM_NC_VM + FEM_NC_PANEL};
     for (int e = 0; e < FEM_N_ELEM; ++e) {
-        double s[2][FEM_N_WALL][2], tau[2][FEM_N_WALL], ds[2][FEM_N_WALL][2], dtau[2][FEM_N_WALL];
-        fem_props dp;
-        double dxe[FEM_N_XE];
-        if (du) {
-            for (int j = 0; j < FEM_N_XE; ++j) dxe[j] = dx[fem_x_index(e, j)];
-            fem_section_dprops(&w->sg[e], w->xe[e], &w->pr[e], dxe, &dp);
-        }
-        elem_stress(w, e, u, du, du ? &dp : NULL, s, tau, ds, dtau);
-        if (!du) {
-            fem_beam_local(&w->el[e], u + 6 * e, w->v_loc[e]);
-            fem_beam_strain(&w->el[e], &w->pr[e], u + 6 * e, 0.0, w->g_end[e][0]);
-            fem_beam_strain(&w->el[e], &w->pr[e], u + 6 * e, w->el[e].len, w->g_end[e][1]);
-            memcpy(w->tau_v[e], tau, sizeof tau);
-        }
+        double s[2][FEM_N_WALL][2], tau[2][FEM_N_WALL][2];
+        elem_stress(w, e, u, s, tau, w->g_end[e], w->v23[e]);
+        fem_beam_local(&w->el[e], u + 6 * e, w->v_loc[e]);
+        memcpy(w->tau_v[e], tau, sizeof tau);
         for (int wl = 0; wl < FEM_N_WALL; ++wl) {
-            double gv[3][N_PT], gd[3][N_PT];
-            int np = 0;
-            for (int end = 0; end < 2; ++end) {
-                double dt_tau = 0.0;
-                if (du) /* tau = q / t: add the thickness change */
-                    dt_tau = dtau[end][wl] - tau[end][wl] * dxe[wl] / w->xe[e][wl];
-                for (int k = 0; k < 2; ++k, ++np) {
-                    crit_pt cv, cd;
-                    point_crit(w, &w->sg[e], wl, w->xe[e], du ? dxe : NULL, s[end][wl][k], tau[end][wl],
-                               du ? ds[end][wl][k] : 0.0, dt_tau, &cv, du ? &cd : NULL);
-                    gv[0][np] = cv.vm;
-                    gv[1][np] = cv.panel;
-                    gv[2][np] = cv.str;
-                    if (du) {
-                        gd[0][np] = cd.vm;
-                        gd[1][np] = cd.panel;
-                        gd[2][np] = cd.str;
-                    }
-                }
+            double gv[3][N_PT], cf[N_PT][3][4];
+            for (int pt = 0; pt < N_PT; ++pt) {
+                double v3[3];
+                point_crit(w, &w->sg[e], wl, w->xe[e], s[pt / 2][wl][pt % 2], tau[pt / 2][wl][pt % 2], v3, cf[pt]);
+                for (int kind = 0; kind < 3; ++kind) gv[kind][pt] = v3[kind];
             }
             for (int kind = 0; kind < 3; ++kind) {
                 if (kind > 0 && wl >= FEM_N_SKIN) continue;
                 const int idx = off[kind] + e * (kind ? FEM_N_SKIN : FEM_N_WALL) + wl;
-                if (!du) {
-                    r->crit[idx] = ks_agg(gv[kind], N_PT, rho, w->ks_pt[idx]);
-                    for (int pt = 0; pt < N_PT; ++pt) {
-                        double c[3][4];
-                        point_coef(w, &w->sg[e], wl, w->xe[e], s[pt / 2][wl][pt % 2], tau[pt / 2][wl], c);
-                        for (int q = 0; q < 4; ++q) w->coef[e][wl][pt][kind][q] = w->ks_pt[idx][pt] * c[kind][q];
-                    }
-                }
-                else {
-                    double d = 0.0;
-                    for (int i = 0; i < N_PT; ++i) d += w->ks_pt[idx][i] * gd[kind][i];
-                    dr->crit[idx] = d;
-                }
+                r->crit[idx] = ks_agg(gv[kind], N_PT, rho, w->ks_pt[idx]);
+                for (int pt = 0; pt < N_PT; ++pt)
+                    for (int q = 0; q < 4; ++q) w->coef[e][wl][pt][kind][q] = w->ks_pt[idx][pt] * cf[pt][kind][q];
             }
         }
     }
-    /* Global KS per kind over the patch values. */
-    for (int kind = 0; kind < 3; ++kind) {
-        if (!du)
-            r->ks[kind] = ks_agg(r->crit + off[kind], n_kind[kind], rho, w->ks_glob + off[kind]);
-        else {
-            double d = 0.0;
-            for (int i = 0; i < n_kind[kind]; ++i) d += w->ks_glob[off[kind] + i] * dr->crit[off[kind] + i];
-            dr->ks[kind] = d;
-        }
-    }
-    if (!du) {
-        memcpy(w->last_u, u, sizeof w->last_u);
-        w->have_ks = 1;
-    }
+    for (int kind = 0; kind < 3; ++kind)
+        r->ks[kind] = ks_agg(r->crit + off[kind], n_kind[kind], rho, w->ks_glob + off[kind]);
+    memcpy(w->last_u, u, sizeof w->last_u);
+    w->have_ks = 1;
 }
 
-/* Section-property derivative of element e along dxe from the per-variable table (exact: dprops is linear
- * in dxe). The table is built on the first derivative request after a design change. */
-static void table_dprops(fem_wing *w, int e, const double *dxe, fem_props *dp)
+/* Section-property and unit-shear-flow derivatives of element e along dxe from the per-variable tables
+ * (exact: both are linear in dxe). The tables are built on the first derivative request after a design
+ * change. */
+static void table_dprops(const fem_wing *w, int e, const double *dxe, fem_props *dp, double dq[2][FEM_N_WALL][2])
 {
     memset(dp, 0, sizeof *dp);
+    if (dq) memset(dq, 0, sizeof(double) * 4 * FEM_N_WALL);
     for (int j = 0; j < FEM_N_XE; ++j) {
         if (dxe[j] == 0.0) continue;
-        const fem_props *u = &w->dp_unit[fem_x_index(e, j)];
+        const int k = fem_x_index(e, j);
+        const fem_props *u = &w->dp_unit[k];
         const double c = dxe[j];
         dp->area += c * u->area;
         dp->vol_per_len += c * u->vol_per_len;
@@ -563,6 +473,10 @@ static void table_dprops(fem_wing *w, int e, const double *dxe, fem_props *dp)
         dp->j += c * u->j;
         dp->xi_s += c * u->xi_s;
         dp->zeta_s += c * u->zeta_s;
+        if (dq)
+            for (int a = 0; a < 2; ++a)
+                for (int wl = 0; wl < FEM_N_WALL; ++wl)
+                    for (int i = 0; i < 2; ++i) dq[a][wl][i] += c * w->dq_unit[k][a][wl][i];
     }
 }
 
@@ -570,16 +484,18 @@ static void build_dp_table(fem_wing *w)
 {
     for (int e = 0; e < FEM_N_ELEM; ++e)
         for (int j = 0; j < FEM_N_XE; ++j) {
-            double dxe[FEM_N_XE] = {0};
+            double dxe[FEM_N_XE] = {0}, q[2][FEM_N_WALL][2];
             dxe[j] = 1.0;
-            fem_section_dprops(&w->sg[e], w->xe[e], &w->pr[e], dxe, &w->dp_unit[fem_x_index(e, j)]);
+            const int k = fem_x_index(e, j);
+            fem_section_dprops(&w->sg[e], w->xe[e], &w->pr[e], dxe, &w->dp_unit[k]);
+            fem_section_shear_flow(&w->sg[e], w->xe[e], &w->pr[e], dxe, &w->dp_unit[k], q, w->dq_unit[k]);
         }
     w->have_dp_unit = 1;
 }
 
-/* Derivatives of the criteria for a seed (du, dx) from the stored linearisation (fast path of criteria()
- * with du != NULL: same results, no transcendental functions or divisions per point). */
-static void criteria_deriv(fem_wing *w, const double *du, const double *dx, fem_result *dr)
+/* Derivatives of the criteria for a seed (du, dx) from the stored linearisation: no transcendental
+ * functions or divisions per point. */
+static void criteria_deriv(const fem_wing *w, const double *du, const double *dx, fem_result *dr)
 {
     const double E = w->def.mat.e_mod, G = w->def.mat.g_mod;
     const int off[3] = {0, FEM_NC_VM, FEM_NC_VM + FEM_NC_PANEL};
@@ -594,35 +510,36 @@ static void criteria_deriv(fem_wing *w, const double *du, const double *dx, fem_
             any |= dxe[j] != 0.0;
         }
         fem_props dp;
-        if (any) table_dprops(w, e, dxe, &dp);
-        else memset(&dp, 0, sizeof dp);
+        double dqh[2][FEM_N_WALL][2];
+        if (any) table_dprops(w, e, dxe, &dp, dqh);
+        else {
+            memset(&dp, 0, sizeof dp);
+            memset(dqh, 0, sizeof dqh);
+        }
         double dg[2][4];
         fem_beam_dstrain_ends(el, p, &dp, w->v_loc[e], du + 6 * e, dg);
-        double (*gv)[4] = w->g_end[e];
+        const double(*gv)[4] = (const double(*)[4])w->g_end[e];
         const double k2p = (gv[1][2] - gv[0][2]) / el->len, k3p = (gv[1][3] - gv[0][3]) / el->len;
         const double dk2p = (dg[1][2] - dg[0][2]) / el->len, dk3p = (dg[1][3] - dg[0][3]) / el->len;
         const double dv3 = E * (dp.i_zz * k2p + p->i_zz * dk2p - dp.i_xz * k3p - p->i_xz * dk3p);
         const double dv2 = -E * (-dp.i_xz * k2p - p->i_xz * dk2p + dp.i_xx * k3p + p->i_xx * dk3p);
-        const double dqv = dv3 / (g->h_front + g->h_rear), dqh = dv2 / (2.0 * g->width);
+        const double v2 = w->v23[e][0], v3 = w->v23[e][1];
         double acc[FEM_N_WALL][3];
         memset(acc, 0, sizeof acc);
         for (int end = 0; end < 2; ++end) {
             const double dqt = G * (dp.j * gv[end][1] + p->j * dg[end][1]) / (2.0 * g->a_enc);
             for (int wl = 0; wl < FEM_N_WALL; ++wl) {
-                double dq;
-                if (wl == FEM_W_FRONT) dq = dqv + dqt;
-                else if (wl == FEM_W_REAR) dq = dqv - dqt;
-                else if (wl < FEM_N_CP) dq = dqh - dqt;
-                else dq = dqh + dqt;
-                const double t = w->xe[e][wl], dt = dxe[wl];
-                const double dtau = (dq - w->tau_v[e][end][wl] * dt) / t;
+                const double t = w->xe[e][wl], dt = dxe[wl], sg = fem_section_wall_ccw(wl);
                 const double da = wl < FEM_N_SKIN ? dxe[FEM_N_WALL + wl] : 0.0;
                 for (int k = 0; k < 2; ++k) {
+                    const double dq = dv2 * w->qhat[e][0][wl][k] + v2 * dqh[0][wl][k] + dv3 * w->qhat[e][1][wl][k] +
+                                      v3 * dqh[1][wl][k] + sg * dqt;
+                    const double dtau = (dq - w->tau_v[e][end][wl][k] * dt) / t;
                     const double *pt = k ? g->pb[wl] : g->pa[wl];
                     const double dz = pt[1] - p->zeta_c, dxi = pt[0] - p->xi_c;
                     const double ds = E * (dg[end][0] + dg[end][2] * dz - dg[end][3] * dxi - gv[end][2] * dp.zeta_c +
                                            gv[end][3] * dp.xi_c);
-                    double (*c)[4] = w->coef[e][wl][2 * end + k];
+                    const double(*c)[4] = (const double(*)[4])w->coef[e][wl][2 * end + k];
                     for (int kind = 0; kind < 3; ++kind)
                         acc[wl][kind] += c[kind][0] * ds + c[kind][1] * dtau + c[kind][2] * dt + c[kind][3] * da;
                 }
@@ -666,7 +583,7 @@ int fem_wing_analyse(fem_wing *w, const double *load, double nz, double fuel, fe
         for (int k = 0; k < 12; ++k) s += w->kel[0][12 * i + k] * r->u[k];
         r->reaction[i] = s - f[i];
     }
-    criteria(w, r->u, r, NULL, NULL, NULL);
+    criteria(w, r->u, r);
     return 0;
 }
 
@@ -706,7 +623,7 @@ int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel,
             if (!any) continue;
             fem_props dp;
             double out[12];
-            table_dprops(w, e, dxe, &dp);
+            table_dprops(w, e, dxe, &dp, NULL);
             fem_beam_dk_mul(&w->el[e], &w->pr[e], &dp, m->e_mod, m->g_mod, r->u + 6 * e, out);
             for (int k = 0; k < 12; ++k) b[6 * e + k] -= out[k];
         }

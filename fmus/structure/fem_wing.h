@@ -32,9 +32,9 @@
  *   stringer    g = SF (-s) / s_e - 1, Euler column s_e = pi^2 E (I_s / A_s) / (c L_r)^2 between ribs
  *               with c = 1 (pinned ends, conservative) and a Z section of web h, flanges h/2, thickness h/10
  *               giving I_s = (5/6) A_s^2 (about its centroid, parallel to the skin).
- * Stress s = E (eps + k2 (zeta - zeta_c) - k3 (xi - xi_c)); shear flow: torsion M1 / (2 A_enc) circulating,
- * vertical shear V3 shared by the webs as V3 / (h_f + h_r), chordwise shear V2 by the skins as V2 / (2 w)
- * (engineering approximation of the closed-cell shear flow); tau = q / t.
+ * Stress s = E (eps + k2 (zeta - zeta_c) - k3 (xi - xi_c)); shear flow: the closed-cell flow of the shear
+ * forces (V2, V3) through the shear centre (fem_section_shear_flow, exact for the thin-walled idealisation)
+ * plus the torsion flow M1 / (2 A_enc) of the torque about the shear centre; tau = q / t.
  */
 #ifndef FEM_WING_H
 #define FEM_WING_H

@@ -7,6 +7,7 @@
  *   q_0 = -Phi / (2 b / t_s + h / t_1 + h / t_2),   xi_s = M_b + 2 b h q_0   (forward of the centre),
  * zeta_s = 0 by the up-down symmetry. (t_1 = t_2 gives xi_s = 0: check of the derivation.) Tolerance 1e-12 of
  * b: the library integrates the quadratic flows exactly (Simpson), so only round-off remains.
+ * The unit-shear flows at the wall ends follow from the same derivation (see below).
  * A symmetric box with stringers has its shear centre at the centre: 1e-12 of b.
  * Property derivatives (area, centroid, inertias, J, shear centre) on an unsymmetric trapezoid with stringers vs central
  * differences, random seeds, step 1e-6 relative: error ~1e-10, tolerance 1e-7 relative (properties are
@@ -43,6 +44,24 @@ int main(void)
     CHECK_ABS(xs, mb + 2 * b * h * q0, 1e-12 * b, "shear centre xi: hand formula");
     CHECK(xs > 0.0, "shear centre moves toward the thicker (front) web");
     CHECK_ABS(zs, 0.0, 1e-12 * b, "shear centre zeta: up-down symmetry");
+
+    /* Unit vertical shear through the shear centre: flows at the wall end points, from the same hand
+     * derivation (open flow zero on the top skin from the cut, -t_s h b / (2 I) after it; closing flow q_0):
+     * top skin front end q_0, rear end q_0 - t_s h b / (2 I); front web (upward) q_0 at both ends; rear web
+     * (upward) t_s h b / (2 I) - q_0 at both ends. Tolerance 1e-12 of the largest flow. */
+    {
+        double q[2][FEM_N_WALL][2], qb = ts * h * b / (2 * I);
+        fem_section_shear_flow(&g, xe, &p, NULL, NULL, q, NULL);
+        const double sc = qb + fabs(q0);
+        CHECK_ABS(q[1][0][0], q0, 1e-12 * sc, "unit V3: top skin at the front spar = q_0");
+        CHECK_ABS(q[1][FEM_N_CP - 1][1], q0 - qb, 1e-12 * sc, "unit V3: top skin at the rear spar");
+        CHECK_ABS(q[1][FEM_W_FRONT][0], q0, 1e-12 * sc, "unit V3: front web bottom");
+        CHECK_ABS(q[1][FEM_W_FRONT][1], q0, 1e-12 * sc, "unit V3: front web top");
+        CHECK_ABS(q[1][FEM_W_REAR][0], qb - q0, 1e-12 * sc, "unit V3: rear web bottom");
+        CHECK_ABS(q[1][FEM_W_REAR][1], qb - q0, 1e-12 * sc, "unit V3: rear web top");
+        /* Continuity at the panel joints of the top skin (no boom there: flow continuous). */
+        CHECK_ABS(q[1][0][1], q[1][1][0], 1e-12 * sc, "flow continuous across a panel joint");
+    }
 
     /* Symmetric box with stringers. */
     for (int j = 0; j < FEM_N_XE; ++j) xe[j] = j < FEM_N_WALL ? 4e-3 : 2e-4;
