@@ -17,7 +17,7 @@ static const mst_command mst_commands[] = {
     {"check", mst_cli_check, mst_cli_check_help, "check an FMU (or a modelDescription.xml) against FMI 2.0 rules"},
     {"loads", mst_cmd_loads, mst_cmd_loads_help, "trim the case's load cases aeroelastically; criteria, deflections, SVG"},
     {"jig", mst_cmd_jig, mst_cmd_jig_help, "set the case's jig twist from the target 1 g cruise twist"},
-    /* "mission" (mst_cmd_mission, master/coupled/mst_cli_mission*.c): part 2 adds its line here */
+    {"mission", mst_cmd_mission, mst_cmd_mission_help, "the fully coupled mission: trip fuel, block time, range, sample points"},
 };
 static const size_t mst_n_commands = sizeof mst_commands / sizeof mst_commands[0];
 

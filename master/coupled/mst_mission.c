@@ -30,7 +30,8 @@ typedef struct mst_mission_ctx {
     unsigned vr[P_N], vr_drag, vr_seg, vr_fin;
     char *err;
     size_t err_len;
-    double slope; /* latest secant estimate of dA/dD at a point (NAN: none yet) */
+    double slope;      /* latest secant estimate of dA/dD at a point in slope_segment (NAN: none yet) */
+    int slope_segment;
 } mst_mission_ctx;
 
 void mst_mission_settings_default(mst_mission_settings *s)
@@ -108,6 +109,11 @@ static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
     for (int it = 0; it < c->set->loop_max_iter; ++it) {
         if (set_drag(c, x) != 0 || read_row(c, r, NULL) != 0)
             return -1;
+        if (r->segment != c->slope_segment) {
+            /* the outputs' dependence on D changes with the segment kind: measure the slope afresh */
+            c->slope = NAN;
+            c->slope_segment = r->segment;
+        }
         mst_mission_point p = {r->time, r->mach,  r->altitude, r->tas,    r->gamma,     r->accel,
                                r->nz,   r->mass,  r->fuel,     r->thrust, r->fuel_flow, r->segment};
         mst_mission_aero a = {NAN, NAN, NAN, NAN, 0, 0};
@@ -297,7 +303,7 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
                     mst_mission_result *res, char *err, size_t err_len)
 {
     memset(res, 0, sizeof *res);
-    mst_mission_ctx c = {f, set, aero, aero_user, res, {0}, 0, 0, 0, err, err_len, NAN};
+    mst_mission_ctx c = {f, set, aero, aero_user, res, {0}, 0, 0, 0, err, err_len, NAN, -1};
     mst_fmu_state *sn = NULL;
     if (set->n_steps < 1 || !(set->loop_tol > 0.0) || set->loop_max_iter < 1) {
         snprintf(err, err_len, "mission: steps %d must be >= 1, loop tolerance %g > 0, loop iterations %d >= 1",

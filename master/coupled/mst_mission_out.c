@@ -78,6 +78,9 @@ void mst_mission_print_summary(FILE *out, const mst_mission_report *r)
             res->m_fuel0, res->m_reserve);
     fprintf(out, "  trip fuel  %.3f kg\n  block time %.2f s (%.0f min)\n  range      %.3f km\n", res->trip_fuel,
             res->block_time, res->block_time / 60.0, res->range / 1000.0);
+    double landing_fuel = res->m_fuel0 - res->trip_fuel;
+    fprintf(out, "  landing fuel %.2f kg: %s the reserve %.1f kg by %.2f kg\n", landing_fuel,
+            landing_fuel >= res->m_reserve ? "above" : "BELOW", res->m_reserve, fabs(landing_fuel - res->m_reserve));
     fprintf(out, "  segment     time [s]  distance [km]   fuel [kg]\n");
     for (int j = 0; j < res->n_seg; ++j)
         fprintf(out, "  %-7s %12.2f %14.3f %11.3f\n", res->seg[j].id, res->seg[j].time, res->seg[j].distance / 1000.0,
