@@ -154,15 +154,15 @@ int mst_cmd_loads(int argc, char **argv)
     snprintf(path, sizeof path, "%s/summary.csv", tmp);
     FILE *f = fopen(path, "w");
     if (!f) goto write_fail;
-    fprintf(f, "id,kind,nz,mach,altitude_m,payload_kg,fuel_kg,alpha_deg,delta_e_deg,lift_N,drag_N,m_total_kg,"
+    fprintf(f, "id,kind,nz,mach,altitude_m,payload_kg,fuel_kg,alpha_deg,delta_e_deg,lift_N,drag_N,thrust_N,m_total_kg,"
                "max_g_stress,max_g_panel,max_g_stringer,ks_stress,ks_panel,ks_stringer,tip_deflection_m,"
                "tip_twist_deg,trim_iterations,fsi_iterations\n");
     for (size_t k = 0; k < n_lc; ++k) {
         const mst_load_case *l = mst_case_load_case(c, k);
         const mst_lc_result *r = &res[k];
-        fprintf(f, "%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d\n",
+        fprintf(f, "%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d\n",
                 l->id, l->kind, l->nz, l->mach, l->altitude, l->payload, l->fuel, r->pt.alpha * MST_DEG,
-                r->pt.delta_e * MST_DEG, r->pt.lift, r->pt.drag, r->pt.m_total, r->max_stress, r->max_panel,
+                r->pt.delta_e * MST_DEG, r->pt.lift, r->pt.drag, r->pt.thrust, r->pt.m_total, r->max_stress, r->max_panel,
                 r->max_stringer, r->ks[0], r->ks[1], r->ks[2], r->pt.tip_deflection, r->pt.tip_twist * MST_DEG,
                 r->pt.trim_iterations, r->pt.fsi_iterations);
     }

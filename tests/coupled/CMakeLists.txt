@@ -13,6 +13,11 @@ target_link_libraries(test_coupled_case acs_coupled)
 acs_add_test(NAME coupled.case COMMAND test_coupled_case ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/case VALGRIND)
 file(MAKE_DIRECTORY ${COUPLED_WORK}/case)
 
+add_executable(test_coupled_commands test_commands.c)
+target_link_libraries(test_coupled_commands acs_coupled m)
+acs_add_test(NAME coupled.loads COMMAND test_coupled_commands ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/loads loads)
+acs_add_test(NAME coupled.jig COMMAND test_coupled_commands ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/jig jig)
+
 # --- part 2: the coupled mission (mst_mission*) ---
 if(TARGET fmu_Mission)
   add_executable(test_mission_polar test_mission_polar.c)
