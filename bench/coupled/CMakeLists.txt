@@ -1,0 +1,6 @@
+# Benchmarks of the coupled master (target `bench`); part 2 appends its mission benchmark lines.
+add_executable(bench_coupled_point bench_point.c)
+target_link_libraries(bench_coupled_point acs_coupled m)
+target_compile_definitions(bench_coupled_point PRIVATE BENCH_CASE="${PROJECT_SOURCE_DIR}/cases/a320"
+                           BENCH_FMU_DIR="${AEROCOSIM_FMU_DIR}")
+add_dependencies(bench bench_coupled_point)
