@@ -27,3 +27,9 @@ if(TARGET fmu_Mission)
   acs_add_test(NAME coupled.mission.polar_quick COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu quick
                VALGRIND)
 endif()
+add_executable(test_mission_coupled test_mission_coupled.c)
+target_link_libraries(test_mission_coupled PRIVATE acs_coupled)
+acs_add_test(NAME coupled.mission.coupled COMMAND test_mission_coupled ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR}
+             ${COUPLED_WORK}/mission)
+acs_add_test(NAME coupled.mission.coupled_quick COMMAND test_mission_coupled ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR}
+             ${COUPLED_WORK}/mission_quick quick VALGRIND)
