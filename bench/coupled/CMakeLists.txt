@@ -4,3 +4,9 @@ target_link_libraries(bench_coupled_point acs_coupled m)
 target_compile_definitions(bench_coupled_point PRIVATE BENCH_CASE="${PROJECT_SOURCE_DIR}/cases/a320"
                            BENCH_FMU_DIR="${AEROCOSIM_FMU_DIR}")
 add_dependencies(bench bench_coupled_point)
+# part 2: the fully coupled mission (Euler and Heun at several step counts)
+add_executable(bench_coupled_mission bench_mission.c)
+target_link_libraries(bench_coupled_mission acs_coupled m)
+target_compile_definitions(bench_coupled_mission PRIVATE BENCH_CASE="${PROJECT_SOURCE_DIR}/cases/a320"
+                           BENCH_FMU_DIR="${AEROCOSIM_FMU_DIR}")
+add_dependencies(bench bench_coupled_mission)

@@ -1,0 +1,105 @@
+/* bench_mission.c: time of the fully coupled a320 reference mission (Euler and Heun at several step counts),
+ * the trimmed aeroelastic analyses it needs, their FSI and trim iterations, and the time per analysis.
+ * Usage: bench_coupled_mission [case dir] [fmu dir]   (defaults: the source tree's cases/a320, the build's FMUs)
+ * Prints times and ratios only; no assertions (tests/coupled/test_mission_*.c check the numbers).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "fmi2_types.h"
+#include "mst_mission.h"
+#include "mst_mission_coupled.h"
+#include "mst_mission_program.h"
+
+#ifndef BENCH_CASE
+#define BENCH_CASE "cases/a320"
+#endif
+#ifndef BENCH_FMU_DIR
+#define BENCH_FMU_DIR "fmus"
+#endif
+
+static double now_s(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void quiet(void *user, const char *instance, int status, const char *category, const char *message)
+{
+    (void)user;
+    (void)category;
+    if (status >= fmi2Error)
+        fprintf(stderr, "[%s] %s\n", instance, message);
+}
+
+int main(int argc, char **argv)
+{
+    const char *case_dir = argc > 1 ? argv[1] : BENCH_CASE, *fmu_dir = argc > 2 ? argv[2] : BENCH_FMU_DIR;
+    char err[8192];
+    mst_case *c = mst_case_load(case_dir, err, sizeof err);
+    if (!c) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    mst_mission_program prog;
+    if (mst_mission_program_load(mst_case_mission_file(c), &prog, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        mst_case_free(&c);
+        return 1;
+    }
+    mst_callbacks cb = {quiet, NULL, 0};
+    double t0 = now_s();
+    mst_system *s = mst_system_open(c, fmu_dir, &cb, err, sizeof err);
+    if (!s) {
+        fprintf(stderr, "%s\n", err);
+        mst_case_free(&c);
+        return 1;
+    }
+    printf("coupled mission benchmark: case %s\n", case_dir);
+    printf("  system open (4 FMUs unzipped, loaded, initialised): %.3f s\n", now_s() - t0);
+    printf("  %-6s %6s %8s %10s %9s %9s %10s %10s %12s %10s\n", "scheme", "steps", "time[s]", "trip[kg]", "analyses",
+           "an./step", "trim it.", "FSI it.", "ms/analysis", "FSI/trim");
+    static const struct {
+        mst_mission_scheme sc;
+        int n;
+    } runs[] = {{MST_MISSION_EULER, 25}, {MST_MISSION_EULER, 50}, {MST_MISSION_EULER, 100},
+                {MST_MISSION_HEUN, 25},  {MST_MISSION_HEUN, 50},  {MST_MISSION_HEUN, 100}};
+    double t_est = 0.0, t_euler100 = NAN, t_heun100 = NAN;
+    for (size_t k = 0; k < sizeof runs / sizeof runs[0]; ++k) {
+        mst_mission_coupled mc;
+        mst_mission_result res;
+        double ta = now_s();
+        if (mst_mission_coupled_prepare(s, &prog, &mc, err, sizeof err) != 0) {
+            fprintf(stderr, "%s\n", err);
+            break;
+        }
+        mst_mission_settings set;
+        mst_mission_settings_default(&set);
+        set.scheme = runs[k].sc;
+        set.n_steps = runs[k].n;
+        set.t_est = t_est; /* the first run estimates it (one built-in-polar flight), the rest reuse it */
+        if (mst_mission_run(mc.mission, &set, mst_mission_coupled_aero, &mc, &res, err, sizeof err) != 0) {
+            fprintf(stderr, "%s\n", err);
+            break;
+        }
+        double dt = now_s() - ta;
+        t_est = res.t_est;
+        printf("  %-6s %6d %8.3f %10.3f %9ld %9.2f %10ld %10ld %12.2f %10.2f\n",
+               runs[k].sc == MST_MISSION_HEUN ? "heun" : "euler", res.n_steps, dt, res.trip_fuel, res.n_aero_evals,
+               (double)res.n_aero_evals / res.n_steps, res.trim_iterations, res.fsi_iterations,
+               1e3 * dt / (double)res.n_aero_evals, (double)res.fsi_iterations / (double)res.trim_iterations);
+        if (runs[k].n == 100)
+            *(runs[k].sc == MST_MISSION_HEUN ? &t_heun100 : &t_euler100) = dt;
+        mst_mission_result_free(&res);
+    }
+    printf("  ratio heun / euler at 100 steps: %.2f (two analyses per step, and the loop's)\n",
+           t_heun100 / t_euler100);
+    printf("  goal 'well under one second' per coupled mission: euler 100 steps takes %.1f x that second\n",
+           t_euler100);
+    mst_system_close(&s);
+    mst_case_free(&c);
+    return 0;
+}
