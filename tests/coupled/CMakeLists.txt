@@ -4,19 +4,35 @@ set(COUPLED_CASE ${PROJECT_SOURCE_DIR}/cases/a320)
 set(COUPLED_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 file(MAKE_DIRECTORY ${COUPLED_WORK})
 
+# coupled_valgrind(<name> <target> args...): the valgrind twin of a test, like acs_add_test's VALGRIND but
+# with valgrind.supp (one ld.so false positive, explained there); skipped in the sanitizer build.
+function(coupled_valgrind name tgt)
+  if(VALGRIND_EXECUTABLE AND NOT AEROCOSIM_SANITIZE)
+    add_test(NAME valgrind.${name}
+             COMMAND ${VALGRIND_EXECUTABLE} --quiet --error-exitcode=97 --leak-check=full
+                     --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
+                     --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp $<TARGET_FILE:${tgt}> ${ARGN})
+    set_tests_properties(valgrind.${name} PROPERTIES LABELS "valgrind")
+  endif()
+endfunction()
+
 add_executable(test_coupled_point test_point.c)
 target_link_libraries(test_coupled_point acs_coupled m)
-acs_add_test(NAME coupled.point COMMAND test_coupled_point ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} VALGRIND)
+acs_add_test(NAME coupled.point COMMAND test_coupled_point ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR})
+coupled_valgrind(coupled.point test_coupled_point ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR})
 
 add_executable(test_coupled_case test_case.c)
 target_link_libraries(test_coupled_case acs_coupled)
-acs_add_test(NAME coupled.case COMMAND test_coupled_case ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/case VALGRIND)
+acs_add_test(NAME coupled.case COMMAND test_coupled_case ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/case)
+coupled_valgrind(coupled.case test_coupled_case ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/vg_case)
+file(MAKE_DIRECTORY ${COUPLED_WORK}/vg_case)
 file(MAKE_DIRECTORY ${COUPLED_WORK}/case)
 
 add_executable(test_coupled_commands test_commands.c)
 target_link_libraries(test_coupled_commands acs_coupled m)
 acs_add_test(NAME coupled.loads COMMAND test_coupled_commands ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/loads loads)
 acs_add_test(NAME coupled.jig COMMAND test_coupled_commands ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/jig jig)
+coupled_valgrind(coupled.jig test_coupled_commands ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR} ${COUPLED_WORK}/vg_jig jig)
 
 # --- part 2: the coupled mission (mst_mission*) ---
 if(TARGET fmu_Mission)
@@ -33,3 +49,8 @@ acs_add_test(NAME coupled.mission.coupled COMMAND test_mission_coupled ${COUPLED
              ${COUPLED_WORK}/mission)
 acs_add_test(NAME coupled.mission.coupled_quick COMMAND test_mission_coupled ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR}
              ${COUPLED_WORK}/mission_quick quick VALGRIND)
+if(TEST valgrind.coupled.mission.coupled_quick)
+  # only the ld.so false positive on Structure's bundled libraries' RUNPATH $ORIGIN (see the file)
+  set_tests_properties(valgrind.coupled.mission.coupled_quick PROPERTIES
+                       ENVIRONMENT "VALGRIND_OPTS=--suppressions=${CMAKE_CURRENT_SOURCE_DIR}/test_mission_ld.supp")
+endif()
