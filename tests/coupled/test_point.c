@@ -65,6 +65,10 @@ int main(int argc, char **argv)
            out.alpha * 180 / M_PI, out.delta_e * 180 / M_PI, out.lift, out.drag, out.thrust, out.m_total,
            out.tip_deflection, out.tip_twist * 180 / M_PI, out.trim_iterations, out.fsi_iterations, st.tangent_sweeps);
     const double g = get(s, MST_ROLE_TRIM, "g"), tilt = get(s, MST_ROLE_TRIM, "tilt");
+    /* the case's reference half-wing mass is the initial design's, so OWE is 42,100 kg (A320.md); the case
+     * file prints 16 digits: 1e-12 relative */
+    CHECK_REL(get(s, MST_ROLE_TRIM, "m_wing_half_ref"), get(s, MST_ROLE_STRUCTURE, "mass"), 1e-12, 1.0,
+              "case m_wing_half_ref = Structure's initial-design mass (update case.json if the sizing changed)");
     const double m_ind = get(s, MST_ROLE_TRIM, "m_owe_ref") +
                          2 * (get(s, MST_ROLE_STRUCTURE, "mass") - get(s, MST_ROLE_TRIM, "m_wing_half_ref")) +
                          in.payload + in.fuel;
