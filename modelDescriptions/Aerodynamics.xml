@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{fdc06342-d4f2-2b35-b568-abb7f096899e}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{1baebb87-0fee-715c-0bec-c189aac05add}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aerodynamics" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1153,6 +1153,18 @@
     <!-- 279 -->
     <ScalarVariable name="jig_twist[2]" valueReference="278" description="jig twist (incidence about the quarter chord) of the tip wing section" causality="parameter" variability="tunable" initial="exact">
       <Real unit="rad" displayUnit="deg" min="-0.2" max="0.2" start="-0.026179938779914945"/>
+    </ScalarVariable>
+    <!-- 280 -->
+    <ScalarVariable name="fuselage_length" valueReference="279" description="fuselage length (A320.md): profile drag and the Gilruth-White pitching moment" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" min="5" max="100" start="37.57"/>
+    </ScalarVariable>
+    <!-- 281 -->
+    <ScalarVariable name="fuselage_diameter" valueReference="280" description="maximum fuselage width (A320.md): profile drag and the Gilruth-White pitching moment" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" min="0.5" max="10" start="3.95"/>
+    </ScalarVariable>
+    <!-- 282 -->
+    <ScalarVariable name="fuselage_cm0" valueReference="281" description="fuselage pitching-moment coefficient at alpha = 0 (S_ref, MAC); 0: axisymmetric body on the x axis" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,5 +1,5 @@
 # Aerodynamics unit: vortex-lattice core (no FMI header) and the Aerodynamics.fmu adapter.
-add_library(acs_aero STATIC vlm_geom.c vlm_solve.c vlm_transfer.c vlm_drag.c vlm_model.c)
+add_library(acs_aero STATIC vlm_geom.c vlm_solve.c vlm_transfer.c vlm_drag.c vlm_body.c vlm_model.c)
 target_include_directories(acs_aero PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(acs_aero PUBLIC acs_physics ${LAPACK_LIBRARIES} m)
 

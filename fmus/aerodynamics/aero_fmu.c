@@ -4,11 +4,13 @@
  * disp[i].ux uy uz rx ry rz for i = 0..19), outputs 125..279 in vlm_out order (load[i].fx fy fz mx my mz,
  * lift, drag, drag_induced, drag_induced_nearfield, drag_friction, drag_wave, pitching_moment, CL, CD, Cm,
  * lift_htp, cl_c[i]), then the parameters jig_twist[0..2] (incidence of the centreline, kink and tip
- * sections; default: the cruise-shape twist of A320.md until the master sets the jig twist).
+ * sections; default: the cruise-shape twist of A320.md until the master sets the jig twist), then the
+ * fuselage parameters fuselage_length, fuselage_diameter (A320.md; they set the fuselage's profile drag and
+ * its Gilruth-White pitching moment, vlm_body.h) and fuselage_cm0 (its zero-alpha Cm, default 0).
  * The unit is static: do_step is NULL, outputs are recomputed lazily after any set.
  * Work (not FMU state): the lattice, the LU of the influence matrix (keyed on Mach, rebuilt when the
  * Mach number changes) and the last evaluation (for directional derivatives); the lattice is rebuilt
- * when a jig-twist parameter changes. Dependencies: every lattice output depends on mach, altitude,
+ * when a jig-twist or fuselage parameter changes. Dependencies: every lattice output depends on mach, altitude,
  * alpha, delta_e, q and every station rotation, on no station translation (vlm_model.h: translations
  * are aerodynamically neutral in this linearised model); drag_friction on mach and altitude only.
  */
@@ -33,11 +35,15 @@ typedef struct aero_fmu_state {
     vlm_in in;
     vlm_out out;
     double jig_twist[PF_N_WSEC]; /* rad */
+    double fus[3];               /* m, m, -: fuselage length, diameter, Cm0 (AERO_FUS_*) */
 } aero_fmu_state;
+
+enum { AERO_FUS_LENGTH, AERO_FUS_DIAMETER, AERO_FUS_CM0 };
 
 typedef struct aero_work {
     vlm_model m;
     double twist[PF_N_WSEC]; /* rad, twist of the lattice in m */
+    double fus[3];           /* m, m, -: fuselage parameters of the lattice in m */
     int ok;
 } aero_work;
 
@@ -131,7 +137,29 @@ static int aero_describe(fmu_vars *v)
         fmu_set_range(v, vr, -0.2, 0.2);
         fmu_set_display_unit(v, vr, "deg");
     }
+    static const aero_var fus[3] = {
+        {"fuselage_length", "m", NULL, "fuselage length (A320.md): profile drag and the Gilruth-White pitching moment",
+         5.0, 100.0, 0.0},
+        {"fuselage_diameter", "m", NULL,
+         "maximum fuselage width (A320.md): profile drag and the Gilruth-White pitching moment", 0.5, 10.0, 0.0},
+        {"fuselage_cm0", "1", NULL,
+         "fuselage pitching-moment coefficient at alpha = 0 (S_ref, MAC); 0: axisymmetric body on the x axis", -0.5,
+         0.5, 0.0},
+    };
+    const double fus_start[3] = {ac.l_fus, ac.d_fus, 0.0};
+    for (int k = 0; k < 3; ++k) {
+        const size_t vr = fmu_add_real(v, fus[k].name, offsetof(aero_fmu_state, fus) + (size_t)k * sizeof(double),
+                                       FMU_PARAMETER, FMU_TUNABLE, FMU_EXACT, fus_start[k], fus[k].unit, fus[k].desc);
+        if (vr != AERO_VR_PAR0 + PF_N_WSEC + (size_t)k) return -1;
+        fmu_set_range(v, vr, fus[k].min, fus[k].max);
+    }
     return 0;
+}
+
+/* 1 if the lattice in w was built for the parameters of s */
+static int aero_params_match(const aero_work *w, const aero_fmu_state *s)
+{
+    return w->ok && memcmp(w->twist, s->jig_twist, sizeof w->twist) == 0 && memcmp(w->fus, s->fus, sizeof w->fus) == 0;
 }
 
 static int aero_build(aero_work *w, const aero_fmu_state *s, const fmu_env *env)
@@ -141,11 +169,19 @@ static int aero_build(aero_work *w, const aero_fmu_state *s, const fmu_env *env)
     pf_aircraft ac;
     pf_a320(&ac);
     for (int k = 0; k < PF_N_WSEC; ++k) ac.wing.sec[k].twist = w->twist[k] = s->jig_twist[k];
+    memcpy(w->fus, s->fus, sizeof w->fus);
+    ac.l_fus = s->fus[AERO_FUS_LENGTH];
+    ac.d_fus = s->fus[AERO_FUS_DIAMETER];
     vlm_mesh mesh;
     vlm_mesh_default(&mesh);
     char err[256];
     if (vlm_model_init(&w->m, &ac, &mesh, err, sizeof err)) {
         fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: %s", err);
+        return -1;
+    }
+    if (vlm_model_set_fuselage_cm0(&w->m, s->fus[AERO_FUS_CM0], err, sizeof err)) {
+        fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: %s", err);
+        vlm_model_free(&w->m);
         return -1;
     }
     w->ok = 1;
@@ -179,7 +215,7 @@ static fmu_status aero_calculate(void *state, void *work, const fmu_env *env)
 {
     aero_fmu_state *s = state;
     aero_work *w = work;
-    if (!w->ok || memcmp(w->twist, s->jig_twist, sizeof w->twist) != 0)
+    if (!aero_params_match(w, s))
         if (aero_build(w, s, env)) return FMU_ERROR;
     char err[256];
     if (vlm_model_eval(&w->m, &s->in, &s->out, err, sizeof err)) {
@@ -196,7 +232,7 @@ static fmu_status aero_directional_derivative(void *state, void *work, const siz
     aero_fmu_state *s = state;
     aero_work *w = work;
     /* the tangent linearises about the model's last evaluation: make sure it is the current state */
-    if (!w->ok || memcmp(w->twist, s->jig_twist, sizeof w->twist) != 0 || memcmp(&w->m.last, &s->in, sizeof s->in) != 0) {
+    if (!aero_params_match(w, s) || memcmp(&w->m.last, &s->in, sizeof s->in) != 0) {
         fmu_status st = aero_calculate(state, work, env);
         if (st != FMU_OK) return st;
     }

@@ -75,6 +75,10 @@ int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, ch
         return -1;
     }
     vlm_profile_build(&m->prof, &m->ac);
+    if (vlm_body_build(&m->body, &m->ac, 0.0, err, err_len)) {
+        vlm_model_free(m);
+        return -1;
+    }
     /* span-load interpolation at the stations */
     for (int i = 0; i < PF_N_ST; ++i) {
         const double y = m->st.p[i][1];
@@ -110,6 +114,11 @@ int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, ch
     m->dBg = m->dAg + n;
     m->work = m->dBg + 3 * n;
     return 0;
+}
+
+int vlm_model_set_fuselage_cm0(vlm_model *m, double cm0, char *err, size_t err_len)
+{
+    return vlm_body_build(&m->body, &m->ac, cm0, err, err_len);
 }
 
 /* R_y(d) v: rotation about +y (nose up +). dv: derivative w.r.t. d (may be NULL). */
@@ -232,8 +241,8 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
     out->drag_induced_nf = 2.0 * Dnf;
     out->drag_wave = 2.0 * Dw;
     out->drag = out->drag_induced + out->drag_friction + out->drag_wave;
-    out->moment = 2.0 * My;
     const double S = m->ac.s_ref;
+    out->moment = 2.0 * My + m->qinf * S * m->ac.c_ref * (m->body.cm0 + m->body.cm_alpha * in->alpha);
     out->CL = out->lift / (m->qinf * S);
     out->CD = out->drag / (m->qinf * S);
     out->Cm = out->moment / (m->qinf * S * m->ac.c_ref);
@@ -338,9 +347,11 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
     dout->drag_induced_nf = 2.0 * dDnf;
     dout->drag_wave = 2.0 * dDw;
     dout->drag = dout->drag_induced + dout->drag_friction + dout->drag_wave;
-    dout->moment = 2.0 * dMy;
     /* coefficients: recompute the values to avoid storing them */
     const double S = m->ac.s_ref, cref = m->ac.c_ref;
+    /* fuselage: M_fus = q_inf S c Cm_fus(alpha), so dM_fus = dq_inf S c Cm_fus + q_inf S c Cm_alpha,fus dalpha */
+    const double cm_fus = m->body.cm0 + m->body.cm_alpha * in->alpha;
+    dout->moment = 2.0 * dMy + S * cref * (dqinf * cm_fus + qinf * m->body.cm_alpha * din->alpha);
     double Dw = 0.0;
     for (int s = 0; s < ns; ++s) {
         if (!exposed(m, s)) continue;
@@ -349,7 +360,7 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
               st->width;
     }
     const double drag = rho * Tq + vlm_profile_drag(&m->prof, M, in->alt, NULL, NULL) + 2.0 * Dw;
-    const double CL = 2.0 * L / (qinf * S), CD = drag / (qinf * S), Cm = 2.0 * My / (qinf * S * cref);
+    const double CL = 2.0 * L / (qinf * S), CD = drag / (qinf * S), Cm = 2.0 * My / (qinf * S * cref) + cm_fus;
     dout->CL = dout->lift / (qinf * S) - CL * dqinf / qinf;
     dout->CD = dout->drag / (qinf * S) - CD * dqinf / qinf;
     dout->Cm = dout->moment / (qinf * S * cref) - Cm * dqinf / qinf;

@@ -16,7 +16,9 @@
  *   Panel forces: Kutta-Joukowski at the force points with the full local velocity
  *   F_k = rho Gamma_k (W_k x l_k), W_k = V e_V - Omega x (f_k - r_ref) + sum_j B_kj Gamma_j.
  *   Lift = 2 sum F . e_L, near-field induced drag = 2 sum F . e_V, pitching moment about r_ref
- *   M = 2 sum ((f - r_ref) x F)_y (nose up +); induced drag (reported) from the Trefftz plane; profile
+ *   M = 2 sum ((f - r_ref) x F)_y + q_inf S_ref c_ref Cm_fus (nose up +; the fuselage's empirical
+ *   Gilruth-White moment Cm_fus = Cm0_fus + dCm/dalpha_fus alpha of vlm_body.h, the only non-lattice
+ *   term of the moment; the downwash at the HTP is the lattice wake's own); induced drag (reported) from the Trefftz plane; profile
  *   drag by build-up and wave drag per exposed strip (vlm_drag.h) with cl_s = 2 Gamma_s / (V c_s);
  *   CL = L/(q_inf S_ref), CD = D/(q_inf S_ref), Cm = M/(q_inf S_ref c_ref).
  *   Station loads: the wing's panel forces lumped on the stations (vlm_transfer.h), half wing; the
@@ -32,6 +34,7 @@
 #include <stddef.h>
 
 #include "planform.h"
+#include "vlm_body.h"
 #include "vlm_drag.h"
 #include "vlm_geom.h"
 #include "vlm_solve.h"
@@ -66,7 +69,7 @@ typedef struct vlm_out {
     double drag_induced_nf;   /* N, near field (Kutta-Joukowski), for comparison */
     double drag_friction;     /* N, friction + form (profile) */
     double drag_wave;         /* N */
-    double moment;            /* N m, pitching moment about the reference point, nose up + */
+    double moment;            /* N m, pitching moment about the reference point, nose up + (lattice + fuselage) */
     double CL, CD, Cm;        /* - */
     double lift_htp;          /* N, both sides */
     double cl_c[PF_N_ST];     /* m, span load cl c at the stations */
@@ -81,6 +84,7 @@ typedef struct vlm_model {
     double sys_mach;
     vlm_transfer tr;
     vlm_profile prof;
+    vlm_body body;          /* fuselage pitching moment (Cm0 0 after init: vlm_model_set_fuselage_cm0) */
     pf_stations st;
     int span_sa[PF_N_ST], span_sb[PF_N_ST]; /* strips bracketing each station (sb = -1: the tip, value 0) */
     double span_w[PF_N_ST];                 /* weight of sa */
@@ -96,6 +100,10 @@ typedef struct vlm_model {
  * with a message. Free with vlm_model_free (safe after a failed init). */
 int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, char *err, size_t err_len);
 void vlm_model_free(vlm_model *m);
+
+/* Sets the fuselage's zero-alpha pitching-moment coefficient Cm0_fus (vlm_body.h). Returns 0, or -1 with a
+ * message if it is not finite. */
+int vlm_model_set_fuselage_cm0(vlm_model *m, double cm0, char *err, size_t err_len);
 
 /* Evaluates all outputs. Factorises when the Mach number differs from the stored factorisation's.
  * Returns 0, or -1 with a message (Mach or altitude out of range, singular system). */
