@@ -48,9 +48,7 @@ target_link_libraries(test_mission_coupled PRIVATE acs_coupled)
 acs_add_test(NAME coupled.mission.coupled COMMAND test_mission_coupled ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR}
              ${COUPLED_WORK}/mission)
 acs_add_test(NAME coupled.mission.coupled_quick COMMAND test_mission_coupled ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR}
-             ${COUPLED_WORK}/mission_quick quick VALGRIND)
-if(TEST valgrind.coupled.mission.coupled_quick)
-  # only the ld.so false positive on Structure's bundled libraries' RUNPATH $ORIGIN (see the file)
-  set_tests_properties(valgrind.coupled.mission.coupled_quick PROPERTIES
-                       ENVIRONMENT "VALGRIND_OPTS=--suppressions=${CMAKE_CURRENT_SOURCE_DIR}/test_mission_ld.supp")
-endif()
+             ${COUPLED_WORK}/mission_quick quick)
+# valgrind twin with valgrind.supp (the ld.so false positive on Structure's bundled libraries)
+coupled_valgrind(coupled.mission.coupled_quick test_mission_coupled ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR}
+                 ${COUPLED_WORK}/vg_mission_quick quick)
