@@ -156,10 +156,12 @@ static int aero_describe(fmu_vars *v)
     return 0;
 }
 
-/* 1 if the lattice in w was built for the parameters of s */
+/* 1 if the lattice in w was built for the parameters of s (the jig twist and the fuselage's length and
+ * diameter; its Cm0 needs no rebuild: aero_calculate passes it to the model before each evaluation) */
 static int aero_params_match(const aero_work *w, const aero_fmu_state *s)
 {
-    return w->ok && memcmp(w->twist, s->jig_twist, sizeof w->twist) == 0 && memcmp(w->fus, s->fus, sizeof w->fus) == 0;
+    return w->ok && memcmp(w->twist, s->jig_twist, sizeof w->twist) == 0 &&
+           memcmp(w->fus, s->fus, 2 * sizeof w->fus[0]) == 0 && w->m.body.cm0 == s->fus[AERO_FUS_CM0];
 }
 
 static int aero_build(aero_work *w, const aero_fmu_state *s, const fmu_env *env)
@@ -177,11 +179,6 @@ static int aero_build(aero_work *w, const aero_fmu_state *s, const fmu_env *env)
     char err[256];
     if (vlm_model_init(&w->m, &ac, &mesh, err, sizeof err)) {
         fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: %s", err);
-        return -1;
-    }
-    if (vlm_model_set_fuselage_cm0(&w->m, s->fus[AERO_FUS_CM0], err, sizeof err)) {
-        fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: %s", err);
-        vlm_model_free(&w->m);
         return -1;
     }
     w->ok = 1;
@@ -215,9 +212,14 @@ static fmu_status aero_calculate(void *state, void *work, const fmu_env *env)
 {
     aero_fmu_state *s = state;
     aero_work *w = work;
-    if (!aero_params_match(w, s))
-        if (aero_build(w, s, env)) return FMU_ERROR;
     char err[256];
+    if (!w->ok || memcmp(w->twist, s->jig_twist, sizeof w->twist) != 0 ||
+        memcmp(w->fus, s->fus, 2 * sizeof w->fus[0]) != 0)
+        if (aero_build(w, s, env)) return FMU_ERROR;
+    if (vlm_model_set_fuselage_cm0(&w->m, s->fus[AERO_FUS_CM0], err, sizeof err)) {
+        fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: %s", err);
+        return FMU_ERROR;
+    }
     if (vlm_model_eval(&w->m, &s->in, &s->out, err, sizeof err)) {
         fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: %s", err);
         return FMU_ERROR;

@@ -13,7 +13,14 @@
  *    cranked wing that is near 50 % of the reference MAC, not 25 %: the inboard trailing-edge extension
  *    adds chord, not lift. The lattice's x_np = x_ref - Cm_a c / CL_a must be within 0.10 MAC of it
  *    (compressibility moves load outboard and aft; the tail arm carries the downwash uncertainty).
- *    No fuselage is modelled, so this neutral point lacks the fuselage's forward (Munk) shift.
+ *    The fuselage's empirical moment (vlm_body.h, Raymer eq. 16.25) is in the lattice's Cm; the estimate
+ *    adds the same Gilruth-White slope, computed here by hand from the A320.md numbers, as a forward shift
+ *    dCm/dalpha_fus / CL_a of the estimated neutral point (the body adds no lift). The neutral point is
+ *    printed against the band 40-60 % MAC that the task quotes for A320-class aircraft; it is not checked
+ *    against that band (see the README: this case's wing and tail alone put it at 89-96 % of its MAC).
+ *  - Trim at CL = 0.5 about the reference point (25 % MAC): Newton on (alpha, delta_e) with the exact
+ *    tangent until |CL - 0.5| and |Cm| are below 1e-10 (the residuals are smooth and the Jacobian exact, so
+ *    Newton converges quadratically; 1e-10 is far above round-off); delta_e printed.
  *  - CL0 > 0 (2 % camber and +3.5 deg root incidence) and below the 2-D thin-airfoil estimate
  *    CL0 <= CL_a (alpha_0 + mean twist) with alpha_0 = 2.1 deg for the NACA x4 mean line of 2 % camber.
  *  - L/D at CL = 0.5 in 16..19 (the band of A320-class cruise, issue 4 / SPEC.md).
@@ -104,12 +111,21 @@ int main(void)
     pf_htp_at(&ac.htp, yc_h, &sh);
     const double xac_h = sh.x_le + 0.25 * sh.chord;
     printf("aerodynamic centres (Schrenk): wing x %.3f m at y %.2f m, HTP x %.3f m\n", xac_w, yc_w, xac_h);
-    const double xnp_est = (cla_w * S / ac.s_ref * xac_w + tail * xac_h) / cla_est;
+    /* fuselage (Raymer eq. 16.25, fig. 16.14 fit), by hand from A320.md: root quarter chord 12.50 + 6.61/4 */
+    const double x0_f = (12.50 + 6.61 / 4.0) / 37.57;
+    const double cma_fus = (0.01 - 0.063 * x0_f + 0.211 * x0_f * x0_f) * 3.95 * 3.95 * 37.57 / (122.41 * 4.18) *
+                           (180.0 / M_PI);
+    const double xnp_est = (cla_w * S / ac.s_ref * xac_w + tail * xac_h) / cla_est - cma_fus * ac.c_ref / cla_est;
+    printf("fuselage: dCm/dalpha %.4f /rad (hand), forward shift of the neutral point %.1f %% MAC\n", cma_fus,
+           100.0 * cma_fus / CLa);
     const double xnp = ac.x_ref - Cma * ac.c_ref / CLa;
     printf("neutral point: lattice x %.3f m (%.1f %% MAC), estimate %.3f m (%.1f %% MAC)\n", xnp,
            100 * (xnp - xmac) / mac, xnp_est, 100 * (xnp_est - xmac) / mac);
     CHECK_ABS((xnp - xnp_est) / ac.c_ref, 0.0, 0.10, "neutral point vs classical estimate");
     CHECK(Cma < 0.0, "statically stable about 25 % MAC");
+    printf("neutral point %.1f %% MAC, static margin about 25 %% MAC %.1f %% (task's A320-class band: neutral point "
+           "40-60 %% MAC)\n",
+           100 * (xnp - xmac) / mac, 100 * (xnp - ac.x_ref) / ac.c_ref);
     const double mean_twist = (ac.wing.sec[0].twist + ac.wing.sec[1].twist + ac.wing.sec[2].twist) / 3.0;
     CHECK(CL0 > 0.0 && CL0 < CLa * (2.1 * M_PI / 180.0 + mean_twist), "CL0 positive and below thin-airfoil bound");
 
@@ -163,6 +179,34 @@ int main(void)
            oal.lift - o.lift);
     CHECK(orot.lift - o.lift > 0.0 && orot.lift - o.lift < oal.lift - o.lift, "station ry > 0 is nose up");
     CHECK(orot.load[PF_N_ST - 2][2] > o.load[PF_N_ST - 2][2], "outboard station fz grows with ry > 0");
+
+    /* trim at CL 0.5, Cm 0 about the reference point: Newton on (alpha, delta_e) with the exact tangent */
+    memset(&in, 0, sizeof in);
+    in.mach = 0.78;
+    in.alt = 350.0 * 100.0 * 0.3048;
+    in.alpha = a_c;
+    vlm_out ot;
+    double res = 1.0;
+    for (int it = 0; it < 8 && res > 1e-12; ++it) {
+        vlm_model_eval(&m, &in, &ot, err, sizeof err);
+        vlm_in d1, d2;
+        vlm_out t1, t2;
+        memset(&d1, 0, sizeof d1);
+        memset(&d2, 0, sizeof d2);
+        d1.alpha = 1.0;
+        d2.delta_e = 1.0;
+        vlm_model_tangent(&m, &d1, &t1);
+        vlm_model_tangent(&m, &d2, &t2);
+        const double r1 = ot.CL - 0.5, r2 = ot.Cm, det = t1.CL * t2.Cm - t2.CL * t1.Cm;
+        in.alpha -= (t2.Cm * r1 - t2.CL * r2) / det;
+        in.delta_e -= (-t1.Cm * r1 + t1.CL * r2) / det;
+        res = fabs(r1) + fabs(r2);
+    }
+    vlm_model_eval(&m, &in, &ot, err, sizeof err);
+    printf("trimmed at CL 0.5 about 25 %% MAC: alpha %.3f deg, delta_e %.3f deg, HTP lift %.0f N, CD %.5f, L/D %.2f\n",
+           in.alpha * 180 / M_PI, in.delta_e * 180 / M_PI, ot.lift_htp, ot.CD, ot.lift / ot.drag);
+    CHECK_ABS(ot.CL, 0.5, 1e-10, "trim: CL 0.5");
+    CHECK_ABS(ot.Cm, 0.0, 1e-10, "trim: Cm 0 about 25 % MAC");
     vlm_model_free(&m);
     return test_summary();
 }

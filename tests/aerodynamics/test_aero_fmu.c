@@ -10,7 +10,13 @@
  * drag_friction depends on exactly mach and altitude, lift on the 5 flight inputs and the 60 station
  * rotations; (5) FMU state get/set and serialise/deserialise reproduce the outputs bit for bit;
  * (6) an input outside its range (mach 0.97) is refused with fmi2Error; (7) a new jig twist (parameter)
- * rebuilds the lattice: outputs equal the core's built with that twist.
+ * rebuilds the lattice: outputs equal the core's built with that twist; (8) fuselage parameters:
+ * fuselage_cm0 = 0.02 raises Cm by exactly 0.02 (1e-12 absolute: two evaluations of the same lattice,
+ * only round-off of Cm ~ 0.1 differs) and the pitching moment by q_inf S c 0.02, leaves lift unchanged and
+ * keeps the Cm directional derivative equal to the one at Cm0 = 0 (Cm0 does not depend on the inputs: only
+ * the moment's q_inf term changes); fuselage_length 40 m (not in memory mode: it rebuilds the lattice)
+ * changes Cm by (slope(40 m) - slope(37.57 m)) alpha with the hand-computed Raymer eq. 16.25 slopes
+ * (1e-10 absolute).
  * Usage: test_aero_fmu <path to Aerodynamics.fmu> [memory]
  * "memory" (the run under valgrind) skips (1) and the difference reference of (2), which only repeat
  * factorisations, and keeps one directional derivative with every input seeded (Mach included, so the
@@ -260,6 +266,39 @@ int main(int argc, char **argv) {
         } else
             CHECK(0, "core with the new twist");
         vlm_model_free(&m);
+    }
+    /* (8) fuselage parameters */
+    {
+        unsigned vcm0, vlf;
+        CHECK(mst_fmu_vr(f, "fuselage_cm0", &vcm0, &t) == 0 && mst_fmu_vr(f, "fuselage_length", &vlf, &t) == 0,
+              "fuselage parameters found");
+        pf_aircraft ac;
+        pf_a320(&ac);
+        set_in(f, &x);
+        double a0[N_OUT], a1[N_OUT], d0, d1;
+        const int jcm = 6 * PF_N_ST + 9, jcl = 6 * PF_N_ST + 7, jm = 6 * PF_N_ST + 6, jl = 6 * PF_N_ST;
+        CHECK(mst_fmu_get_real(f, vout, N_OUT, a0) == 0, "outputs at Cm0 0");
+        const double one = 1.0, cm0 = 0.02, zero = 0.0;
+        CHECK(mst_fmu_dirder(f, &vout[jcm], 1, &vin[2], 1, &one, &d0) == 0, "dCm/dalpha at Cm0 0");
+        CHECK(mst_fmu_set_real(f, &vcm0, 1, &cm0) == 0, "set fuselage_cm0");
+        CHECK(mst_fmu_get_real(f, vout, N_OUT, a1) == 0, "outputs at Cm0 0.02");
+        CHECK(mst_fmu_dirder(f, &vout[jcm], 1, &vin[2], 1, &one, &d1) == 0, "dCm/dalpha at Cm0 0.02");
+        const double qsc = a0[jl] / a0[jcl] * ac.c_ref; /* lift / CL = q_inf S; times c */
+        CHECK_ABS(a1[jcm] - a0[jcm], cm0, 1e-12, "fuselage_cm0 adds to Cm");
+        CHECK_REL(a1[jm] - a0[jm], qsc * cm0, 1e-9, 1.0, "fuselage_cm0 adds q S c Cm0 to the moment");
+        CHECK(a1[jl] == a0[jl], "fuselage_cm0 leaves the lift");
+        CHECK_REL(d1, d0, 1e-12, 1e-12, "dCm/dalpha independent of Cm0");
+        CHECK(mst_fmu_set_real(f, &vcm0, 1, &zero) == 0, "reset fuselage_cm0");
+        if (!quick) {
+            const double lf = 40.0, lf0 = 37.57;
+            const double x40 = (12.50 + 6.61 / 4.0) / lf, x37 = (12.50 + 6.61 / 4.0) / lf0;
+            const double s40 = (0.01 - 0.063 * x40 + 0.211 * x40 * x40) * 3.95 * 3.95 * lf / (122.41 * 4.18) * 180 / M_PI;
+            const double s37 = (0.01 - 0.063 * x37 + 0.211 * x37 * x37) * 3.95 * 3.95 * lf0 / (122.41 * 4.18) * 180 / M_PI;
+            CHECK(mst_fmu_set_real(f, &vlf, 1, &lf) == 0, "set fuselage_length");
+            CHECK(mst_fmu_get_real(f, vout, N_OUT, a1) == 0, "outputs with a 40 m fuselage");
+            CHECK_ABS(a1[jcm] - a0[jcm], (s40 - s37) * x.alpha, 1e-10, "fuselage_length sets the Gilruth-White slope");
+            CHECK(mst_fmu_set_real(f, &vlf, 1, &lf0) == 0, "reset fuselage_length");
+        }
     }
     /* (6) range (last: an error puts the FMU in its error state) */
     const double bad = 0.97;

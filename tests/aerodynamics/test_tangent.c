@@ -14,6 +14,8 @@
  * largest derivative of the same output group), the floor covering components that vanish by symmetry,
  * where only round-off remains. Lattice: the FMU's spanwise division (so the same collinear and kink
  * configurations occur) with fewer chordwise panels (5 on the wing, 3 on the HTP) for a fast test.
+ * The fuselage's empirical moment (vlm_body.h) is on, with a non-zero Cm0_fus = 0.03 so that its q_inf
+ * term (Mach and altitude seeds) is exercised as well as its alpha slope.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -104,6 +106,11 @@ int main(void)
     char err[256];
     if (vlm_model_init(&m, &ac, &mesh, err, sizeof err)) {
         printf("%s\n", err);
+        return 1;
+    }
+    if (vlm_model_set_fuselage_cm0(&m, 0.03, err, sizeof err)) {
+        printf("%s\n", err);
+        vlm_model_free(&m);
         return 1;
     }
     unsigned long long seed = 0xabcdef12345ULL;
