@@ -64,6 +64,7 @@ typedef struct mst_pt {
     const mst_point_in *in;
     const mst_point_settings *set;
     const mst_case_settings *cs;
+    int coupled;          /* trim Jacobian through the FSI tangent (1) or with frozen motions (0) */
     double u[MST_NU];     /* current station motions (aero inputs) */
     int fsi_total, tangent_total;
     char *err;
@@ -253,7 +254,7 @@ static int mst_jacobian_column(mst_pt *p, int j, double dR[2], int *sweeps)
     double a_now;
     MST_TRY(mst_fmu_get_real(p->aero, &p->a_alpha, 1, &a_now), "aero get alpha");
     const double dnz = j == 0 ? -p->in->nz * sin(a_now) - (p->in->accel / p->g + sin(p->in->gamma)) * cos(a_now) : 0.0;
-    const int coupled = p->cs->coupled_jacobian;
+    const int coupled = p->coupled;
     double w = 1.0;
     int k = 0;
     for (;; ++k) {
@@ -292,6 +293,76 @@ static int mst_jacobian_column(mst_pt *p, int j, double dR[2], int *sweeps)
     return 0;
 }
 
+/* Fills p for a solve on s and sets the flight state; alpha and delta_e are the aero unit's current
+ * inputs (warm start), p->u its current motions. */
+static int mst_pt_begin(mst_pt *p, mst_system *s, const mst_point_in *in, const mst_point_settings *set, char *err,
+                        size_t err_len, double *alpha, double *de)
+{
+    p->sys = s;
+    p->aero = mst_system_unit(s, MST_ROLE_AERO);
+    p->st = mst_system_unit(s, MST_ROLE_STRUCTURE);
+    p->trim = mst_system_unit(s, MST_ROLE_TRIM);
+    p->in = in;
+    p->set = set;
+    p->cs = mst_case_get_settings(mst_system_case(s));
+    p->coupled = p->cs->coupled_jacobian;
+    p->err = err;
+    p->err_len = err_len;
+    if (err && err_len) err[0] = '\0';
+    if (!p->aero || !p->st || !p->trim) {
+        mst_pt_err(p, "point: the case needs aero, structure and trim units");
+        return -1;
+    }
+    if (mst_pt_setup(p)) return -1;
+    const double q0 = 0.0;
+    if (mst_fmu_set_real(p->aero, &p->a_mach, 1, &in->mach) >= 3 ||
+        mst_fmu_set_real(p->aero, &p->a_alt, 1, &in->altitude) >= 3 || mst_fmu_set_real(p->aero, &p->a_q, 1, &q0) >= 3 ||
+        mst_fmu_set_real(p->trim, &p->t_payload, 1, &in->payload) >= 3 ||
+        mst_fmu_set_real(p->trim, &p->t_fuel, 1, &in->fuel) >= 3 ||
+        mst_fmu_set_real(p->trim, &p->t_gamma, 1, &in->gamma) >= 3 ||
+        mst_fmu_set_real(p->trim, &p->t_accel, 1, &in->accel) >= 3 || mst_fmu_set_real(p->trim, &p->t_nz, 1, &in->nz) >= 3 ||
+        mst_system_transfer(s, MST_ROLE_TRIM) >= 3 || mst_system_transfer(s, MST_ROLE_STRUCTURE) >= 3 ||
+        mst_fmu_get_real(p->aero, &p->a_alpha, 1, alpha) >= 3 || mst_fmu_get_real(p->aero, &p->a_de, 1, de) >= 3 ||
+        mst_fmu_get_real(p->aero, p->a_disp, MST_NU, p->u) >= 3) {
+        mst_pt_err(p, "point: setting the flight state (mach %g, altitude %g m, payload %g kg, fuel %g kg, nz %g) failed; "
+                      "see the log", in->mach, in->altitude, in->payload, in->fuel, in->nz);
+        return -1;
+    }
+    return 0;
+}
+
+int mst_point_residual(mst_system *s, const mst_point_in *in, const mst_point_settings *set, double alpha,
+                       double delta_e, double R[2], char *err, size_t err_len)
+{
+    mst_pt *p = calloc(1, sizeof *p);
+    if (!p) return snprintf(err, err_len, "point: out of memory"), -1;
+    double a0, d0, m;
+    int rc = mst_pt_begin(p, s, in, set, err, err_len, &a0, &d0) || mst_residual(p, alpha, delta_e, R, &m) ? -1 : 0;
+    free(p);
+    return rc;
+}
+
+int mst_point_jacobian(mst_system *s, const mst_point_in *in, const mst_point_settings *set, int coupled,
+                       double J[2][2], char *err, size_t err_len)
+{
+    mst_pt *p = calloc(1, sizeof *p);
+    if (!p) return snprintf(err, err_len, "point: out of memory"), -1;
+    double a0, d0, m, R[2], c0[2], c1[2];
+    int sweeps = 0, rc = -1;
+    if (mst_pt_begin(p, s, in, set, err, err_len, &a0, &d0) == 0 && mst_residual(p, a0, d0, R, &m) == 0) {
+        p->coupled = coupled;
+        if (mst_jacobian_column(p, 0, c0, &sweeps) == 0 && mst_jacobian_column(p, 1, c1, &sweeps) == 0) {
+            J[0][0] = c0[0];
+            J[1][0] = c0[1];
+            J[0][1] = c1[0];
+            J[1][1] = c1[1];
+            rc = 0;
+        }
+    }
+    free(p);
+    return rc;
+}
+
 int mst_point_trim_ex(mst_system *s, const mst_point_in *in, const mst_point_settings *set, mst_point_out *out,
                       mst_point_stats *stats, char *err, size_t err_len)
 {
@@ -302,37 +373,9 @@ int mst_point_trim_ex(mst_system *s, const mst_point_in *in, const mst_point_set
     }
     memset(out, 0, sizeof *out);
     if (stats) memset(stats, 0, sizeof *stats);
-    p->sys = s;
-    p->aero = mst_system_unit(s, MST_ROLE_AERO);
-    p->st = mst_system_unit(s, MST_ROLE_STRUCTURE);
-    p->trim = mst_system_unit(s, MST_ROLE_TRIM);
-    p->in = in;
-    p->set = set;
-    p->cs = mst_case_get_settings(mst_system_case(s));
-    p->err = err;
-    p->err_len = err_len;
-    if (err && err_len) err[0] = '\0';
     int rc = -1;
-    if (!p->aero || !p->st || !p->trim) {
-        mst_pt_err(p, "point: the case needs aero, structure and trim units");
-        goto out;
-    }
-    if (mst_pt_setup(p)) goto out;
-    const double q0 = 0.0;
     double alpha, de, res[2], m_total;
-    if (mst_fmu_set_real(p->aero, &p->a_mach, 1, &in->mach) >= 3 ||
-        mst_fmu_set_real(p->aero, &p->a_alt, 1, &in->altitude) >= 3 || mst_fmu_set_real(p->aero, &p->a_q, 1, &q0) >= 3 ||
-        mst_fmu_set_real(p->trim, &p->t_payload, 1, &in->payload) >= 3 ||
-        mst_fmu_set_real(p->trim, &p->t_fuel, 1, &in->fuel) >= 3 ||
-        mst_fmu_set_real(p->trim, &p->t_gamma, 1, &in->gamma) >= 3 ||
-        mst_fmu_set_real(p->trim, &p->t_accel, 1, &in->accel) >= 3 || mst_fmu_set_real(p->trim, &p->t_nz, 1, &in->nz) >= 3 ||
-        mst_system_transfer(s, MST_ROLE_TRIM) >= 3 || mst_system_transfer(s, MST_ROLE_STRUCTURE) >= 3 ||
-        mst_fmu_get_real(p->aero, &p->a_alpha, 1, &alpha) >= 3 || mst_fmu_get_real(p->aero, &p->a_de, 1, &de) >= 3 ||
-        mst_fmu_get_real(p->aero, p->a_disp, MST_NU, p->u) >= 3) {
-        mst_pt_err(p, "point: setting the flight state (mach %g, altitude %g m, payload %g kg, fuel %g kg, nz %g) failed; "
-                      "see the log", in->mach, in->altitude, in->payload, in->fuel, in->nz);
-        goto out;
-    }
+    if (mst_pt_begin(p, s, in, set, err, err_len, &alpha, &de)) goto out;
     /* the structure-to-aero transfer above also set the (unrelaxed) motions; the warm start keeps them */
     mst_hist_add(p->hist, sizeof p->hist, "trim history (iteration: alpha deg, delta_e deg, R_n/(m g), R_m/(m g c)):");
     int it = 0, sweeps = 0;

@@ -67,4 +67,13 @@ typedef struct mst_point_stats {
 int mst_point_trim_ex(mst_system *s, const mst_point_in *in, const mst_point_settings *set, mst_point_out *out,
                       mst_point_stats *stats, char *err, size_t err_len);
 
+/* R = (residual_normal, residual_moment) (N, N m) at the converged FSI for the given alpha, delta_e (rad)
+ * and flight state, thrust as in->thrust_from_trim says. Leaves the units at that state. */
+int mst_point_residual(mst_system *s, const mst_point_in *in, const mst_point_settings *set, double alpha,
+                       double delta_e, double R[2], char *err, size_t err_len);
+/* The 2x2 trim Jacobian dR/d(alpha, delta_e) at the aero unit's current alpha and delta_e (after an FSI
+ * solve there): coupled = 1 through the FSI tangent, 0 with frozen motions (rigid aero). */
+int mst_point_jacobian(mst_system *s, const mst_point_in *in, const mst_point_settings *set, int coupled,
+                       double J[2][2], char *err, size_t err_len);
+
 #endif

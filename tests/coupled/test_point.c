@@ -6,7 +6,8 @@
  *    mass inputs (OWE + 2 (m_wing_half - m_wing_half_ref) + payload + fuel) rather than read from Trim;
  *  - the FSI is converged: re-evaluating the structure under the final aero loads reproduces the motions
  *    the aero unit holds to a small multiple of the FSI tolerance;
- *  - the coupled and the rigid-aero Jacobians (two different Newton paths) reach the same trim;
+ *  - the coupled trim Jacobian equals central differences of the FSI-converged residual, and differs from
+ *    the rigid-aero one; a cold start reaches the same trim;
  *  - failures end with an error and the residual history: a structure 20 x too flexible, and a lift demand
  *    (nz 6 at Mach 0.3, sea level) that needs an alpha beyond the lattice's range.
  * Usage: test_point <case dir> <fmu dir>
@@ -101,6 +102,31 @@ int main(int argc, char **argv)
         CHECK(dmax < 10 * set.fsi_tol, "FSI: re-evaluated structure reproduces the motions");
         CHECK(umax > 0.1, "the wing does deform (tip motion > 0.1 m)");
         CHECK_REL(out.tip_deflection, get(s, MST_ROLE_AERO, "disp[19].uz"), 1e-6, 1e-3, "tip deflection = disp[19].uz");
+    }
+    /* the coupled trim Jacobian against central differences of the FSI-converged residual R(alpha, delta_e)
+     * on random seeds: step 1e-4 rad (R is nearly linear: truncation ~1e-8 relative), FSI noise 1e-10 rad
+     * -> ~1e-3 N / 2e-4 rad = 5 N/rad against |J| ~ 1e7: 1e-4 relative to the largest entry covers both */
+    {
+        double J[2][2], Jr[2][2];
+        CHECK(mst_point_jacobian(s, &in, &set, 1, J, err, sizeof err) == 0, err);
+        CHECK(mst_point_jacobian(s, &in, &set, 0, Jr, err, sizeof err) == 0, err);
+        const double jmax = fmax(fmax(fabs(J[0][0]), fabs(J[0][1])), fmax(fabs(J[1][0]), fabs(J[1][1])));
+        unsigned long long seed = 7;
+        for (int k = 0; k < 3; ++k) {
+            const double da = test_rand(&seed), dd = test_rand(&seed), h = 1e-4;
+            double Rp[2], Rm[2];
+            CHECK(mst_point_residual(s, &in, &set, out.alpha + h * da, out.delta_e + h * dd, Rp, err, sizeof err) == 0, err);
+            CHECK(mst_point_residual(s, &in, &set, out.alpha - h * da, out.delta_e - h * dd, Rm, err, sizeof err) == 0, err);
+            for (int r = 0; r < 2; ++r)
+                CHECK_ABS(J[r][0] * da + J[r][1] * dd, (Rp[r] - Rm[r]) / (2 * h), 1e-4 * jmax,
+                          "coupled trim Jacobian = central differences of R");
+        }
+        /* the structural feedback matters: the rigid-aero Jacobian differs (washout reduces dL/dalpha) */
+        CHECK(fabs(Jr[0][0] - J[0][0]) > 0.02 * fabs(J[0][0]), "rigid and coupled dR_n/dalpha differ by > 2 %");
+        printf("J coupled [%.6g %.6g; %.6g %.6g], rigid [%.6g %.6g; %.6g %.6g]\n", J[0][0], J[0][1], J[1][0], J[1][1],
+               Jr[0][0], Jr[0][1], Jr[1][0], Jr[1][1]);
+        /* back to the trimmed state for the checks below */
+        CHECK(mst_point_trim(s, &in, &set, &out, err, sizeof err) == 0, err);
     }
     /* a cold start (zero motions, alpha = delta_e = 0) reaches the same trim: the tolerance is what the trim
      * tolerance allows on alpha (dR/dalpha ~ m g / 0.1 rad: 1e-8 relative residual -> ~1e-9 rad) */
