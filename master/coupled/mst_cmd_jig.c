@@ -13,8 +13,8 @@
  *     j_centre from the straight line through (y_sob, t(y_sob)) and (y_kink, j_kink),
  * and the command reports the mismatch at the other stations. The deformation depends on the jig (the
  * span load moves), so this is a fixed point j <- F(j), iterated until the jig changes by less than
- * 1e-8 rad (each step re-trims the aeroelastic point); it contracts strongly because the twist change is a
- * small fraction of the load change.
+ * 1e-8 rad (each step re-trims the aeroelastic point); it contracts by about 0.1 per step (a320: 8 steps
+ * from the cruise-shape twist) because the twist change is a small fraction of the load change.
  * Output: <case>/jig.json (written to a temporary file, then renamed), which mst_system_open applies to
  * aero.jig_twist[*]; a per-station table on stdout.
  */

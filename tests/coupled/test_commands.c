@@ -8,7 +8,7 @@
  *    temporary directory behind.
  *  jig: after `aerocosim jig`, a fresh system (which reads jig.json) trimmed at the jig state deforms into
  *    the target twist at the side of body, kink and tip (1e-7 rad: the jig iteration stops at a 1e-8 rad
- *    change and contracts by about 0.06 per step); the committed cases/a320/jig.json equals a fresh run
+ *    change and contracts by about 0.1 per step); the committed cases/a320/jig.json equals a fresh run
  *    (1e-6 deg: it must be regenerated when the units' initial design changes).
  * Usage: test_commands <a320 case dir> <fmu dir> <work dir> loads|jig
  */
