@@ -41,6 +41,7 @@ void mst_mission_settings_default(mst_mission_settings *s)
     s->n_steps = 100;
     s->loop_tol = 1e-9;
     s->loop_max_iter = 10;
+    s->split_switches = 1;
 }
 
 void mst_mission_result_free(mst_mission_result *res)
@@ -299,6 +300,101 @@ done:
     return rc;
 }
 
+/* Time spent so far in segment j (1-based) of the unit. */
+static int seg_duration(mst_mission_ctx *c, int j, double *d)
+{
+    char name[48];
+    snprintf(name, sizeof name, "seg[%d].duration", j);
+    if (mst_fmu_get_by_name(c->f, name, d) > fmi2Warning) {
+        snprintf(c->err, c->err_len, "mission: cannot read %s", name);
+        return -1;
+    }
+    return 0;
+}
+
+/* One Heun grid step [t, t_end] from *row (its drag evaluated). With split_switches, a predictor that
+ * crosses a segment switch at t + h1 is redone to just before it (t + h1 - MST_SWITCH_GAP), corrected there,
+ * then an explicit step of 2 MST_SWITCH_GAP crosses the switch, and the rest of the step starts from a
+ * drag evaluated after it: the trapezoid never averages across a drag jump (gamma, thrust and the trim
+ * change at a switch), which would leave an O(h) error per switch. The corrector's switch time differs
+ * from the predictor's by O(h^2), so what the split misses is O(h^2) too. Points inside the step are
+ * extra communication points (rows). On return *row is the state at t_end (or the end of the mission). */
+#define MST_SWITCH_GAP 1e-3 /* s */
+static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission_row *row, int *fin,
+                         mst_fmu_state **sn)
+{
+    mst_mission_result *res = c->res;
+    double tc = t;
+    for (int sub = 0; sub < 4 * MST_MISSION_MAX_SEG; ++sub) {
+        if (sub > 0 && push_row(res, row) != 0) {
+            snprintf(c->err, c->err_len, "mission: out of memory for the time history");
+            return -1;
+        }
+        double hh = t_end - tc, dur0 = 0.0, dur1 = 0.0;
+        const int j = row->segment;
+        int split = 0;
+        mst_mission_row rp = *row;
+        if (mst_fmu_get_state(c->f, sn) > fmi2Warning) {
+            snprintf(c->err, c->err_len, "mission: fmi2GetFMUstate failed at t = %.3f s", tc);
+            return -1;
+        }
+        if ((c->set->split_switches && seg_duration(c, j, &dur0) != 0) || set_drag(c, row->drag) != 0 ||
+            do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
+            return -1;
+        if (c->set->split_switches && rp.segment != j) {
+            if (seg_duration(c, j, &dur1) != 0)
+                return -1;
+            double h1 = dur1 - dur0; /* time left in segment j at tc along the predictor */
+            if (h1 > 2.0 * MST_SWITCH_GAP && h1 < hh - 2.0 * MST_SWITCH_GAP) {
+                hh = h1 - MST_SWITCH_GAP;
+                split = 1;
+                if (mst_fmu_set_state(c->f, *sn) > fmi2Warning) {
+                    snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", tc);
+                    return -1;
+                }
+                if (set_drag(c, row->drag) != 0 || do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
+                    return -1;
+            }
+        }
+        double d_end = row->drag;
+        if (!*fin) {
+            if (eval_point(c, guess_next(res, row, rp.time), &rp) != 0)
+                return -1;
+            d_end = rp.drag;
+        }
+        if (mst_fmu_set_state(c->f, *sn) > fmi2Warning) {
+            snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", tc);
+            return -1;
+        }
+        if (set_drag(c, 0.5 * (row->drag + d_end)) != 0 || do_step(c, tc, hh) != 0 || read_row(c, row, fin) != 0)
+            return -1;
+        tc += hh;
+        if (*fin)
+            return 0;
+        if (eval_point(c, d_end, row) != 0)
+            return -1;
+        if (!split)
+            return 0;
+        /* across the switch: the drag from just before it, over 2 ms */
+        if (push_row(res, row) != 0) {
+            snprintf(c->err, c->err_len, "mission: out of memory for the time history");
+            return -1;
+        }
+        if (do_step(c, tc, 2.0 * MST_SWITCH_GAP) != 0 || read_row(c, row, fin) != 0)
+            return -1;
+        tc += 2.0 * MST_SWITCH_GAP;
+        if (*fin)
+            return 0;
+        if (eval_point(c, row->drag, row) != 0)
+            return -1;
+        if (tc >= t_end - 1e-9 * (t_end - t))
+            return 0;
+    }
+    snprintf(c->err, c->err_len, "mission: more than %d segment switches in one step at t = %.1f s",
+             4 * MST_MISSION_MAX_SEG, t);
+    return -1;
+}
+
 int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aero_fn aero, void *aero_user,
                     mst_mission_result *res, char *err, size_t err_len)
 {
@@ -325,9 +421,8 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
     res->mass_start = res->m_oem + res->m_payload + res->m_fuel0;
 
     int rc = -1, fin = 0;
-    mst_mission_row row, row_p;
+    mst_mission_row row;
     memset(&row, 0, sizeof row);
-    memset(&row_p, 0, sizeof row_p);
     /* Start step: the unit applies the leading instant segments (the take-off weight fraction, which also
      * lifts the aircraft to its end altitude) at the start of its first step, so a point evaluated before
      * it would see the wrong altitude and mass and put an O(1) drag error on the whole first step (a
@@ -365,33 +460,16 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
         }
         double t = set->t_start + dt0 + (double)n * h;
         if (set->scheme == MST_MISSION_HEUN) {
-            if (mst_fmu_get_state(f, &sn) > fmi2Warning) {
-                snprintf(err, err_len, "mission: fmi2GetFMUstate failed at t = %.1f s", t);
+            if (heun_interval(&c, t, set->t_start + dt0 + (double)(n + 1) * h, &row, &fin, &sn) != 0)
                 goto done;
-            }
-            if (do_step(&c, t, h) != 0 || read_row(&c, &row_p, &fin) != 0)
-                goto done;
-            double d_end = row.drag;
-            if (!fin) {
-                if (eval_point(&c, guess_next(res, &row, row_p.time), &row_p) != 0)
-                    goto done;
-                d_end = row_p.drag;
-            }
-            if (mst_fmu_set_state(f, sn) > fmi2Warning) {
-                snprintf(err, err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.1f s", t);
-                goto done;
-            }
-            if (set_drag(&c, 0.5 * (row.drag + d_end)) != 0)
-                goto done;
-            row_p.drag = d_end; /* the next point's guess */
         } else {
-            row_p.drag = guess_next(res, &row, row.time + h);
+            double guess = guess_next(res, &row, row.time + h);
+            if (do_step(&c, t, h) != 0 || read_row(&c, &row, &fin) != 0)
+                goto done;
+            if (!fin && eval_point(&c, guess, &row) != 0)
+                goto done;
         }
-        if (do_step(&c, t, h) != 0 || read_row(&c, &row, &fin) != 0)
-            goto done;
         ++n;
-        if (!fin && eval_point(&c, row_p.drag, &row) != 0)
-            goto done;
         if (set->progress)
             set->progress(set->progress_user, res->t_est > 0.0 ? row.time / res->t_est : 1.0);
     }

@@ -16,8 +16,12 @@
  *          re-step with the trapezoidal mean (D_n + D*) / 2. The mean of a smooth D(t) over the step is
  *          (D(t_n) + D(t_n + h)) / 2 + O(h^2) and D* - D(t_n + h) = O(h^2) (the predictor's state error),
  *          so the local error is O(h^3) and the global coupling error O(h^2). Two evaluations per step.
- *          A step that contains a segment switch sees a jump of D (gamma, thrust); a fixed number of such
- *          steps adds O(h) x (jump) locally, i.e. a small first-order term with the jump as its constant.
+ *          A step that contains a segment switch sees a jump of D (gamma, thrust, the trim), and the
+ *          trapezoid across it errs by O(h) x (jump): a first-order term per switch. With split_switches
+ *          (default) the predictor finds the switch time (the old segment's final duration), the step is
+ *          redone to 1 ms before it, a 2 ms explicit step crosses it, and the step's rest starts from a
+ *          drag evaluated after it (extra communication points: the grid stays t_n, the rows gain the
+ *          switch points), so every trapezoid spans smooth drag and the error stays O(h^2).
  *          The step that ends the mission uses D_n (there is no flight after the end).
  * Mission.fmu integrates within a step with CVODES and switches segments exactly at their events, so the
  * communication grid need not know the segments. T_est: the mission time of the same program flown by a
@@ -79,6 +83,7 @@ typedef struct mst_mission_settings {
     int n_steps;       /* communication steps per (estimated) mission, >= 1 */
     double loop_tol;   /* relative estimated error of D ending the drag/output fixed point at a point */
     int loop_max_iter; /* evaluations per point at most */
+    int split_switches; /* HEUN: split a step at a segment switch (see above); 0: plain trapezoid */
     double t_start;    /* s, the unit's FMU time at the mission start (fmi2SetupExperiment's startTime) */
     double t_est;      /* s, > 0: use this mission-time estimate (fixes h = t_est / n_steps) */
     const mst_callbacks *cb; /* logger for the estimating instance (NULL: its messages are dropped) */
@@ -86,7 +91,7 @@ typedef struct mst_mission_settings {
     void *progress_user;
 } mst_mission_settings;
 
-/* Defaults: EULER, 100 steps, loop_tol 1e-9, loop_max_iter 10, t_start 0, no progress. */
+/* Defaults: EULER, 100 steps, loop_tol 1e-9, loop_max_iter 10, split_switches 1, t_start 0, no progress. */
 void mst_mission_settings_default(mst_mission_settings *s);
 
 /* One row of the time history: a communication point (the last row is the end of the mission). */
@@ -117,7 +122,7 @@ typedef struct mst_mission_result {
     double m_oem, m_payload, m_reserve, m_fuel0; /* kg, as the unit flew them */
     double h;          /* s, communication step */
     double t_est;      /* s, estimated mission time that fixed h */
-    int n_steps;       /* communication steps taken */
+    int n_steps;       /* grid steps taken (HEUN with split_switches adds points at switches: n_rows) */
     long n_aero_evals; /* aerodynamic analyses (all schemes, loop iterations included) */
     long fsi_iterations, trim_iterations; /* summed over the analyses */
 } mst_mission_result;
