@@ -1,10 +1,11 @@
 /* mst_cli_mission.c: `aerocosim mission <case>`: the fully coupled reference mission, its sample points and
  * Breguet range, and (--convergence) trip fuel against the number of communication steps per scheme.
  *
- * Convergence table: N = 20, 40, 80, 160 for Euler and Heun, every run with the same step rule
- * h = T_est / N; the reference is Heun at 640 steps (4 x the largest N: its own error, second order, is
- * about 1/16 of Heun's at 160, so Heun's last errors carry that much of the reference's). Observed order
- * between successive N: log2(e(N) / e(2N)). About 4,500 trimmed analyses: minutes, with progress.
+ * Convergence table: N = 20, 40, 80, 160, 320 for Euler and Heun, every run with the same step rule
+ * h = T_est / N; the reference is Heun at 1280 steps (4 x the largest N: once asymptotic its own error is
+ * about 1/16 of Heun's at 320). Observed order between successive N: log2(e(N) / e(2N)). The climb's
+ * short segments (26..60 s) are shorter than h up to N ~ 700, so the table is pre-asymptotic for them
+ * (coupled.mission.polar shows the asymptotic orders). About 7,000 trimmed analyses: minutes, with progress.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -119,7 +120,7 @@ static void sappend(char **buf, size_t *len, const char *fmt, ...)
 static int convergence(mst_system *s, const mst_mission_program *prog, double t_est, const mst_callbacks *cb,
                        char **csv, char **text, char *err, size_t err_len)
 {
-    static const int ns[] = {20, 40, 80, 160};
+    static const int ns[] = {20, 40, 80, 160, 320};
     enum { NN = sizeof ns / sizeof ns[0] };
     const int n_ref = 4 * ns[NN - 1];
     double trip[2][NN], secs[2][NN], ref = 0.0;
