@@ -18,9 +18,12 @@
  *     nz_s = nz cos(alpha) - (accel / g + sin(gamma)) sin(alpha)
  * (the specific force of the manoeuvre resolved on body z; Trim.fmu's README gives the axes).
  * Convergence: |R_n| / (m g) < trim_tol and |R_m| / (m g c_ref) < trim_tol (c_ref = MAC, A320.md).
- * Failure (never a silent answer): FSI not converged or diverging, Newton not converged, alpha or delta_e
- * outside the lattice's range (case settings), a station rotation beyond the small-rotation transfer's
- * range: each returns -1 with the residual history in err.
+ * Predictor: after a Newton step (da, dd) the FSI starts from u + du/dalpha da + du/ddelta_e dd (the
+ * coupled tangent), with the last Aitken factor.
+ * Failure (never a silent answer): FSI not converged or diverging (an iterate beyond the rotations the aero
+ * unit accepts), Newton not converged, alpha or delta_e outside the lattice's range (case settings), a
+ * converged state whose station rotations exceed the small-rotation validity (case rotation_max_deg): each
+ * returns -1 with the residual history in err.
  */
 #include "mst_point.h"
 
@@ -65,6 +68,9 @@ typedef struct mst_pt {
     const mst_point_settings *set;
     const mst_case_settings *cs;
     int coupled;          /* trim Jacobian through the FSI tangent (1) or with frozen motions (0) */
+    double du[2][MST_NU]; /* FSI tangent du/d(alpha, delta_e) of the last Jacobian (coupled only) */
+    double w_last;        /* Aitken factor at the end of the last FSI solve (starts the next one) */
+    double rot_hard;      /* rad: largest station rotation the aero unit accepts (any FSI iterate) */
     double u[MST_NU];     /* current station motions (aero inputs) */
     int fsi_total, tangent_total;
     char *err;
@@ -134,6 +140,10 @@ static int mst_pt_setup(mst_pt *p)
         mst_pt_vr(p, MST_ROLE_TRIM, "x_cg", &p->t_xcg))
         return -1;
     if (mst_fmu_get_by_name(p->trim, "g", &p->g) >= 3) return mst_pt_err(p, "point: cannot read trim.g"), -1;
+    /* FSI iterates must stay inside the rotations the aero unit declares (min/max of disp[0].rx) */
+    const mst_md *amd = mst_fmu_md(p->aero);
+    const long ir = mst_md_find(amd, "disp[0].rx");
+    p->rot_hard = ir >= 0 && amd->vars[ir].has_max ? amd->vars[ir].max : 0.5;
     pf_aircraft ac;
     pf_a320(&ac);
     p->c_ref = ac.c_ref;
@@ -172,24 +182,26 @@ static double mst_aitken(double w_prev, const double *r_prev, const double *r, s
     return w;
 }
 
+static double mst_max_rotation(const double *u)
+{
+    double rmax = 0;
+    for (int i = 0; i < PF_N_ST; ++i)
+        for (int c = 3; c < 6; ++c) rmax = fmax(rmax, fabs(u[6 * i + c]));
+    return rmax;
+}
+
 /* FSI at the current alpha, delta_e, nz: leaves the aero unit at motions u (converged) and its outputs
  * transferred. */
 static int mst_fsi(mst_pt *p, int *iters)
 {
-    double g[MST_NU], r[MST_NU], r_prev[MST_NU], w = 1.0, r0 = 0;
+    double g[MST_NU], r[MST_NU], r_prev[MST_NU], w = p->w_last, r0 = 0;
     char h[600] = "";
+    /* the start (a warm start or the Newton predictor) may lie beyond the rotations the aero unit accepts:
+     * then start from the same shape scaled inside them */
+    const double r_start = mst_max_rotation(p->u);
+    if (r_start > 0.9 * p->rot_hard)
+        for (int i = 0; i < MST_NU; ++i) p->u[i] *= 0.9 * p->rot_hard / r_start;
     for (int k = 0; k < p->set->fsi_max_iter; ++k) {
-        /* a motion beyond the small-rotation range is no aeroelastic state of this linear model: stop here
-         * rather than hand the aero unit a rotation it refuses or, worse, accepts */
-        double rmax = 0;
-        for (int i = 0; i < PF_N_ST; ++i)
-            for (int c = 3; c < 6; ++c) rmax = fmax(rmax, fabs(p->u[6 * i + c]));
-        if (rmax > p->cs->rotation_max) {
-            mst_pt_err(p, "FSI iteration %d: a station rotates by %.2f deg, beyond the small-rotation range %.1f deg of "
-                          "the linear structure and load transfer (too flexible a design?); max|S(A(u)) - u| history "
-                          "(m, rad):%s", k + 1, rmax * 180 / M_PI, p->cs->rotation_max * 180 / M_PI, h);
-            return -1;
-        }
         MST_TRY(mst_fmu_set_real(p->aero, p->a_disp, MST_NU, p->u), "aero set disp");
         MST_TRY(mst_system_transfer(p->sys, MST_ROLE_AERO), "transfer of the aero outputs");
         MST_TRY(mst_fmu_get_real(p->st, p->s_disp, MST_NU, g), "structure get disp");
@@ -204,6 +216,7 @@ static int mst_fsi(mst_pt *p, int *iters)
             MST_TRY(mst_system_transfer(p->sys, MST_ROLE_AERO), "transfer of the aero outputs");
             *iters = k + 1;
             p->fsi_total += k + 1;
+            p->w_last = w;
             return 0;
         }
         if (!isfinite(rn) || (k >= 5 && rn > 1e3 * r0 && rn > 1.0)) {
@@ -211,7 +224,24 @@ static int mst_fsi(mst_pt *p, int *iters)
             return -1;
         }
         if (k > 0) w = mst_aitken(w, r_prev, r, MST_NU);
-        for (int i = 0; i < MST_NU; ++i) p->u[i] += w * r[i];
+        /* safeguard: an iterate must stay inside the rotations the aero unit accepts; halve the step until it
+         * does (Aitken continues from the factor actually used), else the design is too flexible for the
+         * model or the FSI diverges */
+        double un[MST_NU];
+        for (int tries = 0;; ++tries) {
+            for (int i = 0; i < MST_NU; ++i) un[i] = p->u[i] + w * r[i];
+            const double rmax = mst_max_rotation(un);
+            if (rmax <= p->rot_hard) break;
+            if (tries == 8) {
+                mst_pt_err(p, "FSI iteration %d: even a step of %.3g would rotate a station by %.2f deg, beyond the "
+                              "%.1f deg the aero unit accepts (too flexible a design, or a diverging FSI); "
+                              "max|S(A(u)) - u| history (m, rad):%s",
+                           k + 1, w, rmax * 180 / M_PI, p->rot_hard * 180 / M_PI, h);
+                return -1;
+            }
+            w *= 0.5;
+        }
+        memcpy(p->u, un, sizeof un);
         memcpy(r_prev, r, sizeof r);
     }
     mst_pt_err(p, "FSI did not converge to %g in %d iterations: max|S(A(u)) - u| history (m, rad):%s", p->set->fsi_tol,
@@ -267,8 +297,9 @@ static int mst_jacobian_column(mst_pt *p, int j, double dR[2], int *sweeps)
         MST_TRY(mst_fmu_dirder(p->st, p->s_disp, MST_NU, p->s_load, MST_NU + 1, seed_s, dg), "structure dirder");
         for (int i = 0; i < MST_NU; ++i) r[i] = dg[i] - du[i];
         const double rn = mst_maxabs(r, MST_NU), scale = mst_maxabs(dg, MST_NU);
-        /* the tangent needs far less accuracy than the state: it only steers Newton */
-        if (rn <= 1e-10 * (1.0 + scale)) break;
+        /* the tangent only steers Newton: a relative error e of the Jacobian makes each Newton step reduce
+         * the residual by about e, so 1e-7 keeps the 2-3 iteration convergence at half the sweeps of 1e-10 */
+        if (rn <= 1e-7 * (1.0 + scale)) break;
         if (k >= p->set->fsi_max_iter || !isfinite(rn)) {
             mst_pt_err(p, "coupled trim Jacobian: tangent Gauss-Seidel did not converge in %d sweeps (residual %g)", k,
                        rn);
@@ -279,6 +310,7 @@ static int mst_jacobian_column(mst_pt *p, int j, double dR[2], int *sweeps)
         memcpy(r_prev, r, sizeof r);
     }
     *sweeps += k;
+    memcpy(p->du[j], du, sizeof du);
     /* Trim: knowns lift, drag, m_ref, alpha, thrust */
     double seed_t[5] = {dout[MST_NU], dout[MST_NU + 1], dout[MST_NU + 2], j == 0 ? 1.0 : 0.0, 0.0}, dt[3];
     MST_TRY(mst_fmu_dirder(p->trim, p->t_out, 3, p->t_in, 5, seed_t, dt), "trim dirder");
@@ -306,6 +338,7 @@ static int mst_pt_begin(mst_pt *p, mst_system *s, const mst_point_in *in, const 
     p->set = set;
     p->cs = mst_case_get_settings(mst_system_case(s));
     p->coupled = p->cs->coupled_jacobian;
+    p->w_last = 1.0;
     p->err = err;
     p->err_len = err_len;
     if (err && err_len) err[0] = '\0';
@@ -321,7 +354,7 @@ static int mst_pt_begin(mst_pt *p, mst_system *s, const mst_point_in *in, const 
         mst_fmu_set_real(p->trim, &p->t_fuel, 1, &in->fuel) >= 3 ||
         mst_fmu_set_real(p->trim, &p->t_gamma, 1, &in->gamma) >= 3 ||
         mst_fmu_set_real(p->trim, &p->t_accel, 1, &in->accel) >= 3 || mst_fmu_set_real(p->trim, &p->t_nz, 1, &in->nz) >= 3 ||
-        mst_system_transfer(s, MST_ROLE_TRIM) >= 3 || mst_system_transfer(s, MST_ROLE_STRUCTURE) >= 3 ||
+        mst_system_transfer(s, MST_ROLE_TRIM) >= 3 || mst_system_transfer_to(s, MST_ROLE_STRUCTURE, MST_ROLE_TRIM) >= 3 ||
         mst_fmu_get_real(p->aero, &p->a_alpha, 1, alpha) >= 3 || mst_fmu_get_real(p->aero, &p->a_de, 1, de) >= 3 ||
         mst_fmu_get_real(p->aero, p->a_disp, MST_NU, p->u) >= 3) {
         mst_pt_err(p, "point: setting the flight state (mach %g, altitude %g m, payload %g kg, fuel %g kg, nz %g) failed; "
@@ -376,7 +409,8 @@ int mst_point_trim_ex(mst_system *s, const mst_point_in *in, const mst_point_set
     int rc = -1;
     double alpha, de, res[2], m_total;
     if (mst_pt_begin(p, s, in, set, err, err_len, &alpha, &de)) goto out;
-    /* the structure-to-aero transfer above also set the (unrelaxed) motions; the warm start keeps them */
+    /* the motions reach the aero unit only through the FSI below (never the structure's stale output, which
+     * may lie outside what the aero unit accepts): the warm start is the aero unit's current motions */
     mst_hist_add(p->hist, sizeof p->hist, "trim history (iteration: alpha deg, delta_e deg, R_n/(m g), R_m/(m g c)):");
     int it = 0, sweeps = 0;
     for (;; ++it) {
@@ -410,6 +444,9 @@ int mst_point_trim_ex(mst_system *s, const mst_point_in *in, const mst_point_set
         const double dd = -(-J[1][0] * res[0] + J[0][0] * res[1]) / det;
         alpha += da;
         de += dd;
+        /* predictor: the converged motions move along the FSI tangent, so the next FSI starts near its
+         * answer (the rigid Jacobian has no tangent: du stays zero) */
+        for (int i = 0; i < MST_NU; ++i) p->u[i] += p->du[0][i] * da + p->du[1][i] * dd;
         if (fabs(alpha) > p->cs->alpha_max || fabs(de) > p->cs->delta_e_max) {
             mst_pt_err(p, "point (mach %.3f, altitude %.0f m, nz %.3f, mass %.0f kg): the trim needs alpha %.2f deg, "
                           "delta_e %.2f deg, beyond the lattice's range (|alpha| <= %.1f deg, |delta_e| <= %.1f deg); %s",
@@ -422,9 +459,11 @@ int mst_point_trim_ex(mst_system *s, const mst_point_in *in, const mst_point_set
     for (int i = 0; i < PF_N_ST; ++i)
         for (int c = 3; c < 6; ++c) rmax = fmax(rmax, fabs(p->u[6 * i + c]));
     if (rmax > p->cs->rotation_max) {
-        mst_pt_err(p, "point (mach %.3f, altitude %.0f m, nz %.3f): a station rotates by %.2f deg, beyond the "
-                      "small-rotation range %.1f deg of the linear structure and load transfer (too flexible a design?)",
-                   in->mach, in->altitude, in->nz, rmax * 180 / M_PI, p->cs->rotation_max * 180 / M_PI);
+        mst_pt_err(p, "point (mach %.3f, altitude %.0f m, nz %.3f): the converged aeroelastic state rotates a station "
+                      "by %.2f deg, beyond the validity %.1f deg of the small-rotation structure and load transfer (too "
+                      "flexible a design: tip deflection %.2f m); %s",
+                   in->mach, in->altitude, in->nz, rmax * 180 / M_PI, p->cs->rotation_max * 180 / M_PI,
+                   p->u[6 * (PF_N_ST - 1) + 2], p->hist);
         goto out;
     }
     double v3[3];

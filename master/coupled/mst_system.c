@@ -301,6 +301,23 @@ int mst_system_transfer(mst_system *s, const char *from_role)
     return worst;
 }
 
+int mst_system_transfer_to(mst_system *s, const char *from_role, const char *to_role)
+{
+    int r = mst_sys_role(from_role), t = mst_sys_role(to_role), worst = 0;
+    if (r < 0 || t < 0) return 3;
+    for (size_t i = 0; i < s->n_groups; ++i) {
+        mst_link_group *g = &s->groups[i];
+        if (g->from != r || g->to != t) continue;
+        int st = mst_fmu_get_real(s->u[g->from], g->vr_from, g->n, g->buf);
+        if (st > worst) worst = st;
+        if (st >= 3) return worst;
+        st = mst_fmu_set_real(s->u[g->to], g->vr_to, g->n, g->buf);
+        if (st > worst) worst = st;
+        if (st >= 3) return worst;
+    }
+    return worst;
+}
+
 int mst_system_vr(const mst_system *s, const char *role, const char *name, unsigned *vr)
 {
     int r = mst_sys_role(role);

@@ -34,4 +34,7 @@ const mst_case *mst_system_case(const mst_system *s);
 /* Value reference of a variable of a role's unit by name; 0, or -1 if the role or the name is unknown. */
 int mst_system_vr(const mst_system *s, const char *role, const char *name, unsigned *vr);
 
+/* Like mst_system_transfer, but only the connections from unit `from_role` to unit `to_role`. */
+int mst_system_transfer_to(mst_system *s, const char *from_role, const char *to_role);
+
 #endif

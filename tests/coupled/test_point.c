@@ -8,8 +8,10 @@
  *    the aero unit holds to a small multiple of the FSI tolerance;
  *  - the coupled trim Jacobian equals central differences of the FSI-converged residual, and differs from
  *    the rigid-aero one; a cold start reaches the same trim;
- *  - failures end with an error and the residual history: a structure 20 x too flexible, and a lift demand
- *    (nz 6 at Mach 0.3, sea level) that needs an alpha beyond the lattice's range.
+ *  - failures end with an error and the residual history: a lift demand (nz 6 at Mach 0.3, sea level) that
+ *    needs an alpha beyond the lattice's range; an FSI held to 3 iterations; a structure 20 x too flexible
+ *    (x / 20, clamped to the declared minimum gauges), whose FSI does converge (Aitken) but to station
+ *    rotations beyond the case's small-rotation validity.
  * Usage: test_point <case dir> <fmu dir>
  */
 #include <math.h>
@@ -163,6 +165,26 @@ int main(int argc, char **argv)
         CHECK(strstr(err, "beyond the lattice's range") != NULL, "error names the lattice range");
         CHECK(strstr(err, "trim history") != NULL, "error carries the residual history");
     }
+    /* an FSI that cannot converge within its iteration limit (3 iterations from a cold start at 2.5 g) */
+    {
+        mst_point_settings few = set;
+        few.fsi_max_iter = 3;
+        mst_point_in man = in;
+        man.nz = 2.5;
+        mst_fmu *a = mst_system_unit(s, MST_ROLE_AERO);
+        char name[32];
+        static const char *const uc[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
+        for (int i = 0; i < 20; ++i)
+            for (int k = 0; k < 6; ++k) {
+                snprintf(name, sizeof name, "disp[%d].%s", i, uc[k]);
+                mst_fmu_set_by_name(a, name, 0);
+            }
+        rc = mst_point_trim(s, &man, &few, &out, err, sizeof err);
+        printf("expected error: %s\n", err);
+        CHECK(rc != 0 && !out.converged, "FSI limited to 3 iterations fails");
+        CHECK(strstr(err, "FSI did not converge") != NULL && strstr(err, "history") != NULL,
+              "error names the FSI and carries its residual history");
+    }
     /* too flexible: every design variable / 20, clamped to its declared minimum (the unit refuses less) */
     {
         mst_fmu *st_u = mst_system_unit(s, MST_ROLE_STRUCTURE);
@@ -180,6 +202,10 @@ int main(int argc, char **argv)
         man.altitude = 127 * 100 * 0.3048; /* LC02-like: FL127, Mach 0.78 (high dynamic pressure) */
         rc = mst_point_trim(s, &man, &set, &out, err, sizeof err);
         printf("expected error: %s\n", err);
+        if (rc == 0)
+            printf("flexible converged: alpha %.3f deg, tip %.3f m, tip twist %.3f deg, trim %d, fsi %d\n",
+                   out.alpha * 180 / M_PI, out.tip_deflection, out.tip_twist * 180 / M_PI, out.trim_iterations,
+                   out.fsi_iterations);
         CHECK(rc != 0 && !out.converged, "x / 20 fails");
         CHECK(strstr(err, "FSI") != NULL || strstr(err, "too flexible") != NULL, "error names the FSI or the flexibility");
     }
