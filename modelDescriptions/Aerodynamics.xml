@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{1baebb87-0fee-715c-0bec-c189aac05add}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{1baebb87-0fee-715c-0bec-c189aac05add}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, empirical fuselage pitching moment (Raymer eq. 16.25), station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aerodynamics" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1043,7 +1043,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 252 -->
-    <ScalarVariable name="pitching_moment" valueReference="251" description="pitching moment about the reference point (x_ref, z_ref), nose up +" causality="output" variability="continuous">
+    <ScalarVariable name="pitching_moment" valueReference="251" description="pitching moment about the reference point (x_ref, z_ref), nose up +: lattice + Gilruth-White fuselage term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 253 -->

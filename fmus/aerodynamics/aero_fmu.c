@@ -74,7 +74,8 @@ static const aero_out_info aero_scalar_out[11] = {
     {"drag_induced_nearfield", "N", "kN", "induced drag from the Kutta-Joukowski panel forces (for comparison)"},
     {"drag_friction", "N", "kN", "profile drag: turbulent skin friction with form and interference factors"},
     {"drag_wave", "N", "kN", "wave drag, Korn equation with Lock's 20 (M - M_crit)^4 per strip"},
-    {"pitching_moment", "N.m", NULL, "pitching moment about the reference point (x_ref, z_ref), nose up +"},
+    {"pitching_moment", "N.m", NULL,
+     "pitching moment about the reference point (x_ref, z_ref), nose up +: lattice + Gilruth-White fuselage term"},
     {"CL", "1", NULL, "lift coefficient on S_ref"},
     {"CD", "1", NULL, "drag coefficient on S_ref"},
     {"Cm", "1", NULL, "pitching-moment coefficient on S_ref and the MAC"},
@@ -285,7 +286,8 @@ const fmu_unit fmu_this_unit = {
     .model_identifier = "Aerodynamics",
     .model_name = "aerocosim Aerodynamics",
     .description = "Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert "
-                   "compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, station loads "
+                   "compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, empirical fuselage "
+                   "pitching moment (Raymer eq. 16.25), station loads "
                    "from station motions, exact directional derivatives",
     .state_size = sizeof(aero_fmu_state),
     .can_handle_variable_step = 1,

@@ -16,10 +16,11 @@
  *   Panel forces: Kutta-Joukowski at the force points with the full local velocity
  *   F_k = rho Gamma_k (W_k x l_k), W_k = V e_V - Omega x (f_k - r_ref) + sum_j B_kj Gamma_j.
  *   Lift = 2 sum F . e_L, near-field induced drag = 2 sum F . e_V, pitching moment about r_ref
- *   M = 2 sum ((f - r_ref) x F)_y + q_inf S_ref c_ref Cm_fus (nose up +; the fuselage's empirical
- *   Gilruth-White moment Cm_fus = Cm0_fus + dCm/dalpha_fus alpha of vlm_body.h, the only non-lattice
- *   term of the moment; the downwash at the HTP is the lattice wake's own); induced drag (reported) from the Trefftz plane; profile
- *   drag by build-up and wave drag per exposed strip (vlm_drag.h) with cl_s = 2 Gamma_s / (V c_s);
+ *   M = 2 sum ((f - r_ref) x F)_y + q_inf S_ref c_ref Cm_fus (nose up +; the fuselage's
+ *   empirical Gilruth-White moment Cm_fus = Cm0_fus + dCm/dalpha_fus alpha of vlm_body.h, the only
+ *   non-lattice term of the moment; the downwash at the HTP is the lattice wake's own); induced drag
+ *   (reported) from the Trefftz plane; profile drag by build-up and wave drag per exposed strip
+ *   (vlm_drag.h) with cl_s = 2 Gamma_s / (V c_s);
  *   CL = L/(q_inf S_ref), CD = D/(q_inf S_ref), Cm = M/(q_inf S_ref c_ref).
  *   Station loads: the wing's panel forces lumped on the stations (vlm_transfer.h), half wing; the
  *   carry-through strips inboard of the side of body and the HTP are not lumped. Friction is not lumped.

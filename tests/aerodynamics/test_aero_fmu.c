@@ -292,8 +292,9 @@ int main(int argc, char **argv) {
         if (!quick) {
             const double lf = 40.0, lf0 = 37.57;
             const double x40 = (12.50 + 6.61 / 4.0) / lf, x37 = (12.50 + 6.61 / 4.0) / lf0;
-            const double s40 = (0.01 - 0.063 * x40 + 0.211 * x40 * x40) * 3.95 * 3.95 * lf / (122.41 * 4.18) * 180 / M_PI;
-            const double s37 = (0.01 - 0.063 * x37 + 0.211 * x37 * x37) * 3.95 * 3.95 * lf0 / (122.41 * 4.18) * 180 / M_PI;
+            const double k = 3.95 * 3.95 / (122.41 * 4.18) * 180 / M_PI; /* w_f^2 / (S c), per rad */
+            const double s40 = (0.01 - 0.063 * x40 + 0.211 * x40 * x40) * k * lf;
+            const double s37 = (0.01 - 0.063 * x37 + 0.211 * x37 * x37) * k * lf0;
             CHECK(mst_fmu_set_real(f, &vlf, 1, &lf) == 0, "set fuselage_length");
             CHECK(mst_fmu_get_real(f, vout, N_OUT, a1) == 0, "outputs with a 40 m fuselage");
             CHECK_ABS(a1[jcm] - a0[jcm], (s40 - s37) * x.alpha, 1e-10, "fuselage_length sets the Gilruth-White slope");
