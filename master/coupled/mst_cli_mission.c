@@ -1,11 +1,11 @@
 /* mst_cli_mission.c: `aerocosim mission <case>`: the fully coupled reference mission, its sample points and
  * Breguet range, and (--convergence) trip fuel against the number of communication steps per scheme.
  *
- * Convergence table: N = 20, 40, 80, 160, 320 for Euler and Heun, every run with the same step rule
- * h = T_est / N; the reference is Heun at 1280 steps (4 x the largest N: once asymptotic its own error is
- * about 1/16 of Heun's at 320). Observed order between successive N: log2(e(N) / e(2N)). The climb's
+ * Convergence table: N = 20, 40, 80, 160, 320 for Euler, Heun and Simpson, every run with the same step
+ * rule h = T_est / N; the reference is Simpson at 1280 steps (4 x the largest N: once asymptotic its own
+ * error is about 1/16 of Simpson's at 320). Observed order between successive N: log2(e(N) / e(2N)). The climb's
  * short segments (26..60 s) are shorter than h up to N ~ 700, so the table is pre-asymptotic for them
- * (coupled.mission.polar shows the asymptotic orders). About 7,000 trimmed analyses: minutes, with progress.
+ * (coupled.mission.polar shows the asymptotic orders). About 12,000 trimmed analyses: minutes, with progress.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -30,16 +30,18 @@
 
 void mst_cmd_mission_help(void)
 {
-    printf("usage: aerocosim mission <case dir> [--scheme euler|heun] [--steps N] [--out DIR] [--fmu-dir DIR]\n"
+    printf("usage: aerocosim mission <case dir> [--scheme euler|heun|simpson] [--steps N] [--out DIR] [--fmu-dir DIR]\n"
            "                         [--convergence] [--verbose]\n"
            "The fully coupled mission of the case (mission.json): Mission.fmu stepped N times, a trimmed\n"
            "aeroelastic point at every communication point feeding its drag, the structure's mass in the OEM.\n"
            "  --scheme       euler: drag held from the start of each step (as the study); heun (default): predictor,\n"
-           "                 drag at the predicted end, rollback, re-step with the mean drag (second order)\n"
+           "                 drag at the predicted end, rollback, re-step with the mean drag (second order);\n"
+           "                 simpson: drag also at a half-step predictor, Simpson's mean held (second order,\n"
+           "                 smaller constant, three analyses per step). heun and simpson split steps at switches\n"
            "  --steps N      communication steps per mission (default 100)\n"
            "  --out DIR      results folder (default out/<case name>-mission), written completely or not at all\n"
            "  --fmu-dir DIR  where the FMUs are (default $AEROCOSIM_FMU_DIR, else the build's fmus/)\n"
-           "  --convergence  also trip fuel against N for both schemes against a fine Heun reference\n"
+           "  --convergence  also trip fuel against N for the three schemes against simpson at 1280 steps\n"
            "Writes history.csv, segments.csv, samples_n<n>.csv, profile.svg, summary.txt (and convergence.csv);\n"
            "prints trip fuel, block time, range, the segment table, the sample points and Breguet ranges.\n");
 }
@@ -75,6 +77,11 @@ static void progress(void *user, double fraction)
     }
 }
 
+static const char *scheme_name(mst_mission_scheme s)
+{
+    return s == MST_MISSION_HEUN ? "heun" : s == MST_MISSION_SIMPSON ? "simpson" : "euler";
+}
+
 /* One coupled mission from a fresh Mission unit. */
 static int fly(mst_system *s, const mst_mission_program *prog, mst_mission_scheme scheme, int n, double t_est,
                int show_progress, const mst_callbacks *cb, mst_mission_coupled *mc, mst_mission_result *res,
@@ -89,7 +96,7 @@ static int fly(mst_system *s, const mst_mission_program *prog, mst_mission_schem
     set.t_est = t_est;
     set.cb = cb;
     char what[96];
-    snprintf(what, sizeof what, "mission (%s, %d steps)", scheme == MST_MISSION_HEUN ? "heun" : "euler", n);
+    snprintf(what, sizeof what, "mission (%s, %d steps)", scheme_name(scheme), n);
     progress_state ps = {0, what};
     if (show_progress) {
         set.progress = progress;
@@ -123,21 +130,21 @@ static int convergence(mst_system *s, const mst_mission_program *prog, double t_
     static const int ns[] = {20, 40, 80, 160, 320};
     enum { NN = sizeof ns / sizeof ns[0] };
     const int n_ref = 4 * ns[NN - 1];
-    double trip[2][NN], secs[2][NN], ref = 0.0;
-    long evals[2][NN];
+    static const mst_mission_scheme schemes[3] = {MST_MISSION_EULER, MST_MISSION_HEUN, MST_MISSION_SIMPSON};
+    double trip[3][NN], secs[3][NN], ref = 0.0;
+    long evals[3][NN];
     mst_mission_coupled mc;
     mst_mission_result res;
-    fprintf(stderr, "convergence: reference heun at %d steps\n", n_ref);
-    if (fly(s, prog, MST_MISSION_HEUN, n_ref, t_est, 1, cb, &mc, &res, err, err_len) != 0)
+    fprintf(stderr, "convergence: reference simpson at %d steps\n", n_ref);
+    if (fly(s, prog, MST_MISSION_SIMPSON, n_ref, t_est, 1, cb, &mc, &res, err, err_len) != 0)
         return -1;
     ref = res.trip_fuel;
     mst_mission_result_free(&res);
-    for (int sc = 0; sc < 2; ++sc)
+    for (int sc = 0; sc < 3; ++sc)
         for (int i = 0; i < NN; ++i) {
-            fprintf(stderr, "convergence: %s at %d steps\n", sc ? "heun" : "euler", ns[i]);
+            fprintf(stderr, "convergence: %s at %d steps\n", scheme_name(schemes[sc]), ns[i]);
             double t0 = now_s();
-            if (fly(s, prog, sc ? MST_MISSION_HEUN : MST_MISSION_EULER, ns[i], t_est, 0, cb, &mc, &res, err,
-                    err_len) != 0)
+            if (fly(s, prog, schemes[sc], ns[i], t_est, 0, cb, &mc, &res, err, err_len) != 0)
                 return -1;
             secs[sc][i] = now_s() - t0;
             trip[sc][i] = res.trip_fuel;
@@ -145,24 +152,24 @@ static int convergence(mst_system *s, const mst_mission_program *prog, double t_
             mst_mission_result_free(&res);
         }
     size_t lc = 0, lt = 0;
-    sappend(csv, &lc, "# reference: heun at %d steps, trip fuel %.6f kg\n", n_ref, ref);
+    sappend(csv, &lc, "# reference: simpson at %d steps, trip fuel %.6f kg\n", n_ref, ref);
     sappend(csv, &lc, "scheme,steps,trip_fuel_kg,error_kg,observed_order,analyses,seconds\n");
-    sappend(text, &lt, "  convergence of trip fuel (reference: heun at %d steps, %.4f kg)\n", n_ref, ref);
+    sappend(text, &lt, "  convergence of trip fuel (reference: simpson at %d steps, %.4f kg)\n", n_ref, ref);
     sappend(text, &lt, "  scheme  steps   trip fuel [kg]   error [kg]  order  analyses  time [s]\n");
-    for (int sc = 0; sc < 2; ++sc)
+    for (int sc = 0; sc < 3; ++sc)
         for (int i = 0; i < NN; ++i) {
             double e = fabs(trip[sc][i] - ref);
             double p = i > 0 ? log(fabs(trip[sc][i - 1] - ref) / e) / log((double)ns[i] / ns[i - 1]) : NAN;
-            const char *name = sc ? "heun" : "euler";
+            const char *name = scheme_name(schemes[sc]);
             sappend(csv, &lc, "%s,%d,%.6f,%.6e,", name, ns[i], trip[sc][i], e);
             if (isfinite(p))
                 sappend(csv, &lc, "%.4f", p);
             sappend(csv, &lc, ",%ld,%.4f\n", evals[sc][i], secs[sc][i]);
             if (isfinite(p))
-                sappend(text, &lt, "  %-6s %6d %16.4f %12.4e %6.2f %9ld %9.3f\n", name, ns[i], trip[sc][i], e, p,
+                sappend(text, &lt, "  %-7s %6d %16.4f %12.4e %6.2f %9ld %9.3f\n", name, ns[i], trip[sc][i], e, p,
                         evals[sc][i], secs[sc][i]);
             else
-                sappend(text, &lt, "  %-6s %6d %16.4f %12.4e %6s %9ld %9.3f\n", name, ns[i], trip[sc][i], e, "-",
+                sappend(text, &lt, "  %-7s %6d %16.4f %12.4e %6s %9ld %9.3f\n", name, ns[i], trip[sc][i], e, "-",
                         evals[sc][i], secs[sc][i]);
         }
     return (*csv && *text) ? 0 : (snprintf(err, err_len, "out of memory"), -1);
@@ -183,8 +190,10 @@ int mst_cmd_mission(int argc, char **argv)
                 scheme = MST_MISSION_EULER;
             else if (!strcmp(argv[i], "heun"))
                 scheme = MST_MISSION_HEUN;
+            else if (!strcmp(argv[i], "simpson"))
+                scheme = MST_MISSION_SIMPSON;
             else {
-                fprintf(stderr, "aerocosim mission: --scheme \"%s\": must be euler or heun\n", argv[i]);
+                fprintf(stderr, "aerocosim mission: --scheme \"%s\": must be euler, heun or simpson\n", argv[i]);
                 return 2;
             }
         } else if (!strcmp(argv[i], "--steps") && i + 1 < argc) {
@@ -271,7 +280,7 @@ int mst_cmd_mission(int argc, char **argv)
         goto fail;
     rep.seconds = now_s() - t0;
     rep.res = &res;
-    rep.scheme = scheme == MST_MISSION_HEUN ? "heun" : "euler";
+    rep.scheme = scheme_name(scheme);
     rep.n_sets = prog.n_sample_sets;
     for (int k = 0; k < prog.n_sample_sets; ++k) {
         rep.n[k] = prog.n_samples[k];

@@ -356,17 +356,50 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
                     return -1;
             }
         }
-        double d_end = row->drag;
-        if (!*fin) {
-            if (eval_point(c, guess_next(res, row, rp.time), &rp) != 0)
+        double d_hold, d_end = row->drag;
+        if (c->set->scheme == MST_MISSION_SIMPSON) {
+            /* midpoint drag from a half-step predictor, end drag from a full step with it; the held value
+             * is Simpson's mean (D_0 + 4 D_m + D_1) / 6 */
+            mst_mission_row rm = *row;
+            int fm = 0;
+            double d_mid = row->drag;
+            if (mst_fmu_set_state(c->f, *sn) > fmi2Warning) {
+                snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", tc);
                 return -1;
-            d_end = rp.drag;
+            }
+            if (set_drag(c, row->drag) != 0 || do_step(c, tc, 0.5 * hh) != 0 || read_row(c, &rm, &fm) != 0)
+                return -1;
+            if (!fm) {
+                if (eval_point(c, guess_next(res, row, rm.time), &rm) != 0)
+                    return -1;
+                d_mid = rm.drag;
+            }
+            if (mst_fmu_set_state(c->f, *sn) > fmi2Warning) {
+                snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", tc);
+                return -1;
+            }
+            if (set_drag(c, d_mid) != 0 || do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
+                return -1;
+            d_end = d_mid;
+            if (!*fin) {
+                if (eval_point(c, 2.0 * d_mid - row->drag, &rp) != 0)
+                    return -1;
+                d_end = rp.drag;
+            }
+            d_hold = (row->drag + 4.0 * d_mid + d_end) / 6.0;
+        } else {
+            if (!*fin) {
+                if (eval_point(c, guess_next(res, row, rp.time), &rp) != 0)
+                    return -1;
+                d_end = rp.drag;
+            }
+            d_hold = 0.5 * (row->drag + d_end);
         }
         if (mst_fmu_set_state(c->f, *sn) > fmi2Warning) {
             snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", tc);
             return -1;
         }
-        if (set_drag(c, 0.5 * (row->drag + d_end)) != 0 || do_step(c, tc, hh) != 0 || read_row(c, row, fin) != 0)
+        if (set_drag(c, d_hold) != 0 || do_step(c, tc, hh) != 0 || read_row(c, row, fin) != 0)
             return -1;
         tc += hh;
         if (*fin)
@@ -459,7 +492,7 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
             goto done;
         }
         double t = set->t_start + dt0 + (double)n * h;
-        if (set->scheme == MST_MISSION_HEUN) {
+        if (set->scheme == MST_MISSION_HEUN || set->scheme == MST_MISSION_SIMPSON) {
             if (heun_interval(&c, t, set->t_start + dt0 + (double)(n + 1) * h, &row, &fin, &sn) != 0)
                 goto done;
         } else {

@@ -23,6 +23,12 @@
  *          drag evaluated after it (extra communication points: the grid stays t_n, the rows gain the
  *          switch points), so every trapezoid spans smooth drag and the error stays O(h^2).
  *          The step that ends the mission uses D_n (there is no flight after the end).
+ *   SIMPSON as HEUN (same switch splitting), but the held drag is Simpson's mean (D_n + 4 D_m + D_1) / 6:
+ *          D_m at a half-step predictor (drag D_n), D_1 at a full-step predictor with D_m; three analyses
+ *          per step. The drag integral over a step is then exact to O(h^5); what remains is the error of
+ *          holding any constant (the state's sensitivity to D varying over the step), O(h^3) locally, so
+ *          the order stays 2 but with a much smaller constant where D(t) is strongly curved (the take-off
+ *          acceleration 2.4: induced drag ~ 1/V^2 falls by 15 % in 60 s).
  * Mission.fmu integrates within a step with CVODES and switches segments exactly at their events, so the
  * communication grid need not know the segments. T_est: the mission time of the same program flown by a
  * second instance of the unit with its built-in parabolic polar (every parameter and input copied, one
@@ -45,7 +51,7 @@
 
 #define MST_MISSION_MAX_SEG 20
 
-typedef enum { MST_MISSION_EULER = 0, MST_MISSION_HEUN = 1 } mst_mission_scheme;
+typedef enum { MST_MISSION_EULER = 0, MST_MISSION_HEUN = 1, MST_MISSION_SIMPSON = 2 } mst_mission_scheme;
 
 /* The flight state handed to the aerodynamic analysis (Mission.fmu's outputs at a communication point). */
 typedef struct mst_mission_point {

@@ -16,8 +16,9 @@
  *     far below that). The first row is after the 1 ms start step: its fuel is the initial fuel minus the
  *     take-off weight fraction's fuel and at most 1 ms of burn.
  *  3. Convergence to the reference (N = 320 .. 2560 steps): Euler's trip-fuel error falls at first order
- *     (order fitted over the factor 8 in [0.85, 1.2]); Heun's at second order (>= 1.7 over the same range)
- *     and is smaller than Euler's at every N, for trip fuel and range. Below N ~ 300 the step is longer
+ *     (order fitted over the factor 8 in [0.85, 1.2]); Heun's and Simpson's at second order (>= 1.7 over
+ *     the same range); Heun's is smaller than Euler's at every N, for trip fuel and range, and Simpson's
+ *     trip-fuel error smaller than Heun's (its drag mean is exact to O(h^5)). Below N ~ 300 the step is longer
  *     than the short climb accelerations (2.4, 2.6: one to two minutes, drag changing by tens of %), so the
  *     errors are not yet asymptotic there; successive ratios are printed, not asserted (the error constant
  *     of a step holding a segment switch depends on where the switch falls in it).
@@ -163,13 +164,13 @@ int main(int argc, char **argv)
     static const int ns_full[] = {320, 640, 1280, 2560}, ns_quick[] = {160};
     const int *ns = quick ? ns_quick : ns_full;
     const int nn = quick ? 1 : 4;
-    double e_trip[2][4], e_range[2][4];
+    double e_trip[3][4], e_range[3][4];
     int ok = 1;
-    for (int sc = 0; sc < 2 && ok; ++sc)
+    for (int sc = 0; sc < (quick ? 2 : 3) && ok; ++sc)
         for (int i = 0; i < nn && ok; ++i) {
             polar pl = {0, 0, 0, 0, INFINITY};
             mst_mission_result res;
-            int rc = fly(path, 0, sc ? MST_MISSION_HEUN : MST_MISSION_EULER, ns[i], &pl, &res, err, sizeof err);
+            int rc = fly(path, 0, (mst_mission_scheme)sc, ns[i], &pl, &res, err, sizeof err);
             CHECK(rc == 0, err);
             if (rc != 0) {
                 ok = 0;
@@ -179,7 +180,7 @@ int main(int argc, char **argv)
             e_range[sc][i] = fabs(res.range - r.range);
             printf("%s N %4d: steps %4d, trip fuel %.6f kg (err %.3e), range err %.3e m, time err %.3e s, "
                    "%ld analyses\n",
-                   sc ? "heun " : "euler", ns[i], res.n_steps, res.trip_fuel, e_trip[sc][i], e_range[sc][i],
+                   sc == 2 ? "simps" : sc ? "heun " : "euler", ns[i], res.n_steps, res.trip_fuel, e_trip[sc][i], e_range[sc][i],
                    fabs(res.block_time - r.time), res.n_aero_evals);
             if (sc == 0 && i == 0) {
                 double seg_fuel = 0.0, seg_time = 0.0, seg_dist = 0.0, wf_fuel = 0.0;
@@ -224,6 +225,11 @@ int main(int argc, char **argv)
         printf("order over N %d -> %d: euler %.3f, heun %.3f\n", ns[0], ns[nn - 1], p_e, p_h);
         CHECK(p_e > 0.85 && p_e < 1.2, "euler trip fuel converges at first order");
         CHECK(p_h > 1.7, "heun trip fuel converges at second order");
+        double p_s = log(e_trip[2][0] / e_trip[2][nn - 1]) / log(8.0);
+        printf("simpson order over N %d -> %d: %.3f\n", ns[0], ns[nn - 1], p_s);
+        CHECK(p_s > 1.7, "simpson trip fuel converges at second order");
+        for (int i = 0; i < nn; ++i)
+            CHECK(e_trip[2][i] < e_trip[1][i], "simpson more accurate than heun (trip fuel)");
         for (int i = 0; i < nn; ++i) {
             CHECK(e_trip[1][i] < e_trip[0][i], "heun more accurate than euler (trip fuel)");
             CHECK(e_range[1][i] < e_range[0][i], "heun more accurate than euler (range)");
