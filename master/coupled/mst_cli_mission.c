@@ -34,9 +34,9 @@ void mst_cmd_mission_help(void)
            "                         [--convergence] [--verbose]\n"
            "The fully coupled mission of the case (mission.json): Mission.fmu stepped N times, a trimmed\n"
            "aeroelastic point at every communication point feeding its drag, the structure's mass in the OEM.\n"
-           "  --scheme       euler: drag held from the start of each step (as the study); heun (default): predictor,\n"
+           "  --scheme       euler: drag held from the start of each step (as the study); heun: predictor,\n"
            "                 drag at the predicted end, rollback, re-step with the mean drag (second order);\n"
-           "                 simpson: drag also at a half-step predictor, Simpson's mean held (second order,\n"
+           "                 simpson (default): drag also at a half-step predictor, Simpson's mean held (second order,\n"
            "                 smaller constant, three analyses per step). heun and simpson split steps at switches\n"
            "  --steps N      communication steps per mission (default 100)\n"
            "  --out DIR      results folder (default out/<case name>-mission), written completely or not at all\n"
@@ -179,7 +179,7 @@ int mst_cmd_mission(int argc, char **argv)
 {
     const char *case_dir = NULL, *out_dir = NULL, *fmu_dir = NULL;
     int steps = 100, conv = 0, verbose = 0;
-    mst_mission_scheme scheme = MST_MISSION_HEUN;
+    mst_mission_scheme scheme = MST_MISSION_SIMPSON;
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             mst_cmd_mission_help();
