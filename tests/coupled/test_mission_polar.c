@@ -23,7 +23,7 @@
  *     errors are not yet asymptotic there; successive ratios are printed, not asserted (the error constant
  *     of a step holding a segment switch depends on where the switch falls in it).
  *  4. Error path: an analysis that fails at t > 3000 s stops the mission with its message; no result kept.
- * Usage: test_mission_polar <path to Mission.fmu> [quick]   (quick: 1., 2. at N = 160, 4.: for valgrind)
+ * Usage: test_mission_polar <path to Mission.fmu> [quick]   (quick: 1., the three schemes at N = 160 with 2., and 4.: for valgrind)
  */
 #include <stdlib.h>
 #include <string.h>
@@ -166,7 +166,7 @@ int main(int argc, char **argv)
     const int nn = quick ? 1 : 4;
     double e_trip[3][4], e_range[3][4];
     int ok = 1;
-    for (int sc = 0; sc < (quick ? 2 : 3) && ok; ++sc)
+    for (int sc = 0; sc < 3 && ok; ++sc)
         for (int i = 0; i < nn && ok; ++i) {
             polar pl = {0, 0, 0, 0, INFINITY};
             mst_mission_result res;
