@@ -104,7 +104,7 @@ static int set_drag(mst_mission_ctx *c, double d)
  * (A depends on D only weakly, through thrust and the flight path angle: the plain iteration contracts
  * by that small factor, the secant step removes its linear part). On return the unit's drag input is D
  * and *r holds the outputs at D with the analysis' results. */
-static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
+static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int predictor)
 {
     double x = d0, x_prev = NAN, y_prev = NAN;
     for (int it = 0; it < c->set->loop_max_iter; ++it) {
@@ -145,7 +145,9 @@ static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
         /* error of y against the fixed point: |s / (1 - s)| |y - x| with the contraction s = dA/dD (the
          * latest secant slope, also from earlier points: it changes slowly along the mission) */
         double s_est = isfinite(c->slope) ? fabs(c->slope / (1.0 - c->slope)) : 1.0;
-        if (s_est * fabs(y - x) <= c->set->loop_tol * fabs(y) || y == x) {
+        /* a predictor's drag needs only the scheme's own O(h^2) accuracy: one analysis from the guess (its
+         * error is s |guess - D|, with s ~ 3e-3 and an extrapolated guess) */
+        if (predictor || s_est * fabs(y - x) <= c->set->loop_tol * fabs(y) || y == x) {
             /* hold A's answer; the outputs at it move by at most loop_tol relative */
             if (set_drag(c, y) != 0)
                 return -1;
@@ -171,6 +173,8 @@ static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
              c->set->loop_tol, c->set->loop_max_iter, r->time, r->segment, x);
     return -1;
 }
+
+static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r) { return eval_point_n(c, d0, r, 0); }
 
 /* The guess for the next point's drag: linear extrapolation of the last two rows in the same segment. */
 static double guess_next(const mst_mission_result *res, const mst_mission_row *cur, double t_next)
@@ -370,7 +374,7 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
             if (set_drag(c, row->drag) != 0 || do_step(c, tc, 0.5 * hh) != 0 || read_row(c, &rm, &fm) != 0)
                 return -1;
             if (!fm) {
-                if (eval_point(c, guess_next(res, row, rm.time), &rm) != 0)
+                if (eval_point_n(c, guess_next(res, row, rm.time), &rm, 1) != 0)
                     return -1;
                 d_mid = rm.drag;
             }
@@ -382,14 +386,14 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
                 return -1;
             d_end = d_mid;
             if (!*fin) {
-                if (eval_point(c, 2.0 * d_mid - row->drag, &rp) != 0)
+                if (eval_point_n(c, 2.0 * d_mid - row->drag, &rp, 1) != 0)
                     return -1;
                 d_end = rp.drag;
             }
             d_hold = (row->drag + 4.0 * d_mid + d_end) / 6.0;
         } else {
             if (!*fin) {
-                if (eval_point(c, guess_next(res, row, rp.time), &rp) != 0)
+                if (eval_point_n(c, guess_next(res, row, rp.time), &rp, 1) != 0)
                     return -1;
                 d_end = rp.drag;
             }

@@ -8,7 +8,9 @@
  * (thrust in cruise, flight path angle in climbs), so D at a point is a fixed point
  * D = A(state, outputs(D)), iterated (secant-accelerated, from the value extrapolated along the segment)
  * until the estimated error of D, |s / (1 - s)| |A(D_k) - D_k| with s = dA/dD from the secant, is below
- * loop_tol relative (s is about 3e-3 for the a320 case: thrust moves the trim only slightly).
+ * loop_tol relative (s is about 3e-3 for the a320 case: thrust moves the trim only slightly). Predictor
+ * points of HEUN and SIMPSON take one analysis from the extrapolated guess (error s |guess - D|, far
+ * below the predictor's own O(h^2)); accepted points always iterate to loop_tol.
  * Schemes, with step h = T_est / N (T_est below):
  *   EULER  D_n = A(s_n) held over [t_n, t_n + h] (forward Euler in the coupling, as the study):
  *          coupling error O(h) globally.
