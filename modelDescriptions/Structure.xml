@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Structure" guid="{cf5f7846-cac7-37eb-277d-8f685efd29dc}" description="Starboard wing box of an A320-class aircraft as a clamped Euler-Bernoulli beam (19 elements on the 20 wing stations): 266 patch-wise design variables (114 skin thicknesses, 38 spar web thicknesses, 114 stringer areas), station loads with inertia relief (structure, fuel, engine), station motions, half-wing mass, von Mises and buckling criteria with exact derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Structure" guid="{4ba0a53e-94d7-60ba-d098-856ee127ae29}" description="Starboard wing box of an A320-class aircraft as a clamped Euler-Bernoulli beam (19 elements on the 20 wing stations): 266 patch-wise design variables (114 skin thicknesses, 38 spar web thicknesses, 114 stringer areas), station loads with inertia relief (structure, fuel, engine), station motions, half-wing mass, von Mises and buckling criteria with exact derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Structure" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -43,55 +43,55 @@
   <ModelVariables>
     <!-- 1 -->
     <ScalarVariable name="x[0]" valueReference="0" description="upper skin, front panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0177"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0193"/>
     </ScalarVariable>
     <!-- 2 -->
     <ScalarVariable name="x[1]" valueReference="1" description="upper skin, middle panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0061"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006500000000000001"/>
     </ScalarVariable>
     <!-- 3 -->
     <ScalarVariable name="x[2]" valueReference="2" description="upper skin, rear panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0081"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0089"/>
     </ScalarVariable>
     <!-- 4 -->
     <ScalarVariable name="x[3]" valueReference="3" description="lower skin, front panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.018000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0195"/>
     </ScalarVariable>
     <!-- 5 -->
     <ScalarVariable name="x[4]" valueReference="4" description="lower skin, middle panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0071"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0078000000000000005"/>
     </ScalarVariable>
     <!-- 6 -->
     <ScalarVariable name="x[5]" valueReference="5" description="lower skin, rear panel thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0095"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0102"/>
     </ScalarVariable>
     <!-- 7 -->
     <ScalarVariable name="x[6]" valueReference="6" description="upper skin, front panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.022000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.024300000000000002"/>
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="x[7]" valueReference="7" description="upper skin, middle panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0057"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0058000000000000005"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="x[8]" valueReference="8" description="upper skin, rear panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0057"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0061"/>
     </ScalarVariable>
     <!-- 10 -->
     <ScalarVariable name="x[9]" valueReference="9" description="lower skin, front panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.022500000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0246"/>
     </ScalarVariable>
     <!-- 11 -->
     <ScalarVariable name="x[10]" valueReference="10" description="lower skin, middle panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006200000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0067"/>
     </ScalarVariable>
     <!-- 12 -->
     <ScalarVariable name="x[11]" valueReference="11" description="lower skin, rear panel thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0068000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.007200000000000001"/>
     </ScalarVariable>
     <!-- 13 -->
     <ScalarVariable name="x[12]" valueReference="12" description="upper skin, front panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.023700000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.026500000000000003"/>
     </ScalarVariable>
     <!-- 14 -->
     <ScalarVariable name="x[13]" valueReference="13" description="upper skin, middle panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -103,19 +103,19 @@
     </ScalarVariable>
     <!-- 16 -->
     <ScalarVariable name="x[15]" valueReference="15" description="lower skin, front panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.024"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0267"/>
     </ScalarVariable>
     <!-- 17 -->
     <ScalarVariable name="x[16]" valueReference="16" description="lower skin, middle panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0063"/>
     </ScalarVariable>
     <!-- 18 -->
     <ScalarVariable name="x[17]" valueReference="17" description="lower skin, rear panel thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0068000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006900000000000001"/>
     </ScalarVariable>
     <!-- 19 -->
     <ScalarVariable name="x[18]" valueReference="18" description="upper skin, front panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.026500000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.029500000000000002"/>
     </ScalarVariable>
     <!-- 20 -->
     <ScalarVariable name="x[19]" valueReference="19" description="upper skin, middle panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -127,19 +127,19 @@
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="x[21]" valueReference="21" description="lower skin, front panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0267"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0296"/>
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="x[22]" valueReference="22" description="lower skin, middle panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0054"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0056"/>
     </ScalarVariable>
     <!-- 24 -->
     <ScalarVariable name="x[23]" valueReference="23" description="lower skin, rear panel thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006200000000000001"/>
     </ScalarVariable>
     <!-- 25 -->
     <ScalarVariable name="x[24]" valueReference="24" description="upper skin, front panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.029300000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0324"/>
     </ScalarVariable>
     <!-- 26 -->
     <ScalarVariable name="x[25]" valueReference="25" description="upper skin, middle panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -151,19 +151,19 @@
     </ScalarVariable>
     <!-- 28 -->
     <ScalarVariable name="x[27]" valueReference="27" description="lower skin, front panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.029400000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0323"/>
     </ScalarVariable>
     <!-- 29 -->
     <ScalarVariable name="x[28]" valueReference="28" description="lower skin, middle panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0045000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
     </ScalarVariable>
     <!-- 30 -->
     <ScalarVariable name="x[29]" valueReference="29" description="lower skin, rear panel thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.005200000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0054"/>
     </ScalarVariable>
     <!-- 31 -->
     <ScalarVariable name="x[30]" valueReference="30" description="upper skin, front panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.027600000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0304"/>
     </ScalarVariable>
     <!-- 32 -->
     <ScalarVariable name="x[31]" valueReference="31" description="upper skin, middle panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -175,7 +175,7 @@
     </ScalarVariable>
     <!-- 34 -->
     <ScalarVariable name="x[33]" valueReference="33" description="lower skin, front panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0279"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0307"/>
     </ScalarVariable>
     <!-- 35 -->
     <ScalarVariable name="x[34]" valueReference="34" description="lower skin, middle panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -183,11 +183,11 @@
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="x[35]" valueReference="35" description="lower skin, rear panel thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0047"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0049"/>
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="x[36]" valueReference="36" description="upper skin, front panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.024900000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.027600000000000003"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="x[37]" valueReference="37" description="upper skin, middle panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -199,7 +199,7 @@
     </ScalarVariable>
     <!-- 40 -->
     <ScalarVariable name="x[39]" valueReference="39" description="lower skin, front panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.025"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.027700000000000002"/>
     </ScalarVariable>
     <!-- 41 -->
     <ScalarVariable name="x[40]" valueReference="40" description="lower skin, middle panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -207,15 +207,15 @@
     </ScalarVariable>
     <!-- 42 -->
     <ScalarVariable name="x[41]" valueReference="41" description="lower skin, rear panel thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.005200000000000001"/>
     </ScalarVariable>
     <!-- 43 -->
     <ScalarVariable name="x[42]" valueReference="42" description="upper skin, front panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.023"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0256"/>
     </ScalarVariable>
     <!-- 44 -->
     <ScalarVariable name="x[43]" valueReference="43" description="upper skin, middle panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0061"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006200000000000001"/>
     </ScalarVariable>
     <!-- 45 -->
     <ScalarVariable name="x[44]" valueReference="44" description="upper skin, rear panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -223,7 +223,7 @@
     </ScalarVariable>
     <!-- 46 -->
     <ScalarVariable name="x[45]" valueReference="45" description="lower skin, front panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.023200000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0258"/>
     </ScalarVariable>
     <!-- 47 -->
     <ScalarVariable name="x[46]" valueReference="46" description="lower skin, middle panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -231,11 +231,11 @@
     </ScalarVariable>
     <!-- 48 -->
     <ScalarVariable name="x[47]" valueReference="47" description="lower skin, rear panel thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
     </ScalarVariable>
     <!-- 49 -->
     <ScalarVariable name="x[48]" valueReference="48" description="upper skin, front panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.020900000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0233"/>
     </ScalarVariable>
     <!-- 50 -->
     <ScalarVariable name="x[49]" valueReference="49" description="upper skin, middle panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -247,7 +247,7 @@
     </ScalarVariable>
     <!-- 52 -->
     <ScalarVariable name="x[51]" valueReference="51" description="lower skin, front panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0213"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0236"/>
     </ScalarVariable>
     <!-- 53 -->
     <ScalarVariable name="x[52]" valueReference="52" description="lower skin, middle panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -255,11 +255,11 @@
     </ScalarVariable>
     <!-- 54 -->
     <ScalarVariable name="x[53]" valueReference="53" description="lower skin, rear panel thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0043"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0044"/>
     </ScalarVariable>
     <!-- 55 -->
     <ScalarVariable name="x[54]" valueReference="54" description="upper skin, front panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.018500000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0207"/>
     </ScalarVariable>
     <!-- 56 -->
     <ScalarVariable name="x[55]" valueReference="55" description="upper skin, middle panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -267,11 +267,11 @@
     </ScalarVariable>
     <!-- 57 -->
     <ScalarVariable name="x[56]" valueReference="56" description="upper skin, rear panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0047"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
     </ScalarVariable>
     <!-- 58 -->
     <ScalarVariable name="x[57]" valueReference="57" description="lower skin, front panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.019100000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0212"/>
     </ScalarVariable>
     <!-- 59 -->
     <ScalarVariable name="x[58]" valueReference="58" description="lower skin, middle panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -279,11 +279,11 @@
     </ScalarVariable>
     <!-- 60 -->
     <ScalarVariable name="x[59]" valueReference="59" description="lower skin, rear panel thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0039000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.004"/>
     </ScalarVariable>
     <!-- 61 -->
     <ScalarVariable name="x[60]" valueReference="60" description="upper skin, front panel thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0146"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0166"/>
     </ScalarVariable>
     <!-- 62 -->
     <ScalarVariable name="x[61]" valueReference="61" description="upper skin, middle panel thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -295,7 +295,7 @@
     </ScalarVariable>
     <!-- 64 -->
     <ScalarVariable name="x[63]" valueReference="63" description="lower skin, front panel thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.015000000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.017"/>
     </ScalarVariable>
     <!-- 65 -->
     <ScalarVariable name="x[64]" valueReference="64" description="lower skin, middle panel thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -307,7 +307,7 @@
     </ScalarVariable>
     <!-- 67 -->
     <ScalarVariable name="x[66]" valueReference="66" description="upper skin, front panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.012100000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.013800000000000002"/>
     </ScalarVariable>
     <!-- 68 -->
     <ScalarVariable name="x[67]" valueReference="67" description="upper skin, middle panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -315,11 +315,11 @@
     </ScalarVariable>
     <!-- 69 -->
     <ScalarVariable name="x[68]" valueReference="68" description="upper skin, rear panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0057"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0058000000000000005"/>
     </ScalarVariable>
     <!-- 70 -->
     <ScalarVariable name="x[69]" valueReference="69" description="lower skin, front panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.012700000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.014400000000000001"/>
     </ScalarVariable>
     <!-- 71 -->
     <ScalarVariable name="x[70]" valueReference="70" description="lower skin, middle panel thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -331,7 +331,7 @@
     </ScalarVariable>
     <!-- 73 -->
     <ScalarVariable name="x[72]" valueReference="72" description="upper skin, front panel thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0095"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0109"/>
     </ScalarVariable>
     <!-- 74 -->
     <ScalarVariable name="x[73]" valueReference="73" description="upper skin, middle panel thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -343,7 +343,7 @@
     </ScalarVariable>
     <!-- 76 -->
     <ScalarVariable name="x[75]" valueReference="75" description="lower skin, front panel thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0103"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0117"/>
     </ScalarVariable>
     <!-- 77 -->
     <ScalarVariable name="x[76]" valueReference="76" description="lower skin, middle panel thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -355,7 +355,7 @@
     </ScalarVariable>
     <!-- 79 -->
     <ScalarVariable name="x[78]" valueReference="78" description="upper skin, front panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0068000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0079"/>
     </ScalarVariable>
     <!-- 80 -->
     <ScalarVariable name="x[79]" valueReference="79" description="upper skin, middle panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -367,11 +367,11 @@
     </ScalarVariable>
     <!-- 82 -->
     <ScalarVariable name="x[81]" valueReference="81" description="lower skin, front panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0077"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0088"/>
     </ScalarVariable>
     <!-- 83 -->
     <ScalarVariable name="x[82]" valueReference="82" description="lower skin, middle panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0034000000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0035"/>
     </ScalarVariable>
     <!-- 84 -->
     <ScalarVariable name="x[83]" valueReference="83" description="lower skin, rear panel thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -379,7 +379,7 @@
     </ScalarVariable>
     <!-- 85 -->
     <ScalarVariable name="x[84]" valueReference="84" description="upper skin, front panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0047"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0055000000000000005"/>
     </ScalarVariable>
     <!-- 86 -->
     <ScalarVariable name="x[85]" valueReference="85" description="upper skin, middle panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -391,7 +391,7 @@
     </ScalarVariable>
     <!-- 88 -->
     <ScalarVariable name="x[87]" valueReference="87" description="lower skin, front panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0056"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006500000000000001"/>
     </ScalarVariable>
     <!-- 89 -->
     <ScalarVariable name="x[88]" valueReference="88" description="lower skin, middle panel thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -403,63 +403,63 @@
     </ScalarVariable>
     <!-- 91 -->
     <ScalarVariable name="x[90]" valueReference="90" description="upper skin, front panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0066"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0068000000000000005"/>
     </ScalarVariable>
     <!-- 92 -->
     <ScalarVariable name="x[91]" valueReference="91" description="upper skin, middle panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0063"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006500000000000001"/>
     </ScalarVariable>
     <!-- 93 -->
     <ScalarVariable name="x[92]" valueReference="92" description="upper skin, rear panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0061"/>
     </ScalarVariable>
     <!-- 94 -->
     <ScalarVariable name="x[93]" valueReference="93" description="lower skin, front panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0049"/>
     </ScalarVariable>
     <!-- 95 -->
     <ScalarVariable name="x[94]" valueReference="94" description="lower skin, middle panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0047"/>
     </ScalarVariable>
     <!-- 96 -->
     <ScalarVariable name="x[95]" valueReference="95" description="lower skin, rear panel thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0045000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
     </ScalarVariable>
     <!-- 97 -->
     <ScalarVariable name="x[96]" valueReference="96" description="upper skin, front panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0053"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0054"/>
     </ScalarVariable>
     <!-- 98 -->
     <ScalarVariable name="x[97]" valueReference="97" description="upper skin, middle panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0051"/>
     </ScalarVariable>
     <!-- 99 -->
     <ScalarVariable name="x[98]" valueReference="98" description="upper skin, rear panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0049"/>
     </ScalarVariable>
     <!-- 100 -->
     <ScalarVariable name="x[99]" valueReference="99" description="lower skin, front panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0039000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.004"/>
     </ScalarVariable>
     <!-- 101 -->
     <ScalarVariable name="x[100]" valueReference="100" description="lower skin, middle panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0037"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0038"/>
     </ScalarVariable>
     <!-- 102 -->
     <ScalarVariable name="x[101]" valueReference="101" description="lower skin, rear panel thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0036000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0037"/>
     </ScalarVariable>
     <!-- 103 -->
     <ScalarVariable name="x[102]" valueReference="102" description="upper skin, front panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0039000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.004"/>
     </ScalarVariable>
     <!-- 104 -->
     <ScalarVariable name="x[103]" valueReference="103" description="upper skin, middle panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0037"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0038"/>
     </ScalarVariable>
     <!-- 105 -->
     <ScalarVariable name="x[104]" valueReference="104" description="upper skin, rear panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0035"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0036000000000000003"/>
     </ScalarVariable>
     <!-- 106 -->
     <ScalarVariable name="x[105]" valueReference="105" description="lower skin, front panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -467,11 +467,11 @@
     </ScalarVariable>
     <!-- 107 -->
     <ScalarVariable name="x[106]" valueReference="106" description="lower skin, middle panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0027"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0028"/>
     </ScalarVariable>
     <!-- 108 -->
     <ScalarVariable name="x[107]" valueReference="107" description="lower skin, rear panel thickness, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0026000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0027"/>
     </ScalarVariable>
     <!-- 109 -->
     <ScalarVariable name="x[108]" valueReference="108" description="upper skin, front panel thickness, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -483,7 +483,7 @@
     </ScalarVariable>
     <!-- 111 -->
     <ScalarVariable name="x[110]" valueReference="110" description="upper skin, rear panel thickness, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0021000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0022"/>
     </ScalarVariable>
     <!-- 112 -->
     <ScalarVariable name="x[111]" valueReference="111" description="lower skin, front panel thickness, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -499,127 +499,127 @@
     </ScalarVariable>
     <!-- 115 -->
     <ScalarVariable name="x[114]" valueReference="114" description="front spar web thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.014400000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0155"/>
     </ScalarVariable>
     <!-- 116 -->
     <ScalarVariable name="x[115]" valueReference="115" description="rear spar web thickness, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0089"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0094"/>
     </ScalarVariable>
     <!-- 117 -->
     <ScalarVariable name="x[116]" valueReference="116" description="front spar web thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0151"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.016300000000000002"/>
     </ScalarVariable>
     <!-- 118 -->
     <ScalarVariable name="x[117]" valueReference="117" description="rear spar web thickness, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0068000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.007"/>
     </ScalarVariable>
     <!-- 119 -->
     <ScalarVariable name="x[118]" valueReference="118" description="front spar web thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0151"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0164"/>
     </ScalarVariable>
     <!-- 120 -->
     <ScalarVariable name="x[119]" valueReference="119" description="rear spar web thickness, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.006900000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.007"/>
     </ScalarVariable>
     <!-- 121 -->
     <ScalarVariable name="x[120]" valueReference="120" description="front spar web thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0152"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0164"/>
     </ScalarVariable>
     <!-- 122 -->
     <ScalarVariable name="x[121]" valueReference="121" description="rear spar web thickness, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0061"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0063"/>
     </ScalarVariable>
     <!-- 123 -->
     <ScalarVariable name="x[122]" valueReference="122" description="front spar web thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.017400000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0188"/>
     </ScalarVariable>
     <!-- 124 -->
     <ScalarVariable name="x[123]" valueReference="123" description="rear spar web thickness, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0053"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0054"/>
     </ScalarVariable>
     <!-- 125 -->
     <ScalarVariable name="x[124]" valueReference="124" description="front spar web thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0204"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0221"/>
     </ScalarVariable>
     <!-- 126 -->
     <ScalarVariable name="x[125]" valueReference="125" description="rear spar web thickness, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0049"/>
     </ScalarVariable>
     <!-- 127 -->
     <ScalarVariable name="x[126]" valueReference="126" description="front spar web thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.019200000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.020800000000000003"/>
     </ScalarVariable>
     <!-- 128 -->
     <ScalarVariable name="x[127]" valueReference="127" description="rear spar web thickness, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0051"/>
     </ScalarVariable>
     <!-- 129 -->
     <ScalarVariable name="x[128]" valueReference="128" description="front spar web thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0181"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0196"/>
     </ScalarVariable>
     <!-- 130 -->
     <ScalarVariable name="x[129]" valueReference="129" description="rear spar web thickness, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0046"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0048000000000000004"/>
     </ScalarVariable>
     <!-- 131 -->
     <ScalarVariable name="x[130]" valueReference="130" description="front spar web thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.016900000000000002"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0183"/>
     </ScalarVariable>
     <!-- 132 -->
     <ScalarVariable name="x[131]" valueReference="131" description="rear spar web thickness, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0043"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0044"/>
     </ScalarVariable>
     <!-- 133 -->
     <ScalarVariable name="x[132]" valueReference="132" description="front spar web thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.015600000000000001"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.016900000000000002"/>
     </ScalarVariable>
     <!-- 134 -->
     <ScalarVariable name="x[133]" valueReference="133" description="rear spar web thickness, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0039000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0041"/>
     </ScalarVariable>
     <!-- 135 -->
     <ScalarVariable name="x[134]" valueReference="134" description="front spar web thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.014"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0152"/>
     </ScalarVariable>
     <!-- 136 -->
     <ScalarVariable name="x[135]" valueReference="135" description="rear spar web thickness, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.004"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.004200000000000001"/>
     </ScalarVariable>
     <!-- 137 -->
     <ScalarVariable name="x[136]" valueReference="136" description="front spar web thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0126"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0137"/>
     </ScalarVariable>
     <!-- 138 -->
     <ScalarVariable name="x[137]" valueReference="137" description="rear spar web thickness, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0036000000000000003"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0038"/>
     </ScalarVariable>
     <!-- 139 -->
     <ScalarVariable name="x[138]" valueReference="138" description="front spar web thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0108"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0119"/>
     </ScalarVariable>
     <!-- 140 -->
     <ScalarVariable name="x[139]" valueReference="139" description="rear spar web thickness, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0033"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0034000000000000002"/>
     </ScalarVariable>
     <!-- 141 -->
     <ScalarVariable name="x[140]" valueReference="140" description="front spar web thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0078000000000000005"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0091"/>
     </ScalarVariable>
     <!-- 142 -->
     <ScalarVariable name="x[141]" valueReference="141" description="rear spar web thickness, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0025"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0028"/>
     </ScalarVariable>
     <!-- 143 -->
     <ScalarVariable name="x[142]" valueReference="142" description="front spar web thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0056"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0066"/>
     </ScalarVariable>
     <!-- 144 -->
     <ScalarVariable name="x[143]" valueReference="143" description="rear spar web thickness, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0019"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0022"/>
     </ScalarVariable>
     <!-- 145 -->
     <ScalarVariable name="x[144]" valueReference="144" description="front spar web thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0025"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0028"/>
     </ScalarVariable>
     <!-- 146 -->
     <ScalarVariable name="x[145]" valueReference="145" description="rear spar web thickness, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -627,7 +627,7 @@
     </ScalarVariable>
     <!-- 147 -->
     <ScalarVariable name="x[146]" valueReference="146" description="front spar web thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0016"/>
+      <Real unit="m" displayUnit="mm" min="0.001" max="0.04" start="0.0018000000000000002"/>
     </ScalarVariable>
     <!-- 148 -->
     <ScalarVariable name="x[147]" valueReference="147" description="rear spar web thickness, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -651,15 +651,15 @@
     </ScalarVariable>
     <!-- 153 -->
     <ScalarVariable name="x[152]" valueReference="152" description="area of each stringer on the upper skin, front panel, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000249"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00025"/>
     </ScalarVariable>
     <!-- 154 -->
     <ScalarVariable name="x[153]" valueReference="153" description="area of each stringer on the upper skin, middle panel, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000245"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00024599999999999996"/>
     </ScalarVariable>
     <!-- 155 -->
     <ScalarVariable name="x[154]" valueReference="154" description="area of each stringer on the upper skin, rear panel, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000242"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000243"/>
     </ScalarVariable>
     <!-- 156 -->
     <ScalarVariable name="x[155]" valueReference="155" description="area of each stringer on the lower skin, front panel, element 0 (y 1.980..2.784 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -675,19 +675,19 @@
     </ScalarVariable>
     <!-- 159 -->
     <ScalarVariable name="x[158]" valueReference="158" description="area of each stringer on the upper skin, front panel, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000249"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00025"/>
     </ScalarVariable>
     <!-- 160 -->
     <ScalarVariable name="x[159]" valueReference="159" description="area of each stringer on the upper skin, middle panel, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00023999999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00024099999999999998"/>
     </ScalarVariable>
     <!-- 161 -->
     <ScalarVariable name="x[160]" valueReference="160" description="area of each stringer on the upper skin, rear panel, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00022999999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000232"/>
     </ScalarVariable>
     <!-- 162 -->
     <ScalarVariable name="x[161]" valueReference="161" description="area of each stringer on the lower skin, front panel, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.999999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000101"/>
     </ScalarVariable>
     <!-- 163 -->
     <ScalarVariable name="x[162]" valueReference="162" description="area of each stringer on the lower skin, middle panel, element 1 (y 2.784..3.588 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -703,11 +703,11 @@
     </ScalarVariable>
     <!-- 166 -->
     <ScalarVariable name="x[165]" valueReference="165" description="area of each stringer on the upper skin, middle panel, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000232"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000233"/>
     </ScalarVariable>
     <!-- 167 -->
     <ScalarVariable name="x[166]" valueReference="166" description="area of each stringer on the upper skin, rear panel, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000215"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000216"/>
     </ScalarVariable>
     <!-- 168 -->
     <ScalarVariable name="x[167]" valueReference="167" description="area of each stringer on the lower skin, front panel, element 2 (y 3.588..4.392 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -727,11 +727,11 @@
     </ScalarVariable>
     <!-- 172 -->
     <ScalarVariable name="x[171]" valueReference="171" description="area of each stringer on the upper skin, middle panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000227"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00022799999999999999"/>
     </ScalarVariable>
     <!-- 173 -->
     <ScalarVariable name="x[172]" valueReference="172" description="area of each stringer on the upper skin, rear panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000204"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000206"/>
     </ScalarVariable>
     <!-- 174 -->
     <ScalarVariable name="x[173]" valueReference="173" description="area of each stringer on the lower skin, front panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -739,11 +739,11 @@
     </ScalarVariable>
     <!-- 175 -->
     <ScalarVariable name="x[174]" valueReference="174" description="area of each stringer on the lower skin, middle panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.8e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.7e-05"/>
     </ScalarVariable>
     <!-- 176 -->
     <ScalarVariable name="x[175]" valueReference="175" description="area of each stringer on the lower skin, rear panel, element 3 (y 4.392..5.196 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.499999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.4e-05"/>
     </ScalarVariable>
     <!-- 177 -->
     <ScalarVariable name="x[176]" valueReference="176" description="area of each stringer on the upper skin, front panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -751,11 +751,11 @@
     </ScalarVariable>
     <!-- 178 -->
     <ScalarVariable name="x[177]" valueReference="177" description="area of each stringer on the upper skin, middle panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00022099999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000222"/>
     </ScalarVariable>
     <!-- 179 -->
     <ScalarVariable name="x[178]" valueReference="178" description="area of each stringer on the upper skin, rear panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000192"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000194"/>
     </ScalarVariable>
     <!-- 180 -->
     <ScalarVariable name="x[179]" valueReference="179" description="area of each stringer on the lower skin, front panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -767,7 +767,7 @@
     </ScalarVariable>
     <!-- 182 -->
     <ScalarVariable name="x[181]" valueReference="181" description="area of each stringer on the lower skin, rear panel, element 4 (y 5.196..6.000 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.4e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.3e-05"/>
     </ScalarVariable>
     <!-- 183 -->
     <ScalarVariable name="x[182]" valueReference="182" description="area of each stringer on the upper skin, front panel, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -775,11 +775,11 @@
     </ScalarVariable>
     <!-- 184 -->
     <ScalarVariable name="x[183]" valueReference="183" description="area of each stringer on the upper skin, middle panel, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000216"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000217"/>
     </ScalarVariable>
     <!-- 185 -->
     <ScalarVariable name="x[184]" valueReference="184" description="area of each stringer on the upper skin, rear panel, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000184"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000185"/>
     </ScalarVariable>
     <!-- 186 -->
     <ScalarVariable name="x[185]" valueReference="185" description="area of each stringer on the lower skin, front panel, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -791,11 +791,11 @@
     </ScalarVariable>
     <!-- 188 -->
     <ScalarVariable name="x[187]" valueReference="187" description="area of each stringer on the lower skin, rear panel, element 5 (y 6.000..6.788 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.3e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.2e-05"/>
     </ScalarVariable>
     <!-- 189 -->
     <ScalarVariable name="x[188]" valueReference="188" description="area of each stringer on the upper skin, front panel, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000247"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000248"/>
     </ScalarVariable>
     <!-- 190 -->
     <ScalarVariable name="x[189]" valueReference="189" description="area of each stringer on the upper skin, middle panel, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -803,7 +803,7 @@
     </ScalarVariable>
     <!-- 191 -->
     <ScalarVariable name="x[190]" valueReference="190" description="area of each stringer on the upper skin, rear panel, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00017999999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00018099999999999998"/>
     </ScalarVariable>
     <!-- 192 -->
     <ScalarVariable name="x[191]" valueReference="191" description="area of each stringer on the lower skin, front panel, element 6 (y 6.788..7.576 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -823,11 +823,11 @@
     </ScalarVariable>
     <!-- 196 -->
     <ScalarVariable name="x[195]" valueReference="195" description="area of each stringer on the upper skin, middle panel, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000213"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000214"/>
     </ScalarVariable>
     <!-- 197 -->
     <ScalarVariable name="x[196]" valueReference="196" description="area of each stringer on the upper skin, rear panel, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00017999999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00018099999999999998"/>
     </ScalarVariable>
     <!-- 198 -->
     <ScalarVariable name="x[197]" valueReference="197" description="area of each stringer on the lower skin, front panel, element 7 (y 7.576..8.365 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -847,11 +847,11 @@
     </ScalarVariable>
     <!-- 202 -->
     <ScalarVariable name="x[201]" valueReference="201" description="area of each stringer on the upper skin, middle panel, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000213"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000214"/>
     </ScalarVariable>
     <!-- 203 -->
     <ScalarVariable name="x[202]" valueReference="202" description="area of each stringer on the upper skin, rear panel, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00017999999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00018099999999999998"/>
     </ScalarVariable>
     <!-- 204 -->
     <ScalarVariable name="x[203]" valueReference="203" description="area of each stringer on the lower skin, front panel, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -863,19 +863,19 @@
     </ScalarVariable>
     <!-- 206 -->
     <ScalarVariable name="x[205]" valueReference="205" description="area of each stringer on the lower skin, rear panel, element 8 (y 8.365..9.153 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.499999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.4e-05"/>
     </ScalarVariable>
     <!-- 207 -->
     <ScalarVariable name="x[206]" valueReference="206" description="area of each stringer on the upper skin, front panel, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00024599999999999996"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000247"/>
     </ScalarVariable>
     <!-- 208 -->
     <ScalarVariable name="x[207]" valueReference="207" description="area of each stringer on the upper skin, middle panel, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000213"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000214"/>
     </ScalarVariable>
     <!-- 209 -->
     <ScalarVariable name="x[208]" valueReference="208" description="area of each stringer on the upper skin, rear panel, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000179"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00018099999999999998"/>
     </ScalarVariable>
     <!-- 210 -->
     <ScalarVariable name="x[209]" valueReference="209" description="area of each stringer on the lower skin, front panel, element 9 (y 9.153..9.941 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -899,7 +899,7 @@
     </ScalarVariable>
     <!-- 215 -->
     <ScalarVariable name="x[214]" valueReference="214" description="area of each stringer on the upper skin, rear panel, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000176"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000177"/>
     </ScalarVariable>
     <!-- 216 -->
     <ScalarVariable name="x[215]" valueReference="215" description="area of each stringer on the lower skin, front panel, element 10 (y 9.941..10.729 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -915,7 +915,7 @@
     </ScalarVariable>
     <!-- 219 -->
     <ScalarVariable name="x[218]" valueReference="218" description="area of each stringer on the upper skin, front panel, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000243"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000244"/>
     </ScalarVariable>
     <!-- 220 -->
     <ScalarVariable name="x[219]" valueReference="219" description="area of each stringer on the upper skin, middle panel, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -927,7 +927,7 @@
     </ScalarVariable>
     <!-- 222 -->
     <ScalarVariable name="x[221]" valueReference="221" description="area of each stringer on the lower skin, front panel, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.8e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.9e-05"/>
     </ScalarVariable>
     <!-- 223 -->
     <ScalarVariable name="x[222]" valueReference="222" description="area of each stringer on the lower skin, middle panel, element 11 (y 10.729..11.518 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -943,15 +943,15 @@
     </ScalarVariable>
     <!-- 226 -->
     <ScalarVariable name="x[225]" valueReference="225" description="area of each stringer on the upper skin, middle panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00020899999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00020999999999999998"/>
     </ScalarVariable>
     <!-- 227 -->
     <ScalarVariable name="x[226]" valueReference="226" description="area of each stringer on the upper skin, rear panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000175"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000176"/>
     </ScalarVariable>
     <!-- 228 -->
     <ScalarVariable name="x[227]" valueReference="227" description="area of each stringer on the lower skin, front panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.8e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.9e-05"/>
     </ScalarVariable>
     <!-- 229 -->
     <ScalarVariable name="x[228]" valueReference="228" description="area of each stringer on the lower skin, middle panel, element 12 (y 11.518..12.306 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -963,15 +963,15 @@
     </ScalarVariable>
     <!-- 231 -->
     <ScalarVariable name="x[230]" valueReference="230" description="area of each stringer on the upper skin, front panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00023899999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000242"/>
     </ScalarVariable>
     <!-- 232 -->
     <ScalarVariable name="x[231]" valueReference="231" description="area of each stringer on the upper skin, middle panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000206"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00020899999999999998"/>
     </ScalarVariable>
     <!-- 233 -->
     <ScalarVariable name="x[232]" valueReference="232" description="area of each stringer on the upper skin, rear panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000173"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000175"/>
     </ScalarVariable>
     <!-- 234 -->
     <ScalarVariable name="x[233]" valueReference="233" description="area of each stringer on the lower skin, front panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
@@ -979,131 +979,131 @@
     </ScalarVariable>
     <!-- 235 -->
     <ScalarVariable name="x[234]" valueReference="234" description="area of each stringer on the lower skin, middle panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.7e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.8e-05"/>
     </ScalarVariable>
     <!-- 236 -->
     <ScalarVariable name="x[235]" valueReference="235" description="area of each stringer on the lower skin, rear panel, element 13 (y 12.306..13.094 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.6e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.7e-05"/>
     </ScalarVariable>
     <!-- 237 -->
     <ScalarVariable name="x[236]" valueReference="236" description="area of each stringer on the upper skin, front panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00023099999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000235"/>
     </ScalarVariable>
     <!-- 238 -->
     <ScalarVariable name="x[237]" valueReference="237" description="area of each stringer on the upper skin, middle panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00019999999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000203"/>
     </ScalarVariable>
     <!-- 239 -->
     <ScalarVariable name="x[238]" valueReference="238" description="area of each stringer on the upper skin, rear panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000168"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00017099999999999998"/>
     </ScalarVariable>
     <!-- 240 -->
     <ScalarVariable name="x[239]" valueReference="239" description="area of each stringer on the lower skin, front panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.6e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.7e-05"/>
     </ScalarVariable>
     <!-- 241 -->
     <ScalarVariable name="x[240]" valueReference="240" description="area of each stringer on the lower skin, middle panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.499999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.6e-05"/>
     </ScalarVariable>
     <!-- 242 -->
     <ScalarVariable name="x[241]" valueReference="241" description="area of each stringer on the lower skin, rear panel, element 14 (y 13.094..13.882 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="9.4e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.6e-05"/>
     </ScalarVariable>
     <!-- 243 -->
     <ScalarVariable name="x[242]" valueReference="242" description="area of each stringer on the upper skin, front panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000148"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000156"/>
     </ScalarVariable>
     <!-- 244 -->
     <ScalarVariable name="x[243]" valueReference="243" description="area of each stringer on the upper skin, middle panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000136"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000143"/>
     </ScalarVariable>
     <!-- 245 -->
     <ScalarVariable name="x[244]" valueReference="244" description="area of each stringer on the upper skin, rear panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00012299999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.000129"/>
     </ScalarVariable>
     <!-- 246 -->
     <ScalarVariable name="x[245]" valueReference="245" description="area of each stringer on the lower skin, front panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="7.8e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="8.099999999999999e-05"/>
     </ScalarVariable>
     <!-- 247 -->
     <ScalarVariable name="x[246]" valueReference="246" description="area of each stringer on the lower skin, middle panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="7.3e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="7.7e-05"/>
     </ScalarVariable>
     <!-- 248 -->
     <ScalarVariable name="x[247]" valueReference="247" description="area of each stringer on the lower skin, rear panel, element 15 (y 13.882..14.670 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="6.9e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="7.2e-05"/>
     </ScalarVariable>
     <!-- 249 -->
     <ScalarVariable name="x[248]" valueReference="248" description="area of each stringer on the upper skin, front panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00012299999999999998"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00013"/>
     </ScalarVariable>
     <!-- 250 -->
     <ScalarVariable name="x[249]" valueReference="249" description="area of each stringer on the upper skin, middle panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.00011399999999999999"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00011899999999999999"/>
     </ScalarVariable>
     <!-- 251 -->
     <ScalarVariable name="x[250]" valueReference="250" description="area of each stringer on the upper skin, rear panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="0.000104"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="0.00010899999999999999"/>
     </ScalarVariable>
     <!-- 252 -->
     <ScalarVariable name="x[251]" valueReference="251" description="area of each stringer on the lower skin, front panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="6.599999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="6.9e-05"/>
     </ScalarVariable>
     <!-- 253 -->
     <ScalarVariable name="x[252]" valueReference="252" description="area of each stringer on the lower skin, middle panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="6.2e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="6.5e-05"/>
     </ScalarVariable>
     <!-- 254 -->
     <ScalarVariable name="x[253]" valueReference="253" description="area of each stringer on the lower skin, rear panel, element 16 (y 14.670..15.459 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="5.8e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="6.1e-05"/>
     </ScalarVariable>
     <!-- 255 -->
     <ScalarVariable name="x[254]" valueReference="254" description="area of each stringer on the upper skin, front panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="8.9e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="9.4e-05"/>
     </ScalarVariable>
     <!-- 256 -->
     <ScalarVariable name="x[255]" valueReference="255" description="area of each stringer on the upper skin, middle panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="8.2e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="8.7e-05"/>
     </ScalarVariable>
     <!-- 257 -->
     <ScalarVariable name="x[256]" valueReference="256" description="area of each stringer on the upper skin, rear panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="7.599999999999999e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="7.999999999999999e-05"/>
     </ScalarVariable>
     <!-- 258 -->
     <ScalarVariable name="x[257]" valueReference="257" description="area of each stringer on the lower skin, front panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="4.8e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.9999999999999996e-05"/>
     </ScalarVariable>
     <!-- 259 -->
     <ScalarVariable name="x[258]" valueReference="258" description="area of each stringer on the lower skin, middle panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="4.4999999999999996e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.8e-05"/>
     </ScalarVariable>
     <!-- 260 -->
     <ScalarVariable name="x[259]" valueReference="259" description="area of each stringer on the lower skin, rear panel, element 17 (y 15.459..16.247 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="4.2e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.4999999999999996e-05"/>
     </ScalarVariable>
     <!-- 261 -->
     <ScalarVariable name="x[260]" valueReference="260" description="area of each stringer on the upper skin, front panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="4.4999999999999996e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.8e-05"/>
     </ScalarVariable>
     <!-- 262 -->
     <ScalarVariable name="x[261]" valueReference="261" description="area of each stringer on the upper skin, middle panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="4.2e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.4e-05"/>
     </ScalarVariable>
     <!-- 263 -->
     <ScalarVariable name="x[262]" valueReference="262" description="area of each stringer on the upper skin, rear panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="3.9e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="4.1e-05"/>
     </ScalarVariable>
     <!-- 264 -->
     <ScalarVariable name="x[263]" valueReference="263" description="area of each stringer on the lower skin, front panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="2.4e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="2.6e-05"/>
     </ScalarVariable>
     <!-- 265 -->
     <ScalarVariable name="x[264]" valueReference="264" description="area of each stringer on the lower skin, middle panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="2.3e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="2.4e-05"/>
     </ScalarVariable>
     <!-- 266 -->
     <ScalarVariable name="x[265]" valueReference="265" description="area of each stringer on the lower skin, rear panel, element 18 (y 16.247..17.035 m); initial: fully-stressed sizing" causality="input" variability="continuous">
-      <Real unit="m2" min="2e-05" max="0.003" start="2.2e-05"/>
+      <Real unit="m2" min="2e-05" max="0.003" start="2.3e-05"/>
     </ScalarVariable>
     <!-- 267 -->
     <ScalarVariable name="load[0].fx" valueReference="266" description="force of the resultant aerodynamic load at wing station 0 (y 1.980 m), body axes, about the station point (the clamp: reacted directly, moves nothing)" causality="input" variability="continuous">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Trim" guid="{2b4d09a6-d8a1-84b1-2d32-723e0dbdcc20}" description="Mass and balance and longitudinal force and moment sums of an A320-class aircraft: total mass, centre of gravity, normal-force and pitching-moment residuals, thrust required" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Trim" guid="{7fd6492b-122c-b069-3055-0d01e9674ac0}" description="Mass and balance and longitudinal force and moment sums of an A320-class aircraft: total mass, centre of gravity, normal-force and pitching-moment residuals, thrust required" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Trim" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -71,7 +71,7 @@
     </ScalarVariable>
     <!-- 8 -->
     <ScalarVariable name="m_wing_half" valueReference="7" description="half-wing structural (box) mass from the structure unit" causality="input" variability="continuous">
-      <Real unit="kg" min="0" max="1000000" start="2727.77"/>
+      <Real unit="kg" min="0" max="1000000" start="2859.51"/>
     </ScalarVariable>
     <!-- 9 -->
     <ScalarVariable name="gamma" valueReference="8" description="flight path angle, + climbing" causality="input" variability="continuous">
@@ -163,7 +163,7 @@
     </ScalarVariable>
     <!-- 31 -->
     <ScalarVariable name="m_wing_half_ref" valueReference="30" description="half-wing structural mass of the initial design" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="2727.77"/>
+      <Real unit="kg" start="2859.51"/>
     </ScalarVariable>
     <!-- 32 -->
     <ScalarVariable name="x_wing_box" valueReference="31" description="wing-box centroid x, where a change of box mass sits" causality="parameter" variability="fixed" initial="exact">

@@ -27,8 +27,10 @@
  * the loads), so the design then also holds any mixture of the two shapes, e.g. Schrenk's. Each iteration resizes every
  * patch by the ratio its worst criterion asks for (von Mises: t *= SF s_vm / s_y; panel buckling: t *=
  * sqrt(1 + g_panel) (s_cr ~ t^2); stringer: A *= 1 + g_str (s_e ~ A)), relaxed, clamped to the bounds;
- * 30 iterations; then thicknesses are rounded up to 0.1 mm and areas to 1 mm^2, and a 5 % margin is added
- * so that the other load cases (different Mach, fuel) stay feasible. The result is feasible, not optimal.
+ * 40 iterations, every patch sized to a criterion value of target - 1 = -0.15 (a 15 % margin on the
+ * criteria of these idealised loads, so that the study's ten trimmed aeroelastic load cases, whose span
+ * loads differ from them (HTP balance, elastic wash-out, -1 g at MTOW), stay feasible: checked by
+ * coupled.loads); then thicknesses are rounded up to 0.1 mm and areas to 1 mm^2. Feasible, not optimal.
  */
 #include "fem_a320.h"
 
@@ -171,9 +173,9 @@ int fem_a320_initial_design(double *x, char *err, size_t err_len)
         else fem_a320_chord_load(&ac.wing, nzs[c], FEM_A320_MTOW, load[c]);
     }
     for (int k = 0; k < FEM_NX; ++k) x[k] = k < FEM_NX_SKIN + FEM_NX_SPAR ? 5e-3 : 3e-4;
-    /* Each patch is sized to g = target - 1 so that the KS aggregates (which exceed the maximum by up to
-     * ln(n) / rho) stay <= 0. */
-    const double target = 0.92;
+    /* Each patch is sized to g = target - 1: the margin covers the KS aggregates (which exceed the maximum
+     * by up to ln(n) / rho) and the difference between these idealised loads and the trimmed load cases. */
+    const double target = 0.85;
     int rc = 0;
     fem_result r;
     for (int it = 0; it < 40 && rc == 0; ++it) {

@@ -25,7 +25,7 @@
  *     space. Weighting by local box area assumes the fuel fills the tank uniformly along the span at
  *     every fuel level (a partial fill is not modelled inboard-first).
  *   fuel density 785 kg/m^3 (A320.md), informative.
- *   m_wing_half_ref 2,727.77 kg: the `mass` output of Structure.fmu for its fully-stressed initial design
+ *   m_wing_half_ref 2,859.51 kg: the `mass` output of Structure.fmu for its fully-stressed initial design
  *     (fem_a320_initial_design, evaluated 2026-12-15), so that OWE is 42,100 kg for the initial design.
  *     Plausibility: an A320-class wing weighs about 8,800 kg (about 11 % of MTOW, class-II statistics such
  *     as Torenbeek's), of which the box structure is roughly 60-70 %. If the structure unit's initial
@@ -91,7 +91,7 @@ void trim_params_a320(trim_params *p)
     p->m_wt_max = 5980.0;
     trim_box_centroid(&ac.wing, 1.98, 13.5, &p->x_wt, &p->y_wt, &p->z_wt, NULL);
     p->rho_fuel = 785.0;
-    p->m_wing_half_ref = 2727.77;
+    p->m_wing_half_ref = 2859.51;
     trim_box_centroid(&ac.wing, ac.wing.y_sob, ac.wing.sec[PF_N_WSEC - 1].y, &p->x_wing, NULL, &p->z_wing, NULL);
     p->x_thrust = 11.3;
     p->z_thrust = -2.2;

@@ -120,6 +120,12 @@ static void test_loads(const char *src, const char *fmu, const char *work)
     snprintf(dir, sizeof dir, "%s/loads_case", work);
     snprintf(out, sizeof out, "%s/loads_out", work);
     CHECK(copy_case(src, dir, NULL, NULL) == 0, "copy the a320 case");
+    /* with the case's jig twist: the feasibility of the initial design is a property of the jig shape */
+    snprintf(p, sizeof p, "%s/jig.json", src);
+    char *jig = slurp(p);
+    CHECK(jig != NULL, "the a320 case has its jig.json");
+    if (jig) put(dir, "jig.json", jig);
+    free(jig);
     char *argv[] = {"loads", dir, "--out", out, "--fmu-dir", (char *)fmu, NULL};
     CHECK(mst_cmd_loads(6, argv) == 0, "aerocosim loads succeeds");
     snprintf(p, sizeof p, "%s/summary.csv", out);
@@ -171,6 +177,8 @@ static void test_loads(const char *src, const char *fmu, const char *work)
             }
             CHECK_REL(field(line, c_max[k]), mx, 1e-5, 1e-6, "summary max = max over criteria.csv");
             CHECK(field(line, c_ks[k]) >= mx - 1e-6, "KS aggregate >= the largest patch value");
+            /* SPEC.md: the initial design must be feasible in all ten load cases (every criterion <= 0). */
+            CHECK(field(line, c_ks[k]) <= 0.0, "initial design feasible in this load case (KS <= 0)");
         }
         snprintf(p, sizeof p, "%s/stations_%s.csv", out, id);
         char *st = slurp(p);
