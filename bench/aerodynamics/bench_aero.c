@@ -8,6 +8,7 @@
  * about 500 panels. Optional argument: repetitions (default 200). The machine may be shared, so the
  * per-state and Jacobian times are the fastest of several batches.
  */
+#include "bench_clock.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,12 +16,6 @@
 
 #include "vlm_model.h"
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 int main(int argc, char **argv)
 {
@@ -41,7 +36,7 @@ int main(int argc, char **argv)
     in.alt = 10668.0;
     in.alpha = 0.025;
     vlm_out out;
-    double t0 = now();
+    double t0 = bench_now();
     const int nf = 5;
     for (int k = 0; k < nf; ++k) {
         in.mach = 0.78 + 1e-3 * k; /* a new Mach number: assembly + LU each time */
@@ -50,16 +45,16 @@ int main(int argc, char **argv)
             return 1;
         }
     }
-    const double t_fact = (now() - t0) / nf;
-    t0 = now();
+    const double t_fact = (bench_now() - t0) / nf;
+    t0 = bench_now();
     vlm_system_mach_derivatives(&m.sys, &m.g);
-    const double t_dmach = now() - t0;
+    const double t_dmach = bench_now() - t0;
 
     /* the machine is shared: report the fastest of 10 batches (mean within a batch) */
     unsigned long long s = 12345;
     double t_eval = 1e30;
     for (int b = 0; b < 10; ++b) {
-        t0 = now();
+        t0 = bench_now();
         const int nb = reps / 10 > 1 ? reps / 10 : 1;
         for (int r = 0; r < nb; ++r) {
             s = s * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -70,7 +65,7 @@ int main(int argc, char **argv)
             for (int i = 0; i < PF_N_ST; ++i) in.disp[i][4] = 1e-3 * u * i;
             vlm_model_eval(&m, &in, &out, err, sizeof err);
         }
-        const double t = (now() - t0) / nb;
+        const double t = (bench_now() - t0) / nb;
         if (t < t_eval) t_eval = t;
     }
 
@@ -79,13 +74,13 @@ int main(int argc, char **argv)
     vlm_out dout;
     double t_jac = 1e30;
     for (int b = 0; b < 5; ++b) {
-        t0 = now();
+        t0 = bench_now();
         for (int j = 0; j < nin; ++j) {
             memset(&d, 0, sizeof d);
             ((double *)&d)[j] = 1.0;
             vlm_model_tangent(&m, &d, &dout);
         }
-        const double t = now() - t0;
+        const double t = bench_now() - t0;
         if (t < t_jac) t_jac = t;
     }
     printf("panels %d (wing %d x %d, HTP %d x %d), strips %d\n", m.g.n_panel,

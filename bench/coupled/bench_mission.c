@@ -3,6 +3,7 @@
  * Usage: bench_coupled_mission [case dir] [fmu dir]   (defaults: the source tree's cases/a320, the build's FMUs)
  * Prints times and ratios only; no assertions (tests/coupled/test_mission_*.c check the numbers).
  */
+#include "bench_clock.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,12 +21,6 @@
 #define BENCH_FMU_DIR "fmus"
 #endif
 
-static double now_s(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void quiet(void *user, const char *instance, int status, const char *category, const char *message)
 {
@@ -51,7 +46,7 @@ int main(int argc, char **argv)
         return 1;
     }
     mst_callbacks cb = {quiet, NULL, 0};
-    double t0 = now_s();
+    double t0 = bench_now();
     mst_system *s = mst_system_open(c, fmu_dir, &cb, err, sizeof err);
     if (!s) {
         fprintf(stderr, "%s\n", err);
@@ -59,7 +54,7 @@ int main(int argc, char **argv)
         return 1;
     }
     printf("coupled mission benchmark: case %s\n", case_dir);
-    printf("  system open (4 FMUs unzipped, loaded, initialised): %.3f s\n", now_s() - t0);
+    printf("  system open (4 FMUs unzipped, loaded, initialised): %.3f s\n", bench_now() - t0);
     printf("  %-7s %6s %8s %10s %9s %9s %10s %10s %12s %10s\n", "scheme", "steps", "time[s]", "trip[kg]", "analyses",
            "an./step", "trim it.", "FSI it.", "ms/analysis", "FSI/trim");
     static const struct {
@@ -72,7 +67,7 @@ int main(int argc, char **argv)
     for (size_t k = 0; k < sizeof runs / sizeof runs[0]; ++k) {
         mst_mission_coupled mc;
         mst_mission_result res;
-        double ta = now_s();
+        double ta = bench_now();
         if (mst_mission_coupled_prepare(s, &prog, &mc, err, sizeof err) != 0) {
             fprintf(stderr, "%s\n", err);
             break;
@@ -86,7 +81,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "%s\n", err);
             break;
         }
-        double dt = now_s() - ta;
+        double dt = bench_now() - ta;
         t_est = res.t_est;
         printf("  %-7s %6d %8.3f %10.3f %9ld %9.2f %10ld %10ld %12.2f %10.2f\n",
                runs[k].sc == MST_MISSION_HEUN ? "heun" : runs[k].sc == MST_MISSION_SIMPSON ? "simpson" : "euler", res.n_steps, dt, res.trip_fuel, res.n_aero_evals,

@@ -7,6 +7,7 @@
  * Prints times and ratios; asserts nothing.
  * Usage: bench_coupled_point [case dir] [fmu dir]
  */
+#include "bench_clock.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,12 +26,6 @@
 #define BENCH_FMU_DIR "fmus"
 #endif
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 static void quiet(void *u, const char *i, int st, const char *c, const char *m)
 {
@@ -88,17 +83,17 @@ static int run(const char *case_dir, const char *fmu, const char *label)
     mst_case *c = mst_case_load(case_dir, err, sizeof err);
     if (!c) return fprintf(stderr, "%s\n", err), 1;
     mst_callbacks cb = {quiet, NULL, 0};
-    const double t_open = now();
+    const double t_open = bench_now();
     mst_system *s = mst_system_open(c, fmu, &cb, err, sizeof err);
     if (!s) return fprintf(stderr, "%s\n", err), mst_case_free(&c), 1;
-    printf("%s Jacobian (system open: %.3f s)\n", label, now() - t_open);
+    printf("%s Jacobian (system open: %.3f s)\n", label, bench_now() - t_open);
     mst_point_settings set;
     mst_point_settings_from_case(c, &set);
     mst_point_out o;
     mst_point_stats st;
     /* (a) cruise sweep */
     int trim = 0, fsi = 0, sw = 0, n = 20;
-    double t0 = now();
+    double t0 = bench_now();
     for (int k = 0; k < n; ++k) {
         mst_point_in in = {.mach = 0.78, .altitude = 10668, .nz = 1, .payload = 20000,
                            .fuel = 14000 - 10000.0 * k / (n - 1), .thrust_from_trim = 1};
@@ -107,13 +102,13 @@ static int run(const char *case_dir, const char *fmu, const char *label)
         fsi += o.fsi_iterations;
         sw += st.tangent_sweeps;
     }
-    double dt = now() - t0;
+    double dt = bench_now() - t0;
     printf("  (a) cruise sweep, warm:   %2d points  %7.2f ms/point  trim %.2f  FSI %.1f  tangent sweeps %.1f per point\n",
            n, 1e3 * dt / n, (double)trim / n, (double)fsi / n, (double)sw / n);
     /* (b) load cases */
     trim = fsi = sw = 0;
     n = (int)mst_case_n_load_cases(c);
-    t0 = now();
+    t0 = bench_now();
     for (int k = 0; k < n; ++k) {
         const mst_load_case *l = mst_case_load_case(c, (size_t)k);
         mst_point_in in = {.mach = l->mach, .altitude = l->altitude, .nz = l->nz, .payload = l->payload,
@@ -123,7 +118,7 @@ static int run(const char *case_dir, const char *fmu, const char *label)
         fsi += o.fsi_iterations;
         sw += st.tangent_sweeps;
     }
-    dt = now() - t0;
+    dt = bench_now() - t0;
     printf("  (b) ten load cases, warm: %2d points  %7.2f ms/point  trim %.2f  FSI %.1f  tangent sweeps %.1f per point\n",
            n, 1e3 * dt / n, (double)trim / n, (double)fsi / n, (double)sw / n);
     /* (c) cold starts */
@@ -134,9 +129,9 @@ static int run(const char *case_dir, const char *fmu, const char *label)
         cold(s);
         mst_point_in in = {.mach = 0.78, .altitude = 10668, .nz = 1, .payload = 20000, .fuel = 8000,
                            .thrust_from_trim = 1};
-        t0 = now();
+        t0 = bench_now();
         if (mst_point_trim_ex(s, &in, &set, &o, &st, err, sizeof err)) return fprintf(stderr, "%s\n", err), 1;
-        tc += now() - t0;
+        tc += bench_now() - t0;
         trim += o.trim_iterations;
         fsi += o.fsi_iterations;
         sw += st.tangent_sweeps;

@@ -1,18 +1,13 @@
 /* bench_mission.c: times of the standalone reference mission (built-in polar, one advance to the end)
  * and of 60 s communication steps with and without the step sensitivities (8 x 70 Jacobian). Prints
  * medians over repetitions and their ratios; no assertions. */
+#include "bench_clock.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 
 #include "msn_flight.h"
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int cmp(const void *a, const void *b)
 {
@@ -26,7 +21,7 @@ static double stepped(msn_solver *s, const msn_mission *m, double h, int *n_step
     msn_fstate f;
     char err[512];
     msn_fstate_init(m, &f, err, sizeof err);
-    double t0 = now(), t = 0.0;
+    double t0 = bench_now(), t = 0.0;
     int n = 0;
     while (!f.finished && n < 100000) {
         t += h;
@@ -37,7 +32,7 @@ static double stepped(msn_solver *s, const msn_mission *m, double h, int *n_step
         ++n;
     }
     *n_steps = n;
-    return now() - t0;
+    return bench_now() - t0;
 }
 
 int main(void)
@@ -57,9 +52,9 @@ int main(void)
     long steps = 0, rhs = 0;
     for (int r = 0; r < REP; ++r) {
         msn_fstate_init(&m, &f, err, sizeof err);
-        double t0 = now();
+        double t0 = bench_now();
         msn_flight_run(s, &m, &f, 0.0, err, sizeof err);
-        tm[r] = now() - t0;
+        tm[r] = bench_now() - t0;
         msn_solver_stats(s, &steps, &rhs);
     }
     qsort(tm, REP, sizeof tm[0], cmp);

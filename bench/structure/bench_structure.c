@@ -1,6 +1,7 @@
 /* bench_structure.c: wing-box timings: assembly + KLU factorisation, one load-set solve with criteria,
  * and the direct sensitivities of every output w.r.t. all 266 design variables (one multi-RHS solve).
  * Prints times (minimum over blocks: the machine is shared), the DOF count and ratios; no assertions. */
+#include "bench_clock.h"
 #include <math.h>
 #include <stdio.h>
 #include <time.h>
@@ -10,12 +11,6 @@
 /* The machine is shared: every time is the minimum over BLOCKS blocks of the mean over a block. */
 #define BLOCKS 7
 
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 int main(void)
 {
@@ -44,26 +39,26 @@ int main(void)
     for (int k = 0; k < FEM_NX; ++k) seeds[k].dx[k] = 1.0;
     for (int k = 0; k < FEM_N_DOF; ++k) lseeds[k].dload[k] = 1.0;
     for (int b = 0; b < BLOCKS; ++b) {
-        double t0 = now();
+        double t0 = bench_now();
         for (int i = 0; i < n_fac; ++i) fem_wing_set_design(w, x, err, sizeof err);
-        t_fac = fmin(t_fac, (now() - t0) / n_fac);
-        t0 = now();
+        t_fac = fmin(t_fac, (bench_now() - t0) / n_fac);
+        t0 = bench_now();
         for (int i = 0; i < n_sol; ++i) fem_wing_analyse(w, load, 2.5, 3000.0, &r, err, sizeof err);
-        t_sol = fmin(t_sol, (now() - t0) / n_sol);
+        t_sol = fmin(t_sol, (bench_now() - t0) / n_sol);
         /* The first derivative call after a design change also builds the per-variable section-derivative
          * table (a per-design cost): time it apart, with a single seed. */
-        t0 = now();
+        t0 = bench_now();
         fem_wing_derivative(w, load, 2.5, 3000.0, &r, 1, seeds, dr, err, sizeof err);
-        t_table = fmin(t_table, now() - t0);
-        t0 = now();
+        t_table = fmin(t_table, bench_now() - t0);
+        t0 = bench_now();
         for (int i = 0; i < n_sens; ++i)
             fem_wing_derivative(w, load, 2.5, 3000.0, &r, FEM_NX, seeds, dr, err, sizeof err);
-        t_sens = fmin(t_sens, (now() - t0) / n_sens);
+        t_sens = fmin(t_sens, (bench_now() - t0) / n_sens);
         /* One seed per station load component (d outputs / d loads). */
-        t0 = now();
+        t0 = bench_now();
         for (int i = 0; i < n_sens; ++i)
             fem_wing_derivative(w, load, 2.5, 3000.0, &r, FEM_N_DOF, lseeds, dr, err, sizeof err);
-        t_lsens = fmin(t_lsens, (now() - t0) / n_sens);
+        t_lsens = fmin(t_lsens, (bench_now() - t0) / n_sens);
     }
 
     printf("structure benchmark (a320 box, %d elements, %d free DOFs, %d design variables, %d criteria)\n",

@@ -1,0 +1,15 @@
+/* bench_clock.h: the monotonic wall clock every benchmark times with. */
+#ifndef BENCH_CLOCK_H
+#define BENCH_CLOCK_H
+
+#include <time.h>
+
+/* Seconds since an arbitrary fixed point (CLOCK_MONOTONIC: unaffected by clock adjustments). */
+static inline double bench_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+#endif
