@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int test_n_pass = 0, test_n_fail = 0;
@@ -58,6 +59,25 @@ static inline double test_rand(unsigned long long *s)
     *s ^= *s >> 27;
     unsigned long long r = *s * 2685821657736338717ULL;
     return (double)(r >> 11) / 4503599627370496.0 - 1.0;
+}
+
+/* The whole file as a NUL-terminated malloc'd string (the caller frees), or NULL if it cannot be opened.
+ * A short read gives the empty string, so a truncated file is never taken for a complete one. */
+static inline char *test_read_file(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *b = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (b && fread(b, 1, (size_t)n, f) != (size_t)n)
+        n = 0;
+    if (b)
+        b[n] = '\0';
+    fclose(f);
+    return b;
 }
 
 #endif

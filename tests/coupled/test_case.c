@@ -12,20 +12,6 @@
 #include "mst_system.h"
 #include "test_util.h"
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) n = 0;
-    if (b) b[n] = '\0';
-    fclose(f);
-    return b;
-}
-
 /* text with the first occurrence of `from` replaced by `to` (malloc'd), or NULL if absent */
 static char *replace(const char *text, const char *from, const char *to)
 {
@@ -101,11 +87,11 @@ int main(int argc, char **argv)
     g_work = argv[3];
     char path[1024];
     snprintf(path, sizeof path, "%s/case.json", g_case_dir);
-    g_case_json = slurp(path);
+    g_case_json = test_read_file(path);
     snprintf(path, sizeof path, "%s/load_cases.json", g_case_dir);
-    g_lc_json = slurp(path);
+    g_lc_json = test_read_file(path);
     snprintf(path, sizeof path, "%s/mission.json", g_case_dir);
-    g_mission_json = slurp(path);
+    g_mission_json = test_read_file(path);
     CHECK(g_case_json && g_lc_json && g_mission_json, "a320 case files readable");
     if (!g_case_json || !g_lc_json || !g_mission_json) return test_summary();
 

@@ -26,20 +26,6 @@
 #include "planform.h"
 #include "test_util.h"
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) n = 0;
-    if (b) b[n] = '\0';
-    fclose(f);
-    return b;
-}
-
 static void put(const char *dir, const char *name, const char *text)
 {
     char p[2048];
@@ -61,7 +47,7 @@ static int copy_case(const char *src, const char *dir, const char *lc_from, cons
     remove(p);
     for (int i = 0; i < 3; ++i) {
         snprintf(p, sizeof p, "%s/%s", src, files[i]);
-        char *t = slurp(p);
+        char *t = test_read_file(p);
         if (!t) return -1;
         if (i == 1 && lc_from) {
             char *at = strstr(t, lc_from);
@@ -101,7 +87,7 @@ static double field(const char *line, int k)
 
 static int svg_complete(const char *path)
 {
-    char *t = slurp(path);
+    char *t = test_read_file(path);
     int ok = t && strncmp(t, "<svg", 4) == 0 && strstr(t, "</svg>\n") && strstr(t, "polyline");
     free(t);
     return ok;
@@ -122,18 +108,18 @@ static void test_loads(const char *src, const char *fmu, const char *work)
     CHECK(copy_case(src, dir, NULL, NULL) == 0, "copy the a320 case");
     /* with the case's jig twist: the feasibility of the initial design is a property of the jig shape */
     snprintf(p, sizeof p, "%s/jig.json", src);
-    char *jig = slurp(p);
+    char *jig = test_read_file(p);
     CHECK(jig != NULL, "the a320 case has its jig.json");
     if (jig) put(dir, "jig.json", jig);
     free(jig);
     char *argv[] = {"loads", dir, "--out", out, "--fmu-dir", (char *)fmu, NULL};
     CHECK(mst_cmd_loads(6, argv) == 0, "aerocosim loads succeeds");
     snprintf(p, sizeof p, "%s/summary.csv", out);
-    char *sum = slurp(p);
+    char *sum = test_read_file(p);
     CHECK(sum != NULL, "summary.csv written");
     if (!sum) return;
     snprintf(p, sizeof p, "%s/criteria.csv", out);
-    char *crit = slurp(p);
+    char *crit = test_read_file(p);
     CHECK(crit != NULL, "criteria.csv written");
     /* tilt and g from the trim unit */
     char err[2048];
@@ -181,7 +167,7 @@ static void test_loads(const char *src, const char *fmu, const char *work)
             CHECK(field(line, c_ks[k]) <= 0.0, "initial design feasible in this load case (KS <= 0)");
         }
         snprintf(p, sizeof p, "%s/stations_%s.csv", out, id);
-        char *st = slurp(p);
+        char *st = test_read_file(p);
         CHECK(st != NULL, "stations csv written");
         if (st) {
             const int c_uz = col(st, "uz_m");
@@ -210,11 +196,11 @@ static void test_loads(const char *src, const char *fmu, const char *work)
           "broken copy");
     CHECK(mst_cmd_loads(6, argv) == 1, "a load case beyond the lattice's range fails");
     snprintf(p, sizeof p, "%s/marker.txt", out);
-    char *mk = slurp(p);
+    char *mk = test_read_file(p);
     CHECK(mk != NULL, "previous results untouched");
     free(mk);
     snprintf(p, sizeof p, "%s/summary.csv", out);
-    char *sum2 = slurp(p);
+    char *sum2 = test_read_file(p);
     CHECK(sum2 && strcmp(sum2, sum) == 0, "previous summary.csv unchanged");
     free(sum2);
     int tmp_left = 0;

@@ -38,23 +38,6 @@ static const char *short_program =
     "  {\"id\": \"4.1\", \"kind\": \"descent_mach\", \"mach\": 0.42, \"thrust_setting\": 0.0, \"end\": {\"fl\": 30}}\n"
     " ],\n \"start\": {\"payload_kg\": 20000, \"tow_kg\": 77000},\n \"sample_points\": {\"n\": [2]}\n}\n";
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n)
-        n = 0;
-    if (b)
-        b[n] = '\0';
-    fclose(f);
-    return b;
-}
-
 static void put(const char *dir, const char *name, const char *text)
 {
     char path[2048];
@@ -71,7 +54,7 @@ static void copy(const char *from_dir, const char *to_dir, const char *name)
 {
     char path[2048];
     snprintf(path, sizeof path, "%s/%s", from_dir, name);
-    char *t = slurp(path);
+    char *t = test_read_file(path);
     if (t)
         put(to_dir, name, t);
     free(t);
@@ -86,7 +69,7 @@ static void make_case(const char *a320, const char *dir, const char *from, const
     put(dir, "mission.json", short_program);
     char path[2048];
     snprintf(path, sizeof path, "%s/case.json", a320);
-    char *t = slurp(path);
+    char *t = test_read_file(path);
     CHECK(t != NULL, "read a320 case.json");
     if (!t)
         return;

@@ -60,21 +60,6 @@ static double closed_form(double x0, double k, double u, double t)
     return x0 * exp(-k * t) + u / k * (1.0 - exp(-k * t));
 }
 
-static char *read_file(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b)
-        b[fread(b, 1, (size_t)n, f)] = '\0';
-    fclose(f);
-    return b;
-}
-
 /* Checks every row against the closed form; times against t0 + n h (the last may be t1). */
 static void check_rows(const csv *c, double x0, double k, double u, double t0, double h, double t1, int n_rows,
                        const char *what)
@@ -126,7 +111,7 @@ int main(int argc, char **argv)
     free(text);
     CHECK(!mst_test_exists(tmpout), "no .tmp left");
     CHECK(mst_test_count_entries(tmp) == 0, "no temporary directory left");
-    char *body = read_file(out);
+    char *body = test_read_file(out);
     CHECK(body != NULL, "CSV written");
     if (body && parse_csv(body, c) == 0)
         check_rows(c, 2.0, 0.7, 0.5, 0.0, 0.1, 0.1 * 20, 21, "21 rows (t = 0, 0.1, ..., 2)");
@@ -154,7 +139,7 @@ int main(int argc, char **argv)
         rc = mst_test_run(a3, tmp, log, &text);
         CHECK(rc == 0, "shortened last step exits 0");
         free(text);
-        body = read_file(out);
+        body = test_read_file(out);
         if (body && parse_csv(body, c) == 0) {
             check_rows(c, -1.0, 0.25, 2.0, 0.0, 0.1, 1.05, 12, "12 rows, the last at 1.05 exactly");
             CHECK(c->n_rows == 12 && c->v[11][0] == 1.05, "last time is the stop time exactly");

@@ -7,6 +7,7 @@
 #include "planform.h"
 #include "test_util.h"
 #include "trim_core.h"
+#include "trim_random_inputs.h"
 
 /* Independent tank centroid: composite Simpson over pf_wing_at on each linear piece (n intervals),
  * written from the definition A(y) = (rs - fs) c^2 t/c, x = x_le + (fs + rs)/2 c, z = z_le. */
@@ -207,22 +208,6 @@ static void test_conservation(const trim_params *p)
     }
 }
 
-/* Random states, far from the tank switch (|F - 11,960| > 100 kg). */
-static void random_inputs(double in[TRIM_N_IN], unsigned long long *s)
-{
-    in[TRIM_IN_LIFT] = 8e5 + 6e5 * test_rand(s);
-    in[TRIM_IN_DRAG] = 4e4 + 3e4 * test_rand(s);
-    in[TRIM_IN_M_REF] = 4e5 * test_rand(s);
-    in[TRIM_IN_THRUST] = 1.2e5 + 1.1e5 * test_rand(s);
-    in[TRIM_IN_ALPHA] = 0.2 * test_rand(s);
-    in[TRIM_IN_PAYLOAD] = 10000.0 + 9000.0 * test_rand(s);
-    do in[TRIM_IN_FUEL] = 9339.0 + 9000.0 * test_rand(s);
-    while (fabs(in[TRIM_IN_FUEL] - 11960.0) < 100.0);
-    in[TRIM_IN_M_WING_HALF] = 3000.0 + 500.0 * test_rand(s);
-    in[TRIM_IN_GAMMA] = 0.1 * test_rand(s);
-    in[TRIM_IN_ACCEL] = test_rand(s);
-    in[TRIM_IN_NZ] = 0.75 + 1.75 * test_rand(s);
-}
 
 /* Central differences, steps chosen per input so that truncation (relative (h/scale)^2) and rounding
  * (eps |f| / (h |f'|)) both stay below 1e-8: 1 N on forces of ~1e5 N, 1 N m, 1e-6 rad, 1 kg on masses

@@ -12,6 +12,7 @@
 #include "mst_fmu.h"
 #include "test_util.h"
 #include "trim_core.h"
+#include "trim_random_inputs.h"
 
 static int n_errors_logged = 0;
 
@@ -24,22 +25,6 @@ static void log_cb(void *user, const char *instance, int status, const char *cat
     if (status >= fmi2Error) ++n_errors_logged;
 }
 
-/* Random states away from the tank switch, as in the core test. */
-static void random_inputs(double in[TRIM_N_IN], unsigned long long *s)
-{
-    in[TRIM_IN_LIFT] = 8e5 + 6e5 * test_rand(s);
-    in[TRIM_IN_DRAG] = 4e4 + 3e4 * test_rand(s);
-    in[TRIM_IN_M_REF] = 4e5 * test_rand(s);
-    in[TRIM_IN_THRUST] = 1.2e5 + 1.1e5 * test_rand(s);
-    in[TRIM_IN_ALPHA] = 0.2 * test_rand(s);
-    in[TRIM_IN_PAYLOAD] = 10000.0 + 9000.0 * test_rand(s);
-    do in[TRIM_IN_FUEL] = 9339.0 + 9000.0 * test_rand(s);
-    while (fabs(in[TRIM_IN_FUEL] - 11960.0) < 100.0);
-    in[TRIM_IN_M_WING_HALF] = 3000.0 + 500.0 * test_rand(s);
-    in[TRIM_IN_GAMMA] = 0.1 * test_rand(s);
-    in[TRIM_IN_ACCEL] = test_rand(s);
-    in[TRIM_IN_NZ] = 0.75 + 1.75 * test_rand(s);
-}
 
 static unsigned vin[TRIM_N_IN], vout[TRIM_N_OUT];
 
