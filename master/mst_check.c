@@ -468,6 +468,8 @@ size_t mst_check_md(const mst_md *md, mst_check_report report, void *user)
 }
 
 /* ---- binary ---- */
+static size_t check_experiment(mst_fmu *f, int n_steps, mst_check_report report, void *user);
+
 size_t mst_check_binary(mst_fmu *f, int n_steps, mst_check_report report, void *user)
 {
     chk c = {report, user, 0};
@@ -500,25 +502,49 @@ size_t mst_check_binary(mst_fmu *f, int n_steps, mst_check_report report, void *
         problem(&c, "simulation", "not run: %zu fmi2 function%s missing", n_missing, n_missing > 1 ? "s" : "");
         return c.n;
     }
+    return c.n + check_experiment(f, n_steps, report, user);
+}
+
+/* The whole default experiment (n_steps <= 0) or its first n_steps steps: communication points t0 + k h as
+ * `aerocosim simulate` takes them (the last step shortened to end at stopTime when (t1 - t0)/h is not a
+ * whole number within 1e-9 relative), stopTime passed to fmi2SetupExperiment when the description has one,
+ * every numeric output read after every step and required finite. */
+static size_t check_experiment(mst_fmu *f, int n_steps, mst_check_report report, void *user)
+{
+    chk c = {report, user, 0};
+    const mst_md *md = mst_fmu_md(f);
     double t0 = md->has_default_start ? md->default_start : 0.0;
     double t1 = md->has_default_stop ? md->default_stop : t0 + 1.0;
     double h = md->has_default_step ? md->default_step : (t1 - t0) / 100.0;
     if (!(h > 0.0))
         h = 1e-3;
+    const double r = (t1 - t0) / h;
+    const int whole = fabs(r - floor(r + 0.5)) <= 1e-9 * fmax(1.0, fabs(r));
+    const double n_total = whole ? floor(r + 0.5) : ceil(r);
+    if (n_total > 1e7) {
+        problem(&c, "DefaultExperiment", "%.17g steps of %.17g s from %.17g s to %.17g s: too many to simulate",
+                n_total, h, t0, t1);
+        return c.n;
+    }
+    const int n = (n_steps <= 0 || n_steps > (int)n_total) ? (int)n_total : n_steps;
+    const int to_stop = md->has_default_stop && n == (int)n_total;
     int s;
     if ((s = mst_fmu_instantiate(f, md->model_identifier)) >= 3) {
         problem(&c, "fmi2Instantiate", "failed (status %d)", s);
         return c.n;
     }
-    if ((s = mst_fmu_setup(f, t0, 0, 0.0)) >= 3 || (s = mst_fmu_enter_init(f)) >= 3 || (s = mst_fmu_exit_init(f)) >= 3) {
+    if ((s = mst_fmu_setup(f, t0, md->has_default_stop, t1)) >= 3 || (s = mst_fmu_enter_init(f)) >= 3 ||
+        (s = mst_fmu_exit_init(f)) >= 3) {
         problem(&c, "initialization", "fmi2SetupExperiment/EnterInitializationMode/ExitInitializationMode returned "
                 "status %d", s);
         return c.n;
     }
-    for (int k = 0; k < n_steps; ++k) {
+    for (int k = 0; k < n; ++k) {
         double t = t0 + k * h;
-        if ((s = mst_fmu_do_step(f, t, h)) >= 2) {
-            problem(&c, "fmi2DoStep", "returned status %d at t=%.17g, h=%.17g", s, t, h);
+        double hk = (!whole && to_stop && k == n - 1) ? t1 - t : h;
+        if ((s = mst_fmu_do_step(f, t, hk)) >= 2) {
+            problem(&c, "fmi2DoStep", "returned status %d at t=%.17g, h=%.17g (default experiment %.17g s to %.17g s)",
+                    s, t, hk, t0, t1);
             return c.n;
         }
         for (size_t i = 0; i < md->n_vars; ++i) {
@@ -527,9 +553,9 @@ size_t mst_check_binary(mst_fmu *f, int n_steps, mst_check_report report, void *
                 continue;
             double x = 0.0;
             if (mst_fmu_get_by_name(f, v->name, &x) >= 3)
-                problem(&c, v->name, "cannot be read after fmi2DoStep at t=%.17g", t + h);
+                problem(&c, v->name, "cannot be read after fmi2DoStep at t=%.17g", t + hk);
             else if (!isfinite(x))
-                problem(&c, v->name, "output is %g after fmi2DoStep at t=%.17g", x, t + h);
+                problem(&c, v->name, "output is %g after fmi2DoStep at t=%.17g", x, t + hk);
         }
     }
     if ((s = mst_fmu_terminate(f)) >= 3)

@@ -19,8 +19,10 @@ typedef void (*mst_check_report)(void *user, const char *where, const char *rule
 size_t mst_check_md(const mst_md *md, mst_check_report report, void *user);
 
 /* Rules of the binary: every fmi2 function exported, fmi2GetTypesPlatform "default", fmi2GetVersion "2.0",
- * and a short simulation (instantiate, setup, initialise, `n_steps` steps of the default step size,
- * terminate). `f` comes from mst_fmu_load_lenient and must not be instantiated yet; the caller frees it. */
+ * and a simulation with default start values (instantiate, setup with the DefaultExperiment's stopTime,
+ * initialise, steps of the default step size, every output finite after every step, terminate): the whole
+ * DefaultExperiment when n_steps <= 0, else its first n_steps steps. `f` comes from mst_fmu_load_lenient and
+ * must not be instantiated yet; the caller frees it. */
 size_t mst_check_binary(mst_fmu *f, int n_steps, mst_check_report report, void *user);
 
 /* 1 if `name` follows variableNamingConvention="structured" (FMI 2.0 section 2.2.9), else 0. */

@@ -19,8 +19,9 @@ void mst_cli_check_help(void)
            "       aerocosim check --xml modelDescription.xml\n"
            "Checks the FMI 2.0 rules the XSD cannot express (causality/variability/initial, start values,\n"
            "unique names and value references, units, structured names, ModelStructure, min/start/max); for an\n"
-           "FMU also that every fmi2 function is exported, the platform and version strings, and a short\n"
-           "simulation. Prints each problem as \"<file>: <variable>: <rule>\"; exits 1 if any is found.\n"
+           "FMU also that every fmi2 function is exported, the platform and version strings, and a\n"
+           "simulation of the whole DefaultExperiment with default start values (every output finite after every\n"
+           "step). Prints each problem as \"<file>: <variable>: <rule>\"; exits 1 if any is found.\n"
            "  --log   show the FMU's log messages of status OK too (stderr)\n");
 }
 
@@ -99,11 +100,10 @@ int mst_cli_check(int argc, char **argv)
         printf("%s: %zu problem%s\n", file, n + 1, n ? "s" : "");
         return 1;
     }
-    const int n_steps = 3;
     size_t n = mst_check_md(mst_fmu_md(f), print_problem, (void *)file);
-    n += mst_check_binary(f, n_steps, print_problem, (void *)file);
+    n += mst_check_binary(f, 0, print_problem, (void *)file); /* 0: the whole DefaultExperiment */
     if (n == 0)
-        summary(file, mst_fmu_md(f), ", all fmi2 functions exported, 3 steps simulated");
+        summary(file, mst_fmu_md(f), ", all fmi2 functions exported, default experiment simulated");
     else
         printf("%s: %zu problem%s\n", file, n, n > 1 ? "s" : "");
     mst_fmu_free(&f);

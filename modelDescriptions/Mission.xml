@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{f92941b4-f58f-049f-1fa3-8d6d8180053a}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{d6b9678a-35f7-0df2-0fd3-4fe3f4d6fae7}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mission" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -3157,7 +3157,7 @@
     </ScalarVariable>
     <!-- 775 -->
     <ScalarVariable name="use_builtin_polar" valueReference="774" description="0: drag input, 1: built-in parabolic polar, 2: constant L/D" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer start="1"/>
     </ScalarVariable>
     <!-- 776 -->
     <ScalarVariable name="polar.cd0" valueReference="775" description="zero-lift drag coefficient of the built-in polar" causality="parameter" variability="fixed" initial="exact">

@@ -132,7 +132,10 @@ static void default_state(msn_fmu_state *s)
     s->m_reserve = m.m_reserve;
     s->h0 = m.h0;
     s->cas0 = m.cas0;
-    s->use_polar = m.use_polar;
+    /* The FMU's default is the built-in polar (the core's is the drag input): with default start values the
+     * DefaultExperiment then flies the reference mission in any host. A drag input of 0 N, the input's
+     * default, cannot reach any cruise end event. The coupled master sets use_builtin_polar = 0. */
+    s->use_polar = 1;
     s->cd0 = m.cd0;
     s->k = m.k;
     s->s_ref = m.s_ref;
