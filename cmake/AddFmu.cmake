@@ -10,12 +10,20 @@
 #   tests md.<Id>.uptodate (packaged XML == a fresh generation, byte for byte), md.<Id>.xsd (xmllint with the
 #         FMI 2.0 schema), fmu.<Id>.selfcontained (every NEEDED of every .so resolves inside binaries/linux64 or
 #         to a core system library, also as `env -i ldd` sees it; DT_RPATH is $ORIGIN-based; the .so exports
-#         exactly the 34 fmi2 functions), check.<Id> (`aerocosim check`, when the master's CLI target exists).
+#         exactly the 34 fmi2 functions; unless BUNDLED_LIBS: no library is bundled, every NEEDED is a core system
+#         library and every undefined dynamic symbol is versioned for glibc (GLIBC_*), so nothing a host has
+#         loaded can be interposed), fmu.<Id>.glibc (the GLIBC_x.y versions every binary in binaries/linux64
+#         needs, from .gnu.version_r: the newest must be <= AEROCOSIM_GLIBC_MAX, 2.34 = RHEL 9; the test
+#         prints the oldest glibc the FMU loads on), check.<Id> (`aerocosim check`, when the master's CLI
+#         target exists: the whole DefaultExperiment with default start values).
+# BUNDLED_LIBS is for the fixture that tests the bundling of shared libraries (AcsDeps): the aerocosim units
+# link their dependencies statically (cmake/Dependencies.cmake) and must pass the isolation check.
 # The packaged XML is XML <path> when given (test units generate it into the build dir), otherwise the committed
 # modelDescriptions/<Id>.xml; while that file does not exist yet the generated one is packaged and
 # md.<Id>.uptodate fails, saying to run update_md_<Id>.
 #
-# Shared libraries: every non-system library the .so needs (transitively) is copied beside it. Core system
+# Shared libraries (only the BUNDLED_LIBS fixture has any): every non-system library the .so needs
+# (transitively) is copied beside it. Core system
 # libraries are NOT copied: glibc's (libc, libm, libdl, libpthread, librt, libutil, libresolv, libmvec, ld-linux),
 # libgcc_s and libstdc++ (any Linux host that runs an FMI tool has them, and a second libstdc++ in the tool's
 # process is worse than using the host's), and the sanitizer runtimes (present wherever a sanitizer build
@@ -166,12 +174,98 @@ if(CMAKE_SCRIPT_MODE_FILE AND DEFINED ACS_MODE)
     if(NOT n_exported EQUAL 34)
       list(APPEND bad "${ACS_ID}.so exports ${n_exported} symbols, FMI 2.0 CS has 34 functions: ${exported}")
     endif()
+    if(ACS_ISOLATED)
+      # isolation: nothing bundled, and the loader can bind nothing of the unit outside glibc. The weak
+      # crt hooks (__gmon_start__, the _ITM_ transactional-memory pair) are unversioned in every shared
+      # object and harmless when a host defines them; the sanitizer runtime's symbols are unversioned too.
+      foreach(so IN LISTS sos)
+        get_filename_component(base ${so} NAME)
+        if(NOT base STREQUAL "${ACS_ID}.so")
+          list(APPEND bad "${base} is bundled: a host that loaded its own copy first could be bound instead")
+        endif()
+      endforeach()
+      foreach(l IN LISTS lines)
+        if(l MATCHES "^ *[0-9]+: [0-9a-f]+ +[0-9]+ +[A-Z_]+ +(GLOBAL|WEAK) +DEFAULT +UND +([^ ]+)")
+          set(bind ${CMAKE_MATCH_1})
+          set(sym ${CMAKE_MATCH_2})
+          if(sym MATCHES "@GLIBC_[0-9.]+( \\([0-9]+\\))?$")
+            continue()
+          endif()
+          if(bind STREQUAL "WEAK" AND sym MATCHES "^(__gmon_start__|_ITM_deregisterTMCloneTable|_ITM_registerTMCloneTable)$")
+            continue()
+          endif()
+          if(ACS_SANITIZE AND sym MATCHES "^__(asan|ubsan|lsan|sanitizer)_")
+            continue()
+          endif()
+          list(APPEND bad "${ACS_ID}.so leaves ${sym} to the dynamic loader (not a versioned glibc symbol): a host's "
+                          "copy would be bound. Link its library statically (cmake/Dependencies.cmake)")
+        endif()
+      endforeach()
+    endif()
     file(REMOVE_RECURSE ${ACS_TMP})
     if(bad)
       string(REPLACE ";" "\n  " bad "${bad}")
       message(FATAL_ERROR "${ACS_FMU} is not self-contained:\n  ${bad}")
     endif()
     message(STATUS "${ACS_FMU}: self-contained (${sos})")
+  elseif(ACS_MODE STREQUAL "glibc")
+    # the glibc symbol versions each binary needs (.gnu.version_r of readelf -V): the newest is the oldest
+    # glibc the FMU loads on
+    file(REMOVE_RECURSE ${ACS_TMP})
+    file(MAKE_DIRECTORY ${ACS_TMP})
+    execute_process(COMMAND ${CMAKE_COMMAND} -E tar xf ${ACS_FMU} WORKING_DIRECTORY ${ACS_TMP} RESULT_VARIABLE rc)
+    if(NOT rc EQUAL 0)
+      message(FATAL_ERROR "cannot unzip ${ACS_FMU}")
+    endif()
+    file(GLOB sos ${ACS_TMP}/binaries/linux64/*.so*)
+    set(newest "2.0")
+    set(report "")
+    set(bad "")
+    foreach(so IN LISTS sos)
+      get_filename_component(base ${so} NAME)
+      execute_process(COMMAND ${ACS_READELF} -V -W ${so} OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+      if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "readelf -V ${so} failed")
+      endif()
+      string(FIND "${out}" ".gnu.version_r" at)
+      set(so_newest "none")
+      if(at GREATER -1)
+        string(SUBSTRING "${out}" ${at} -1 needs)
+        string(REGEX MATCHALL "Name: GLIBC_[0-9]+\\.[0-9]+(\\.[0-9]+)?" vers "${needs}")
+        foreach(v IN LISTS vers)
+          string(REGEX REPLACE "Name: GLIBC_" "" v "${v}")
+          if(so_newest STREQUAL "none" OR v VERSION_GREATER so_newest)
+            set(so_newest ${v})
+          endif()
+        endforeach()
+        # the symbols that need the newest version, to name the offender
+        if(NOT so_newest STREQUAL "none" AND so_newest VERSION_GREATER ACS_GLIBC_MAX)
+          execute_process(COMMAND ${ACS_READELF} --dyn-syms -W ${so} OUTPUT_VARIABLE syms)
+          string(REGEX MATCHALL "[^ \n]+@GLIBC_[0-9.]+" used "${syms}")
+          set(offenders "")
+          foreach(u IN LISTS used)
+            string(REGEX REPLACE ".*@GLIBC_" "" uv "${u}")
+            if(uv VERSION_GREATER ACS_GLIBC_MAX)
+              list(APPEND offenders ${u})
+            endif()
+          endforeach()
+          string(REPLACE ";" " " offenders "${offenders}")
+          list(APPEND bad "${base} needs GLIBC_${so_newest} (${offenders}): it does not load on glibc ${ACS_GLIBC_MAX}")
+        endif()
+      endif()
+      if(NOT so_newest STREQUAL "none" AND so_newest VERSION_GREATER newest)
+        set(newest ${so_newest})
+      endif()
+      list(APPEND report "${base}: GLIBC_${so_newest}")
+    endforeach()
+    file(REMOVE_RECURSE ${ACS_TMP})
+    string(REPLACE ";" ", " report "${report}")
+    if(bad)
+      string(REPLACE ";" "\n  " bad "${bad}")
+      message(FATAL_ERROR "${ACS_FMU}: newest glibc symbol version needed ${newest} (${report}):\n  ${bad}")
+    endif()
+    message(STATUS "${ACS_FMU}: loads on glibc ${newest} or newer (newest symbol version needed, by binary: ${report}; "
+                   "required <= ${ACS_GLIBC_MAX})")
   else()
     message(FATAL_ERROR "AddFmu.cmake: unknown ACS_MODE '${ACS_MODE}'")
   endif()
@@ -179,6 +273,8 @@ if(CMAKE_SCRIPT_MODE_FILE AND DEFINED ACS_MODE)
 endif()
 
 set(ACS_ADD_FMU_SCRIPT ${CMAKE_CURRENT_LIST_FILE})
+# The oldest glibc every FMU must load on: 2.34 is RHEL 9's (and Rocky/Alma 9's), which many industrial sites run.
+set(AEROCOSIM_GLIBC_MAX "2.34" CACHE STRING "newest GLIBC_x.y symbol version an FMU binary may need")
 find_program(ACS_READELF_EXECUTABLE readelf)
 find_program(ACS_LDD_EXECUTABLE ldd)
 
@@ -190,7 +286,7 @@ function(_acs_fmu_add_check id fmu)
 endfunction()
 
 function(aerocosim_add_fmu)
-  cmake_parse_arguments(F "" "NAME;XML" "SOURCES;LIBRARIES;RESOURCES" ${ARGN})
+  cmake_parse_arguments(F "BUNDLED_LIBS" "NAME;XML" "SOURCES;LIBRARIES;RESOURCES" ${ARGN})
   if(NOT F_NAME OR NOT F_SOURCES)
     message(FATAL_ERROR "aerocosim_add_fmu: NAME and SOURCES are required")
   endif()
@@ -278,6 +374,11 @@ function(aerocosim_add_fmu)
   add_test(NAME fmu.${id}.selfcontained
            COMMAND ${CMAKE_COMMAND} -DACS_MODE=selfcontained -DACS_ID=${id} -DACS_FMU=${fmu}
                    -DACS_TMP=${work}/selfcontained_check -DACS_READELF=${ACS_READELF_EXECUTABLE}
-                   -DACS_LDD=${ACS_LDD_EXECUTABLE} -P ${ACS_ADD_FMU_SCRIPT})
+                   -DACS_LDD=${ACS_LDD_EXECUTABLE} -DACS_ISOLATED=$<NOT:$<BOOL:${F_BUNDLED_LIBS}>>
+                   -DACS_SANITIZE=$<BOOL:${AEROCOSIM_SANITIZE}> -P ${ACS_ADD_FMU_SCRIPT})
+  add_test(NAME fmu.${id}.glibc
+           COMMAND ${CMAKE_COMMAND} -DACS_MODE=glibc -DACS_FMU=${fmu} -DACS_TMP=${work}/glibc_check
+                   -DACS_READELF=${ACS_READELF_EXECUTABLE} -DACS_GLIBC_MAX=${AEROCOSIM_GLIBC_MAX}
+                   -P ${ACS_ADD_FMU_SCRIPT})
   cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY \"${CMAKE_SOURCE_DIR}\" CALL _acs_fmu_add_check \"${id}\" \"${fmu}\")")
 endfunction()

@@ -58,3 +58,43 @@ find_program(XMLLINT_EXECUTABLE xmllint)
 acs_require(XMLLINT_EXECUTABLE "xmllint" "libxml2-utils")
 
 find_library(MATH_LIBRARY m REQUIRED)
+
+# The libraries linked INTO the FMUs, as static archives (issue 13): behind each FMU's version script
+# (exports fmi2* only) their symbols are local and bound at link time, so a copy of SUNDIALS, KLU or
+# LAPACK/BLAS that the host process has loaded can never be interposed, and the FMU needs nothing but glibc.
+# Debian builds these archives position-independent (liblapack_pic.a explicitly; the others by gcc's
+# default -fPIE, which links into a shared object once the symbols are local). Not the Fortran runtime:
+# libgfortran.a is not PIC (local-exec TLS), so it is kept out altogether: reference LAPACK and BLAS need
+# it only in XERBLA (formatted WRITE and STOP), which LAPACK lets the user replace (fmus/common/fmu_xerbla.c).
+# The SUNDIALS::*_static targets are not used: Debian's sunlinsoldense_static links sunmatrixdense_shared.
+macro(acs_find_archive var file package)
+  find_library(${var} NAMES ${file} PATH_SUFFIXES blas lapack)
+  acs_require(${var} "${file}" "${package}")
+endmacro()
+acs_find_archive(ACS_CVODES_A libsundials_cvodes.a libsundials-dev)
+acs_find_archive(ACS_SUNLINSOLDENSE_A libsundials_sunlinsoldense.a libsundials-dev)
+acs_find_archive(ACS_SUNMATRIXDENSE_A libsundials_sunmatrixdense.a libsundials-dev)
+acs_find_archive(ACS_NVECSERIAL_A libsundials_nvecserial.a libsundials-dev)
+acs_find_archive(ACS_SUNDIALS_GENERIC_A libsundials_generic.a libsundials-dev)
+acs_find_archive(ACS_KLU_A libklu.a libsuitesparse-dev)
+acs_find_archive(ACS_AMD_A libamd.a libsuitesparse-dev)
+acs_find_archive(ACS_COLAMD_A libcolamd.a libsuitesparse-dev)
+acs_find_archive(ACS_BTF_A libbtf.a libsuitesparse-dev)
+acs_find_archive(ACS_SUITESPARSECONFIG_A libsuitesparseconfig.a libsuitesparse-dev)
+acs_find_archive(ACS_LAPACK_PIC_A liblapack_pic.a liblapack-dev)
+acs_find_archive(ACS_BLAS_A libblas.a libblas-dev)
+
+# CVODES with the serial vector and the dense matrix and solver (the generic part last: the dense modules
+# call it).
+get_target_property(ACS_SUNDIALS_INCLUDE_DIRS SUNDIALS::cvodes_static INTERFACE_INCLUDE_DIRECTORIES)
+add_library(acs_sundials_static INTERFACE)
+target_include_directories(acs_sundials_static INTERFACE ${ACS_SUNDIALS_INCLUDE_DIRS})
+target_link_libraries(acs_sundials_static INTERFACE ${ACS_CVODES_A} ${ACS_SUNLINSOLDENSE_A} ${ACS_SUNMATRIXDENSE_A}
+                      ${ACS_NVECSERIAL_A} ${ACS_SUNDIALS_GENERIC_A} m)
+# KLU with its orderings (AMD, COLAMD, BTF).
+add_library(acs_klu_static INTERFACE)
+target_include_directories(acs_klu_static INTERFACE ${SUITESPARSE_INCLUDE_DIR})
+target_link_libraries(acs_klu_static INTERFACE ${ACS_KLU_A} ${ACS_AMD_A} ${ACS_COLAMD_A} ${ACS_BTF_A}
+                      ${ACS_SUITESPARSECONFIG_A} m)
+# Reference LAPACK and BLAS; the XERBLA replacement is acs_lapack (fmus/common).
+set(ACS_LAPACK_STATIC_LIBRARIES ${ACS_LAPACK_PIC_A} ${ACS_BLAS_A} m CACHE INTERNAL "static LAPACK and BLAS")

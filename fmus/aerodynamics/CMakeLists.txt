@@ -1,7 +1,8 @@
 # Aerodynamics unit: vortex-lattice core (no FMI header) and the Aerodynamics.fmu adapter.
 add_library(acs_aero STATIC vlm_geom.c vlm_solve.c vlm_transfer.c vlm_drag.c vlm_body.c vlm_model.c)
 target_include_directories(acs_aero PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(acs_aero PUBLIC acs_physics ${LAPACK_LIBRARIES} m)
+# static LAPACK and BLAS (acs_lapack, fmus/common), so inside Aerodynamics.fmu no host copy can be interposed
+target_link_libraries(acs_aero PUBLIC acs_physics acs_lapack m)
 
 if(COMMAND aerocosim_add_fmu AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/aero_fmu.c)
   aerocosim_add_fmu(NAME Aerodynamics SOURCES aero_fmu.c LIBRARIES acs_aero)

@@ -17,7 +17,11 @@ static void point_sums(double w, const double q[2], double s[6])
 
 static void segment_sums(const double a[2], const double b[2], double s[6])
 {
-    const double l = hypot(b[0] - a[0], b[1] - a[1]);
+    /* sqrt, not hypot: section coordinates are metres (no overflow or underflow to guard against), and
+     * glibc 2.35 gave hypot a new symbol version, which would stop Structure.so loading on glibc 2.34
+     * (RHEL 9); fmu.Structure.glibc checks it. */
+    const double dx = b[0] - a[0], dz = b[1] - a[1];
+    const double l = sqrt(dx * dx + dz * dz);
     s[0] = l;
     s[1] = l * 0.5 * (a[0] + b[0]);
     s[2] = l * 0.5 * (a[1] + b[1]);

@@ -10,7 +10,7 @@ endif()
 # AcsDeps: needs LAPACK (and so libblas, libgfortran, libquadmath) to test that packaging bundles them.
 if(COMMAND aerocosim_add_fmu)
   aerocosim_add_fmu(NAME AcsDeps SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_deps_fmu.c LIBRARIES ${LAPACK_LIBRARIES}
-                    XML ${CMAKE_CURRENT_BINARY_DIR}/AcsDeps.xml)
+                    XML ${CMAKE_CURRENT_BINARY_DIR}/AcsDeps.xml BUNDLED_LIBS)
 endif()
 
 # AcsFail: fails on demand, for the error/discard/fatal paths of the layer.

@@ -1,0 +1,19 @@
+/* fmu_xerbla.c: LAPACK's error handler XERBLA replaced for code that runs inside an FMU host.
+ *
+ * Reference LAPACK's XERBLA prints with a formatted Fortran WRITE and then executes STOP, which would end
+ * the host process; it is also the only part of LAPACK and BLAS that needs the Fortran runtime, whose
+ * static archive cannot go into a shared object (cmake/Dependencies.cmake). LAPACK documents XERBLA as
+ * the routine an installer may replace (xerbla.f: "Installers may consider modifying the STOP statement
+ * in order to call system-specific exception-handling facilities"). This one returns: every LAPACK
+ * routine then returns INFO = -(number of the bad argument) to its caller, which reports it (for example
+ * vlm_solve.c: "dgetrf info -4"). The linker is told to take this definition first (-u xerbla_, in
+ * fmus/common/CMakeLists.txt), so BLAS's own xerbla.o is never pulled in.
+ */
+#include "fmu_xerbla.h"
+
+void xerbla_(const char *srname, const int *info, int srname_len)
+{
+    (void)srname;
+    (void)info;
+    (void)srname_len;
+}
