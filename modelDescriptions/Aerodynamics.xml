@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{1baebb87-0fee-715c-0bec-c189aac05add}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, empirical fuselage pitching moment (Raymer eq. 16.25), station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{9137fd38-1003-f955-6454-8c972c0f3c84}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, empirical fuselage pitching moment (Raymer eq. 16.25), station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aerodynamics" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -39,8 +39,8 @@
   <DefaultExperiment startTime="0" stopTime="1" stepSize="1"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="mach" valueReference="0" description="flight Mach number (Prandtl-Glauert lattice; trustworthy to about 0.85)" causality="input" variability="continuous">
-      <Real unit="1" min="0.05" max="0.94" start="0.78"/>
+    <ScalarVariable name="mach" valueReference="0" description="flight Mach number (Prandtl-Glauert lattice; trustworthy to about 0.85; 0: the incompressible limit, forces 0, coefficients of the lattice with beta = 1, q must be 0)" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="0.94" start="0.78"/>
     </ScalarVariable>
     <!-- 2 -->
     <ScalarVariable name="altitude" valueReference="1" description="geopotential altitude (ISA)" causality="input" variability="continuous">
@@ -1165,6 +1165,38 @@
     <!-- 282 -->
     <ScalarVariable name="fuselage_cm0" valueReference="281" description="fuselage pitching-moment coefficient at alpha = 0 (S_ref, MAC); 0: axisymmetric body on the x axis" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <!-- 283 -->
+    <ScalarVariable name="camber[0]" valueReference="282" description="NACA 4-digit maximum camber / chord of the centreline (reference trapezoid) wing section (0: flat)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-0.095" max="0.095" start="0.02"/>
+    </ScalarVariable>
+    <!-- 284 -->
+    <ScalarVariable name="camber_pos[0]" valueReference="283" description="chordwise position / chord of the maximum camber of the centreline (reference trapezoid) wing section" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.05" max="0.95" start="0.4"/>
+    </ScalarVariable>
+    <!-- 285 -->
+    <ScalarVariable name="camber[1]" valueReference="284" description="NACA 4-digit maximum camber / chord of the kink wing section (0: flat)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-0.095" max="0.095" start="0.02"/>
+    </ScalarVariable>
+    <!-- 286 -->
+    <ScalarVariable name="camber_pos[1]" valueReference="285" description="chordwise position / chord of the maximum camber of the kink wing section" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.05" max="0.95" start="0.4"/>
+    </ScalarVariable>
+    <!-- 287 -->
+    <ScalarVariable name="camber[2]" valueReference="286" description="NACA 4-digit maximum camber / chord of the tip wing section (0: flat)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-0.095" max="0.095" start="0.02"/>
+    </ScalarVariable>
+    <!-- 288 -->
+    <ScalarVariable name="camber_pos[2]" valueReference="287" description="chordwise position / chord of the maximum camber of the tip wing section" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.05" max="0.95" start="0.4"/>
+    </ScalarVariable>
+    <!-- 289 -->
+    <ScalarVariable name="htp" valueReference="288" description="true: the all-moving HTP is in the lattice; false: the wing alone (lift_htp 0, delta_e no effect; the profile-drag build-up keeps its HTP part)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 290 -->
+    <ScalarVariable name="fuselage_moment" valueReference="289" description="true: the Gilruth-White fuselage pitching moment (with fuselage_cm0) is added to pitching_moment and Cm; false: the lattice's moment alone" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -6,7 +6,11 @@
  * lift_htp, cl_c[i]), then the parameters jig_twist[0..2] (incidence of the centreline, kink and tip
  * sections; default: the cruise-shape twist of A320.md until the master sets the jig twist), then the
  * fuselage parameters fuselage_length, fuselage_diameter (A320.md; they set the fuselage's profile drag and
- * its Gilruth-White pitching moment, vlm_body.h) and fuselage_cm0 (its zero-alpha Cm, default 0).
+ * its Gilruth-White pitching moment, vlm_body.h) and fuselage_cm0 (its zero-alpha Cm, default 0), then the
+ * standalone switches (for the classic validation cases; defaults = the A320 case): camber[0..2] and
+ * camber_pos[0..2] (NACA 4-digit maximum camber and its position of the centreline, kink and tip sections,
+ * planform.h), htp (false: the wing alone in the lattice), fuselage_moment (false: no Gilruth-White term).
+ * Mach 0 is the incompressible limit (vlm_model.h: forces 0, coefficients the lattice's with beta = 1).
  * The unit is static: do_step is NULL, outputs are recomputed lazily after any set.
  * Work (not FMU state): the lattice, the LU of the influence matrix (keyed on Mach, rebuilt when the
  * Mach number changes) and the last evaluation (for directional derivatives); the lattice is rebuilt
@@ -31,11 +35,20 @@
 #define AERO_OUT_CD ((size_t)(offsetof(vlm_out, CD) / sizeof(double)))
 #define AERO_IN_DISP0 ((size_t)(offsetof(vlm_in, disp) / sizeof(double)))
 
+/* The standalone parameters: everything the lattice is built from besides jig twist and fuselage size. */
+typedef struct aero_switches {
+    double camber[PF_N_WSEC];     /* -, NACA 4-digit maximum camber / chord of the wing sections */
+    double camber_pos[PF_N_WSEC]; /* -, its chordwise position / chord */
+    int htp;                      /* 1: the HTP is in the lattice */
+    int fuselage_moment;          /* 1: the Gilruth-White fuselage moment is added */
+} aero_switches;
+
 typedef struct aero_fmu_state {
     vlm_in in;
     vlm_out out;
     double jig_twist[PF_N_WSEC]; /* rad */
     double fus[3];               /* m, m, -: fuselage length, diameter, Cm0 (AERO_FUS_*) */
+    aero_switches sw;            /* standalone parameters */
 } aero_fmu_state;
 
 enum { AERO_FUS_LENGTH, AERO_FUS_DIAMETER, AERO_FUS_CM0 };
@@ -44,6 +57,7 @@ typedef struct aero_work {
     vlm_model m;
     double twist[PF_N_WSEC]; /* rad, twist of the lattice in m */
     double fus[3];           /* m, m, -: fuselage parameters of the lattice in m */
+    aero_switches sw;        /* standalone parameters of the lattice in m */
     int ok;
 } aero_work;
 
@@ -53,7 +67,8 @@ typedef struct aero_var {
 } aero_var;
 
 static const aero_var aero_scalar_in[5] = {
-    {"mach", "1", NULL, "flight Mach number (Prandtl-Glauert lattice; trustworthy to about 0.85)", 0.05, 0.94, 0.78},
+    {"mach", "1", NULL, "flight Mach number (Prandtl-Glauert lattice; trustworthy to about 0.85; 0: the incompressible "
+     "limit, forces 0, coefficients of the lattice with beta = 1, q must be 0)", 0.0, 0.94, 0.78},
     {"altitude", "m", "ft", "geopotential altitude (ISA)", -1000.0, 20000.0, 10668.0},
     {"alpha", "rad", "deg", "angle of attack of the body x axis", -0.35, 0.35, 0.025},
     {"delta_e", "rad", "deg", "HTP incidence (all-moving stabiliser, nose up +) about its root quarter chord", -0.35,
@@ -154,15 +169,45 @@ static int aero_describe(fmu_vars *v)
         if (vr != AERO_VR_PAR0 + PF_N_WSEC + (size_t)k) return -1;
         fmu_set_range(v, vr, fus[k].min, fus[k].max);
     }
+    /* standalone parameters (issue 13), defaults = the A320 case of planform.h */
+    for (int k = 0; k < PF_N_WSEC; ++k) {
+        snprintf(name, sizeof name, "camber[%d]", k);
+        snprintf(desc, sizeof desc, "NACA 4-digit maximum camber / chord of the %s wing section (0: flat)", sec[k]);
+        size_t vr = fmu_add_real(v, name, offsetof(aero_fmu_state, sw.camber) + (size_t)k * sizeof(double),
+                                 FMU_PARAMETER, FMU_TUNABLE, FMU_EXACT, ac.wing.sec[k].camber, "1", desc);
+        fmu_set_range(v, vr, -0.095, 0.095); /* NACA 4-digit: first digit 0..9 % */
+        snprintf(name, sizeof name, "camber_pos[%d]", k);
+        snprintf(desc, sizeof desc, "chordwise position / chord of the maximum camber of the %s wing section", sec[k]);
+        vr = fmu_add_real(v, name, offsetof(aero_fmu_state, sw.camber_pos) + (size_t)k * sizeof(double), FMU_PARAMETER,
+                          FMU_TUNABLE, FMU_EXACT, ac.wing.sec[k].camber_pos, "1", desc);
+        fmu_set_range(v, vr, 0.05, 0.95); /* the mean-line slope divides by p^2 and (1 - p)^2 */
+    }
+    fmu_add_boolean(v, "htp", offsetof(aero_fmu_state, sw.htp), FMU_PARAMETER, FMU_TUNABLE, FMU_EXACT, 1,
+                    "true: the all-moving HTP is in the lattice; false: the wing alone (lift_htp 0, delta_e no "
+                    "effect; the profile-drag build-up keeps its HTP part)");
+    fmu_add_boolean(v, "fuselage_moment", offsetof(aero_fmu_state, sw.fuselage_moment), FMU_PARAMETER, FMU_TUNABLE,
+                    FMU_EXACT, 1, "true: the Gilruth-White fuselage pitching moment (with fuselage_cm0) is added to "
+                    "pitching_moment and Cm; false: the lattice's moment alone");
     return 0;
 }
 
 /* 1 if the lattice in w was built for the parameters of s (the jig twist and the fuselage's length and
  * diameter; its Cm0 needs no rebuild: aero_calculate passes it to the model before each evaluation) */
-static int aero_params_match(const aero_work *w, const aero_fmu_state *s)
+static int aero_lattice_matches(const aero_work *w, const aero_fmu_state *s)
 {
     return w->ok && memcmp(w->twist, s->jig_twist, sizeof w->twist) == 0 &&
-           memcmp(w->fus, s->fus, 2 * sizeof w->fus[0]) == 0 && w->m.body.cm0 == s->fus[AERO_FUS_CM0];
+           memcmp(w->fus, s->fus, 2 * sizeof w->fus[0]) == 0 && memcmp(&w->sw, &s->sw, sizeof w->sw) == 0;
+}
+
+/* the fuselage's zero-alpha Cm the model gets: 0 when the fuselage moment is off */
+static double aero_cm0(const aero_fmu_state *s)
+{
+    return s->sw.fuselage_moment ? s->fus[AERO_FUS_CM0] : 0.0;
+}
+
+static int aero_params_match(const aero_work *w, const aero_fmu_state *s)
+{
+    return aero_lattice_matches(w, s) && w->m.body.cm0 == aero_cm0(s);
 }
 
 static int aero_build(aero_work *w, const aero_fmu_state *s, const fmu_env *env)
@@ -175,8 +220,14 @@ static int aero_build(aero_work *w, const aero_fmu_state *s, const fmu_env *env)
     memcpy(w->fus, s->fus, sizeof w->fus);
     ac.l_fus = s->fus[AERO_FUS_LENGTH];
     ac.d_fus = s->fus[AERO_FUS_DIAMETER];
+    w->sw = s->sw;
+    for (int k = 0; k < PF_N_WSEC; ++k) {
+        ac.wing.sec[k].camber = s->sw.camber[k];
+        ac.wing.sec[k].camber_pos = s->sw.camber_pos[k];
+    }
     vlm_mesh mesh;
     vlm_mesh_default(&mesh);
+    if (!s->sw.htp) mesh.ns_htp = 0;
     char err[256];
     if (vlm_model_init(&w->m, &ac, &mesh, err, sizeof err)) {
         fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: %s", err);
@@ -214,13 +265,13 @@ static fmu_status aero_calculate(void *state, void *work, const fmu_env *env)
     aero_fmu_state *s = state;
     aero_work *w = work;
     char err[256];
-    if (!w->ok || memcmp(w->twist, s->jig_twist, sizeof w->twist) != 0 ||
-        memcmp(w->fus, s->fus, 2 * sizeof w->fus[0]) != 0)
+    if (!aero_lattice_matches(w, s))
         if (aero_build(w, s, env)) return FMU_ERROR;
-    if (vlm_model_set_fuselage_cm0(&w->m, s->fus[AERO_FUS_CM0], err, sizeof err)) {
+    if (vlm_model_set_fuselage_cm0(&w->m, aero_cm0(s), err, sizeof err)) {
         fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: %s", err);
         return FMU_ERROR;
     }
+    if (!s->sw.fuselage_moment) w->m.body.cm_alpha = 0.0; /* no fuselage term (its Cm0 is 0 too: aero_cm0) */
     if (vlm_model_eval(&w->m, &s->in, &s->out, err, sizeof err)) {
         fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: %s", err);
         return FMU_ERROR;

@@ -45,9 +45,10 @@ int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, ch
     memset(m, 0, sizeof *m);
     m->ac = *ac;
     m->mesh = *mesh;
-    if (mesh->ns_in < 1 || mesh->ns_mid < 1 || mesh->ns_out < 1 || mesh->ns_htp < 1 || mesh->nc_wing < 1 ||
+    /* ns_htp = 0: no HTP (the wing alone, for the classic validation cases) */
+    if (mesh->ns_in < 1 || mesh->ns_mid < 1 || mesh->ns_out < 1 || mesh->ns_htp < 0 || mesh->nc_wing < 1 ||
         mesh->nc_htp < 1) {
-        snprintf(err, err_len, "vlm: every mesh count must be >= 1 (wing %d+%d+%d x %d, HTP %d x %d)", mesh->ns_in,
+        snprintf(err, err_len, "vlm: every mesh count must be >= 1, ns_htp >= 0 (wing %d+%d+%d x %d, HTP %d x %d)", mesh->ns_in,
                  mesh->ns_mid, mesh->ns_out, mesh->nc_wing, mesh->ns_htp, mesh->nc_htp);
         return -1;
     }
@@ -62,9 +63,9 @@ int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, ch
     vlm_spacing(0.0, w->y_sob, mesh->ns_in, 0, yw);
     vlm_spacing(w->y_sob, w->sec[1].y, mesh->ns_mid, 0, yw + mesh->ns_in);
     vlm_spacing(w->sec[1].y, w->sec[2].y, mesh->ns_out, 1, yw + mesh->ns_in + mesh->ns_mid);
-    vlm_spacing(0.0, m->ac.htp.tip.y, mesh->ns_htp, 1, yh);
+    if (mesh->ns_htp > 0) vlm_spacing(0.0, m->ac.htp.tip.y, mesh->ns_htp, 1, yh);
     vlm_surface_def d[2] = {{wing_at, w, yw, nsw, mesh->nc_wing, 0, 1}, {htp_at, &m->ac.htp, yh, mesh->ns_htp, mesh->nc_htp, 1, 0}};
-    int rc = vlm_geom_build(&m->g, d, 2, err, err_len);
+    int rc = vlm_geom_build(&m->g, d, mesh->ns_htp > 0 ? 2 : 1, err, err_len);
     free(yw);
     if (rc) return -1;
     m->n_wing_strips = nsw;
@@ -150,6 +151,17 @@ static void integrate(const vlm_model *m, const double *F, double ca, double sa,
     }
 }
 
+/* At Mach 0 there is no flow: every force and moment is 0, and so are their derivatives (q_inf = rho (M a)^2 / 2
+ * and dq_inf/dM = rho a^2 M vanish). The coefficients and the span load cl c, which do not depend on the
+ * speed, are the incompressible lattice's (beta = 1), computed at the reference speed VLM_MACH0_SPEED;
+ * friction is left out (a Reynolds number needs a speed), wave drag is 0 below the critical Mach. */
+static void mach0_forces_zero(vlm_out *o)
+{
+    memset(o->load, 0, sizeof o->load);
+    o->lift = o->drag = o->drag_induced = o->drag_induced_nf = o->drag_friction = o->drag_wave = 0.0;
+    o->moment = o->lift_htp = 0.0;
+}
+
 static int exposed(const vlm_model *m, int s)
 {
     return m->g.strip[s].surf == 1 || m->g.strip[s].ym >= m->ac.wing.y_sob;
@@ -157,8 +169,13 @@ static int exposed(const vlm_model *m, int s)
 
 int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size_t err_len)
 {
-    if (!(in->mach >= 0.05 && in->mach < 0.95)) {
-        snprintf(err, err_len, "aerodynamics: mach %g outside [0.05, 0.95)", in->mach);
+    if (!(in->mach >= 0.0 && in->mach < 0.95)) {
+        snprintf(err, err_len, "aerodynamics: mach %g outside [0, 0.95)", in->mach);
+        return -1;
+    }
+    if (in->mach == 0.0 && in->q != 0.0) {
+        snprintf(err, err_len, "aerodynamics: pitch rate q = %g rad/s at mach 0: a rotation needs a flight speed "
+                 "(its reduced rate q c / V is infinite); set q = 0", in->q);
         return -1;
     }
     atm_state as;
@@ -181,7 +198,8 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
     m->mu = as.mu;
     m->drho = ads.drho;
     m->da = ads.da;
-    m->V = in->mach * as.a;
+    /* Mach 0: the incompressible limit (VLM_MACH0_SPEED) */
+    m->V = in->mach > 0.0 ? in->mach * as.a : VLM_MACH0_SPEED;
     m->qinf = 0.5 * as.rho * m->V * m->V;
     m->beta = m->sys.beta;
     const int n = m->g.n_panel;
@@ -234,7 +252,7 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
         const double cl = 2.0 * m->gs[s] / (m->V * st->chord);
         Dw += m->qinf * vlm_wave_cd(in->mach, cl, st->tc, st->sweep, NULL, NULL) * st->chord * st->width;
     }
-    out->drag_friction = vlm_profile_drag(&m->prof, in->mach, in->alt, NULL, NULL);
+    out->drag_friction = in->mach > 0.0 ? vlm_profile_drag(&m->prof, in->mach, in->alt, NULL, NULL) : 0.0;
     out->lift = 2.0 * L;
     out->lift_htp = 2.0 * Lh;
     out->drag_induced = 2.0 * Di;
@@ -252,6 +270,7 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
         const double ga = m->gs[sa_], gb = sb >= 0 ? m->gs[sb] : 0.0;
         out->cl_c[i] = 2.0 / m->V * (m->span_w[i] * ga + (1.0 - m->span_w[i]) * gb);
     }
+    if (in->mach == 0.0) mach0_forces_zero(out);
     return 0;
 }
 
@@ -271,7 +290,8 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
     double *dg = m->work, *dW = dg + n, *dF = dW + 3 * n, *dth = dF + 3 * n, *dgs = dth + 3 * n;
     const double M = in->mach, V = m->V, rho = m->rho;
     const double drho = m->drho * din->alt;
-    const double dV = din->mach * m->a + M * m->da * din->alt;
+    /* Mach 0: the reference speed is a constant (the coefficients do not depend on it) */
+    const double dV = M > 0.0 ? din->mach * m->a + M * m->da * din->alt : 0.0;
     const double dbeta = -M / m->beta * din->mach;
     const double ca = cos(in->alpha), sa = sin(in->alpha);
     /* dVinf = dV e_V + V e_L dalpha */
@@ -338,8 +358,8 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
         const double cd = vlm_wave_cd(M, cl, st->tc, st->sweep, &cdM, &cdcl);
         dDw += (dqinf * cd + qinf * (cdM * din->mach + cdcl * dcl)) * st->chord * st->width;
     }
-    double dpM, dph;
-    vlm_profile_drag(&m->prof, M, in->alt, &dpM, &dph);
+    double dpM = 0.0, dph = 0.0;
+    if (M > 0.0) vlm_profile_drag(&m->prof, M, in->alt, &dpM, &dph);
     dout->drag_friction = dpM * din->mach + dph * din->alt;
     dout->lift = 2.0 * dL;
     dout->lift_htp = 2.0 * dLh;
@@ -359,7 +379,7 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
         Dw += qinf * vlm_wave_cd(M, 2.0 * m->gs[s] / (V * st->chord), st->tc, st->sweep, NULL, NULL) * st->chord *
               st->width;
     }
-    const double drag = rho * Tq + vlm_profile_drag(&m->prof, M, in->alt, NULL, NULL) + 2.0 * Dw;
+    const double drag = rho * Tq + (M > 0.0 ? vlm_profile_drag(&m->prof, M, in->alt, NULL, NULL) : 0.0) + 2.0 * Dw;
     const double CL = 2.0 * L / (qinf * S), CD = drag / (qinf * S), Cm = 2.0 * My / (qinf * S * cref) + cm_fus;
     dout->CL = dout->lift / (qinf * S) - CL * dqinf / qinf;
     dout->CD = dout->drag / (qinf * S) - CD * dqinf / qinf;
@@ -373,5 +393,6 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
         const double dgi = m->span_w[i] * dga + (1.0 - m->span_w[i]) * dgb;
         dout->cl_c[i] = 2.0 / V * dgi - 2.0 * g / (V * V) * dV;
     }
+    if (M == 0.0) mach0_forces_zero(dout);
     return 0;
 }

@@ -26,6 +26,10 @@
  *   carry-through strips inboard of the side of body and the HTP are not lumped. Friction is not lumped.
  *   Span load cl c at station i: linear interpolation in y of 2 Gamma_s / V between wing strip
  *   mid-spans, going to 0 at the tip.
+ * Mach 0 (incompressible, beta = 1): no flow, so every force, moment and station load is 0 (and so are their
+ * derivatives); CL, CD, Cm and cl c are the limits M -> 0 (speed-independent in the lattice), evaluated at
+ * the reference speed VLM_MACH0_SPEED; CD is then induced only (friction needs a Reynolds number, the wave
+ * drag is 0); the pitch rate must be 0.
  * Tangent: forward mode through every step above (dGamma = A^-1 (d rhs - dbeta dA/dbeta Gamma) with the
  * stored LU), exact for this model; d/dM includes the Prandtl-Glauert geometry scaling (vlm_solve.h).
  */
@@ -41,12 +45,15 @@
 #include "vlm_solve.h"
 #include "vlm_transfer.h"
 
+/* m/s, speed of the Mach-0 evaluation: any positive value gives the same coefficients (linear lattice) */
+#define VLM_MACH0_SPEED 1.0
+
 typedef struct vlm_mesh {
     int ns_in;   /* wing strips from the centreline to the side of body (uniform) */
     int ns_mid;  /* from the side of body to the kink (uniform) */
     int ns_out;  /* from the kink to the tip (half-cosine, fine at the tip) */
     int nc_wing; /* chordwise panels on the wing */
-    int ns_htp;  /* HTP strips (half-cosine) */
+    int ns_htp;  /* HTP strips (half-cosine); 0: no HTP */
     int nc_htp;  /* chordwise panels on the HTP */
 } vlm_mesh;
 

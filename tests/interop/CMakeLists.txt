@@ -29,3 +29,11 @@ if(TARGET fmu_Mission AND TARGET fmu_Aerodynamics AND TARGET fmu_Structure AND T
     endif()
   endforeach()
 endif()
+
+# The classic flat-wing case (lift slope, span efficiency, zero-lift angle) through Aerodynamics.fmu alone.
+if(TARGET fmu_Aerodynamics)
+  add_executable(test_aero_standalone test_aero_standalone.c)
+  target_link_libraries(test_aero_standalone PRIVATE acs_import acs_physics m)
+  add_dependencies(test_aero_standalone fmu_Aerodynamics)
+  acs_add_test(NAME interop.aero.flat_wing COMMAND test_aero_standalone ${AEROCOSIM_FMU_DIR}/Aerodynamics.fmu VALGRIND)
+endif()
