@@ -18,6 +18,7 @@
 #         target exists: the whole DefaultExperiment with default start values).
 # BUNDLED_LIBS is for the fixture that tests the bundling of shared libraries (AcsDeps): the aerocosim units
 # link their dependencies statically (cmake/Dependencies.cmake) and must pass the isolation check.
+# NO_CHECK_TEST leaves out check.<Id> (a fixture built to fail `aerocosim check`, tested on its own).
 # The packaged XML is XML <path> when given (test units generate it into the build dir), otherwise the committed
 # modelDescriptions/<Id>.xml; while that file does not exist yet the generated one is packaged and
 # md.<Id>.uptodate fails, saying to run update_md_<Id>.
@@ -286,7 +287,7 @@ function(_acs_fmu_add_check id fmu)
 endfunction()
 
 function(aerocosim_add_fmu)
-  cmake_parse_arguments(F "BUNDLED_LIBS" "NAME;XML" "SOURCES;LIBRARIES;RESOURCES" ${ARGN})
+  cmake_parse_arguments(F "BUNDLED_LIBS;NO_CHECK_TEST" "NAME;XML" "SOURCES;LIBRARIES;RESOURCES" ${ARGN})
   if(NOT F_NAME OR NOT F_SOURCES)
     message(FATAL_ERROR "aerocosim_add_fmu: NAME and SOURCES are required")
   endif()
@@ -380,5 +381,7 @@ function(aerocosim_add_fmu)
            COMMAND ${CMAKE_COMMAND} -DACS_MODE=glibc -DACS_FMU=${fmu} -DACS_TMP=${work}/glibc_check
                    -DACS_READELF=${ACS_READELF_EXECUTABLE} -DACS_GLIBC_MAX=${AEROCOSIM_GLIBC_MAX}
                    -P ${ACS_ADD_FMU_SCRIPT})
-  cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY \"${CMAKE_SOURCE_DIR}\" CALL _acs_fmu_add_check \"${id}\" \"${fmu}\")")
+  if(NOT F_NO_CHECK_TEST)
+    cmake_language(EVAL CODE "cmake_language(DEFER DIRECTORY \"${CMAKE_SOURCE_DIR}\" CALL _acs_fmu_add_check \"${id}\" \"${fmu}\")")
+  endif()
 endfunction()

@@ -38,3 +38,11 @@ if(TARGET fmu_Aerodynamics)
   add_dependencies(test_aero_standalone fmu_Aerodynamics)
   acs_add_test(NAME interop.aero.flat_wing COMMAND test_aero_standalone ${AEROCOSIM_FMU_DIR}/Aerodynamics.fmu VALGRIND)
 endif()
+
+# `aerocosim check` runs the whole DefaultExperiment: AcsLate fails at t = 0.5 s, its sixth of ten steps (the
+# old checker's three steps passed it). The exit status is 1 there; the output names the step.
+if(TARGET fmu_AcsLate AND TARGET aerocosim)
+  add_test(NAME interop.check.late COMMAND $<TARGET_FILE:aerocosim> check ${AEROCOSIM_FMU_DIR}/AcsLate.fmu)
+  set_tests_properties(interop.check.late PROPERTIES
+                       PASS_REGULAR_EXPRESSION "AcsLate.fmu: fmi2DoStep: returned status 3 at t=0.5, h=0.1")
+endif()

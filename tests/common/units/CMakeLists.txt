@@ -18,3 +18,12 @@ if(COMMAND aerocosim_add_fmu)
   aerocosim_add_fmu(NAME AcsFail SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_fail_fmu.c
                     RESOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_fail_gain.txt XML ${CMAKE_CURRENT_BINARY_DIR}/AcsFail.xml)
 endif()
+
+# AcsLate: AcsFail built to fail from t = 0.5 s of its 1 s DefaultExperiment with default start values, so
+# `aerocosim check` must run the whole experiment to see it (interop.check.late; no check.AcsLate).
+if(COMMAND aerocosim_add_fmu)
+  aerocosim_add_fmu(NAME AcsLate SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/acs_fail_fmu.c
+                    XML ${CMAKE_CURRENT_BINARY_DIR}/AcsLate.xml NO_CHECK_TEST)
+  target_compile_definitions(fmuso_AcsLate PRIVATE ACS_FAIL_LATE)
+  target_compile_definitions(mdgen_AcsLate PRIVATE ACS_FAIL_LATE)
+endif()

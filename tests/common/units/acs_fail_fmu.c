@@ -1,7 +1,10 @@
 /* acs_fail_fmu.c: AcsFail test unit, fails on demand so the layer's error paths can be tested.
  *
  * Integer parameter `mode` (tunable): 0 all well; 1 calculate returns FMU_ERROR; 2 do_step FMU_DISCARD;
- * 3 do_step FMU_ERROR; 4 directional_derivative FMU_ERROR; 5 calculate FMU_FATAL; 6 calculate FMU_WARNING.
+ * 3 do_step FMU_ERROR; 4 directional_derivative FMU_ERROR; 5 calculate FMU_FATAL; 6 calculate FMU_WARNING;
+ * 7 do_step FMU_ERROR from t = 0.5 on (the sixth of the ten default steps). Built with ACS_FAIL_LATE it is
+ * AcsLate, whose default mode is 7: its DefaultExperiment fails late with default start values, as Mission's
+ * once did at t = 540 s, which a checker that simulates only the first steps does not see.
  * Output y = g u, where the gain g is read at instantiation from <resources>/acs_fail_gain.txt (packaged
  * with RESOURCES; 3.5) or is 3 when that file is absent: this tests resource packaging and the decoded
  * resource path end to end. `restored` counts state_restored calls (incremented after the state bytes were replaced,
@@ -14,6 +17,14 @@
 #include <string.h>
 
 #include "fmu_unit.h"
+
+#ifdef ACS_FAIL_LATE
+#define ACS_FAIL_ID "AcsLate"
+#define ACS_FAIL_MODE0 7
+#else
+#define ACS_FAIL_ID "AcsFail"
+#define ACS_FAIL_MODE0 0
+#endif
 
 typedef struct acs_fail_state {
     double u;     /* input */
@@ -33,9 +44,9 @@ static int fail_describe(fmu_vars *v)
 {
     fmu_add_real(v, "u", offsetof(acs_fail_state, u), FMU_INPUT, FMU_CONTINUOUS, FMU_INITIAL_DEFAULT, 1.0, NULL, NULL);
     fmu_add_real(v, "y", offsetof(acs_fail_state, y), FMU_OUTPUT, FMU_CONTINUOUS, FMU_INITIAL_DEFAULT, 0.0, NULL, NULL);
-    fmu_add_integer(v, "mode", offsetof(acs_fail_state, mode), FMU_PARAMETER, FMU_TUNABLE, FMU_EXACT, 0,
+    fmu_add_integer(v, "mode", offsetof(acs_fail_state, mode), FMU_PARAMETER, FMU_TUNABLE, FMU_EXACT, ACS_FAIL_MODE0,
                     "failure to inject (see acs_fail_fmu.c)");
-    fmu_set_range(v, VR_MODE, 0, 6);
+    fmu_set_range(v, VR_MODE, 0, 7);
     fmu_add_integer(v, "restored", offsetof(acs_fail_state, restored), FMU_OUTPUT, FMU_DISCRETE, FMU_INITIAL_DEFAULT,
                     0, "state_restored calls");
     return 0;
@@ -83,8 +94,12 @@ static fmu_status fail_calculate(void *state, void *work, const fmu_env *env)
 
 static fmu_status fail_do_step(void *state, void *work, double t, double h, const fmu_env *env)
 {
-    (void)work, (void)t, (void)h, (void)env;
+    (void)work, (void)h;
     acs_fail_state *s = state;
+    if (s->mode == 7 && t >= 0.5 - 1e-12) {
+        fmu_log(env, FMU_ERROR, "logStatusError", "do_step: injected late error at t = %g", t);
+        return FMU_ERROR;
+    }
     return s->mode == 2 ? FMU_DISCARD : s->mode == 3 ? FMU_ERROR : FMU_OK;
 }
 
@@ -117,8 +132,8 @@ static void fail_restored(void *state, void *work)
 }
 
 const fmu_unit fmu_this_unit = {
-    .model_identifier = "AcsFail",
-    .model_name = "AcsFail",
+    .model_identifier = ACS_FAIL_ID,
+    .model_name = ACS_FAIL_ID,
     .description = "Test unit that fails on demand (error paths of the FMI layer)",
     .state_size = sizeof(acs_fail_state),
     .can_handle_variable_step = 1,
