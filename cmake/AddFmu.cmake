@@ -326,8 +326,9 @@ function(aerocosim_add_fmu)
   foreach(fn IN LISTS fns)
     list(APPEND undef "LINKER:-u,${fn}")
   endforeach()
+  # -z text: a non-PIC object from a static archive is a link error, never a text relocation
   target_link_options(fmuso_${id} PRIVATE ${undef} "LINKER:--no-undefined" "LINKER:--version-script=${vs}"
-                      "LINKER:--disable-new-dtags")
+                      "LINKER:--disable-new-dtags" "LINKER:-z,text")
 
   # the generator: same adapter and libraries, plus the mdgen main
   add_executable(mdgen_${id} ${F_SOURCES} ${ACS_FMI_MDGEN_MAIN})

@@ -62,8 +62,10 @@ find_library(MATH_LIBRARY m REQUIRED)
 # The libraries linked INTO the FMUs, as static archives (issue 13): behind each FMU's version script
 # (exports fmi2* only) their symbols are local and bound at link time, so a copy of SUNDIALS, KLU or
 # LAPACK/BLAS that the host process has loaded can never be interposed, and the FMU needs nothing but glibc.
-# Debian builds these archives position-independent (liblapack_pic.a explicitly; the others by gcc's
-# default -fPIE, which links into a shared object once the symbols are local). Not the Fortran runtime:
+# Debian's archives are position-independent: liblapack_pic.a and the SUNDIALS ones are -fPIC (GOT-relative
+# relocations), KLU, AMD, COLAMD, BTF and BLAS are gcc's default -fPIE (PC-relative, no absolute 32-bit
+# relocations), which links into a shared object because the version script makes their symbols local;
+# the FMU link uses -z text, so a non-PIC object would be an error, never a text relocation. Not the Fortran runtime:
 # libgfortran.a is not PIC (local-exec TLS), so it is kept out altogether: reference LAPACK and BLAS need
 # it only in XERBLA (formatted WRITE and STOP), which LAPACK lets the user replace (fmus/common/fmu_xerbla.c).
 # The SUNDIALS::*_static targets are not used: Debian's sunlinsoldense_static links sunmatrixdense_shared.

@@ -263,6 +263,8 @@ int main(int argc, char **argv)
         CHECK(f != NULL, "load");
         CHECK(mst_fmu_instantiate(f, "mission") == fmi2OK && mst_fmu_setup(f, 0.0, 0, 0.0) == fmi2OK, "inst");
         CHECK(mst_fmu_set_by_name(f, "solver.rtol", 1e-12) == fmi2OK, "set rtol");
+        /* the drag input (the FMU's default is the built-in polar) */
+        CHECK(mst_fmu_set_by_name(f, "use_builtin_polar", 0) == fmi2OK, "drag input");
         CHECK(mst_fmu_enter_init(f) == fmi2OK, "enter init");
         CHECK(mst_fmu_set_by_name(f, "drag", 45.0e3) == fmi2OK, "set drag");
         CHECK(mst_fmu_exit_init(f) == fmi2OK, "exit init");
