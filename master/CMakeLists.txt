@@ -8,4 +8,5 @@ target_link_libraries(aerocosim PRIVATE acs_import)
 
 # The coupled master (case files, trimmed aeroelastic points, load cases, jig, mission).
 add_subdirectory(coupled)
+add_subdirectory(ssp)
 target_link_libraries(aerocosim PRIVATE acs_coupled)

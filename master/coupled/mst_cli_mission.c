@@ -16,6 +16,7 @@
 
 #include "fmi2_types.h"
 #include "mst_case.h"
+#include "mst_cmd_common.h"
 #include "mst_commands.h"
 #include "mst_mission.h"
 #include "mst_mission_coupled.h"
@@ -255,6 +256,8 @@ int mst_cmd_mission(int argc, char **argv)
     mst_callbacks cb = {cli_log, &verbose, 0};
     mst_mission_program prog;
 
+    if (mst_cmd_case_paths(case_dir, fmu_dir, &case_dir, &fmu_dir)) /* a case folder or an .ssp archive */
+        return 1;
     c = mst_case_load(case_dir, err, sizeof err);
     if (!c)
         goto fail;

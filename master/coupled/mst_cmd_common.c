@@ -1,6 +1,9 @@
 /* mst_cmd_common.c: option parsing, logging and opening for the coupled commands. */
 #include "mst_cmd_common.h"
 
+#include "mst_ssp.h"
+#include "mst_unzip.h"
+
 #include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -53,17 +56,63 @@ void mst_cmd_log(void *user, const char *instance, int status, const char *categ
     fprintf(stderr, "[%s] %s: %s\n", instance ? instance : "-", status >= 0 && status <= 5 ? names[status] : "?", message);
 }
 
+/* The archive unpacked by mst_cmd_case_paths (one per process: a command opens one case). */
+static struct {
+    char *arg, *root, *case_dir, *fmu_dir;
+} mst_cmd_ssp;
+
+static void mst_cmd_ssp_cleanup(void)
+{
+    if (mst_cmd_ssp.root) mst_rmtree(mst_cmd_ssp.root);
+    free(mst_cmd_ssp.arg);
+    free(mst_cmd_ssp.root);
+    free(mst_cmd_ssp.case_dir);
+    free(mst_cmd_ssp.fmu_dir);
+    memset(&mst_cmd_ssp, 0, sizeof mst_cmd_ssp);
+}
+
+int mst_cmd_case_paths(const char *case_arg, const char *fmu_dir, const char **case_dir, const char **fmu_dir_out)
+{
+    *case_dir = case_arg;
+    *fmu_dir_out = fmu_dir;
+    if (!mst_ssp_is_archive(case_arg)) return 0;
+    if (!mst_cmd_ssp.root || strcmp(mst_cmd_ssp.arg, case_arg) != 0) {
+        char err[4096];
+        mst_cmd_ssp_cleanup();
+        mst_cmd_ssp.root = mst_ssp_unpack(case_arg, &mst_cmd_ssp.case_dir, &mst_cmd_ssp.fmu_dir, err, sizeof err);
+        if (!mst_cmd_ssp.root) {
+            fprintf(stderr, "aerocosim: %s\n", err);
+            return 1;
+        }
+        mst_cmd_ssp.arg = strdup(case_arg);
+        static int registered;
+        if (!registered) atexit(mst_cmd_ssp_cleanup);
+        registered = 1;
+    }
+    *case_dir = mst_cmd_ssp.case_dir;
+    *fmu_dir_out = mst_cmd_ssp.fmu_dir;
+    return 0;
+}
+
+const char *mst_cmd_fmu_dir(const mst_cmd_opts *o)
+{
+    return mst_cmd_ssp.arg && strcmp(mst_cmd_ssp.arg, o->case_dir) == 0 ? mst_cmd_ssp.fmu_dir : o->fmu_dir;
+}
+
 int mst_cmd_open(const mst_cmd_opts *o, mst_case **c, mst_system **s)
 {
     char err[4096];
+    const char *case_dir, *fmu_dir;
     *s = NULL;
-    *c = mst_case_load(o->case_dir, err, sizeof err);
+    *c = NULL;
+    if (mst_cmd_case_paths(o->case_dir, o->fmu_dir, &case_dir, &fmu_dir)) return 1;
+    *c = mst_case_load(case_dir, err, sizeof err);
     if (!*c) {
         fprintf(stderr, "aerocosim: %s\n", err);
         return 1;
     }
     mst_callbacks cb = {mst_cmd_log, (void *)&o->verbose, 0}; /* o outlives the system */
-    *s = mst_system_open(*c, o->fmu_dir, &cb, err, sizeof err);
+    *s = mst_system_open(*c, fmu_dir, &cb, err, sizeof err);
     if (!*s) {
         fprintf(stderr, "aerocosim: %s\n", err);
         mst_case_free(c);

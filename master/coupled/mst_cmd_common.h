@@ -23,6 +23,14 @@ void mst_cmd_log(void *user, const char *instance, int status, const char *categ
 /* Loads the case and opens its system; prints the error and returns non-zero on failure. */
 int mst_cmd_open(const mst_cmd_opts *o, mst_case **c, mst_system **s);
 
+/* Where the case and its FMUs are for a case argument: a case folder as given (fmu_dir unchanged), or an
+ * SSP archive (FILE.ssp, master/ssp/mst_ssp.h) unpacked once into a private temporary folder that is
+ * removed at exit. The returned strings live until exit. Returns 0, or 1 after printing the error. */
+int mst_cmd_case_paths(const char *case_arg, const char *fmu_dir, const char **case_dir, const char **fmu_dir_out);
+
+/* The FMU folder the command's system was opened from (the archive's resources/ for an .ssp). */
+const char *mst_cmd_fmu_dir(const mst_cmd_opts *o);
+
 /* Seconds of a monotonic clock. */
 double mst_cmd_now(void);
 

@@ -18,4 +18,8 @@ void mst_cmd_jig_help(void);
 int mst_cmd_mission(int argc, char **argv);
 void mst_cmd_mission_help(void);
 
+/* aerocosim export-ssp <case dir> --out FILE.ssp: the coupled system as an SSP 1.0 archive (master/ssp). */
+int mst_cmd_export_ssp(int argc, char **argv);
+void mst_cmd_export_ssp_help(void);
+
 #endif

@@ -325,3 +325,27 @@ int mst_system_vr(const mst_system *s, const char *role, const char *name, unsig
     mst_type t;
     return mst_fmu_vr(s->u[r], name, vr, &t);
 }
+
+size_t mst_system_n_links(const mst_system *s)
+{
+    size_t n = 0;
+    for (size_t g = 0; s && g < s->n_groups; ++g) n += s->groups[g].n;
+    return n;
+}
+
+int mst_system_link_at(const mst_system *s, size_t i, const char **from_role, unsigned *vr_from,
+                       const char **to_role, unsigned *vr_to)
+{
+    for (size_t g = 0; s && g < s->n_groups; ++g) {
+        const mst_link_group *k = &s->groups[g];
+        if (i < k->n) {
+            *from_role = mst_sys_roles[k->from];
+            *to_role = mst_sys_roles[k->to];
+            *vr_from = k->vr_from[i];
+            *vr_to = k->vr_to[i];
+            return 0;
+        }
+        i -= k->n;
+    }
+    return -1;
+}

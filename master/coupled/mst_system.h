@@ -37,4 +37,11 @@ int mst_system_vr(const mst_system *s, const char *role, const char *name, unsig
 /* Like mst_system_transfer, but only the connections from unit `from_role` to unit `to_role`. */
 int mst_system_transfer_to(mst_system *s, const char *from_role, const char *to_role);
 
+/* The expanded connections (wildcards resolved), for exporting the system: link i goes from the output
+ * *vr_from of role *from_role to the input *vr_to of role *to_role (role strings are static). Returns 0,
+ * or -1 if i is out of range. */
+size_t mst_system_n_links(const mst_system *s);
+int mst_system_link_at(const mst_system *s, size_t i, const char **from_role, unsigned *vr_from,
+                       const char **to_role, unsigned *vr_to);
+
 #endif

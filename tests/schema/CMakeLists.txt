@@ -8,3 +8,14 @@ if(EXISTS ${SHARED_SCHEMA}/fmi2ModelDescription.xsd)
                      ${SHARED_SCHEMA}/${xsd}.xsd)
   endforeach()
 endif()
+
+# Likewise the vendored SSP 1.0 XSD (../shared/ssp-schema).
+set(SHARED_SSP_SCHEMA ${PROJECT_SOURCE_DIR}/../shared/ssp-schema)
+if(EXISTS ${SHARED_SSP_SCHEMA}/SystemStructureDescription.xsd)
+  foreach(xsd SystemStructureCommon SystemStructureDescription SystemStructureParameterMapping
+              SystemStructureParameterValues SystemStructureSignalDictionary)
+    add_test(NAME schema.vendored.ssp.${xsd}
+             COMMAND ${CMAKE_COMMAND} -E compare_files ${PROJECT_SOURCE_DIR}/third_party/ssp-schema/${xsd}.xsd
+                     ${SHARED_SSP_SCHEMA}/${xsd}.xsd)
+  endforeach()
+endif()
