@@ -1,5 +1,5 @@
 # The master: FMU importer (acs_import) and the `aerocosim` command line (simulate, check).
-add_library(acs_import STATIC mst_md.c mst_unzip.c mst_fmu.c mst_check.c)
+add_library(acs_import STATIC mst_md.c mst_unzip.c mst_fmu.c mst_check.c mst_cleanup.c mst_result_dir.c)
 target_include_directories(acs_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fmus/common)
 target_link_libraries(acs_import PUBLIC LibXml2::LibXml2 PkgConfig::MINIZIP ${CMAKE_DL_LIBS} m)
 

@@ -1,8 +1,7 @@
-/* mst_unzip.c: zip extraction into a private mkdtemp directory with minizip, and tree removal with nftw. */
+/* mst_unzip.c: zip extraction into a private mkdtemp directory with minizip. */
 #include "mst_unzip.h"
 
 #include <errno.h>
-#include <ftw.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,21 +26,6 @@ int mst_zip_name_safe(const char *name)
             ++s;
     }
     return 1;
-}
-
-static int rm_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
-{
-    (void)sb;
-    (void)flag;
-    (void)ftw;
-    return remove(path) == 0 ? 0 : -1;
-}
-
-int mst_rmtree(const char *dir)
-{
-    if (!dir)
-        return 0;
-    return nftw(dir, rm_entry, 16, FTW_DEPTH | FTW_PHYS) == 0 ? 0 : -1;
 }
 
 /* mkdir -p for every parent directory of path (which lies under an existing root). */

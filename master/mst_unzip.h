@@ -8,13 +8,13 @@
 
 #include <stddef.h>
 
+#include "mst_cleanup.h" /* mst_rmtree */
+
 /* Creates $TMPDIR/aerocosim-XXXXXX (TMPDIR defaults to /tmp) with mkdtemp, extracts zip_path into it and
  * returns the malloc'd directory path (caller frees, after mst_rmtree). NULL on failure with a message in
  * err naming the archive, the entry and the problem; then no directory remains. */
 char *mst_unzip_to_tmp(const char *zip_path, char *err, size_t err_len);
 
-/* Removes a directory tree completely (nftw, no symlinks followed). Returns 0 on success. */
-int mst_rmtree(const char *dir);
 
 /* 1 if a zip entry name is safe to extract (relative, no "..", no backslash, no drive letter). */
 int mst_zip_name_safe(const char *name);
