@@ -145,3 +145,9 @@ if(EXISTS ${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd)
   add_test(NAME master.data.xsd COMMAND ${XMLLINT_EXECUTABLE} --noout --schema
            ${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd ${MST_XML_FILES})
 endif()
+
+# Result folders and files: refusals, atomic replacement, SIGINT/SIGTERM leave nothing, SIGKILL at random
+# moments leaves a complete result.
+add_executable(test_mst_result_dir test_result_dir.c)
+target_link_libraries(test_mst_result_dir acs_import)
+acs_add_test(NAME master.result_dir COMMAND $<TARGET_FILE:test_mst_result_dir> ${MST_WORK}/result_dir)
