@@ -118,3 +118,13 @@ void mst_cleanup_forget(int slot)
     mst_cleanup_used[slot] = 0;
     sigprocmask(SIG_SETMASK, &old, NULL);
 }
+
+void mst_cleanup_forget_path(const char *path)
+{
+    if (!path) return;
+    for (int i = 0; i < MST_CLEANUP_SLOTS; ++i)
+        if (mst_cleanup_used[i] && strcmp(mst_cleanup_paths[i], path) == 0) {
+            mst_cleanup_forget(i);
+            return;
+        }
+}

@@ -20,6 +20,9 @@ int mst_cleanup_add(const char *path);
 /* Forgets slot (after the caller removed or kept the path itself); -1 is ignored. */
 void mst_cleanup_forget(int slot);
 
+/* Forgets the slot registered with this path (for owners that keep the path, not the slot). */
+void mst_cleanup_forget_path(const char *path);
+
 /* Removes a file or a directory tree completely without following symbolic links (a link is removed, its
  * target is not touched). Async-signal-safe. Returns 0 on success or if path does not exist. */
 int mst_rmtree(const char *path);

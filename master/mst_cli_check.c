@@ -90,8 +90,7 @@ int mst_cli_check(int argc, char **argv)
             if (md)
                 n = mst_check_md(md, print_problem, (void *)file);
             mst_md_free(&md);
-            mst_rmtree(dir);
-            free(dir);
+            mst_unzip_remove(&dir);
         }
         size_t fl = strlen(file);
         const char *why = (strncmp(err, file, fl) == 0 && err[fl] == ':' && err[fl + 1] == ' ') ? err + fl + 2 : err;

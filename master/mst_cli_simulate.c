@@ -2,9 +2,9 @@
  *
  * Communication points are t_n = t0 + n*h from an integer counter (never accumulated). If (t1-t0)/h is an
  * integer within 1e-9 relative, every step has size h; otherwise the last step is shortened to end at t1
- * exactly, which requires canHandleVariableCommunicationStepSize="true". The CSV goes to FILE.tmp, renamed
- * to FILE only after the last row (or to memory, copied to stdout at the end), so a failed run leaves
- * no partial result.
+ * exactly, which requires canHandleVariableCommunicationStepSize="true". The CSV goes to an mst_result_file
+ * (FILE.tmp-XXXXXX renamed over FILE after the last row; FILE must be absent or a regular file other than
+ * the FMU) or to memory, copied to stdout at the end, so a failed run leaves no partial result.
  */
 #include <errno.h>
 #include <math.h>
@@ -15,6 +15,7 @@
 
 #include "mst_cli.h"
 #include "mst_fmu.h"
+#include "mst_result_dir.h"
 
 static const char *const cli_status_names[] = {"OK", "Warning", "Discard", "Error", "Fatal", "Pending"};
 
@@ -222,7 +223,8 @@ int mst_cli_simulate(int argc, char **argv)
     mst_fmu *f = mst_fmu_load(fmu, &cb, err, sizeof err);
     sim_start *sv = calloc(n_starts + 1, sizeof *sv);
     FILE *out = NULL;
-    char *tmp = NULL, *mem = NULL;
+    mst_result_file *rf = NULL;
+    char *mem = NULL;
     size_t mem_n = 0;
     if (!f) {
         fprintf(stderr, "aerocosim simulate: %s\n", err);
@@ -270,18 +272,11 @@ int mst_cli_simulate(int argc, char **argv)
             goto done;
 
     if (output) {
-        size_t n = strlen(output) + 5;
-        tmp = malloc(n);
-        if (!tmp)
-            goto done;
-        snprintf(tmp, n, "%s.tmp", output);
-        out = fopen(tmp, "w");
-        if (!out) {
-            fprintf(stderr, "aerocosim simulate: cannot write %s: %s\n", tmp, strerror(errno));
-            free(tmp);
-            tmp = NULL;
+        if (!(rf = mst_result_file_begin(output, fmu, err, sizeof err))) {
+            fprintf(stderr, "aerocosim simulate: --output: %s\n", err);
             goto done;
         }
+        out = mst_result_file_stream(rf);
     } else if (!(out = open_memstream(&mem, &mem_n)))
         goto done;
 
@@ -317,34 +312,29 @@ int mst_cli_simulate(int argc, char **argv)
     }
     if (mst_fmu_terminate(f) >= 3)
         goto fmu_failed;
-    if (fclose(out) != 0) {
+    if (rf) {
         out = NULL;
-        fprintf(stderr, "aerocosim simulate: cannot write %s: %s\n", output ? tmp : "stdout buffer", strerror(errno));
-        goto done;
-    }
-    out = NULL;
-    if (output) {
-        if (rename(tmp, output) != 0) {
-            fprintf(stderr, "aerocosim simulate: cannot rename %s to %s: %s\n", tmp, output, strerror(errno));
+        if (mst_result_file_commit(&rf, err, sizeof err)) {
+            fprintf(stderr, "aerocosim simulate: %s\n", err);
             goto done;
         }
-        free(tmp);
-        tmp = NULL;
-    } else if (fwrite(mem, 1, mem_n, stdout) != mem_n || fflush(stdout) != 0) {
-        fprintf(stderr, "aerocosim simulate: cannot write to stdout\n");
-        goto done;
+    } else {
+        int bad = fclose(out) != 0;
+        out = NULL;
+        if (bad || fwrite(mem, 1, mem_n, stdout) != mem_n || fflush(stdout) != 0) {
+            fprintf(stderr, "aerocosim simulate: cannot write to stdout\n");
+            goto done;
+        }
     }
     rc = 0;
     goto done;
 fmu_failed:
     fprintf(stderr, "aerocosim simulate: %s: simulation failed (see the messages above)\n", fmu);
 done:
-    if (out)
+    if (rf)
+        mst_result_file_abort(&rf);
+    else if (out)
         fclose(out);
-    if (tmp) {
-        unlink(tmp);
-        free(tmp);
-    }
     free(mem);
     free(sv);
     free(starts);

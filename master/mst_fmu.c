@@ -307,10 +307,7 @@ void mst_fmu_free(mst_fmu **fp)
     f->c = NULL;
     if (f->dl)
         dlclose(f->dl);
-    if (f->dir) {
-        mst_rmtree(f->dir);
-        free(f->dir);
-    }
+    mst_unzip_remove(&f->dir);
     mst_md_free(&f->md);
     free(f->instance_name);
     free(f->path);

@@ -254,6 +254,9 @@ int mst_cmd_mission(int argc, char **argv)
     char *csv = NULL, *text = NULL;
     mst_callbacks cb = {cli_log, &verbose, 0};
     mst_mission_program prog;
+    mst_result_dir *out = mst_result_begin(out_dir, case_dir, "mission", err, sizeof err);
+    if (!out)
+        goto fail;
 
     c = mst_case_load(case_dir, err, sizeof err);
     if (!c)
@@ -295,7 +298,7 @@ int mst_cmd_mission(int argc, char **argv)
         rep.convergence_csv = csv;
         rep.convergence_text = text;
     }
-    if (mst_mission_write(out_dir, &rep, err, sizeof err) != 0)
+    if (mst_mission_write(&out, &rep, err, sizeof err) != 0)
         goto fail;
     mst_mission_print_summary(stdout, &rep);
     printf("results in %s/\n", out_dir);
@@ -305,6 +308,7 @@ fail:
     fprintf(stderr, "aerocosim mission: %s\n", err);
     fprintf(stderr, "aerocosim mission: nothing written\n");
 done:
+    mst_result_abort(&out);
     free(csv);
     free(text);
     mst_mission_result_free(&res);

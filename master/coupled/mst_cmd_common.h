@@ -26,7 +26,4 @@ int mst_cmd_open(const mst_cmd_opts *o, mst_case **c, mst_system **s);
 /* Seconds of a monotonic clock. */
 double mst_cmd_now(void);
 
-/* Removes a directory holding only plain files (results written by these commands). */
-int mst_cmd_rmdir_flat(const char *dir);
-
 #endif

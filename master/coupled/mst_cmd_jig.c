@@ -15,8 +15,9 @@
  * span load moves), so this is a fixed point j <- F(j), iterated until the jig changes by less than
  * 1e-8 rad (each step re-trims the aeroelastic point); it contracts by about 0.1 per step (a320: 8 steps
  * from the cruise-shape twist) because the twist change is a small fraction of the load change.
- * Output: <case>/jig.json (written to a temporary file, then renamed), which mst_system_open applies to
- * aero.jig_twist[*]; a per-station table on stdout.
+ * Output: <case>/jig.json (an mst_result_file: a temporary file renamed over it), which mst_system_open
+ * applies to aero.jig_twist[*]; with --out DIR, DIR/jig.json in a result folder (mst_result_dir) instead,
+ * and the case is left alone. A per-station table on stdout.
  */
 #include <errno.h>
 #include <math.h>
@@ -27,6 +28,7 @@
 #include "mst_cmd_common.h"
 #include "mst_commands.h"
 #include "mst_point.h"
+#include "mst_result_dir.h"
 #include "planform.h"
 
 #define MST_DEG (180.0 / M_PI)
@@ -35,9 +37,10 @@
 
 void mst_cmd_jig_help(void)
 {
-    printf("usage: aerocosim jig <case dir> [--fmu-dir DIR] [--verbose]\n"
+    printf("usage: aerocosim jig <case dir> [--out DIR] [--fmu-dir DIR] [--verbose]\n"
            "  Sets the jig twist so that the trimmed aeroelastic 1 g shape at the case's jig_state equals the\n"
-           "  target cruise twist at the side of body, kink and tip; writes <case dir>/jig.json.\n");
+           "  target cruise twist at the side of body, kink and tip; writes <case dir>/jig.json, or with\n"
+           "  --out DIR the result folder DIR/jig.json (the case is then not changed).\n");
 }
 
 /* the target at y, linear between the three defining sections */
@@ -65,10 +68,28 @@ int mst_cmd_jig(int argc, char **argv)
     mst_system *s = NULL;
     if (mst_cmd_open(&o, &c, &s)) return 1;
     int rc = 1;
-    char err[4096] = "";
+    char err[4096] = "", out_path[4400];
+    mst_result_dir *result = NULL;
+    mst_result_file *rf = NULL;
     mst_jig_state js;
     if (mst_case_jig_state(c, &js) || !mst_case_jig_file(c)) {
         fprintf(stderr, "aerocosim jig: %s: needs \"jig_state\" and \"jig\" entries\n", mst_case_file(c));
+        goto out;
+    }
+    /* the output is claimed before the work: a refused folder costs nothing */
+    if (o.out_dir) {
+        result = mst_result_begin(o.out_dir, o.case_dir, "jig", err, sizeof err);
+        if (result && mst_result_file_path(result, "jig.json", out_path, sizeof out_path)) {
+            snprintf(err, sizeof err, "jig: output path too long: %s", o.out_dir);
+            mst_result_abort(&result);
+        }
+        if (result) rf = mst_result_file_begin(out_path, NULL, err, sizeof err);
+    } else {
+        snprintf(out_path, sizeof out_path, "%s", mst_case_jig_file(c));
+        rf = mst_result_file_begin(out_path, NULL, err, sizeof err);
+    }
+    if (!rf) {
+        fprintf(stderr, "aerocosim jig: %s\n", err);
         goto out;
     }
     mst_fmu *aero = mst_system_unit(s, MST_ROLE_AERO);
@@ -134,13 +155,7 @@ int mst_cmd_jig(int argc, char **argv)
            "(between the matched stations); trimmed alpha %.4f deg, delta_e %.4f deg\n",
            j[0] * MST_DEG, j[1] * MST_DEG, j[2] * MST_DEG, it, mismatch * MST_DEG, pt.alpha * MST_DEG,
            pt.delta_e * MST_DEG);
-    char tmp[1300];
-    snprintf(tmp, sizeof tmp, "%s.tmp", mst_case_jig_file(c));
-    FILE *f = fopen(tmp, "w");
-    if (!f) {
-        fprintf(stderr, "aerocosim jig: cannot write %s: %s\n", tmp, strerror(errno));
-        goto out;
-    }
+    FILE *f = mst_result_file_stream(rf);
     fprintf(f,
             "{\n  \"_doc\": \"Written by 'aerocosim jig' (master/coupled/mst_cmd_jig.c): jig twist of the wing's defining "
             "sections (centreline, kink, tip) such that the trimmed aeroelastic 1 g shape of the initial design at "
@@ -153,14 +168,15 @@ int mst_cmd_jig(int argc, char **argv)
             j[0] * MST_DEG, j[1] * MST_DEG, j[2] * MST_DEG, js.target[0] * MST_DEG, js.target[1] * MST_DEG,
             js.target[2] * MST_DEG, it, mismatch * MST_DEG, js.mach, js.altitude, js.payload, js.fuel,
             pt.alpha * MST_DEG, pt.delta_e * MST_DEG, pt.tip_twist * MST_DEG, pt.tip_deflection);
-    if (fclose(f) != 0 || rename(tmp, mst_case_jig_file(c)) != 0) {
-        fprintf(stderr, "aerocosim jig: cannot write %s: %s\n", mst_case_jig_file(c), strerror(errno));
-        remove(tmp);
+    if (mst_result_file_commit(&rf, err, sizeof err) || (result && mst_result_commit(&result, err, sizeof err))) {
+        fprintf(stderr, "aerocosim jig: %s\n", err);
         goto out;
     }
-    printf("wrote %s\n", mst_case_jig_file(c));
+    printf("wrote %s%s\n", o.out_dir ? o.out_dir : mst_case_jig_file(c), o.out_dir ? "/jig.json" : "");
     rc = 0;
 out:
+    mst_result_file_abort(&rf);
+    mst_result_abort(&result);
     mst_system_close(&s);
     mst_case_free(&c);
     return rc;

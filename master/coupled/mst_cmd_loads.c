@@ -5,8 +5,8 @@
  * the study lists), trimmed the same way: a quasi-static gust with the aircraft trimmed in pitch, an
  * assumption the study makes too (no gust dynamics, no pitch acceleration). Thrust = Trim's thrust
  * required. Points run in the file's order, each warm-started from the previous one.
- * Output (written into a temporary directory beside DIR and renamed to DIR at the end, so DIR holds a
- * complete result or is left as it was): summary.csv (per case: alpha, delta_e, max criteria per kind,
+ * Output (an mst_result_dir: DIR holds a complete result or is left as it was, and a folder that is not an
+ * aerocosim result is never replaced): summary.csv (per case: alpha, delta_e, max criteria per kind,
  * KS values, tip deflection and twist, iterations), criteria.csv (every patch criterion, one column per
  * case), stations_<id>.csv (station y, cl c, motions, loads), span_load.svg (cl c vs y of every case) and
  * deformed_<id>.svg (uz and twist ry vs y) for the first case with the largest load factor.
@@ -22,6 +22,7 @@
 #include "mst_cmd_common.h"
 #include "mst_commands.h"
 #include "mst_point.h"
+#include "mst_result_dir.h"
 #include "mst_svg.h"
 #include "planform.h"
 
@@ -60,7 +61,9 @@ int mst_cmd_loads(int argc, char **argv)
     mst_system *s = NULL;
     if (mst_cmd_open(&o, &c, &s)) return 1;
     int rc = 1;
-    char out_default[1200], tmp[1300] = "", err[4096] = "";
+    char out_default[1200], err[4096] = "";
+    const char *tmp = NULL;
+    mst_result_dir *result = NULL;
     mst_lc_result *res = NULL;
     unsigned *crit_vr = NULL;
     double *crit = NULL;
@@ -70,10 +73,15 @@ int mst_cmd_loads(int argc, char **argv)
     if (!o.out_dir) {
         const char *base = strrchr(mst_case_dir(c), '/');
         base = base ? base + 1 : mst_case_dir(c);
-        mkdir("out", 0755);
         snprintf(out_default, sizeof out_default, "out/%s-loads", base);
         o.out_dir = out_default;
     }
+    /* before the work: a refused folder costs nothing */
+    if (!(result = mst_result_begin(o.out_dir, o.case_dir, "loads", err, sizeof err))) {
+        fprintf(stderr, "aerocosim %s\n", err);
+        goto out;
+    }
+    tmp = mst_result_path(result);
     /* the structure's patch criteria, in declaration order */
     const mst_md *md = mst_fmu_md(st);
     size_t n_crit = 0;
@@ -143,14 +151,8 @@ int mst_cmd_loads(int argc, char **argv)
                 k + 1, n_lc, l->id, l->kind, l->nz, l->mach, l->altitude, r->pt.alpha * MST_DEG, r->pt.delta_e * MST_DEG,
                 r->pt.trim_iterations, r->pt.fsi_iterations, mst_cmd_now() - t1);
     }
-    /* write everything into a fresh temporary directory, then swap it in */
-    snprintf(tmp, sizeof tmp, "%s.tmpXXXXXX", o.out_dir);
-    if (!mkdtemp(tmp)) {
-        fprintf(stderr, "aerocosim loads: cannot create a directory beside %s: %s\n", o.out_dir, strerror(errno));
-        tmp[0] = '\0';
-        goto out;
-    }
-    char path[1600];
+    /* write everything into the result folder, then swap it in */
+    char path[4400];
     snprintf(path, sizeof path, "%s/summary.csv", tmp);
     FILE *f = fopen(path, "w");
     if (!f) goto write_fail;
@@ -230,26 +232,9 @@ int mst_cmd_loads(int argc, char **argv)
             if (mst_svg_write(path, title, "y (m)", p2, 2, err, sizeof err)) goto write_fail;
         }
     }
-    /* swap in: an existing result directory is moved aside first and removed after the rename */
-    {
-        char old[1400];
-        struct stat sb;
-        int had_old = 0;
-        if (stat(o.out_dir, &sb) == 0) {
-            snprintf(old, sizeof old, "%s.old%ld", o.out_dir, (long)getpid());
-            if (rename(o.out_dir, old) != 0) {
-                fprintf(stderr, "aerocosim loads: cannot move the old %s aside: %s\n", o.out_dir, strerror(errno));
-                goto out;
-            }
-            had_old = 1;
-        }
-        if (rename(tmp, o.out_dir) != 0) {
-            fprintf(stderr, "aerocosim loads: cannot rename %s to %s: %s\n", tmp, o.out_dir, strerror(errno));
-            if (had_old) rename(old, o.out_dir);
-            goto out;
-        }
-        tmp[0] = '\0';
-        if (had_old) mst_cmd_rmdir_flat(old);
+    if (mst_result_commit(&result, err, sizeof err)) {
+        fprintf(stderr, "aerocosim %s\n", err);
+        goto out;
     }
     printf("%-5s %-9s %6s %6s %7s %8s %8s %8s %8s %8s %8s %5s %4s\n", "case", "kind", "nz", "Mach", "h (m)", "alpha",
            "delta_e", "g_str", "g_pan", "g_strg", "tip (m)", "twist", "it");
@@ -269,7 +254,7 @@ int mst_cmd_loads(int argc, char **argv)
 write_fail:
     fprintf(stderr, "aerocosim loads: writing %s failed: %s\n", path, err[0] ? err : strerror(errno));
 out:
-    if (tmp[0]) mst_cmd_rmdir_flat(tmp);
+    mst_result_abort(&result);
     free(crit);
     free(crit_vr);
     free(crit_name);

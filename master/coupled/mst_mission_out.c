@@ -3,13 +3,10 @@
 
 #include "mst_mission_out.h"
 
-#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #define MST_RAD2DEG 57.29577951308232
 #define MST_M2FT (1.0 / 0.3048)
@@ -157,39 +154,7 @@ static int write_svg(FILE *f, const mst_mission_report *r)
     return ferror(f) ? -1 : 0;
 }
 
-/* ---- atomic folder ---- */
-
-static void remove_dir_files(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d)
-        return;
-    struct dirent *e;
-    char path[4096];
-    while ((e = readdir(d)) != NULL) {
-        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
-            continue;
-        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-        unlink(path);
-    }
-    closedir(d);
-    rmdir(dir);
-}
-
-/* mkdir -p of the parent of dir */
-static int make_parents(const char *dir)
-{
-    char p[4096];
-    snprintf(p, sizeof p, "%s", dir);
-    for (char *s = p + 1; *s; ++s)
-        if (*s == '/') {
-            *s = '\0';
-            if (mkdir(p, 0777) != 0 && errno != EEXIST)
-                return -1;
-            *s = '/';
-        }
-    return 0;
-}
+/* ---- the result folder (mst_result_dir) ---- */
 
 typedef int (*writer_fn)(FILE *f, const mst_mission_report *r, int k);
 
@@ -209,11 +174,14 @@ static int w_conv(FILE *f, const mst_mission_report *r, int k)
     return ferror(f) ? -1 : 0;
 }
 
-static int write_one(const char *tmp, const char *name, writer_fn w, const mst_mission_report *r, int k, char *err,
-                     size_t err_len)
+static int write_one(const mst_result_dir *out, const char *name, writer_fn w, const mst_mission_report *r, int k,
+                     char *err, size_t err_len)
 {
-    char path[4096];
-    snprintf(path, sizeof path, "%s/%s", tmp, name);
+    char path[4200];
+    if (mst_result_file_path(out, name, path, sizeof path)) {
+        snprintf(err, err_len, "mission: output path too long for %s", name);
+        return -1;
+    }
     FILE *f = fopen(path, "w");
     if (!f) {
         snprintf(err, err_len, "mission: cannot create %s: %s", path, strerror(errno));
@@ -227,61 +195,30 @@ static int write_one(const char *tmp, const char *name, writer_fn w, const mst_m
     return 0;
 }
 
-int mst_mission_write(const char *dir, const mst_mission_report *r, char *err, size_t err_len)
+int mst_mission_write(mst_result_dir **out, const mst_mission_report *r, char *err, size_t err_len)
 {
-    char tmp[4096], old[4096];
-    if (strlen(dir) + 16 >= sizeof tmp || !r->res || r->res->n_rows < 2) {
-        snprintf(err, err_len, "mission: output folder name too long or no result to write");
+    if (!r->res || r->res->n_rows < 2) {
+        snprintf(err, err_len, "mission: no result to write");
+        mst_result_abort(out);
         return -1;
     }
-    if (make_parents(dir) != 0) {
-        snprintf(err, err_len, "mission: cannot create the parents of %s: %s", dir, strerror(errno));
-        return -1;
-    }
-    snprintf(tmp, sizeof tmp, "%s.tmp-XXXXXX", dir);
-    if (!mkdtemp(tmp)) {
-        snprintf(err, err_len, "mission: cannot create a temporary folder beside %s: %s", dir, strerror(errno));
-        return -1;
-    }
-    int rc = write_one(tmp, "history.csv", w_history, r, 0, err, err_len);
+    int rc = write_one(*out, "history.csv", w_history, r, 0, err, err_len);
     if (rc == 0)
-        rc = write_one(tmp, "segments.csv", w_segments, r, 0, err, err_len);
+        rc = write_one(*out, "segments.csv", w_segments, r, 0, err, err_len);
     for (int k = 0; k < r->n_sets && rc == 0; ++k) {
         char name[64];
         snprintf(name, sizeof name, "samples_n%d.csv", r->n[k]);
-        rc = write_one(tmp, name, write_samples, r, k, err, err_len);
+        rc = write_one(*out, name, write_samples, r, k, err, err_len);
     }
     if (rc == 0 && r->convergence_csv)
-        rc = write_one(tmp, "convergence.csv", w_conv, r, 0, err, err_len);
+        rc = write_one(*out, "convergence.csv", w_conv, r, 0, err, err_len);
     if (rc == 0)
-        rc = write_one(tmp, "profile.svg", w_svg, r, 0, err, err_len);
+        rc = write_one(*out, "profile.svg", w_svg, r, 0, err, err_len);
     if (rc == 0)
-        rc = write_one(tmp, "summary.txt", w_summary, r, 0, err, err_len);
+        rc = write_one(*out, "summary.txt", w_summary, r, 0, err, err_len);
     if (rc != 0) {
-        remove_dir_files(tmp);
+        mst_result_abort(out);
         return -1;
     }
-    struct stat st;
-    int had_old = 0;
-    if (stat(dir, &st) == 0) {
-        /* move the previous folder aside (rename onto an empty directory replaces it), then put ours there */
-        snprintf(old, sizeof old, "%s.old-XXXXXX", dir);
-        if (!S_ISDIR(st.st_mode) || !mkdtemp(old) || rename(dir, old) != 0) {
-            snprintf(err, err_len, "mission: cannot replace %s (%s)", dir,
-                     S_ISDIR(st.st_mode) ? strerror(errno) : "not a folder");
-            remove_dir_files(tmp);
-            return -1;
-        }
-        had_old = 1;
-    }
-    if (rename(tmp, dir) != 0) {
-        snprintf(err, err_len, "mission: cannot rename %s to %s: %s", tmp, dir, strerror(errno));
-        if (had_old)
-            rename(old, dir);
-        remove_dir_files(tmp);
-        return -1;
-    }
-    if (had_old)
-        remove_dir_files(old);
-    return 0;
+    return mst_result_commit(out, err, err_len);
 }

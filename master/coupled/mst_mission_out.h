@@ -5,9 +5,8 @@
  * segments.csv (id, time, distance, fuel per segment), samples_n<n>.csv (one per sample set),
  * summary.txt (trip fuel, block time, range, step count, analyses, Breguet per set; the convergence table
  * when given), convergence.csv (when given), profile.svg (altitude and Mach against distance).
- * Everything is written into a fresh sibling directory <dir>.tmp-XXXXXX first and renamed onto <dir> only
- * when every file is complete; a previous <dir> is replaced (its regular files removed). On any failure
- * the temporary directory is removed and <dir> is untouched.
+ * The folder is an mst_result_dir (mst_result_dir.h): written completely or not at all, never over a folder
+ * that is not an aerocosim result.
  */
 #ifndef MST_MISSION_OUT_H
 #define MST_MISSION_OUT_H
@@ -16,6 +15,7 @@
 #include <stdio.h>
 
 #include "mst_mission.h"
+#include "mst_result_dir.h"
 #include "mst_mission_samples.h"
 
 typedef struct mst_mission_report {
@@ -30,7 +30,9 @@ typedef struct mst_mission_report {
     const char *convergence_text;        /* the table for people, or NULL */
 } mst_mission_report;
 
-int mst_mission_write(const char *dir, const mst_mission_report *r, char *err, size_t err_len);
+/* Writes every file into the result *out (begun by the caller, before the mission flies, so a refused
+ * folder costs nothing) and commits it; on failure aborts it. *out is NULL afterwards in every case. */
+int mst_mission_write(mst_result_dir **out, const mst_mission_report *r, char *err, size_t err_len);
 
 /* The summary text (as in summary.txt) to a stream. */
 void mst_mission_print_summary(FILE *out, const mst_mission_report *r);
