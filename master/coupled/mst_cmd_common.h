@@ -34,7 +34,4 @@ const char *mst_cmd_fmu_dir(const mst_cmd_opts *o);
 /* Seconds of a monotonic clock. */
 double mst_cmd_now(void);
 
-/* Removes a directory holding only plain files (results written by these commands). */
-int mst_cmd_rmdir_flat(const char *dir);
-
 #endif
