@@ -1,0 +1,8 @@
+# Total derivatives (acs_deriv): the station interface Jacobian of a converged point, the point adjoint,
+# the load cases' criteria Jacobians (both trim formulations), OWE, the sampled objectives.
+add_library(acs_deriv STATIC
+  mst_deriv_jac.c
+  mst_deriv_point.c
+)
+target_include_directories(acs_deriv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(acs_deriv PUBLIC acs_coupled ${LAPACK_LIBRARIES} m)

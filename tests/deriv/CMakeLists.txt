@@ -1,0 +1,7 @@
+# Tests of the total derivatives ("deriv.*"): every derivative against central differences of the whole
+# converged analysis.
+set(DERIV_CASE ${PROJECT_SOURCE_DIR}/cases/a320)
+
+add_executable(test_deriv_point test_deriv_point.c)
+target_link_libraries(test_deriv_point acs_deriv m)
+acs_add_test(NAME deriv.point COMMAND test_deriv_point ${DERIV_CASE} ${AEROCOSIM_FMU_DIR})
