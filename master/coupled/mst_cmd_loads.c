@@ -99,8 +99,8 @@ int mst_cmd_loads(int argc, char **argv)
     const double t0 = mst_cmd_now();
     for (size_t k = 0; k < n_lc; ++k) {
         const mst_load_case *l = mst_case_load_case(c, k);
-        mst_point_in in = {.mach = l->mach, .altitude = l->altitude, .gamma = 0, .accel = 0, .nz = l->nz,
-                           .payload = l->payload, .fuel = l->fuel, .thrust = 0, .thrust_from_trim = 1};
+        mst_point_in in;
+        mst_point_in_load_case(l, &in);
         mst_lc_result *r = &res[k];
         const double t1 = mst_cmd_now();
         if (mst_point_trim(s, &in, &set, &r->pt, err, sizeof err)) {

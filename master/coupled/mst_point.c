@@ -54,6 +54,12 @@ void mst_point_settings_from_case(const mst_case *c, mst_point_settings *s)
     s->trim_max_iter = cs->trim_max_iter;
 }
 
+void mst_point_in_load_case(const mst_load_case *l, mst_point_in *in)
+{
+    *in = (mst_point_in){.mach = l->mach, .altitude = l->altitude, .gamma = 0, .accel = 0, .nz = l->nz,
+                         .payload = l->payload, .fuel = l->fuel, .thrust = 0, .thrust_from_trim = 1};
+}
+
 /* Value references and constants of one solve. */
 typedef struct mst_pt {
     mst_system *sys;

@@ -56,7 +56,7 @@ static int dj_vr(mst_system *s, const char *role, const char *name, unsigned *vr
 }
 
 /* Structure's criteria in the order of mst_deriv_jac.h, names into vr[MST_DJ_N_CRIT]. */
-static int dj_crit_vrs(mst_system *s, unsigned *vr, char *err, size_t err_len)
+int mst_deriv_criteria_vrs(mst_system *s, unsigned vr[MST_DJ_N_CRIT], char *err, size_t err_len)
 {
     static const char *const kind[3] = {"g_stress", "g_panel", "g_stringer"};
     static const int per[3] = {8, 6, 6}; /* walls per element (Structure README: 6 skin panels + 2 webs) */
@@ -86,7 +86,7 @@ size_t mst_deriv_n_design(mst_system *s)
     }
 }
 
-static int dj_design_vrs(mst_system *s, unsigned *vr, size_t n_x, char *err, size_t err_len)
+int mst_deriv_design_vrs(mst_system *s, unsigned *vr, size_t n_x, char *err, size_t err_len)
 {
     char name[32];
     for (size_t k = 0; k < n_x; ++k) {
@@ -100,7 +100,7 @@ static int dj_design_io(mst_system *s, double *x, size_t n_x, int set, char *err
 {
     unsigned *vr = malloc((n_x ? n_x : 1) * sizeof *vr);
     if (!vr) return dj_err(err, err_len, "derivatives: out of memory"), -1;
-    int rc = dj_design_vrs(s, vr, n_x, err, err_len);
+    int rc = mst_deriv_design_vrs(s, vr, n_x, err, err_len);
     mst_fmu *st = mst_system_unit(s, MST_ROLE_STRUCTURE);
     if (rc == 0) {
         const int f = set ? mst_fmu_set_real(st, vr, n_x, x) : mst_fmu_get_real(st, vr, n_x, x);
@@ -153,9 +153,9 @@ static int dj_setup(mst_system *s, dj_vrs *v, size_t n_x, size_t n_so, char *err
         dj_vr(s, MST_ROLE_STRUCTURE, "nz", &v->s_known[NQ], err, err_len) ||
         dj_vr(s, MST_ROLE_STRUCTURE, "fuel_wing", &v->s_known[NQ + 1], err, err_len) ||
         dj_vr(s, MST_ROLE_STRUCTURE, "mass", &v->s_out[NQ], err, err_len) ||
-        dj_design_vrs(s, v->s_known + NQ + 2, n_x, err, err_len))
+        mst_deriv_design_vrs(s, v->s_known + NQ + 2, n_x, err, err_len))
         return -1;
-    if (n_so > NQ + 1 && dj_crit_vrs(s, v->s_out + NQ + 1, err, err_len)) return -1;
+    if (n_so > NQ + 1 && mst_deriv_criteria_vrs(s, v->s_out + NQ + 1, err, err_len)) return -1;
     for (int k = 0; k < NT; ++k)
         if (dj_vr(s, MST_ROLE_TRIM, tk[k], &v->t_known[k], err, err_len)) return -1;
     for (int k = 0; k < NTO; ++k)
@@ -163,12 +163,116 @@ static int dj_setup(mst_system *s, dj_vrs *v, size_t n_x, size_t n_so, char *err
     return 0;
 }
 
-/* One column of a unit's Jacobian: d(unknowns)/d(known k). */
-static int dj_column(mst_fmu *f, const unsigned *unknown, size_t n_unknown, unsigned known, double *col, int *count)
+/* The declared dependency pattern (ModelStructure/Outputs) of unknowns on knowns, transposed: for known k
+ * the positions of the unknowns that depend on it, pos[start[k] .. start[k + 1] - 1]. The units'
+ * directional derivatives honour their declared dependencies exactly (fmus/README files), so the other
+ * entries of the column are zero and are not asked for (Aerodynamics: no station translation; Structure:
+ * the criteria of element e only on the design of elements >= e and the loads outboard of e). */
+typedef struct dj_pattern {
+    size_t *start, *pos;
+    unsigned *vr; /* scratch: the unknowns of one call */
+    double *val;
+} dj_pattern;
+
+static void dj_pattern_free(dj_pattern *p)
+{
+    free(p->start);
+    free(p->pos);
+    free(p->vr);
+    free(p->val);
+}
+
+static int dj_pattern_make(const mst_md *md, const unsigned *unknown, size_t n_u, const unsigned *known, size_t n_k,
+                           dj_pattern *p)
+{
+    memset(p, 0, sizeof *p);
+    /* variable index (0-based) of each known, and the unknown position of each variable */
+    long *kpos = malloc(md->n_vars * sizeof *kpos), *upos = malloc(md->n_vars * sizeof *upos);
+    p->start = calloc(n_k + 1, sizeof *p->start);
+    p->vr = malloc((n_u ? n_u : 1) * sizeof *p->vr);
+    p->val = malloc((n_u ? n_u : 1) * sizeof *p->val);
+    int rc = -1;
+    size_t *cnt = calloc(n_k + 1, sizeof *cnt);
+    unsigned char *all = calloc(n_u ? n_u : 1, 1);
+    if (!kpos || !upos || !p->start || !p->vr || !p->val || !cnt || !all) goto out;
+    for (size_t v = 0; v < md->n_vars; ++v) kpos[v] = upos[v] = -1;
+    for (size_t v = 0; v < md->n_vars; ++v) {
+        if (md->vars[v].type != MST_REAL) continue;
+        for (size_t k = 0; k < n_k; ++k)
+            if (known[k] == md->vars[v].vr && md->vars[v].causality == MST_INPUT) kpos[v] = (long)k;
+        for (size_t u = 0; u < n_u; ++u)
+            if (unknown[u] == md->vars[v].vr && md->vars[v].causality == MST_OUTPUT) upos[v] = (long)u;
+    }
+    /* two passes over the outputs' dependency lists: count, then fill (an output without the attribute
+     * depends on every known) */
+    size_t n_pos = 0;
+    for (int fill = 0; fill < 2; ++fill) {
+        if (fill) {
+            for (size_t k = 0; k < n_k; ++k) p->start[k + 1] = p->start[k] + cnt[k];
+            n_pos = p->start[n_k];
+            p->pos = malloc((n_pos ? n_pos : 1) * sizeof *p->pos);
+            if (!p->pos) goto out;
+            memset(cnt, 0, (n_k + 1) * sizeof *cnt);
+        }
+        for (size_t o = 0; o < md->n_outputs; ++o) {
+            const mst_unknown *uk = &md->outputs[o];
+            if (uk->index < 1 || uk->index > md->n_vars) continue;
+            const long u = upos[uk->index - 1];
+            if (u < 0) continue;
+            if (!uk->has_deps) {
+                all[u] = 1;
+                for (size_t k = 0; k < n_k; ++k) {
+                    if (fill) p->pos[p->start[k] + cnt[k]] = (size_t)u;
+                    ++cnt[k];
+                }
+                continue;
+            }
+            for (size_t d = 0; d < uk->n_deps; ++d) {
+                if (uk->deps[d] < 1 || uk->deps[d] > md->n_vars) continue;
+                const long k = kpos[uk->deps[d] - 1];
+                if (k < 0) continue;
+                if (fill) p->pos[p->start[k] + cnt[k]] = (size_t)u;
+                ++cnt[k];
+            }
+        }
+    }
+    /* an unknown the outputs list does not mention (not an output in ModelStructure) is asked for always */
+    for (size_t u = 0; u < n_u; ++u) {
+        int listed = 0;
+        for (size_t o = 0; o < md->n_outputs && !listed; ++o) {
+            const size_t ix = md->outputs[o].index;
+            listed = ix >= 1 && ix <= md->n_vars && upos[ix - 1] == (long)u;
+        }
+        if (!listed) goto out; /* a malformed pattern: the caller falls back to full columns */
+    }
+    rc = 0;
+out:
+    free(kpos);
+    free(upos);
+    free(cnt);
+    free(all);
+    if (rc) dj_pattern_free(p);
+    return rc;
+}
+
+/* One column of a unit's Jacobian, d(unknowns)/d(known k), asking only for the unknowns the pattern says
+ * depend on k (pat NULL: all). */
+static int dj_column(mst_fmu *f, const unsigned *unknown, size_t n_unknown, const dj_pattern *pat, size_t k,
+                     unsigned known, double *col, int *count)
 {
     const double one = 1.0;
+    if (!pat) {
+        ++*count;
+        return mst_fmu_dirder(f, unknown, n_unknown, &known, 1, &one, col) >= 3 ? -1 : 0;
+    }
+    memset(col, 0, n_unknown * sizeof *col);
+    const size_t n = pat->start[k + 1] - pat->start[k];
+    if (n == 0) return 0;
+    for (size_t i = 0; i < n; ++i) pat->vr[i] = unknown[pat->pos[pat->start[k] + i]];
     ++*count;
-    return mst_fmu_dirder(f, unknown, n_unknown, &known, 1, &one, col) >= 3 ? -1 : 0;
+    if (mst_fmu_dirder(f, pat->vr, n, &known, 1, &one, pat->val) >= 3) return -1;
+    for (size_t i = 0; i < n; ++i) col[pat->pos[pat->start[k] + i]] = pat->val[i];
+    return 0;
 }
 
 /* The unit Jacobians and the point's scalars the chain needs. */
@@ -292,7 +396,8 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
     j->lu = malloc(sizeof(double) * NU * NU);
     j->ipiv = malloc(sizeof(int) * NU);
     double *v = calloc(NU + j->n_z, sizeof *v), *work = malloc(U.n_so * sizeof *work);
-    int rc = -1;
+    int rc = -1, pa_ok = 0, ps_ok = 0;
+    dj_pattern pa, ps;
     if (!V.s_known || !V.s_out || !U.A || !U.S || !j->r_u || !j->r_z || !j->y_u || !j->y_z || !j->lu || !j->ipiv ||
         !v || !work) {
         dj_err(err, err_len, "derivatives: out of memory");
@@ -317,21 +422,25 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
     j->y[MST_DJ_Y_THRUST_REQUIRED] = t3[2];
     j->y[MST_DJ_Y_RN] = t3[0];
     j->y[MST_DJ_Y_RM] = t3[1];
-    /* unit Jacobians */
+    /* unit Jacobians (a unit whose declared pattern cannot be read gets full columns) */
+    pa_ok = dj_pattern_make(mst_fmu_md(aero), V.a_out, NA, V.a_known, NAK, &pa) == 0;
+    ps_ok = dj_pattern_make(mst_fmu_md(st), V.s_out, U.n_so, V.s_known, U.n_sk, &ps) == 0;
     for (int k = 0; k < NAK; ++k) {
         if (k >= NQ + 2 && !with_mach) continue;
-        if (dj_column(aero, V.a_out, NA, V.a_known[k], U.A + (size_t)k * NA, &j->counts.aero_dirders)) {
+        if (dj_column(aero, V.a_out, NA, pa_ok ? &pa : NULL, (size_t)k, V.a_known[k], U.A + (size_t)k * NA,
+                      &j->counts.aero_dirders)) {
             dj_err(err, err_len, "derivatives: aero directional derivative w.r.t. input %d failed (see the log)", k);
             goto out;
         }
     }
     for (size_t k = 0; k < U.n_sk; ++k)
-        if (dj_column(st, V.s_out, U.n_so, V.s_known[k], U.S + k * U.n_so, &j->counts.struct_dirders)) {
+        if (dj_column(st, V.s_out, U.n_so, ps_ok ? &ps : NULL, k, V.s_known[k], U.S + k * U.n_so,
+                      &j->counts.struct_dirders)) {
             dj_err(err, err_len, "derivatives: structure directional derivative w.r.t. input %zu failed (see the log)", k);
             goto out;
         }
     for (int k = 0; k < NT; ++k)
-        if (dj_column(trim, V.t_out, NTO, V.t_known[k], U.T[k], &j->counts.trim_dirders)) {
+        if (dj_column(trim, V.t_out, NTO, NULL, (size_t)k, V.t_known[k], U.T[k], &j->counts.trim_dirders)) {
             dj_err(err, err_len, "derivatives: trim directional derivative w.r.t. input %d failed (see the log)", k);
             goto out;
         }
@@ -351,6 +460,8 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
     }
     rc = 0;
 out:
+    if (pa_ok) dj_pattern_free(&pa);
+    if (ps_ok) dj_pattern_free(&ps);
     free(V.s_known);
     free(V.s_out);
     free(U.A);

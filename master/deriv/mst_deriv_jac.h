@@ -79,5 +79,8 @@ size_t mst_deriv_n_design(mst_system *s);
 /* Sets Structure's design x[0..n_x-1] (m, m^2). Returns 0, or -1 with err. */
 int mst_deriv_set_design(mst_system *s, const double *x, size_t n_x, char *err, size_t err_len);
 int mst_deriv_get_design(mst_system *s, double *x, size_t n_x, char *err, size_t err_len);
+/* Value references of Structure's x[0..n_x-1], and of its criteria in the order above (MST_DJ_N_CRIT). */
+int mst_deriv_design_vrs(mst_system *s, unsigned *vr, size_t n_x, char *err, size_t err_len);
+int mst_deriv_criteria_vrs(mst_system *s, unsigned vr[MST_DJ_N_CRIT], char *err, size_t err_len);
 
 #endif

@@ -5,3 +5,7 @@ set(DERIV_CASE ${PROJECT_SOURCE_DIR}/cases/a320)
 add_executable(test_deriv_point test_deriv_point.c)
 target_link_libraries(test_deriv_point acs_deriv m)
 acs_add_test(NAME deriv.point COMMAND test_deriv_point ${DERIV_CASE} ${AEROCOSIM_FMU_DIR})
+
+add_executable(test_deriv_loads test_deriv_loads.c)
+target_link_libraries(test_deriv_loads acs_deriv m)
+acs_add_test(NAME deriv.loads COMMAND test_deriv_loads ${DERIV_CASE} ${AEROCOSIM_FMU_DIR})

@@ -1,0 +1,234 @@
+/* mst_deriv_loads.c: load cases' criteria with their Jacobians (nested and study formulations) and OWE;
+ * the formulations and methods are stated in mst_deriv_loads.h. */
+#include "mst_deriv_loads.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#define NC MST_DJ_N_CRIT
+
+static double dl_now(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+void mst_deriv_lc_result_free(mst_deriv_lc_result *r)
+{
+    if (!r) return;
+    free(r->cases);
+    free(r->g);
+    free(r->alpha);
+    free(r->delta_e);
+    free(r->residual);
+    free(r->dg_dx);
+    free(r->dg_dp);
+    free(r->dr_dx);
+    free(r->dr_dp);
+    memset(r, 0, sizeof *r);
+}
+
+static int dl_alloc(mst_system *s, const size_t *cases, size_t n_cases, size_t n_x, int with_derivs, int study,
+                    mst_deriv_lc_result *r, char *err, size_t err_len)
+{
+    memset(r, 0, sizeof *r);
+    const mst_case *c = mst_system_case(s);
+    const size_t n_all = mst_case_n_load_cases(c);
+    if (!cases) n_cases = n_all;
+    r->n_cases = n_cases;
+    r->n_x = n_x;
+    const size_t m = n_cases ? n_cases : 1, nx = n_x ? n_x : 1;
+    r->cases = malloc(m * sizeof *r->cases);
+    r->g = calloc(m * NC, sizeof *r->g);
+    r->alpha = calloc(m, sizeof *r->alpha);
+    r->delta_e = calloc(m, sizeof *r->delta_e);
+    r->residual = calloc(2 * m, sizeof *r->residual);
+    int bad = !r->cases || !r->g || !r->alpha || !r->delta_e || !r->residual;
+    if (with_derivs) {
+        r->dg_dx = calloc(m * NC * nx, sizeof *r->dg_dx);
+        bad = bad || !r->dg_dx;
+        if (study) {
+            r->dg_dp = calloc(m * NC * 2, sizeof *r->dg_dp);
+            r->dr_dx = calloc(m * 2 * nx, sizeof *r->dr_dx);
+            r->dr_dp = calloc(m * 4, sizeof *r->dr_dp);
+            bad = bad || !r->dg_dp || !r->dr_dx || !r->dr_dp;
+        }
+    }
+    if (bad) {
+        mst_deriv_lc_result_free(r);
+        snprintf(err, err_len, "load-case derivatives: out of memory");
+        return -1;
+    }
+    for (size_t i = 0; i < n_cases; ++i) {
+        r->cases[i] = cases ? cases[i] : i;
+        if (r->cases[i] >= n_all) {
+            snprintf(err, err_len, "load-case derivatives: load case index %zu, the case has %zu", r->cases[i], n_all);
+            mst_deriv_lc_result_free(r);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* The criteria values the structure holds, without derivatives. */
+static int dl_read_criteria(mst_system *s, double *g, char *err, size_t err_len)
+{
+    unsigned vr[NC];
+    if (mst_deriv_criteria_vrs(s, vr, err, err_len)) return -1;
+    if (mst_fmu_get_real(mst_system_unit(s, MST_ROLE_STRUCTURE), vr, NC, g) >= 3) {
+        snprintf(err, err_len, "load cases: reading Structure's criteria failed (see the log)");
+        return -1;
+    }
+    return 0;
+}
+
+static void dl_add_counts(mst_deriv_counts *a, const mst_deriv_counts *b)
+{
+    a->aero_dirders += b->aero_dirders;
+    a->struct_dirders += b->struct_dirders;
+    a->trim_dirders += b->trim_dirders;
+    a->factorisations += b->factorisations;
+    a->solves += b->solves;
+}
+
+/* One load case's error, prefixed with its id. */
+static void dl_case_err(const mst_load_case *l, char *err, size_t err_len)
+{
+    char e2[4096];
+    snprintf(e2, sizeof e2, "%s", err);
+    snprintf(err, err_len, "load case %s (%s, nz %g, Mach %g, %.0f m): %s", l->id, l->kind, l->nz, l->mach, l->altitude, e2);
+}
+
+int mst_deriv_loads_nested(mst_system *s, const mst_point_settings *set, const size_t *cases, size_t n_cases,
+                           size_t n_x, int with_derivs, mst_deriv_lc_result *r, char *err, size_t err_len)
+{
+    if (dl_alloc(s, cases, n_cases, n_x, with_derivs, 0, r, err, err_len)) return -1;
+    const mst_case *c = mst_system_case(s);
+    size_t i = 0;
+    for (; i < r->n_cases; ++i) {
+        const mst_load_case *l = mst_case_load_case(c, r->cases[i]);
+        mst_point_in in;
+        mst_point_in_load_case(l, &in);
+        mst_point_out o;
+        if (mst_point_trim(s, &in, set, &o, err, err_len)) goto fail;
+        r->alpha[i] = o.alpha;
+        r->delta_e[i] = o.delta_e;
+        r->residual[2 * i] = o.residual_normal;
+        r->residual[2 * i + 1] = o.residual_moment;
+        if (!with_derivs) {
+            if (dl_read_criteria(s, r->g + i * NC, err, err_len)) goto fail;
+            continue;
+        }
+        const double t0 = dl_now();
+        mst_deriv_jac j;
+        if (mst_deriv_jac_form(s, &in, n_x, 1, 0, &j, err, err_len)) goto fail;
+        double *dy = malloc(j.n_y * j.n_z * sizeof *dy);
+        if (!dy || mst_deriv_jac_direct(&j, dy)) {
+            free(dy);
+            mst_deriv_jac_free(&j);
+            snprintf(err, err_len, "the direct solve failed");
+            goto fail;
+        }
+        memcpy(r->g + i * NC, j.y + MST_DJ_Y_CRIT0, NC * sizeof *r->g);
+        double *blk = r->dg_dx + i * NC * n_x;
+        for (size_t k = 0; k < n_x; ++k)
+            memcpy(blk + k * NC, dy + (MST_DPT_N_IN + k) * j.n_y + MST_DJ_Y_CRIT0, NC * sizeof *blk);
+        dl_add_counts(&r->counts, &j.counts);
+        free(dy);
+        mst_deriv_jac_free(&j);
+        r->seconds_derivatives += dl_now() - t0;
+    }
+    return 0;
+fail:
+    dl_case_err(mst_case_load_case(c, r->cases[i]), err, err_len);
+    mst_deriv_lc_result_free(r);
+    return -1;
+}
+
+int mst_deriv_loads_study(mst_system *s, const mst_point_settings *set, const size_t *cases, size_t n_cases,
+                          const double *alpha, const double *delta_e, size_t n_x, int with_derivs,
+                          mst_deriv_lc_result *r, char *err, size_t err_len)
+{
+    if (dl_alloc(s, cases, n_cases, n_x, with_derivs, 1, r, err, err_len)) return -1;
+    const mst_case *c = mst_system_case(s);
+    size_t i = 0;
+    for (; i < r->n_cases; ++i) {
+        const mst_load_case *l = mst_case_load_case(c, r->cases[i]);
+        mst_point_in in;
+        mst_point_in_load_case(l, &in);
+        double R[2];
+        if (mst_point_residual(s, &in, set, alpha[i], delta_e[i], R, err, err_len)) goto fail;
+        r->alpha[i] = alpha[i];
+        r->delta_e[i] = delta_e[i];
+        r->residual[2 * i] = R[0];
+        r->residual[2 * i + 1] = R[1];
+        if (!with_derivs) {
+            if (dl_read_criteria(s, r->g + i * NC, err, err_len)) goto fail;
+            continue;
+        }
+        const double t0 = dl_now();
+        mst_deriv_jac j;
+        if (mst_deriv_jac_form(s, &in, n_x, 1, 0, &j, err, err_len)) goto fail;
+        const size_t np = 2 + j.n_z;
+        double *dy = malloc(j.n_y * np * sizeof *dy);
+        if (!dy || mst_deriv_jac_study(&j, dy)) {
+            free(dy);
+            mst_deriv_jac_free(&j);
+            snprintf(err, err_len, "the study-formulation solve failed");
+            goto fail;
+        }
+        memcpy(r->g + i * NC, j.y + MST_DJ_Y_CRIT0, NC * sizeof *r->g);
+        for (size_t p = 0; p < 2; ++p) {
+            memcpy(r->dg_dp + i * NC * 2 + p * NC, dy + p * j.n_y + MST_DJ_Y_CRIT0, NC * sizeof(double));
+            r->dr_dp[i * 4 + p * 2] = dy[p * j.n_y + MST_DJ_Y_RN];
+            r->dr_dp[i * 4 + p * 2 + 1] = dy[p * j.n_y + MST_DJ_Y_RM];
+        }
+        for (size_t k = 0; k < n_x; ++k) {
+            const double *col = dy + (2 + MST_DPT_N_IN + k) * j.n_y;
+            memcpy(r->dg_dx + i * NC * n_x + k * NC, col + MST_DJ_Y_CRIT0, NC * sizeof(double));
+            r->dr_dx[i * 2 * n_x + 2 * k] = col[MST_DJ_Y_RN];
+            r->dr_dx[i * 2 * n_x + 2 * k + 1] = col[MST_DJ_Y_RM];
+        }
+        dl_add_counts(&r->counts, &j.counts);
+        free(dy);
+        mst_deriv_jac_free(&j);
+        r->seconds_derivatives += dl_now() - t0;
+    }
+    return 0;
+fail:
+    dl_case_err(mst_case_load_case(c, r->cases[i]), err, err_len);
+    mst_deriv_lc_result_free(r);
+    return -1;
+}
+
+int mst_deriv_owe(mst_system *s, size_t n_x, double *owe, double *grad, char *err, size_t err_len)
+{
+    mst_fmu *st = mst_system_unit(s, MST_ROLE_STRUCTURE), *t = mst_system_unit(s, MST_ROLE_TRIM);
+    double mass, ref, wref;
+    if (!st || !t || mst_fmu_get_by_name(st, "mass", &mass) >= 3 || mst_fmu_get_by_name(t, "m_owe_ref", &ref) >= 3 ||
+        mst_fmu_get_by_name(t, "m_wing_half_ref", &wref) >= 3) {
+        snprintf(err, err_len, "OWE: reading structure.mass, trim.m_owe_ref or trim.m_wing_half_ref failed");
+        return -1;
+    }
+    *owe = ref + 2.0 * (mass - wref); /* Trim's m_total model (fmus/trim/README.md) */
+    if (!grad) return 0;
+    unsigned *vr = malloc((n_x ? n_x : 1) * sizeof *vr), vm;
+    int rc = vr && mst_deriv_design_vrs(s, vr, n_x, err, err_len) == 0 &&
+                     mst_system_vr(s, MST_ROLE_STRUCTURE, "mass", &vm) == 0
+                 ? 0
+                 : -1;
+    const double one = 1.0;
+    for (size_t k = 0; rc == 0 && k < n_x; ++k) {
+        if (mst_fmu_dirder(st, &vm, 1, &vr[k], 1, &one, &grad[k]) >= 3) {
+            snprintf(err, err_len, "OWE: Structure's directional derivative of mass w.r.t. x[%zu] failed", k);
+            rc = -1;
+        }
+        grad[k] *= 2.0;
+    }
+    if (rc && err[0] == '\0') snprintf(err, err_len, "OWE: out of memory");
+    free(vr);
+    return rc;
+}
