@@ -10,3 +10,7 @@ target_link_libraries(aerocosim PRIVATE acs_import)
 add_subdirectory(coupled)
 add_subdirectory(ssp)
 target_link_libraries(aerocosim PRIVATE acs_coupled)
+
+# Total derivatives of the coupled analysis (interface Jacobian, point adjoint, load cases, samples).
+add_subdirectory(deriv)
+target_link_libraries(aerocosim PRIVATE acs_deriv)
