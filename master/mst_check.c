@@ -155,18 +155,13 @@ int mst_check_structured_name(const char *name)
 }
 
 /* ---- helpers ---- */
+/* Lookups go through the parser's sorted indexes (mst_md_impl.h): the checker is O(n log n) in the
+ * variable count (100k variables took 59 s with pairwise comparisons). */
 static const mst_unit_def *find_unit(const mst_md *md, const char *name)
 {
-    for (size_t i = 0; i < md->n_units; ++i)
-        if (md->units[i].name && strcmp(md->units[i].name, name) == 0)
-            return &md->units[i];
-    return NULL;
-}
-
-/* Value references are per base type; an Enumeration is accessed with fmi2Get/SetInteger. */
-static int vr_space(mst_type t)
-{
-    return t == MST_ENUMERATION ? MST_INTEGER : (int)t;
+    const mst_md_impl *mi = mst_md_impl_of(md);
+    long i = mst_md_ix_find(mi->unit_ix, mi->n_unit_ix, name);
+    return i >= 0 ? &md->units[i] : NULL;
 }
 
 static void check_var(chk *c, const mst_md *md, const mst_md_impl *mi, const mst_var *v)
@@ -229,10 +224,8 @@ static void check_var(chk *c, const mst_md *md, const mst_md_impl *mi, const mst
         problem(c, n, "displayUnit \"%s\" given without a unit (line %d)", v->display_unit, v->line);
     /* Declared type. */
     if (v->declared_type) {
-        const mst_md_type_def *d = NULL;
-        for (size_t j = 0; j < mi->n_type_defs && !d; ++j)
-            if (mi->type_defs[j].name && strcmp(mi->type_defs[j].name, v->declared_type) == 0)
-                d = &mi->type_defs[j];
+        const long ti = mst_md_ix_find(mi->type_ix, mi->n_type_ix, v->declared_type);
+        const mst_md_type_def *d = ti >= 0 ? &mi->type_defs[ti] : NULL;
         if (!d)
             problem(c, n, "declaredType \"%s\" is not defined in TypeDefinitions (line %d)", v->declared_type, v->line);
         else if (d->type != (int)v->type)
@@ -245,20 +238,15 @@ static void check_var(chk *c, const mst_md *md, const mst_md_impl *mi, const mst
 
 static void check_names_and_vrs(chk *c, const mst_md *md)
 {
+    const mst_md_impl *mi = mst_md_impl_of(md);
     for (size_t i = 0; i < md->n_vars; ++i) {
         const mst_var *a = &md->vars[i];
-        for (size_t j = 0; j < i; ++j) {
-            const mst_var *b = &md->vars[j];
-            if (strcmp(a->name, b->name) == 0) {
-                problem(c, a->name, "name is not unique (also at line %d) (line %d)", b->line, a->line);
-                break;
-            }
-        }
+        if (mi->var_first[i] != i)
+            problem(c, a->name, "name is not unique (also at line %d) (line %d)", md->vars[mi->var_first[i]].line,
+                    a->line);
         /* Aliases: the first variable with the same base type and value reference is the alias base. */
-        for (size_t j = 0; j < i; ++j) {
-            const mst_var *b = &md->vars[j];
-            if (b->vr != a->vr || vr_space(b->type) != vr_space(a->type))
-                continue;
+        if (mi->alias_base[i] != i) {
+            const mst_var *b = &md->vars[mi->alias_base[i]];
             if (a->type != b->type)
                 problem(c, a->name, "valueReference %u of %s is also used by %s \"%s\" (line %d)", a->vr,
                         mst_type_name(a->type), mst_type_name(b->type), b->name, a->line);
@@ -280,7 +268,6 @@ static void check_names_and_vrs(chk *c, const mst_md *md)
                                              (a->unit && strcmp(a->unit, b->unit) != 0)))
                 problem(c, a->name, "alias of \"%s\" (valueReference %u) with a different unit (%s vs %s) (line %d)",
                         b->name, a->vr, a->unit ? a->unit : "none", b->unit ? b->unit : "none", a->line);
-            break;
         }
     }
 }
@@ -342,13 +329,16 @@ static void check_structure(chk *c, const mst_md *md)
             k = u->index;
         check_deps(c, md, u, "Outputs", 0);
     }
+    char *listed = calloc(md->n_vars + 1, 1);
+    if (!listed)
+        return;
+    for (size_t j = 0; j < md->n_outputs; ++j)
+        if (md->outputs[j].index >= 1 && md->outputs[j].index <= md->n_vars)
+            listed[md->outputs[j].index] = 1;
     for (size_t i = 0; i < md->n_vars; ++i) {
         if (md->vars[i].causality != MST_OUTPUT)
             continue;
-        int listed = 0;
-        for (size_t j = 0; j < md->n_outputs && !listed; ++j)
-            listed = md->outputs[j].index == i + 1;
-        if (!listed)
+        if (!listed[i + 1])
             problem(c, md->vars[i].name, "causality=\"output\" but not listed in ModelStructure/Outputs (line %d)",
                     md->vars[i].line);
     }
@@ -365,6 +355,7 @@ static void check_structure(chk *c, const mst_md *md)
                 problem(c, v->name, "ModelStructure/Derivatives: dependency index %zu is out of range 1..%zu (line %d)",
                         u->deps[d], md->n_vars, u->line);
     }
+    free(listed);
     /* InitialUnknowns: exactly, in ascending index order, the outputs with initial approx/calculated, the
      * calculated parameters, and the derivatives with initial approx/calculated. */
     char *expect = calloc(md->n_vars + 1, 1);
@@ -429,15 +420,13 @@ size_t mst_check_md(const mst_md *md, mst_check_report report, void *user)
     if (md->has_default_start && md->has_default_stop && !(md->default_stop >= md->default_start))
         problem(&c, "DefaultExperiment", "stopTime=%.17g < startTime=%.17g", md->default_stop, md->default_start);
     for (size_t i = 0; i < md->n_units; ++i)
-        for (size_t j = 0; j < i; ++j)
-            if (md->units[i].name && md->units[j].name && strcmp(md->units[i].name, md->units[j].name) == 0)
-                problem(&c, md->units[i].name, "unit defined twice in UnitDefinitions");
+        if (mi->unit_first[i] != i)
+            problem(&c, md->units[i].name, "unit defined twice in UnitDefinitions");
     for (size_t i = 0; i < mi->n_type_defs; ++i) {
         const mst_md_type_def *d = &mi->type_defs[i];
         const char *w = d->name ? d->name : "SimpleType";
-        for (size_t j = 0; j < i; ++j)
-            if (d->name && mi->type_defs[j].name && strcmp(d->name, mi->type_defs[j].name) == 0)
-                problem(&c, w, "type defined twice in TypeDefinitions (line %d)", d->line);
+        if (mi->type_first[i] != i)
+            problem(&c, w, "type defined twice in TypeDefinitions (line %d)", d->line);
         if (!d->unit) {
             if (d->display_unit)
                 problem(&c, w, "displayUnit \"%s\" given without a unit (line %d)", d->display_unit, d->line);

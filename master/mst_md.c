@@ -9,6 +9,8 @@
 #include "mst_md.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <libxml/SAX2.h>
 #include <libxml/parser.h>
 #include <libxml/tree.h>
 #include <math.h>
@@ -16,6 +18,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "mst_md_impl.h"
 
@@ -77,18 +81,69 @@ static const xmlNode *md_child(const xmlNode *node, const char *name)
     return NULL;
 }
 
+static int md_is_space(char c)
+{
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r';
+}
+
+/* 1 if s (surrounding white space collapsed, as XSD does for xs:double) has the lexical form of xs:double
+ * (XML Schema 1.0 part 2, section 3.2.5.1): [+-]?(digits[.digits?] | .digits)([eE][+-]?digits)?, or INF,
+ * -INF, NaN. strtod alone would also take 0x10, inf, nan, infinity. */
+int mst_md_xsd_double_lexical(const char *s)
+{
+    while (md_is_space(*s))
+        ++s;
+    size_t n = strlen(s);
+    while (n > 0 && md_is_space(s[n - 1]))
+        --n;
+    if ((n == 3 && !strncmp(s, "INF", 3)) || (n == 4 && !strncmp(s, "-INF", 4)) || (n == 3 && !strncmp(s, "NaN", 3)))
+        return 1;
+    size_t i = 0, digits = 0;
+    if (i < n && (s[i] == '+' || s[i] == '-'))
+        ++i;
+    while (i < n && s[i] >= '0' && s[i] <= '9')
+        ++i, ++digits;
+    if (i < n && s[i] == '.') {
+        ++i;
+        while (i < n && s[i] >= '0' && s[i] <= '9')
+            ++i, ++digits;
+    }
+    if (digits == 0)
+        return 0;
+    if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+        ++i;
+        if (i < n && (s[i] == '+' || s[i] == '-'))
+            ++i;
+        size_t e = 0;
+        while (i < n && s[i] >= '0' && s[i] <= '9')
+            ++i, ++e;
+        if (e == 0)
+            return 0;
+    }
+    return i == n;
+}
+
 /* Parses a double attribute; returns 1 if present and valid, 0 if absent; fails the parse if malformed. */
 static int md_double(md_parser *p, const xmlNode *node, const char *name, double *v)
 {
     char *s = md_attr(node, name);
     if (!s)
         return 0;
+    if (!mst_md_xsd_double_lexical(s)) {
+        md_fail(p, node, "%s=\"%s\" is not an xs:double (decimal or exponent form, INF, -INF or NaN)", name, s);
+        free(s);
+        return 0;
+    }
+    const char *t = s;
+    while (md_is_space(*t))
+        ++t;
     char *end;
     errno = 0;
-    double d = strtod(s, &end);
-    while (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r')
+    /* strtod reads INF and NaN itself; an overflowing literal is the XSD's +-INF, underflow gives 0 */
+    double d = strtod(t, &end);
+    while (md_is_space(*end))
         ++end;
-    if (end == s || *end != '\0' || (errno == ERANGE && fabs(d) > 1.0)) {
+    if (end == t || *end != '\0') {
         md_fail(p, node, "%s=\"%s\" is not a number", name, s);
         free(s);
         return 0;
@@ -193,17 +248,121 @@ static int md_enum_attr(md_parser *p, const xmlNode *node, const char *attr, con
     return -1;
 }
 
-/* Grows an array by one element (zeroed); returns a pointer to it or NULL. */
+/* Grows an array by one element (zeroed); returns a pointer to it or NULL. The capacity doubles whenever
+ * the count reaches a power of two, so n pushes cost O(n) (no capacity field needed). */
 static void *md_push(void **arr, size_t *n, size_t elem)
 {
-    void *a = realloc(*arr, (*n + 1) * elem);
-    if (!a)
-        return NULL;
-    *arr = a;
+    if (*n >= 4 ? (*n & (*n - 1)) == 0 : *n == 0) {
+        size_t cap = *n ? 2 * *n : 4;
+        if (cap > ((size_t)-1) / 2 / elem)
+            return NULL;
+        void *a = realloc(*arr, cap * elem);
+        if (!a)
+            return NULL;
+        *arr = a;
+    }
+    void *a = *arr;
     void *e = (char *)a + *n * elem;
     memset(e, 0, elem);
     ++*n;
     return e;
+}
+
+static int md_ix_cmp(const void *a, const void *b)
+{
+    const mst_md_name_ix *x = a, *y = b;
+    int c = strcmp(x->name, y->name);
+    return c ? c : (x->i > y->i) - (x->i < y->i);
+}
+
+long mst_md_ix_find(const mst_md_name_ix *ix, size_t n, const char *name)
+{
+    size_t lo = 0, hi = n;
+    while (lo < hi) { /* the first entry >= name */
+        size_t mid = lo + (hi - lo) / 2;
+        if (strcmp(ix[mid].name, name) < 0)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    return lo < n && strcmp(ix[lo].name, name) == 0 ? (long)ix[lo].i : -1;
+}
+
+int mst_md_vr_space(mst_type t)
+{
+    return t == MST_ENUMERATION ? MST_INTEGER : (int)t;
+}
+
+/* Sorts the names of n owners (name_at(owner, k)) into *ix and fills first[k] (the first owner with the
+ * same name, k itself when unique or unnamed). Returns 0, or -1 out of memory. */
+static int md_build_ix(const void *owners, size_t n, const char *(*name_at)(const void *, size_t), mst_md_name_ix **ix,
+                       size_t *n_ix, size_t **first)
+{
+    *ix = malloc((n ? n : 1) * sizeof **ix);
+    *first = malloc((n ? n : 1) * sizeof **first);
+    if (!*ix || !*first)
+        return -1;
+    size_t m = 0;
+    for (size_t k = 0; k < n; ++k) {
+        (*first)[k] = k;
+        const char *nm = name_at(owners, k);
+        if (nm)
+            (*ix)[m++] = (mst_md_name_ix){nm, k};
+    }
+    qsort(*ix, m, sizeof **ix, md_ix_cmp);
+    for (size_t a = 0; a < m;) {
+        size_t b = a + 1;
+        while (b < m && strcmp((*ix)[b].name, (*ix)[a].name) == 0)
+            (*first)[(*ix)[b++].i] = (*ix)[a].i;
+        a = b;
+    }
+    *n_ix = m;
+    return 0;
+}
+
+static const char *md_var_name_at(const void *o, size_t k) { return ((const mst_var *)o)[k].name; }
+static const char *md_unit_name_at(const void *o, size_t k) { return ((const mst_unit_def *)o)[k].name; }
+static const char *md_type_name_at(const void *o, size_t k) { return ((const mst_md_type_def *)o)[k].name; }
+
+typedef struct md_vr_key {
+    int space;
+    unsigned vr;
+    size_t i;
+} md_vr_key;
+
+static int md_vr_cmp(const void *a, const void *b)
+{
+    const md_vr_key *x = a, *y = b;
+    if (x->space != y->space)
+        return x->space < y->space ? -1 : 1;
+    if (x->vr != y->vr)
+        return x->vr < y->vr ? -1 : 1;
+    return (x->i > y->i) - (x->i < y->i);
+}
+
+/* The variable indexes and alias bases, once every variable is parsed. */
+static int md_build_var_ix(mst_md_impl *m)
+{
+    const mst_md *md = &m->md;
+    if (md_build_ix(md->vars, md->n_vars, md_var_name_at, &m->var_ix, &m->n_var_ix, &m->var_first))
+        return -1;
+    m->alias_base = malloc((md->n_vars ? md->n_vars : 1) * sizeof *m->alias_base);
+    md_vr_key *k = malloc((md->n_vars ? md->n_vars : 1) * sizeof *k);
+    if (!m->alias_base || !k) {
+        free(k);
+        return -1;
+    }
+    for (size_t i = 0; i < md->n_vars; ++i)
+        k[i] = (md_vr_key){mst_md_vr_space(md->vars[i].type), md->vars[i].vr, i};
+    qsort(k, md->n_vars, sizeof *k, md_vr_cmp);
+    for (size_t a = 0; a < md->n_vars;) {
+        size_t b = a;
+        while (b < md->n_vars && k[b].space == k[a].space && k[b].vr == k[a].vr)
+            m->alias_base[k[b++].i] = k[a].i;
+        a = b;
+    }
+    free(k);
+    return 0;
 }
 
 static void md_parse_type_defs(md_parser *p, mst_md_impl *m, const xmlNode *td)
@@ -308,16 +467,13 @@ static void md_parse_var(md_parser *p, mst_md_impl *m, const xmlNode *sv)
     v->unit = md_attr(tn, "unit");
     v->display_unit = md_attr(tn, "displayUnit");
     /* A Real without its own unit takes its declared type's unit (FMI 2.0 section 2.2.3). */
-    if (v->declared_type && v->type == MST_REAL) {
-        for (size_t i = 0; i < m->n_type_defs; ++i) {
-            const mst_md_type_def *d = &m->type_defs[i];
-            if (d->name && strcmp(d->name, v->declared_type) == 0) {
-                if (!v->unit && d->unit)
-                    v->unit = md_strdup(d->unit);
-                if (!v->display_unit && d->display_unit)
-                    v->display_unit = md_strdup(d->display_unit);
-            }
-        }
+    long ti = v->declared_type && v->type == MST_REAL ? mst_md_ix_find(m->type_ix, m->n_type_ix, v->declared_type) : -1;
+    if (ti >= 0) {
+        const mst_md_type_def *d = &m->type_defs[ti];
+        if (!v->unit && d->unit)
+            v->unit = md_strdup(d->unit);
+        if (!v->display_unit && d->display_unit)
+            v->display_unit = md_strdup(d->display_unit);
     }
     v->has_min = md_double(p, tn, "min", &v->min);
     v->has_max = md_double(p, tn, "max", &v->max);
@@ -426,10 +582,16 @@ static void md_parse_root(md_parser *p, mst_md_impl *m, const xmlNode *root)
     const xmlNode *td = md_child(root, "TypeDefinitions");
     if (td)
         md_parse_type_defs(p, m, td);
+    if (!p->failed && (md_build_ix(md->units, md->n_units, md_unit_name_at, &m->unit_ix, &m->n_unit_ix, &m->unit_first) ||
+                       md_build_ix(m->type_defs, m->n_type_defs, md_type_name_at, &m->type_ix, &m->n_type_ix,
+                                   &m->type_first)))
+        md_fail(p, root, "out of memory");
     const xmlNode *mv = md_child(root, "ModelVariables");
     for (const xmlNode *c = mv ? mv->children : NULL; c && !p->failed; c = c->next)
         if (md_is(c, "ScalarVariable"))
             md_parse_var(p, m, c);
+    if (!p->failed && md_build_var_ix(m))
+        md_fail(p, root, "out of memory");
     const xmlNode *ms = md_child(root, "ModelStructure");
     if (ms) {
         m->has_model_structure = 1;
@@ -448,6 +610,7 @@ static void md_parse_root(md_parser *p, mst_md_impl *m, const xmlNode *root)
  * handler is set on this parser's SAX block only, so there is no global state. */
 typedef struct md_first_error {
     int set;
+    int dtd; /* the parse was stopped at a DOCTYPE or entity declaration */
     int line;
     char msg[512];
 } md_first_error;
@@ -466,37 +629,81 @@ static void md_on_error(void *data, xmlErrorPtr e)
         fe->msg[--n] = '\0';
 }
 
+/* A DOCTYPE (internal subset, entity declarations) stops the parse: an FMI description never needs one,
+ * and entities are the way to make a small file expand without bound. */
+static void md_on_dtd(void *data, const xmlChar *name, const xmlChar *ext_id, const xmlChar *sys_id)
+{
+    xmlParserCtxtPtr ctxt = data;
+    (void)name;
+    (void)ext_id;
+    (void)sys_id;
+    md_first_error *fe = ctxt ? ctxt->_private : NULL;
+    if (fe && !fe->dtd) {
+        fe->set = 1;
+        fe->dtd = 1;
+        fe->line = xmlSAX2GetLineNumber(ctxt);
+        snprintf(fe->msg, sizeof fe->msg, "a DOCTYPE declaration (DTD) is not allowed in a modelDescription.xml");
+    }
+    xmlStopParser(ctxt);
+}
+
+static void md_on_entity(void *data, const xmlChar *name, int type, const xmlChar *public_id, const xmlChar *system_id,
+                         xmlChar *content)
+{
+    (void)type;
+    (void)public_id;
+    (void)system_id;
+    (void)content;
+    (void)name;
+    md_on_dtd(data, NULL, NULL, NULL);
+}
+
 mst_md *mst_md_parse(const char *xml_path, char *err, size_t err_len)
 {
     md_parser p = {xml_path, err, err_len, 0};
     if (err && err_len)
         err[0] = '\0';
-    FILE *probe = fopen(xml_path, "rb");
-    if (!probe) {
+    /* only a regular file: a FIFO would block the checker forever */
+    int fd = open(xml_path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
         if (err && err_len)
             snprintf(err, err_len, "%s: cannot open: %s", xml_path, strerror(errno));
         return NULL;
     }
-    fclose(probe);
+    struct stat st;
+    int reg = fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+    close(fd);
+    if (!reg) {
+        if (err && err_len)
+            snprintf(err, err_len, "%s: not a regular file", xml_path);
+        return NULL;
+    }
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt) {
         md_fail(&p, NULL, "cannot create an XML parser (out of memory)");
         return NULL;
     }
-    md_first_error first = {0, 0, ""};
+    md_first_error first = {0, 0, 0, ""};
     ctxt->_private = &first;
     ctxt->userData = ctxt;
     if (ctxt->sax) {
         ctxt->sax->initialized = XML_SAX2_MAGIC;
         ctxt->sax->serror = md_on_error;
+        ctxt->sax->internalSubset = md_on_dtd;
+        ctxt->sax->externalSubset = md_on_dtd;
+        ctxt->sax->entityDecl = md_on_entity;
     }
     /* NOERROR/NOWARNING: libxml2 must not print; the error is read back from the context. NONET: a
      * description never makes us touch the network. */
     xmlDocPtr doc = xmlCtxtReadFile(ctxt, xml_path, NULL, XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING);
-    if (!doc) {
+    if (!doc || first.dtd) {
         const xmlError *e = xmlCtxtGetLastError(ctxt);
+        if (doc)
+            xmlFreeDoc(doc);
         if (err && err_len) {
-            if (first.set)
+            if (first.dtd)
+                snprintf(err, err_len, "%s:%d: %s", xml_path, first.line, first.msg);
+            else if (first.set)
                 snprintf(err, err_len, "%s:%d: not well-formed XML: %s", xml_path, first.line, first.msg);
             else if (e && e->message) {
                 char msg[512];
@@ -586,6 +793,13 @@ void mst_md_free(mst_md **mdp)
         free(m->type_defs[i].display_unit);
     }
     free(m->type_defs);
+    free(m->var_ix);
+    free(m->unit_ix);
+    free(m->type_ix);
+    free(m->var_first);
+    free(m->unit_first);
+    free(m->type_first);
+    free(m->alias_base);
     free(m);
     *mdp = NULL;
 }
@@ -594,10 +808,8 @@ long mst_md_find(const mst_md *md, const char *name)
 {
     if (!md || !name)
         return -1;
-    for (size_t i = 0; i < md->n_vars; ++i)
-        if (md->vars[i].name && strcmp(md->vars[i].name, name) == 0)
-            return (long)i;
-    return -1;
+    const mst_md_impl *m = mst_md_impl_of(md);
+    return mst_md_ix_find(m->var_ix, m->n_var_ix, name);
 }
 
 const mst_md_impl *mst_md_impl_of(const mst_md *md)

@@ -81,11 +81,18 @@ typedef struct mst_md {
 } mst_md;
 
 /* Parses a modelDescription.xml. Returns NULL on a file that is not well-formed or lacks the
- * fmiModelDescription root, with a message in err naming the file, the line and the problem. */
+ * fmiModelDescription root, with a message in err naming the file, the line and the problem. Refused as
+ * well: a path that is not a regular file, any DOCTYPE or entity declaration (FMI descriptions never need
+ * one; entities let a small file expand without bound), attributes of type xs:double that do not have
+ * its lexical form (0x10, inf, nan). Linear in the size of the description (lookups by name are binary
+ * searches in sorted indexes). */
 mst_md *mst_md_parse(const char *xml_path, char *err, size_t err_len);
 void mst_md_free(mst_md **md);
 
-/* Index (0-based) of a variable by name, or -1. */
+/* 1 if s has the lexical form of xs:double (XML Schema part 2, 3.2.5.1; white space collapsed). */
+int mst_md_xsd_double_lexical(const char *s);
+
+/* Index (0-based) of the first variable with this name, or -1 (a binary search). */
 long mst_md_find(const mst_md *md, const char *name);
 
 const char *mst_causality_name(mst_causality c);

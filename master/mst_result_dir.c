@@ -51,8 +51,8 @@ static int mst_make_parents(const char *path)
     return 0;
 }
 
-/* 1: empty, 2: holds the marker, 0: holds other things, -1: cannot be read */
-static int mst_dir_content(const char *dir)
+/* 1: empty, 2: holds the marker, 0: holds other things, -1: cannot be read; *count (may be NULL) entries */
+static int mst_dir_content(const char *dir, int *count)
 {
     DIR *d = opendir(dir);
     if (!d) return -1;
@@ -60,10 +60,11 @@ static int mst_dir_content(const char *dir)
     struct dirent *e;
     while ((e = readdir(d)) != NULL) {
         if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
-        any = 1;
+        ++any;
         if (!strcmp(e->d_name, MST_RESULT_MARKER)) marker = 1;
     }
     closedir(d);
+    if (count) *count = any;
     return marker ? 2 : any ? 0 : 1;
 }
 
@@ -92,7 +93,7 @@ static int mst_check_existing(const mst_result_dir *r, const struct stat *st, co
                  r->dir, case_dir ? case_dir : "");
         return -1;
     }
-    int c = mst_dir_content(r->dir);
+    int c = mst_dir_content(r->dir, NULL);
     if (c < 0) {
         snprintf(err, err_len, "%s: cannot read the output folder %s: %s", r->command, r->dir, strerror(errno));
         return -1;
@@ -125,11 +126,19 @@ static void mst_remove_stale(const mst_result_dir *r)
         snprintf(marker, sizeof marker, "%s/%s", sib, MST_RESULT_MARKER);
         struct stat st;
         if (lstat(sib, &st) != 0 || !S_ISDIR(st.st_mode)) continue;
+        if (rmdir(sib) == 0) continue; /* killed between mkdtemp and the marker: empty */
         FILE *f = fopen(marker, "r");
         long pid = 0;
         if (!f) continue;
         int ok = fscanf(f, "aerocosim %*31s result of process %ld", &pid) == 1;
+        long size = fseek(f, 0, SEEK_END) == 0 ? ftell(f) : -1;
         fclose(f);
+        /* killed while writing the marker: an empty marker alone in the folder */
+        int n = 0;
+        if (!ok && size == 0 && mst_dir_content(sib, &n) == 2) {
+            if (n == 1) mst_rmtree(sib);
+            continue;
+        }
         if (ok && pid > 0 && kill((pid_t)pid, 0) != 0 && errno == ESRCH) mst_rmtree(sib);
     }
     closedir(d);

@@ -1,6 +1,7 @@
 # The coupled master (acs_coupled): case files, the coupled system, the trimmed aeroelastic point, load
 # cases, jig twist, SVG pictures; part 2 appends the mission sources to this plain list.
 add_library(acs_coupled STATIC
+  mst_json.c
   mst_case.c
   mst_system.c
   mst_point.c

@@ -7,7 +7,8 @@
  */
 #include "mst_case.h"
 
-#include <cjson/cJSON.h>
+#include "mst_json.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -60,63 +61,17 @@ static int mst_role_index(const char *role)
     return -1;
 }
 
-static char *mst_read_file(const char *path, char *err, size_t err_len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        mst_errf(err, err_len, "%s: cannot open: %s", path, strerror(errno));
-        return NULL;
-    }
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (!buf || fread(buf, 1, (size_t)n, f) != (size_t)n) {
-        mst_errf(err, err_len, "%s: cannot read", path);
-        free(buf);
-        fclose(f);
-        return NULL;
-    }
-    buf[n] = '\0';
-    fclose(f);
-    return buf;
-}
-
-/* Parses a JSON file; on a syntax error names the line of the error position. */
+/* the one JSON reader (regular files only, bounded, error line and column) */
 static cJSON *mst_parse_json(const char *path, char *err, size_t err_len)
 {
-    char *text = mst_read_file(path, err, err_len);
-    if (!text) return NULL;
-    cJSON *root = cJSON_Parse(text);
-    if (!root) {
-        const char *at = cJSON_GetErrorPtr();
-        int line = 1;
-        if (at)
-            for (const char *p = text; p < at && *p; ++p) line += *p == '\n';
-        mst_errf(err, err_len, "%s: line %d: not valid JSON", path, line);
-    } else if (!cJSON_IsObject(root)) {
-        mst_errf(err, err_len, "%s: the top level must be a JSON object", path);
-        cJSON_Delete(root);
-        root = NULL;
-    }
-    free(text);
-    return root;
+    return mst_json_load(path, err, err_len);
 }
 
 /* Every key of obj must be in the NULL-terminated list `allowed` (or start with '_'). */
 static int mst_check_keys(const cJSON *obj, const char *const *allowed, const char *file, const char *where, char *err,
                           size_t err_len)
 {
-    for (const cJSON *it = obj->child; it; it = it->next) {
-        if (it->string[0] == '_') continue;
-        int ok = 0;
-        for (const char *const *a = allowed; *a; ++a) ok |= strcmp(*a, it->string) == 0;
-        if (!ok) {
-            mst_errf(err, err_len, "%s: %s: unknown key \"%s\"", file, where, it->string);
-            return -1;
-        }
-    }
-    return 0;
+    return mst_json_check_keys(obj, allowed, file, where, err, err_len);
 }
 
 static int mst_get_number(const cJSON *obj, const char *key, int required, double lo, double hi, double *v,
@@ -377,6 +332,19 @@ static int mst_parse_load_cases(mst_case *c, const char *path, char *err, size_t
         char mass[64];
         double fl = 0, tas = 0;
         if (mst_get_string(it, "id", 1, l->id, sizeof l->id, path, where, err, err_len)) goto out;
+        /* the id names files (stations_<id>.csv) and is a CSV field: letters, digits, '_', '-', '.' only */
+        for (const char *q = l->id; *q; ++q)
+            if (!((*q >= 'A' && *q <= 'Z') || (*q >= 'a' && *q <= 'z') || (*q >= '0' && *q <= '9') || *q == '_' ||
+                  *q == '-' || (*q == '.' && q != l->id))) {
+                mst_errf(err, err_len, "%s: %s: id \"%s\": only letters, digits, '_', '-' and '.' (not first) are "
+                         "allowed", path, where, l->id);
+                goto out;
+            }
+        for (size_t q = 0; q < c->n_lcs; ++q)
+            if (strcmp(c->lcs[q].id, l->id) == 0) {
+                mst_errf(err, err_len, "%s: %s: id \"%s\" appears twice", path, where, l->id);
+                goto out;
+            }
         snprintf(where, sizeof where, "load case %s", l->id);
         if (mst_get_string(it, "kind", 1, l->kind, sizeof l->kind, path, where, err, err_len) ||
             mst_get_number(it, "nz", 1, -4.0, 6.0, &l->nz, path, where, err, err_len) ||
@@ -425,15 +393,21 @@ out:
 
 static int mst_parse_jig(mst_case *c, char *err, size_t err_len)
 {
-    FILE *f = fopen(c->jig_file, "rb");
-    if (!f) return 0; /* no jig yet: the aero unit keeps its default twist */
-    fclose(f);
+    const int ex = mst_json_file_exists(c->jig_file, err, err_len);
+    if (ex <= 0) return ex; /* 0: no jig yet, the aero unit keeps its default twist */
     cJSON *root = mst_parse_json(c->jig_file, err, err_len);
     if (!root) return -1;
     int rc = -1;
     static const char *const keys[] = {"jig_twist_deg", "target_twist_deg", "iterations", "mismatch_max_deg", "state",
                                        NULL};
     if (mst_check_keys(root, keys, c->jig_file, "top level", err, err_len)) goto out;
+    const cJSON *state = cJSON_GetObjectItemCaseSensitive(root, "state");
+    static const char *const skeys[] = {"mach", "altitude_m", "payload_kg", "fuel_kg", "alpha_deg", "delta_e_deg",
+                                        "tip_twist_deg", "tip_deflection_m", NULL};
+    if (state && (!cJSON_IsObject(state) || mst_check_keys(state, skeys, c->jig_file, "state", err, err_len))) {
+        if (!cJSON_IsObject(state)) mst_errf(err, err_len, "%s: state: must be an object", c->jig_file);
+        goto out;
+    }
     const cJSON *a = cJSON_GetObjectItemCaseSensitive(root, "jig_twist_deg");
     if (!cJSON_IsArray(a) || cJSON_GetArraySize(a) != 3) {
         mst_errf(err, err_len, "%s: jig_twist_deg: must be an array of 3 numbers (centreline, kink, tip)", c->jig_file);
@@ -564,12 +538,12 @@ mst_case *mst_case_load(const char *case_dir, char *err, size_t err_len)
     if (mst_get_string(root, "mission", 0, name, sizeof name, c->file, "top level", err, err_len)) goto out;
     if (name[0]) {
         snprintf(c->mission_file, sizeof c->mission_file, "%s/%s", c->dir, name);
-        FILE *f = fopen(c->mission_file, "rb");
-        if (!f) {
+        const int ex = mst_json_file_exists(c->mission_file, err, err_len);
+        if (ex < 0) goto out;
+        if (ex == 0) {
             mst_errf(err, err_len, "%s: mission: file %s not found", c->file, c->mission_file);
             goto out;
         }
-        fclose(f);
     }
     name[0] = '\0';
     if (mst_get_string(root, "jig", 0, name, sizeof name, c->file, "top level", err, err_len)) goto out;

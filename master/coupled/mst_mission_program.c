@@ -1,7 +1,6 @@
 /* mst_mission_program.c: mission.json parsed (units converted once, here) and applied to Mission.fmu. */
 #include "mst_mission_program.h"
 
-#include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,6 +8,7 @@
 
 #include "atm.h"
 #include "fmi2_types.h"
+#include "mst_json.h"
 
 typedef struct kind_map {
     const char *name;
@@ -165,40 +165,11 @@ static int parse_segment(const char *file, int j, const cJSON *s, mst_mission_pr
 int mst_mission_program_load(const char *path, mst_mission_program *p, char *err, size_t err_len)
 {
     memset(p, 0, sizeof *p);
-    FILE *fp = fopen(path, "rb");
-    if (!fp) {
-        snprintf(err, err_len, "%s: cannot open the mission file", path);
-        return -1;
-    }
-    char *buf = NULL;
-    size_t len = 0, cap = 0;
-    for (;;) {
-        if (len + 4096 + 1 > cap) {
-            cap = cap ? 2 * cap : 16384;
-            char *b = realloc(buf, cap);
-            if (!b) {
-                free(buf);
-                fclose(fp);
-                snprintf(err, err_len, "%s: out of memory", path);
-                return -1;
-            }
-            buf = b;
-        }
-        size_t got = fread(buf + len, 1, 4096, fp);
-        len += got;
-        if (got < 4096)
-            break;
-    }
-    fclose(fp);
-    buf[len] = '\0';
-    cJSON *root = cJSON_Parse(buf);
-    free(buf);
+    /* the one JSON reader: regular files only, bounded, the error's line and column */
+    cJSON *root = mst_json_load(path, err, err_len);
     int rc = -1;
-    if (!cJSON_IsObject(root)) {
-        snprintf(err, err_len, "%s: not a JSON object (syntax error near \"%.40s\")", path,
-                 cJSON_GetErrorPtr() ? cJSON_GetErrorPtr() : "");
-        goto out;
-    }
+    if (!root)
+        return -1;
     for (const cJSON *it = root->child; it; it = it->next)
         if (it->string[0] != '_' && strcmp(it->string, "segments") && strcmp(it->string, "start") &&
             strcmp(it->string, "sample_points")) {
@@ -216,6 +187,9 @@ int mst_mission_program_load(const char *path, mst_mission_program *p, char *err
         if (parse_segment(path, j, cJSON_GetArrayItem(segs, j), p, err, err_len) != 0)
             goto out;
     const cJSON *st = cJSON_GetObjectItemCaseSensitive(root, "start");
+    static const char *const start_keys[] = {"payload_kg", "tow_kg", NULL}, *const sp_keys[] = {"n", NULL};
+    if (cJSON_IsObject(st) && mst_json_check_keys(st, start_keys, path, "start", err, err_len))
+        goto out;
     if (!cJSON_IsObject(st) || get_num(st, "payload_kg", &p->payload) || get_num(st, "tow_kg", &p->tow)) {
         snprintf(err, err_len, "%s: start: needs numbers payload_kg and tow_kg", path);
         goto out;
@@ -226,6 +200,11 @@ int mst_mission_program_load(const char *path, mst_mission_program *p, char *err
     }
     const cJSON *sp = cJSON_GetObjectItemCaseSensitive(root, "sample_points");
     if (sp) {
+        if (!cJSON_IsObject(sp) || mst_json_check_keys(sp, sp_keys, path, "sample_points", err, err_len)) {
+            if (!cJSON_IsObject(sp))
+                snprintf(err, err_len, "%s: sample_points: must be an object", path);
+            goto out;
+        }
         const cJSON *ns = cJSON_GetObjectItemCaseSensitive(sp, "n");
         int m = cJSON_IsArray(ns) ? cJSON_GetArraySize(ns) : -1;
         if (m < 0 || m > MST_MISSION_MAX_SAMPLE_SETS) {
