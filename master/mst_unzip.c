@@ -134,8 +134,11 @@ char *mst_unzip_to_tmp(const char *zip_path, char *err, size_t err_len)
     }
     err[0] = '\0';
     mst_unzip_limits lim;
-    if (mst_unzip_limits_get(&lim, err, err_len) != 0)
+    char lerr[512];
+    if (mst_unzip_limits_get(&lim, lerr, sizeof lerr) != 0) {
+        snprintf(err, err_len, "%s: %s", zip_path, lerr);
         return NULL;
+    }
     /* only a regular file: a FIFO would block forever, a device could stream without end */
     int fd = open(zip_path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     struct stat st;

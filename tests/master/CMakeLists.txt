@@ -151,3 +151,9 @@ endif()
 add_executable(test_mst_result_dir test_result_dir.c)
 target_link_libraries(test_mst_result_dir acs_import)
 acs_add_test(NAME master.result_dir COMMAND $<TARGET_FILE:test_mst_result_dir> ${MST_WORK}/result_dir)
+
+# Hostile and careless inputs to the archive, description and case parsers (issue 14 regressions).
+add_executable(test_mst_hardening test_hardening.c)
+target_link_libraries(test_mst_hardening acs_coupled acs_import)
+acs_add_test(NAME master.hardening COMMAND $<TARGET_FILE:test_mst_hardening> ${MST_WORK}/hardening
+             ${PROJECT_SOURCE_DIR}/cases/a320)
