@@ -157,3 +157,9 @@ add_executable(test_mst_hardening test_hardening.c)
 target_link_libraries(test_mst_hardening acs_coupled acs_import)
 acs_add_test(NAME master.hardening COMMAND $<TARGET_FILE:test_mst_hardening> ${MST_WORK}/hardening
              ${PROJECT_SOURCE_DIR}/cases/a320)
+
+# --out/--output refusals through the executable, and SIGINT to a running mission (issue 14 regressions).
+add_executable(test_mst_cli_output test_cli_output.c)
+add_dependencies(test_mst_cli_output aerocosim fixture_MstDecay)
+mst_cli_test(NAME master.cli.output COMMAND $<TARGET_FILE:test_mst_cli_output> ${MST_EXE}
+             ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR} ${MST_FIXTURE} ${MST_WORK}/cli_output VALGRIND)
