@@ -5,6 +5,9 @@
  * exactly, which requires canHandleVariableCommunicationStepSize="true". The CSV goes to an mst_result_file
  * (FILE.tmp-XXXXXX renamed over FILE after the last row; FILE must be absent or a regular file other than
  * the FMU) or to memory, copied to stdout at the end, so a failed run leaves no partial result.
+ * Like fmusim: a step that returns fmi2Discard with fmi2GetBooleanStatus(fmi2Terminated) true ends the run
+ * normally; the last row is at fmi2LastSuccessfulTime (when it lies past the previous row) and the results
+ * are kept. A description that `aerocosim check` rejects is not simulated.
  */
 #include <errno.h>
 #include <math.h>
@@ -13,6 +16,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "mst_check.h"
 #include "mst_cli.h"
 #include "mst_fmu.h"
 #include "mst_result_dir.h"
@@ -36,8 +40,9 @@ void mst_cli_simulate_help(void)
            "  --start-time T0     start time in s (default: DefaultExperiment startTime, else 0)\n"
            "  --stop-time T1      stop time in s (default: DefaultExperiment stopTime, else 1)\n"
            "  --step H            communication step in s (default: DefaultExperiment stepSize, else (T1-T0)/100)\n"
-           "  --start NAME=VALUE  start value of a parameter, input or exact/approx variable (repeatable;\n"
-           "                      Booleans as 0/1 or true/false)\n"
+           "  --start NAME=VALUE  start value of an input or of any non-constant variable with initial exact or\n"
+           "                      approx (parameters, outputs with initial=\"exact\", ...), once per name;\n"
+           "                      Booleans as 0/1 or true/false, Strings as written\n"
            "  --output FILE.csv   write the CSV to FILE.csv (default: stdout)\n"
            "  --log               enable the FMU's debug logging; all messages go to stderr\n");
 }
@@ -54,8 +59,9 @@ static int parse_double(const char *s, double *v)
 }
 
 typedef struct sim_start {
-    const char *name;
+    const mst_var *var;
     double value;
+    const char *text; /* a String's value (points into argv) */
 } sim_start;
 
 /* Resolves and type-checks one NAME=VALUE; returns 0 and prints why on failure. */
@@ -80,25 +86,28 @@ static int parse_start(const char *fmu, const mst_md *md, const char *arg, sim_s
     }
     const mst_var *v = &md->vars[i];
     const char *why = NULL;
-    if (v->causality == MST_OUTPUT)
-        why = "it is an output (computed by the FMU)";
-    else if (v->causality == MST_CALCULATED_PARAMETER)
-        why = "it is a calculated parameter (computed by the FMU)";
+    /* FMI 2.0 (sections 2.2.7 and 4.2.4): before initialisation a host may set inputs and every variable that
+     * is not constant and has initial exact or approx, whatever its causality (parameters, outputs and
+     * locals with initial="exact", calculated parameters with initial="approx"). */
+    if (v->variability == MST_CONSTANT)
+        why = "it is a constant";
     else if (v->causality == MST_INDEPENDENT)
         why = "it is the independent variable (set the time with --start-time)";
-    else if (v->variability == MST_CONSTANT)
-        why = "it is a constant";
     else if (v->causality != MST_INPUT && v->initial != MST_EXACT && v->initial != MST_APPROX)
         why = "its initial is \"calculated\" (computed by the FMU)";
-    else if (v->type == MST_STRING)
-        why = "it is a String (only numeric variables can be set)";
     if (why) {
         fprintf(stderr, "aerocosim simulate: %s: --start %s: variable \"%s\" may not be set: %s\n", fmu, arg, name, why);
         free(name);
         return 0;
     }
     const char *val = eq + 1;
-    double d;
+    double d = 0.0;
+    if (v->type == MST_STRING) {
+        free(name);
+        st->var = v;
+        st->text = val;
+        return 1;
+    }
     if (v->type == MST_BOOLEAN && (strcmp(val, "true") == 0 || strcmp(val, "false") == 0))
         d = val[0] == 't';
     else if (!parse_double(val, &d)) {
@@ -120,7 +129,7 @@ static int parse_start(const char *fmu, const mst_md *md, const char *arg, sim_s
         return 0;
     }
     free(name);
-    st->name = v->name;
+    st->var = v;
     st->value = d;
     return 1;
 }
@@ -140,14 +149,22 @@ static void csv_field(FILE *out, const char *s)
     fputc('"', out);
 }
 
-/* One CSV row: time and every output. Returns 0 on success. */
+/* One CSV row: time and every output (Strings quoted when they hold a separator). Returns 0 on success. */
 static int write_row(FILE *out, mst_fmu *f, const mst_md *md, double t)
 {
     fprintf(out, "%.17g", t);
     for (size_t i = 0; i < md->n_vars; ++i) {
         const mst_var *v = &md->vars[i];
-        if (v->causality != MST_OUTPUT || v->type == MST_STRING)
+        if (v->causality != MST_OUTPUT)
             continue;
+        if (v->type == MST_STRING) {
+            const char *text = NULL;
+            if (mst_fmu_get_string(f, &v->vr, 1, &text) >= 3)
+                return -1;
+            fputc(',', out);
+            csv_field(out, text ? text : "");
+            continue;
+        }
         double x;
         if (mst_fmu_get_by_name(f, v->name, &x) >= 3)
             return -1;
@@ -158,6 +175,12 @@ static int write_row(FILE *out, mst_fmu *f, const mst_md *md, double t)
     }
     fputc('\n', out);
     return ferror(out) ? -1 : 0;
+}
+
+/* The checker's rules (the same as `aerocosim check`), reported on stderr. */
+static void sim_report(void *user, const char *where, const char *rule)
+{
+    fprintf(stderr, "aerocosim simulate: %s: %s: %s\n", (const char *)user, where, rule);
 }
 
 int mst_cli_simulate(int argc, char **argv)
@@ -233,6 +256,12 @@ int mst_cli_simulate(int argc, char **argv)
     if (!sv)
         goto done;
     const mst_md *md = mst_fmu_md(f);
+    size_t n_problems = mst_check_md(md, sim_report, (void *)fmu);
+    if (n_problems) {
+        fprintf(stderr, "aerocosim simulate: %s: not simulated: the model description breaks %zu rule%s (the same "
+                "as aerocosim check reports)\n", fmu, n_problems, n_problems > 1 ? "s" : "");
+        goto done;
+    }
     if (!has_t0)
         t0 = md->has_default_start ? md->default_start : 0.0;
     if (!has_t1)
@@ -267,9 +296,16 @@ int mst_cli_simulate(int argc, char **argv)
         fprintf(stderr, "aerocosim simulate: %s: %.3g steps is too many\n", fmu, ratio);
         goto done;
     }
-    for (size_t i = 0; i < n_starts; ++i)
+    for (size_t i = 0; i < n_starts; ++i) {
         if (!parse_start(fmu, md, starts[i], &sv[i]))
             goto done;
+        for (size_t j = 0; j < i; ++j)
+            if (sv[j].var == sv[i].var) {
+                fprintf(stderr, "aerocosim simulate: %s: --start %s: \"%s\" is already set by --start %s\n", fmu,
+                        starts[i], sv[i].var->name, starts[j]);
+                goto done;
+            }
+    }
 
     if (output) {
         if (!(rf = mst_result_file_begin(output, fmu, err, sizeof err))) {
@@ -283,14 +319,15 @@ int mst_cli_simulate(int argc, char **argv)
     if (mst_fmu_instantiate(f, md->model_identifier) >= 3 || mst_fmu_setup(f, t0, 1, t1) >= 3)
         goto fmu_failed;
     for (size_t i = 0; i < n_starts; ++i)
-        if (mst_fmu_set_by_name(f, sv[i].name, sv[i].value) >= 3)
+        if ((sv[i].var->type == MST_STRING ? mst_fmu_set_string(f, &sv[i].var->vr, 1, &sv[i].text)
+                                           : mst_fmu_set_by_name(f, sv[i].var->name, sv[i].value)) >= 3)
             goto fmu_failed;
     if (mst_fmu_enter_init(f) >= 3 || mst_fmu_exit_init(f) >= 3)
         goto fmu_failed;
 
     fputs("time", out);
     for (size_t i = 0; i < md->n_vars; ++i)
-        if (md->vars[i].causality == MST_OUTPUT && md->vars[i].type != MST_STRING) {
+        if (md->vars[i].causality == MST_OUTPUT) {
             fputc(',', out);
             csv_field(out, md->vars[i].name);
         }
@@ -302,6 +339,19 @@ int mst_cli_simulate(int argc, char **argv)
         double t = t0 + (double)n * h;
         double t_next = (n + 1 == n_steps && last_short) ? t1 : t0 + (double)(n + 1) * h;
         int s = mst_fmu_do_step(f, t, t_next - t);
+        int terminated = 0;
+        if (s == 2 && mst_fmu_get_boolean_status(f, 3 /* fmi2Terminated */, &terminated) < 2 && terminated) {
+            /* the FMU ended the simulation (as fmusim does: keep the results, last row at the last
+             * successful time if the FMU got past t) */
+            double t_last = t;
+            if (mst_fmu_get_real_status(f, 2 /* fmi2LastSuccessfulTime */, &t_last) >= 2 || !isfinite(t_last))
+                t_last = t;
+            fprintf(stderr, "aerocosim simulate: %s: the FMU terminated the simulation at t=%.17g (step from t=%.17g "
+                    "to t=%.17g)\n", fmu, t_last, t, t_next);
+            if (t_last > t && write_row(out, f, md, t_last) != 0)
+                goto fmu_failed;
+            break;
+        }
         if (s >= 2) {
             fprintf(stderr, "aerocosim simulate: %s: the step from t=%.17g to t=%.17g failed (%s)\n", fmu, t, t_next,
                     cli_status_names[s > 5 ? 5 : s]);

@@ -526,6 +526,37 @@ int mst_fmu_set_boolean(mst_fmu *f, const unsigned *vr, size_t n, const int *v)
     ACCESS(F_SetBoolean, fmi2SetBooleanTYPE, SET_STATES, v);
 }
 
+/* Strings: the pointers fmi2GetString returns belong to the FMU, valid until its next call. */
+int mst_fmu_get_string(mst_fmu *f, const unsigned *vr, size_t n, const char **v)
+{
+    ACCESS(F_GetString, fmi2GetStringTYPE, GET_STATES, v);
+}
+int mst_fmu_set_string(mst_fmu *f, const unsigned *vr, size_t n, const char *const *v)
+{
+    ACCESS(F_SetString, fmi2SetStringTYPE, SET_STATES, v);
+}
+
+/* fmi2GetXXXStatus: after a step returned fmi2Discard (the FMU is still stepping), or when terminated. */
+#define STATUS_STATES (B(S_STEP) | B(S_TERMINATED) | B(S_ERROR))
+int mst_fmu_get_real_status(mst_fmu *f, int kind, double *v)
+{
+    if (!allowed(f, F_GetRealStatus, STATUS_STATES))
+        return fmi2Error;
+    fmi2Real x = 0;
+    int s = FN(f, fmi2GetRealStatusTYPE, F_GetRealStatus)(f->c, (fmi2StatusKind)kind, &x);
+    *v = x;
+    return after(f, F_GetRealStatus, s);
+}
+int mst_fmu_get_boolean_status(mst_fmu *f, int kind, int *v)
+{
+    if (!allowed(f, F_GetBooleanStatus, STATUS_STATES))
+        return fmi2Error;
+    fmi2Boolean x = fmi2False;
+    int s = FN(f, fmi2GetBooleanStatusTYPE, F_GetBooleanStatus)(f->c, (fmi2StatusKind)kind, &x);
+    *v = x != fmi2False;
+    return after(f, F_GetBooleanStatus, s);
+}
+
 static const mst_var *var_by_name(mst_fmu *f, const char *name, const char *fn)
 {
     long i = f ? mst_md_find(f->md, name) : -1;

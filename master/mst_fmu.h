@@ -63,6 +63,15 @@ int mst_fmu_set_integer(mst_fmu *f, const unsigned *vr, size_t n, const int *v);
 int mst_fmu_get_boolean(mst_fmu *f, const unsigned *vr, size_t n, int *v);
 int mst_fmu_set_boolean(mst_fmu *f, const unsigned *vr, size_t n, const int *v);
 
+/* Strings; the values fmi2GetString returns belong to the FMU and stay valid until its next call. */
+int mst_fmu_get_string(mst_fmu *f, const unsigned *vr, size_t n, const char **v);
+int mst_fmu_set_string(mst_fmu *f, const unsigned *vr, size_t n, const char *const *v);
+
+/* fmi2GetRealStatus / fmi2GetBooleanStatus for an fmi2StatusKind (fmi2LastSuccessfulTime = 2, fmi2Terminated
+ * = 3); callable while stepping (after a step returned fmi2Discard) and when terminated. */
+int mst_fmu_get_real_status(mst_fmu *f, int kind, double *v);
+int mst_fmu_get_boolean_status(mst_fmu *f, int kind, int *v);
+
 /* By name, any numeric type (Integer/Boolean converted to and from double). An unknown name returns
  * fmi2Error (3) with a message naming it. */
 int mst_fmu_get_by_name(mst_fmu *f, const char *name, double *v);

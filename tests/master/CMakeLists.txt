@@ -1,19 +1,33 @@
 # Tests of the master: model-description parser, importer, checker and the aerocosim CLI ("master.*").
 
-# A hand-written fixture FMU (own XML, own fmi2 functions, not our FMI layer): proves the importer is
-# generic. MstNoSym is the same code without fmi2CancelStep and fmi2GetStringStatus, for the checker;
-# MstFixed declares canHandleVariableCommunicationStepSize="false".
+# Hand-written fixture FMUs (own XML, own fmi2 functions, not our FMI layer): prove the importer is
+# generic. MstNoSym is the decay code without fmi2CancelStep and fmi2GetStringStatus, for the checker;
+# MstFixed declares canHandleVariableCommunicationStepSize="false"; MstV3 says fmiVersion="3.0" (check and
+# simulate refuse it); MstStair ends the simulation itself (fmi2Discard + fmi2Terminated) and has an
+# output with initial="exact" and String variables.
+# mst_fixture_fmu(<id> <varstep> [SOURCE <c file>] [XML <template>] [FMI_VERSION <v>] [DEFS <definitions>])
 function(mst_fixture_fmu id varstep)
+  cmake_parse_arguments(X "" "SOURCE;XML;FMI_VERSION" "DEFS" ${ARGN})
+  if(NOT X_SOURCE)
+    set(X_SOURCE fixture/mst_fixture_decay.c)
+  endif()
+  if(NOT X_XML)
+    set(X_XML fixture/modelDescription.xml.in)
+  endif()
+  if(NOT X_FMI_VERSION)
+    set(X_FMI_VERSION 2.0)
+  endif()
   set(stage ${CMAKE_CURRENT_BINARY_DIR}/fixture/${id})
-  add_library(fixture_${id}_so SHARED fixture/mst_fixture_decay.c)
+  add_library(fixture_${id}_so SHARED ${X_SOURCE})
   target_include_directories(fixture_${id}_so PRIVATE ${PROJECT_SOURCE_DIR}/fmus/common)
   target_link_libraries(fixture_${id}_so PRIVATE m)
-  target_compile_definitions(fixture_${id}_so PRIVATE ${ARGN})
+  target_compile_definitions(fixture_${id}_so PRIVATE ${X_DEFS})
   set_target_properties(fixture_${id}_so PROPERTIES PREFIX "" OUTPUT_NAME ${id} C_VISIBILITY_PRESET hidden
                         LIBRARY_OUTPUT_DIRECTORY ${stage}/binaries/linux64)
   set(MST_FIXTURE_ID ${id})
   set(MST_FIXTURE_VARSTEP ${varstep})
-  configure_file(fixture/modelDescription.xml.in ${stage}/modelDescription.xml @ONLY)
+  set(MST_FIXTURE_FMI_VERSION ${X_FMI_VERSION})
+  configure_file(${X_XML} ${stage}/modelDescription.xml @ONLY)
   add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/${id}.fmu
                      COMMAND ${CMAKE_COMMAND} -E tar cf ${CMAKE_CURRENT_BINARY_DIR}/${id}.fmu --format=zip
                              modelDescription.xml binaries
@@ -23,7 +37,9 @@ function(mst_fixture_fmu id varstep)
   add_custom_target(fixture_${id} ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/${id}.fmu)
 endfunction()
 mst_fixture_fmu(MstDecay true)
-mst_fixture_fmu(MstNoSym true MST_FIXTURE_OMIT_SYMBOLS)
+mst_fixture_fmu(MstNoSym true DEFS MST_FIXTURE_OMIT_SYMBOLS)
+mst_fixture_fmu(MstV3 true FMI_VERSION 3.0)
+mst_fixture_fmu(MstStair true SOURCE fixture/mst_fixture_stair.c XML fixture/stair.xml.in)
 mst_fixture_fmu(MstFixed false)
 # NoCs.fmu: only a modelDescription.xml without CoSimulation element (data/broken/no_cosimulation.xml).
 set(nocs_stage ${CMAKE_CURRENT_BINARY_DIR}/fixture/NoCs)
@@ -163,3 +179,21 @@ add_executable(test_mst_cli_output test_cli_output.c)
 add_dependencies(test_mst_cli_output aerocosim fixture_MstDecay)
 mst_cli_test(NAME master.cli.output COMMAND $<TARGET_FILE:test_mst_cli_output> ${MST_EXE}
              ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR} ${MST_FIXTURE} ${MST_WORK}/cli_output VALGRIND)
+
+# Issue 13 item 4: the importer behaves like fmusim on an FMU that ends the simulation (fmi2Discard with
+# fmi2Terminated: results kept, last row at fmi2LastSuccessfulTime), --start sets an output with
+# initial="exact" and a String, String outputs are in the CSV (quoted), a name given twice is refused, and
+# simulate refuses a description that check refuses.
+set(MST_STAIR ${CMAKE_CURRENT_BINARY_DIR}/MstStair.fmu)
+add_dependencies(test_mst_cli fixture_MstStair fixture_MstV3)
+mst_cli_test(NAME master.simulate.terminated COMMAND ${MST_CLI} expect ok "8,9,stair\n9,10,stair\n"
+             ${MST_WORK}/sim_terminated ${MST_EXE} simulate ${MST_STAIR} VALGRIND)
+mst_cli_test(NAME master.simulate.terminated_mid_step COMMAND ${MST_CLI} expect ok "8,18,\"x,y\"\n8.5,18,\"x,y\"\n"
+             ${MST_WORK}/sim_terminated_mid ${MST_EXE} simulate ${MST_STAIR} --start t_end=8.5 --start counter=10
+             --start label=x,y VALGRIND)
+mst_cli_test(NAME master.simulate.start_twice COMMAND ${MST_CLI} expect fail "\"t_end\" is already set by --start t_end=1"
+             ${MST_WORK}/sim_start_twice ${MST_EXE} simulate ${MST_STAIR} --start t_end=1 --start t_end=2)
+mst_cli_test(NAME master.simulate.check_refused COMMAND ${MST_CLI} expect fail "fmiVersion is \"3.0\", not \"2.0\""
+             ${MST_WORK}/sim_v3 ${MST_EXE} simulate ${CMAKE_CURRENT_BINARY_DIR}/MstV3.fmu)
+mst_cli_test(NAME master.check.v3 COMMAND ${MST_CLI} expect fail "fmiVersion is \"3.0\", not \"2.0\""
+             ${MST_WORK}/check_v3 ${MST_EXE} check ${CMAKE_CURRENT_BINARY_DIR}/MstV3.fmu)

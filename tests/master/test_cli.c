@@ -71,7 +71,8 @@ static void errors(const char *exe, const char *fixture, const char *work)
         {"zip without modelDescription.xml", "no modelDescription.xml", 1, {no_md}},
         {"XML not well-formed", "modelDescription.xml:4: not well-formed XML", 1, {bad_xml}},
         {"unknown --start name", "no variable named \"nosuch\"", 1, {fixture, "--start", "nosuch=1"}},
-        {"--start on an output", "variable \"y\" may not be set: it is an output", 1, {fixture, "--start", "y=1"}},
+        {"--start on an output with initial calculated", "variable \"y\" may not be set: its initial is \"calculated\"", 1,
+         {fixture, "--start", "y=1"}},
         {"--start value not a number", "\"abc\" is not a number", 0, {fixture, "--start", "k=abc"}},
         {"--start on an Integer output", "\"n_steps\" may not be set", 0, {fixture, "--start", "n_steps=2"}},
         {"FMU error in initialisation", "fmi2ExitInitializationMode returned fmi2Error", 1, {fixture, "--start", "k=-1"}},
@@ -92,6 +93,12 @@ static void errors(const char *exe, const char *fixture, const char *work)
         expect(1, cases[i].text, argv);
         CHECK(!mst_test_exists(out), "no output file");
         CHECK(!mst_test_exists(tmp_out), "no .tmp file");
+        /* nor the result file's temporary sibling result.csv.tmp-XXXXXX */
+        int siblings = 0;
+        DIR *d = opendir(work);
+        for (struct dirent *e; d && (e = readdir(d));) siblings += strncmp(e->d_name, "result.csv.", 11) == 0;
+        if (d) closedir(d);
+        CHECK(siblings == 0, "no temporary sibling of the output");
     }
     if (under_valgrind)
         return;
