@@ -9,3 +9,9 @@ acs_add_test(NAME deriv.point COMMAND test_deriv_point ${DERIV_CASE} ${AEROCOSIM
 add_executable(test_deriv_loads test_deriv_loads.c)
 target_link_libraries(test_deriv_loads acs_deriv m)
 acs_add_test(NAME deriv.loads COMMAND test_deriv_loads ${DERIV_CASE} ${AEROCOSIM_FMU_DIR})
+
+add_executable(test_deriv_samples test_deriv_samples.c)
+target_link_libraries(test_deriv_samples acs_deriv m)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
+acs_add_test(NAME deriv.samples COMMAND test_deriv_samples ${DERIV_CASE} ${AEROCOSIM_FMU_DIR}
+             ${CMAKE_CURRENT_BINARY_DIR}/work/samples)
