@@ -370,6 +370,18 @@ static int mst_pt_begin(mst_pt *p, mst_system *s, const mst_point_in *in, const 
     return 0;
 }
 
+int mst_point_set_state(mst_system *s, const mst_point_in *in, char *err, size_t err_len)
+{
+    mst_pt *p = calloc(1, sizeof *p);
+    if (!p) return snprintf(err, err_len, "point: out of memory"), -1;
+    mst_point_settings set;
+    mst_point_settings_default(&set);
+    double a0, d0;
+    const int rc = mst_pt_begin(p, s, in, &set, err, err_len, &a0, &d0);
+    free(p);
+    return rc;
+}
+
 int mst_point_residual(mst_system *s, const mst_point_in *in, const mst_point_settings *set, double alpha,
                        double delta_e, double R[2], char *err, size_t err_len)
 {

@@ -76,6 +76,11 @@ int mst_point_residual(mst_system *s, const mst_point_in *in, const mst_point_se
 int mst_point_jacobian(mst_system *s, const mst_point_in *in, const mst_point_settings *set, int coupled,
                        double J[2][2], char *err, size_t err_len);
 
+/* Sets the flight state of in on the units (aero Mach, altitude; Trim's payload, fuel, gamma, accel, nz)
+ * and applies the Trim -> Structure and Structure -> Trim connections (fuel_wing, m_wing_half), as every
+ * solve does first; motions, alpha, delta_e and thrust are left as they are. Returns 0, or -1 with err. */
+int mst_point_set_state(mst_system *s, const mst_point_in *in, char *err, size_t err_len);
+
 /* The point of a load case: a steady symmetric manoeuvre (gamma 0, no acceleration along the path) at the
  * case's load factor (gusts as their equivalent load factor), thrust = Trim's thrust required. */
 void mst_point_in_load_case(const mst_load_case *l, mst_point_in *in);

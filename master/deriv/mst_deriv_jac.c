@@ -40,14 +40,6 @@ static void dj_err(char *err, size_t n, const char *fmt, ...)
     va_end(ap);
 }
 
-/* Value references of the variables the chain needs. */
-typedef struct dj_vrs {
-    unsigned a_known[NAK], a_out[NA];
-    unsigned *s_known;  /* loads (NQ), nz, fuel_wing, x[0..n_x-1] */
-    unsigned *s_out;    /* disp (NQ), mass, criteria */
-    unsigned t_known[NT], t_out[NTO];
-} dj_vrs;
-
 static int dj_vr(mst_system *s, const char *role, const char *name, unsigned *vr, char *err, size_t err_len)
 {
     if (mst_system_vr(s, role, name, vr) == 0) return 0;
@@ -124,7 +116,34 @@ int mst_deriv_get_design(mst_system *s, double *x, size_t n_x, char *err, size_t
     return dj_design_io(s, x, n_x, 0, err, err_len);
 }
 
-static int dj_setup(mst_system *s, dj_vrs *v, size_t n_x, size_t n_so, char *err, size_t err_len)
+static int mst_deriv_vrs_fill(mst_system *s, mst_deriv_vrs *v, size_t n_x, size_t n_so, char *err, size_t err_len);
+
+void mst_deriv_vrs_close(mst_deriv_vrs *v)
+{
+    free(v->s_known);
+    free(v->s_out);
+    v->s_known = NULL;
+    v->s_out = NULL;
+}
+
+int mst_deriv_vrs_open(mst_system *s, size_t n_x, int with_crit, mst_deriv_vrs *v, char *err, size_t err_len)
+{
+    const size_t n_so = NQ + 1 + (with_crit ? MST_DJ_N_CRIT : 0);
+    v->s_known = malloc((NQ + 2 + n_x) * sizeof *v->s_known);
+    v->s_out = malloc(n_so * sizeof *v->s_out);
+    if (!v->s_known || !v->s_out) {
+        mst_deriv_vrs_close(v);
+        dj_err(err, err_len, "derivatives: out of memory");
+        return -1;
+    }
+    if (mst_deriv_vrs_fill(s, v, n_x, n_so, err, err_len)) {
+        mst_deriv_vrs_close(v);
+        return -1;
+    }
+    return 0;
+}
+
+static int mst_deriv_vrs_fill(mst_system *s, mst_deriv_vrs *v, size_t n_x, size_t n_so, char *err, size_t err_len)
 {
     static const char *const uc[6] = {"ux", "uy", "uz", "rx", "ry", "rz"};
     static const char *const fc[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
@@ -384,9 +403,7 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
     U.nz = in->nz;
     U.accel = in->accel;
     U.gamma = in->gamma;
-    dj_vrs V;
-    V.s_known = malloc(U.n_sk * sizeof *V.s_known);
-    V.s_out = malloc(U.n_so * sizeof *V.s_out);
+    mst_deriv_vrs V = {0};
     U.A = calloc((size_t)NA * NAK, sizeof *U.A);
     U.S = calloc(U.n_so * U.n_sk, sizeof *U.S);
     j->r_u = calloc((size_t)NU * NU, sizeof *j->r_u);
@@ -398,12 +415,12 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
     double *v = calloc(NU + j->n_z, sizeof *v), *work = malloc(U.n_so * sizeof *work);
     int rc = -1, pa_ok = 0, ps_ok = 0;
     dj_pattern pa, ps;
-    if (!V.s_known || !V.s_out || !U.A || !U.S || !j->r_u || !j->r_z || !j->y_u || !j->y_z || !j->lu || !j->ipiv ||
+    if (!U.A || !U.S || !j->r_u || !j->r_z || !j->y_u || !j->y_z || !j->lu || !j->ipiv ||
         !v || !work) {
         dj_err(err, err_len, "derivatives: out of memory");
         goto out;
     }
-    if (dj_setup(s, &V, n_x, U.n_so, err, err_len)) goto out;
+    if (mst_deriv_vrs_open(s, n_x, with_crit, &V, err, err_len)) goto out;
     if (mst_fmu_get_by_name(trim, "g", &U.g) >= 3 || mst_fmu_get_real(aero, &V.a_known[NQ], 1, &U.alpha) >= 3) {
         dj_err(err, err_len, "derivatives: reading trim.g or aero.alpha failed");
         goto out;
@@ -462,8 +479,7 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
 out:
     if (pa_ok) dj_pattern_free(&pa);
     if (ps_ok) dj_pattern_free(&ps);
-    free(V.s_known);
-    free(V.s_out);
+    mst_deriv_vrs_close(&V);
     free(U.A);
     free(U.S);
     free(v);

@@ -74,6 +74,19 @@ int mst_deriv_jac_adjoint(mst_deriv_jac *j, const double *w, double *dfdz);
  * motions' 120 x 120 block factorised separately (counted). dydp holds n_y x (2 + n_z). */
 int mst_deriv_jac_study(mst_deriv_jac *j, double *dydp);
 
+/* Value references the interface equations use. */
+typedef struct mst_deriv_vrs {
+    unsigned a_known[MST_DJ_NQ + 4]; /* aero inputs: disp (120), alpha, delta_e, mach, altitude */
+    unsigned a_out[MST_DJ_NQ + 3];   /* aero outputs: load (120), lift, drag, pitching_moment */
+    unsigned *s_known;               /* structure inputs: load (120), nz, fuel_wing, x[0..n_x-1] */
+    unsigned *s_out;                 /* structure outputs: disp (120), mass, criteria (with criteria) */
+    unsigned t_known[11];            /* trim: lift, drag, m_ref, alpha, thrust, m_wing_half, payload, fuel,
+                                      * gamma, accel, nz */
+    unsigned t_out[4];               /* trim: residual_normal, residual_moment, thrust_required, fuel_wing */
+} mst_deriv_vrs;
+int mst_deriv_vrs_open(mst_system *s, size_t n_x, int with_crit, mst_deriv_vrs *v, char *err, size_t err_len);
+void mst_deriv_vrs_close(mst_deriv_vrs *v);
+
 /* Structure's design variable count (x[0], x[1], ... inputs). */
 size_t mst_deriv_n_design(mst_system *s);
 /* Sets Structure's design x[0..n_x-1] (m, m^2). Returns 0, or -1 with err. */
