@@ -9,3 +9,6 @@ target_link_libraries(aerocosim PRIVATE acs_import)
 # The coupled master (case files, trimmed aeroelastic points, load cases, jig, mission).
 add_subdirectory(coupled)
 target_link_libraries(aerocosim PRIVATE acs_coupled)
+# Total derivatives (mission reverse accumulation, point adjoint).
+add_subdirectory(deriv)
+target_link_libraries(aerocosim PRIVATE acs_deriv)

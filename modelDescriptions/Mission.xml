@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{f92941b4-f58f-049f-1fa3-8d6d8180053a}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{7e95b813-b369-d706-a39f-589ecae0d61f}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mission" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -2864,327 +2864,423 @@
       <Real/>
     </ScalarVariable>
     <!-- 702 -->
-    <ScalarVariable name="n_seg" valueReference="701" description="number of segments in the program (1..20)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="15"/>
+    <ScalarVariable name="G.mach.x" valueReference="701" description="point Jacobian d mach / d x at the current state (1 per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 703 -->
-    <ScalarVariable name="seg[1].id" valueReference="702" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1.1"/>
+    <ScalarVariable name="G.mach.h" valueReference="702" description="point Jacobian d mach / d h at the current state (1 per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 704 -->
-    <ScalarVariable name="seg[1].kind" valueReference="703" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="G.mach.v" valueReference="703" description="point Jacobian d mach / d v at the current state (1 per m/s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 705 -->
-    <ScalarVariable name="seg[1].event" valueReference="704" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="G.mach.m_f" valueReference="704" description="point Jacobian d mach / d m_f at the current state (1 per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 706 -->
-    <ScalarVariable name="seg[2].id" valueReference="705" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.4"/>
+    <ScalarVariable name="G.gamma.x" valueReference="705" description="point Jacobian d gamma / d x at the current state (rad per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 707 -->
-    <ScalarVariable name="seg[2].kind" valueReference="706" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+    <ScalarVariable name="G.gamma.h" valueReference="706" description="point Jacobian d gamma / d h at the current state (rad per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 708 -->
-    <ScalarVariable name="seg[2].event" valueReference="707" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="G.gamma.v" valueReference="707" description="point Jacobian d gamma / d v at the current state (rad per m/s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 709 -->
-    <ScalarVariable name="seg[3].id" valueReference="708" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.5"/>
+    <ScalarVariable name="G.gamma.m_f" valueReference="708" description="point Jacobian d gamma / d m_f at the current state (rad per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 710 -->
-    <ScalarVariable name="seg[3].kind" valueReference="709" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="G.acceleration.x" valueReference="709" description="point Jacobian d acceleration / d x at the current state (m/s2 per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 711 -->
-    <ScalarVariable name="seg[3].event" valueReference="710" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="G.acceleration.h" valueReference="710" description="point Jacobian d acceleration / d h at the current state (m/s2 per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 712 -->
-    <ScalarVariable name="seg[4].id" valueReference="711" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.6"/>
+    <ScalarVariable name="G.acceleration.v" valueReference="711" description="point Jacobian d acceleration / d v at the current state (m/s2 per m/s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 713 -->
-    <ScalarVariable name="seg[4].kind" valueReference="712" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+    <ScalarVariable name="G.acceleration.m_f" valueReference="712" description="point Jacobian d acceleration / d m_f at the current state (m/s2 per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 714 -->
-    <ScalarVariable name="seg[4].event" valueReference="713" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="G.load_factor.x" valueReference="713" description="point Jacobian d load_factor / d x at the current state (1 per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 715 -->
-    <ScalarVariable name="seg[5].id" valueReference="714" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.7"/>
+    <ScalarVariable name="G.load_factor.h" valueReference="714" description="point Jacobian d load_factor / d h at the current state (1 per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 716 -->
-    <ScalarVariable name="seg[5].kind" valueReference="715" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="G.load_factor.v" valueReference="715" description="point Jacobian d load_factor / d v at the current state (1 per m/s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 717 -->
-    <ScalarVariable name="seg[5].event" valueReference="716" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
+    <ScalarVariable name="G.load_factor.m_f" valueReference="716" description="point Jacobian d load_factor / d m_f at the current state (1 per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 718 -->
-    <ScalarVariable name="seg[6].id" valueReference="717" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.8"/>
+    <ScalarVariable name="G.thrust.x" valueReference="717" description="point Jacobian d thrust / d x at the current state (N per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 719 -->
-    <ScalarVariable name="seg[6].kind" valueReference="718" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
+    <ScalarVariable name="G.thrust.h" valueReference="718" description="point Jacobian d thrust / d h at the current state (N per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 720 -->
-    <ScalarVariable name="seg[6].event" valueReference="719" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="G.thrust.v" valueReference="719" description="point Jacobian d thrust / d v at the current state (N per m/s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 721 -->
-    <ScalarVariable name="seg[7].id" valueReference="720" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2.9"/>
+    <ScalarVariable name="G.thrust.m_f" valueReference="720" description="point Jacobian d thrust / d m_f at the current state (N per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 722 -->
-    <ScalarVariable name="seg[7].kind" valueReference="721" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
+    <ScalarVariable name="G.fuel_flow.x" valueReference="721" description="point Jacobian d fuel_flow / d x at the current state (kg/s per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 723 -->
-    <ScalarVariable name="seg[7].event" valueReference="722" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
+    <ScalarVariable name="G.fuel_flow.h" valueReference="722" description="point Jacobian d fuel_flow / d h at the current state (kg/s per m)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 724 -->
-    <ScalarVariable name="seg[8].id" valueReference="723" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.1"/>
+    <ScalarVariable name="G.fuel_flow.v" valueReference="723" description="point Jacobian d fuel_flow / d v at the current state (kg/s per m/s)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 725 -->
-    <ScalarVariable name="seg[8].kind" valueReference="724" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="5"/>
+    <ScalarVariable name="G.fuel_flow.m_f" valueReference="724" description="point Jacobian d fuel_flow / d m_f at the current state (kg/s per kg)" causality="output" variability="discrete">
+      <Real/>
     </ScalarVariable>
     <!-- 726 -->
-    <ScalarVariable name="seg[8].event" valueReference="725" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="5"/>
+    <ScalarVariable name="n_seg" valueReference="725" description="number of segments in the program (1..20)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="15"/>
     </ScalarVariable>
     <!-- 727 -->
-    <ScalarVariable name="seg[9].id" valueReference="726" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.2"/>
+    <ScalarVariable name="seg[1].id" valueReference="726" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1.1"/>
     </ScalarVariable>
     <!-- 728 -->
-    <ScalarVariable name="seg[9].kind" valueReference="727" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="6"/>
-    </ScalarVariable>
-    <!-- 729 -->
-    <ScalarVariable name="seg[9].event" valueReference="728" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="2"/>
-    </ScalarVariable>
-    <!-- 730 -->
-    <ScalarVariable name="seg[10].id" valueReference="729" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="3.3"/>
-    </ScalarVariable>
-    <!-- 731 -->
-    <ScalarVariable name="seg[10].kind" valueReference="730" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="5"/>
-    </ScalarVariable>
-    <!-- 732 -->
-    <ScalarVariable name="seg[10].event" valueReference="731" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="6"/>
-    </ScalarVariable>
-    <!-- 733 -->
-    <ScalarVariable name="seg[11].id" valueReference="732" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4.1"/>
-    </ScalarVariable>
-    <!-- 734 -->
-    <ScalarVariable name="seg[11].kind" valueReference="733" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="4"/>
-    </ScalarVariable>
-    <!-- 735 -->
-    <ScalarVariable name="seg[11].event" valueReference="734" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
-    </ScalarVariable>
-    <!-- 736 -->
-    <ScalarVariable name="seg[12].id" valueReference="735" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4.2"/>
-    </ScalarVariable>
-    <!-- 737 -->
-    <ScalarVariable name="seg[12].kind" valueReference="736" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
-    </ScalarVariable>
-    <!-- 738 -->
-    <ScalarVariable name="seg[12].event" valueReference="737" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seg[1].kind" valueReference="727" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
-    <!-- 739 -->
-    <ScalarVariable name="seg[13].id" valueReference="738" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4.3"/>
+    <!-- 729 -->
+    <ScalarVariable name="seg[1].event" valueReference="728" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
     </ScalarVariable>
-    <!-- 740 -->
-    <ScalarVariable name="seg[13].kind" valueReference="739" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+    <!-- 730 -->
+    <ScalarVariable name="seg[2].id" valueReference="729" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.4"/>
+    </ScalarVariable>
+    <!-- 731 -->
+    <ScalarVariable name="seg[2].kind" valueReference="730" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
       <Integer start="2"/>
     </ScalarVariable>
-    <!-- 741 -->
-    <ScalarVariable name="seg[13].event" valueReference="740" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+    <!-- 732 -->
+    <ScalarVariable name="seg[2].event" valueReference="731" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
       <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 733 -->
+    <ScalarVariable name="seg[3].id" valueReference="732" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.5"/>
+    </ScalarVariable>
+    <!-- 734 -->
+    <ScalarVariable name="seg[3].kind" valueReference="733" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 735 -->
+    <ScalarVariable name="seg[3].event" valueReference="734" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
+    </ScalarVariable>
+    <!-- 736 -->
+    <ScalarVariable name="seg[4].id" valueReference="735" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.6"/>
+    </ScalarVariable>
+    <!-- 737 -->
+    <ScalarVariable name="seg[4].kind" valueReference="736" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
+    </ScalarVariable>
+    <!-- 738 -->
+    <ScalarVariable name="seg[4].event" valueReference="737" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 739 -->
+    <ScalarVariable name="seg[5].id" valueReference="738" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.7"/>
+    </ScalarVariable>
+    <!-- 740 -->
+    <ScalarVariable name="seg[5].kind" valueReference="739" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
+    </ScalarVariable>
+    <!-- 741 -->
+    <ScalarVariable name="seg[5].event" valueReference="740" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4"/>
     </ScalarVariable>
     <!-- 742 -->
-    <ScalarVariable name="seg[14].id" valueReference="741" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="4.4"/>
+    <ScalarVariable name="seg[6].id" valueReference="741" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.8"/>
     </ScalarVariable>
     <!-- 743 -->
-    <ScalarVariable name="seg[14].kind" valueReference="742" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="3"/>
+    <ScalarVariable name="seg[6].kind" valueReference="742" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4"/>
     </ScalarVariable>
     <!-- 744 -->
-    <ScalarVariable name="seg[14].event" valueReference="743" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seg[6].event" valueReference="743" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1"/>
     </ScalarVariable>
     <!-- 745 -->
-    <ScalarVariable name="seg[15].id" valueReference="744" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="5.1"/>
+    <ScalarVariable name="seg[7].id" valueReference="744" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2.9"/>
     </ScalarVariable>
     <!-- 746 -->
-    <ScalarVariable name="seg[15].kind" valueReference="745" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="seg[7].kind" valueReference="745" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
     </ScalarVariable>
     <!-- 747 -->
-    <ScalarVariable name="seg[15].event" valueReference="746" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="1"/>
+    <ScalarVariable name="seg[7].event" valueReference="746" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4"/>
     </ScalarVariable>
     <!-- 748 -->
-    <ScalarVariable name="seg[16].id" valueReference="747" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="seg[8].id" valueReference="747" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.1"/>
     </ScalarVariable>
     <!-- 749 -->
-    <ScalarVariable name="seg[16].kind" valueReference="748" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[8].kind" valueReference="748" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="5"/>
     </ScalarVariable>
     <!-- 750 -->
-    <ScalarVariable name="seg[16].event" valueReference="749" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[8].event" valueReference="749" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="5"/>
     </ScalarVariable>
     <!-- 751 -->
-    <ScalarVariable name="seg[17].id" valueReference="750" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="seg[9].id" valueReference="750" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.2"/>
     </ScalarVariable>
     <!-- 752 -->
-    <ScalarVariable name="seg[17].kind" valueReference="751" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[9].kind" valueReference="751" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="6"/>
     </ScalarVariable>
     <!-- 753 -->
-    <ScalarVariable name="seg[17].event" valueReference="752" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[9].event" valueReference="752" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
     </ScalarVariable>
     <!-- 754 -->
-    <ScalarVariable name="seg[18].id" valueReference="753" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="seg[10].id" valueReference="753" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="3.3"/>
     </ScalarVariable>
     <!-- 755 -->
-    <ScalarVariable name="seg[18].kind" valueReference="754" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[10].kind" valueReference="754" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="5"/>
     </ScalarVariable>
     <!-- 756 -->
-    <ScalarVariable name="seg[18].event" valueReference="755" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[10].event" valueReference="755" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="6"/>
     </ScalarVariable>
     <!-- 757 -->
-    <ScalarVariable name="seg[19].id" valueReference="756" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="seg[11].id" valueReference="756" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4.1"/>
     </ScalarVariable>
     <!-- 758 -->
-    <ScalarVariable name="seg[19].kind" valueReference="757" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[11].kind" valueReference="757" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="4"/>
     </ScalarVariable>
     <!-- 759 -->
-    <ScalarVariable name="seg[19].event" valueReference="758" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[11].event" valueReference="758" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
     </ScalarVariable>
     <!-- 760 -->
-    <ScalarVariable name="seg[20].id" valueReference="759" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0"/>
+    <ScalarVariable name="seg[12].id" valueReference="759" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4.2"/>
     </ScalarVariable>
     <!-- 761 -->
-    <ScalarVariable name="seg[20].kind" valueReference="760" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[12].kind" valueReference="760" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
     </ScalarVariable>
     <!-- 762 -->
-    <ScalarVariable name="seg[20].event" valueReference="761" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="seg[12].event" valueReference="761" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
     </ScalarVariable>
     <!-- 763 -->
-    <ScalarVariable name="engine.n" valueReference="762" description="number of engines" causality="parameter" variability="fixed" initial="exact">
-      <Real start="2"/>
+    <ScalarVariable name="seg[13].id" valueReference="762" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4.3"/>
     </ScalarVariable>
     <!-- 764 -->
-    <ScalarVariable name="engine.thrust_static" valueReference="763" description="static thrust per engine (A320.md: 120 kN)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="N" start="120000"/>
+    <ScalarVariable name="seg[13].kind" valueReference="763" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="2"/>
     </ScalarVariable>
     <!-- 765 -->
-    <ScalarVariable name="engine.lapse_sigma_exponent" valueReference="764" description="thrust lapse: density-ratio exponent" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.75"/>
+    <ScalarVariable name="seg[13].event" valueReference="764" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
     </ScalarVariable>
     <!-- 766 -->
-    <ScalarVariable name="engine.lapse_a1" valueReference="765" description="thrust lapse: Mach coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-0.55"/>
+    <ScalarVariable name="seg[14].id" valueReference="765" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="4.4"/>
     </ScalarVariable>
     <!-- 767 -->
-    <ScalarVariable name="engine.lapse_a2" valueReference="766" description="thrust lapse: Mach^2 coefficient" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.35"/>
+    <ScalarVariable name="seg[14].kind" valueReference="766" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="3"/>
     </ScalarVariable>
     <!-- 768 -->
-    <ScalarVariable name="engine.tsfc_ref" valueReference="767" description="TSFC at the reference point (A320.md: 0.545 lb/(lbf h))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/(N.s)" start="1.5437370446471416e-05"/>
+    <ScalarVariable name="seg[14].event" valueReference="767" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
     </ScalarVariable>
     <!-- 769 -->
-    <ScalarVariable name="engine.tsfc_mach_ref" valueReference="768" description="Mach of the TSFC reference point" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.78"/>
+    <ScalarVariable name="seg[15].id" valueReference="768" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="5.1"/>
     </ScalarVariable>
     <!-- 770 -->
-    <ScalarVariable name="engine.tsfc_altitude_ref" valueReference="769" description="altitude of the TSFC reference point (FL350)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="10668"/>
+    <ScalarVariable name="seg[15].kind" valueReference="769" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
     </ScalarVariable>
     <!-- 771 -->
-    <ScalarVariable name="m_payload" valueReference="770" description="payload (A320.md: maximum 20,000 kg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="20000"/>
+    <ScalarVariable name="seg[15].event" valueReference="770" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="1"/>
     </ScalarVariable>
     <!-- 772 -->
-    <ScalarVariable name="m_reserve" valueReference="771" description="reserve fuel that must remain at landing (assumed typical A320 value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="2700"/>
+    <ScalarVariable name="seg[16].id" valueReference="771" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
     </ScalarVariable>
     <!-- 773 -->
-    <ScalarVariable name="h0" valueReference="772" description="altitude at the mission start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
-    </ScalarVariable>
-    <!-- 774 -->
-    <ScalarVariable name="cas0" valueReference="773" description="CAS at the start, the speed after take-off (about V2 + 15 kt)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="82.31111111111112"/>
-    </ScalarVariable>
-    <!-- 775 -->
-    <ScalarVariable name="use_builtin_polar" valueReference="774" description="0: drag input, 1: built-in parabolic polar, 2: constant L/D" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seg[16].kind" valueReference="772" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
+    <!-- 774 -->
+    <ScalarVariable name="seg[16].event" valueReference="773" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 775 -->
+    <ScalarVariable name="seg[17].id" valueReference="774" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
     <!-- 776 -->
-    <ScalarVariable name="polar.cd0" valueReference="775" description="zero-lift drag coefficient of the built-in polar" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.022"/>
+    <ScalarVariable name="seg[17].kind" valueReference="775" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- 777 -->
-    <ScalarVariable name="polar.k" valueReference="776" description="induced drag factor of the built-in polar, 1/(pi A e)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.04"/>
+    <ScalarVariable name="seg[17].event" valueReference="776" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- 778 -->
-    <ScalarVariable name="polar.s_ref" valueReference="777" description="reference area of the built-in polar (A320.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="122.41"/>
+    <ScalarVariable name="seg[18].id" valueReference="777" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
     </ScalarVariable>
     <!-- 779 -->
-    <ScalarVariable name="polar.ld" valueReference="778" description="lift-to-drag ratio of use_builtin_polar = 2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="17"/>
+    <ScalarVariable name="seg[18].kind" valueReference="778" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- 780 -->
-    <ScalarVariable name="solver.rtol" valueReference="779" description="CVODES relative tolerance" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-10"/>
+    <ScalarVariable name="seg[18].event" valueReference="779" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- 781 -->
-    <ScalarVariable name="step_sensitivities" valueReference="780" description="compute the step sensitivities J.* at every step (CVODES forward sensitivities; tunable: off, J.* keep their last values)" causality="parameter" variability="tunable" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="seg[19].id" valueReference="780" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
     </ScalarVariable>
     <!-- 782 -->
-    <ScalarVariable name="solver.max_time" valueReference="781" description="bound on the mission time (a mission that does not end stops here)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="seg[19].kind" valueReference="781" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 783 -->
+    <ScalarVariable name="seg[19].event" valueReference="782" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 784 -->
+    <ScalarVariable name="seg[20].id" valueReference="783" description="segment id of the study (e.g. 2.4), for messages" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0"/>
+    </ScalarVariable>
+    <!-- 785 -->
+    <ScalarVariable name="seg[20].kind" valueReference="784" description="1 weight fraction, 2 acceleration (climb rate, thrust setting), 3 climb at constant CAS, 4 climb at constant Mach, 5 cruise (thrust = drag), 6 climb at climb rate and Mach" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 786 -->
+    <ScalarVariable name="seg[20].event" valueReference="785" description="end event: 1 altitude, 2 altitude change, 3 CAS, 4 Mach, 5 fuel ratio, 6 segment distance, 7 segment time" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 787 -->
+    <ScalarVariable name="engine.n" valueReference="786" description="number of engines" causality="parameter" variability="fixed" initial="exact">
+      <Real start="2"/>
+    </ScalarVariable>
+    <!-- 788 -->
+    <ScalarVariable name="engine.thrust_static" valueReference="787" description="static thrust per engine (A320.md: 120 kN)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" start="120000"/>
+    </ScalarVariable>
+    <!-- 789 -->
+    <ScalarVariable name="engine.lapse_sigma_exponent" valueReference="788" description="thrust lapse: density-ratio exponent" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.75"/>
+    </ScalarVariable>
+    <!-- 790 -->
+    <ScalarVariable name="engine.lapse_a1" valueReference="789" description="thrust lapse: Mach coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real start="-0.55"/>
+    </ScalarVariable>
+    <!-- 791 -->
+    <ScalarVariable name="engine.lapse_a2" valueReference="790" description="thrust lapse: Mach^2 coefficient" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.35"/>
+    </ScalarVariable>
+    <!-- 792 -->
+    <ScalarVariable name="engine.tsfc_ref" valueReference="791" description="TSFC at the reference point (A320.md: 0.545 lb/(lbf h))" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/(N.s)" start="1.5437370446471416e-05"/>
+    </ScalarVariable>
+    <!-- 793 -->
+    <ScalarVariable name="engine.tsfc_mach_ref" valueReference="792" description="Mach of the TSFC reference point" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.78"/>
+    </ScalarVariable>
+    <!-- 794 -->
+    <ScalarVariable name="engine.tsfc_altitude_ref" valueReference="793" description="altitude of the TSFC reference point (FL350)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="10668"/>
+    </ScalarVariable>
+    <!-- 795 -->
+    <ScalarVariable name="m_payload" valueReference="794" description="payload (A320.md: maximum 20,000 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="20000"/>
+    </ScalarVariable>
+    <!-- 796 -->
+    <ScalarVariable name="m_reserve" valueReference="795" description="reserve fuel that must remain at landing (assumed typical A320 value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="2700"/>
+    </ScalarVariable>
+    <!-- 797 -->
+    <ScalarVariable name="h0" valueReference="796" description="altitude at the mission start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- 798 -->
+    <ScalarVariable name="cas0" valueReference="797" description="CAS at the start, the speed after take-off (about V2 + 15 kt)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="82.31111111111112"/>
+    </ScalarVariable>
+    <!-- 799 -->
+    <ScalarVariable name="use_builtin_polar" valueReference="798" description="0: drag input, 1: built-in parabolic polar, 2: constant L/D" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <!-- 800 -->
+    <ScalarVariable name="polar.cd0" valueReference="799" description="zero-lift drag coefficient of the built-in polar" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.022"/>
+    </ScalarVariable>
+    <!-- 801 -->
+    <ScalarVariable name="polar.k" valueReference="800" description="induced drag factor of the built-in polar, 1/(pi A e)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.04"/>
+    </ScalarVariable>
+    <!-- 802 -->
+    <ScalarVariable name="polar.s_ref" valueReference="801" description="reference area of the built-in polar (A320.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="122.41"/>
+    </ScalarVariable>
+    <!-- 803 -->
+    <ScalarVariable name="polar.ld" valueReference="802" description="lift-to-drag ratio of use_builtin_polar = 2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="17"/>
+    </ScalarVariable>
+    <!-- 804 -->
+    <ScalarVariable name="solver.rtol" valueReference="803" description="CVODES relative tolerance" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-10"/>
+    </ScalarVariable>
+    <!-- 805 -->
+    <ScalarVariable name="step_sensitivities" valueReference="804" description="compute the step sensitivities J.* at every step (CVODES forward sensitivities; tunable: off, J.* keep their last values)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 806 -->
+    <ScalarVariable name="solver.max_time" valueReference="805" description="bound on the mission time (a mission that does not end stops here)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="172800"/>
     </ScalarVariable>
   </ModelVariables>
@@ -3828,6 +3924,30 @@
       <Unknown index="699" dependencies=""/>
       <Unknown index="700" dependencies=""/>
       <Unknown index="701" dependencies=""/>
+      <Unknown index="702" dependencies=""/>
+      <Unknown index="703" dependencies=""/>
+      <Unknown index="704" dependencies=""/>
+      <Unknown index="705" dependencies=""/>
+      <Unknown index="706" dependencies=""/>
+      <Unknown index="707" dependencies=""/>
+      <Unknown index="708" dependencies=""/>
+      <Unknown index="709" dependencies=""/>
+      <Unknown index="710" dependencies=""/>
+      <Unknown index="711" dependencies=""/>
+      <Unknown index="712" dependencies=""/>
+      <Unknown index="713" dependencies=""/>
+      <Unknown index="714" dependencies=""/>
+      <Unknown index="715" dependencies=""/>
+      <Unknown index="716" dependencies=""/>
+      <Unknown index="717" dependencies=""/>
+      <Unknown index="718" dependencies=""/>
+      <Unknown index="719" dependencies=""/>
+      <Unknown index="720" dependencies=""/>
+      <Unknown index="721" dependencies=""/>
+      <Unknown index="722" dependencies=""/>
+      <Unknown index="723" dependencies=""/>
+      <Unknown index="724" dependencies=""/>
+      <Unknown index="725" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="64"/>
@@ -4468,6 +4588,30 @@
       <Unknown index="699"/>
       <Unknown index="700"/>
       <Unknown index="701"/>
+      <Unknown index="702"/>
+      <Unknown index="703"/>
+      <Unknown index="704"/>
+      <Unknown index="705"/>
+      <Unknown index="706"/>
+      <Unknown index="707"/>
+      <Unknown index="708"/>
+      <Unknown index="709"/>
+      <Unknown index="710"/>
+      <Unknown index="711"/>
+      <Unknown index="712"/>
+      <Unknown index="713"/>
+      <Unknown index="714"/>
+      <Unknown index="715"/>
+      <Unknown index="716"/>
+      <Unknown index="717"/>
+      <Unknown index="718"/>
+      <Unknown index="719"/>
+      <Unknown index="720"/>
+      <Unknown index="721"/>
+      <Unknown index="722"/>
+      <Unknown index="723"/>
+      <Unknown index="724"/>
+      <Unknown index="725"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

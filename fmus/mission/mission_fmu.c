@@ -8,7 +8,11 @@
  * seg_h0, seg_m_f0), the states and the current segment's start values (carried state its end event
  * refers to); columns the same z at the step start, then the inputs held over the step (drag, m_oem,
  * seg[j].c1/c2/end_value). d/d m_fuel0 is the m_f column of the first step. Before the first step J is
- * [I | 0]. Outputs (not states) are functions of z and the inputs: chain with fmi2GetDirectionalDerivative.
+ * [I | 0]. Outputs (not states) are functions of z and the inputs: their derivatives w.r.t. the inputs come
+ * from fmi2GetDirectionalDerivative; w.r.t. the state (which FMI 2.0 CS cannot seed) from the point
+ * Jacobian G.<output>.<state> (outputs mach, gamma, acceleration, load_factor, thrust, fuel_flow; states x, h,
+ * v, m_f; with step_sensitivities on, else 0). The other point outputs are the states themselves (altitude
+ * = h, tas = v, fuel = m_f, distance = x, mass = m_oem + m_payload + m_f).
  * Time: the mission clock starts at the first fmi2DoStep (mission time = FMU time - start time). Before
  * it, outputs show the start state (altitude h0, CAS cas0, fuel m_fuel0) evaluated with the first
  * integrated segment's equations; the program is checked at fmi2ExitInitializationMode. The leading
@@ -30,6 +34,9 @@ enum {
     O_ALT, O_MACH, O_TAS, O_CAS, O_GAMMA, O_ACCEL, O_NZ, O_MASS, O_FUEL, O_THRUST, O_ETA, O_FF, O_DIST, O_TIME,
     O_TRIP, O_MARGIN, O_N
 };
+/* Outputs with a point Jacobian G.<output>.<state> (the rest are states or have none). */
+enum { G_MACH, G_GAMMA, G_ACCEL, G_NZ, G_THRUST, G_FF, MSN_NG };
+static const int g_out[MSN_NG] = {O_MACH, O_GAMMA, O_ACCEL, O_NZ, O_THRUST, O_FF};
 
 typedef struct msn_fmu_state {
     /* parameters */
@@ -50,6 +57,7 @@ typedef struct msn_fmu_state {
     int finished;
     double rec_time[MSN_MAX_SEG], rec_dist[MSN_MAX_SEG], rec_fuel[MSN_MAX_SEG]; /* s, m, kg */
     double jac[MSN_NZ][MSN_NC]; /* step sensitivities d z(end)/d col (msn_flight.h), SI */
+    double gjac[MSN_NG][MSN_NY]; /* point Jacobian d output/d state at the current state, SI */
     int sens_on;                /* parameter: compute them */
     /* internal */
     int started;
@@ -66,7 +74,8 @@ typedef struct msn_fmu_state {
 #define VR_FINISHED (VR_SEGIDX + 1)
 #define VR_REC0 (VR_FINISHED + 1)
 #define VR_JAC0 (VR_REC0 + 3 * MSN_MAX_SEG)
-#define VR_PAR0 (VR_JAC0 + MSN_NZ * MSN_NC)
+#define VR_GJAC0 (VR_JAC0 + MSN_NZ * MSN_NC)
+#define VR_PAR0 (VR_GJAC0 + MSN_NG * MSN_NY)
 
 static const char *const z_name[MSN_NZ] = {"x", "h", "v", "m_f", "seg_t0", "seg_x0", "seg_h0", "seg_m_f0"};
 static const char *const z_unit[MSN_NZ] = {"m", "m", "m/s", "kg", "s", "m", "m", "kg"};
@@ -249,6 +258,18 @@ static int mission_describe(fmu_vars *v)
             vr = fmu_add_real(v, name, offsetof(msn_fmu_state, jac) + ((size_t)r * MSN_NC + (size_t)c) * sizeof(double),
                               FMU_OUTPUT, FMU_DISCRETE, FMU_INITIAL_DEFAULT, 0.0, NULL, desc);
         }
+    if (vr != VR_GJAC0 - 1)
+        return -1;
+    /* point Jacobian G.<output>.<state>: d output / d state at fixed inputs (the state direction that
+     * fmi2GetDirectionalDerivative cannot take in Co-Simulation) */
+    for (int g = 0; g < MSN_NG; ++g)
+        for (int k = 0; k < MSN_NY; ++k) {
+            snprintf(name, sizeof name, "G.%s.%s", out_table[g_out[g]].name, z_name[k]);
+            snprintf(desc, sizeof desc, "point Jacobian d %s / d %s at the current state (%s per %s)",
+                     out_table[g_out[g]].name, z_name[k], out_table[g_out[g]].unit, z_unit[k]);
+            vr = fmu_add_real(v, name, offsetof(msn_fmu_state, gjac) + ((size_t)g * MSN_NY + (size_t)k) * sizeof(double),
+                              FMU_OUTPUT, FMU_DISCRETE, FMU_INITIAL_DEFAULT, 0.0, NULL, desc);
+        }
     if (vr != VR_PAR0 - 1)
         return -1;
 
@@ -362,6 +383,18 @@ static fmu_status mission_calculate(void *state, void *work, const fmu_env *env)
     if (j >= 0 && msn_point_eval(&m, &m.seg[j], &f->s0, s->drag, f->t, f->y, &p, err, sizeof err) != 0) {
         fmu_log(env, FMU_ERROR, "logStatusError", "Mission: %s", err);
         return FMU_ERROR;
+    }
+    memset(s->gjac, 0, sizeof s->gjac);
+    if (j >= 0 && s->sens_on) {
+        msn_point_jac pj;
+        if (msn_point_jacobian(&m, &m.seg[j], &f->s0, s->drag, f->t, f->y, &pj, err, sizeof err) != 0) {
+            fmu_log(env, FMU_ERROR, "logStatusError", "Mission: %s", err);
+            return FMU_ERROR;
+        }
+        const double *row[MSN_NG] = {pj.mach, pj.gamma, pj.dy[2], pj.n, pj.thrust, pj.fuel_flow};
+        for (int g = 0; g < MSN_NG; ++g)
+            for (int k = 0; k < MSN_NY; ++k)
+                s->gjac[g][k] = row[g][MSN_D_X + k];
     }
     o[O_GAMMA] = p.gamma;
     o[O_ACCEL] = p.dy[2];

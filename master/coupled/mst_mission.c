@@ -32,7 +32,21 @@ typedef struct mst_mission_ctx {
     size_t err_len;
     double slope;      /* latest secant estimate of dA/dD at a point in slope_segment (NAN: none yet) */
     int slope_segment;
+    /* recording (set->tape): the unit's current z node, the combination of drags its drag input holds, and
+     * the same two saved with the FMU state (a rollback restores them) */
+    mst_mission_tape *tape;
+    int z_cur, z_saved;
+    mst_mission_combo hold, hold_saved;
+    double drag_in, drag_saved; /* N, the unit's drag input as last set, and with the saved state */
+    unsigned *vr_jac; /* J.<z>.<col>, MST_MISSION_NZ rows of n_jcol */
+    int n_jcol;
+    unsigned vr_g[6 * 4], vr_dirout[4], vr_dirin[4]; /* G.*, the outputs and inputs of the directional derivatives */
 } mst_mission_ctx;
+
+/* Outputs with a point Jacobian G.<output>.<state> (fmus/mission/README.md), against x, h, v, m_f. */
+static const char *const g_name[6] = {"mach", "gamma", "acceleration", "load_factor", "thrust", "fuel_flow"};
+static const int g_field[6] = {MST_MPT_MACH, MST_MPT_GAMMA, MST_MPT_ACCEL, MST_MPT_NZ, MST_MPT_THRUST, -1};
+static const char *const z_name[MST_MISSION_NZ] = {"x", "h", "v", "m_f", "seg_t0", "seg_x0", "seg_h0", "seg_m_f0"};
 
 void mst_mission_settings_default(mst_mission_settings *s)
 {
@@ -97,6 +111,282 @@ static int set_drag(mst_mission_ctx *c, double d)
         snprintf(c->err, c->err_len, "mission: setting the drag input %g N failed", d);
         return -1;
     }
+    c->drag_in = d;
+    return 0;
+}
+
+/* ---- recording for derivatives ---- */
+
+static mst_mission_combo combo1(int i, double w)
+{
+    mst_mission_combo k = {1, {i, 0, 0}, {w, 0.0, 0.0}};
+    return k;
+}
+
+static void *grow(void *p, size_t *cap, size_t n, size_t size)
+{
+    if (n < *cap)
+        return p;
+    size_t c = *cap ? 2 * *cap : 256;
+    void *q = realloc(p, c * size);
+    if (q)
+        *cap = c;
+    return q;
+}
+
+void mst_mission_tape_init(mst_mission_tape *t, mst_mission_aero_deriv_fn deriv, void *deriv_user, size_t n_x)
+{
+    memset(t, 0, sizeof *t);
+    t->deriv = deriv;
+    t->deriv_user = deriv_user;
+    t->n_x = n_x;
+}
+
+void mst_mission_tape_free(mst_mission_tape *t)
+{
+    if (!t)
+        return;
+    free(t->steps);
+    free(t->points);
+    free(t->op);
+    free(t->a_x);
+    free(t->row_z);
+    free(t->row_d);
+    mst_mission_tape_init(t, t->deriv, t->deriv_user, t->n_x);
+}
+
+static int tape_oom(mst_mission_ctx *c)
+{
+    snprintf(c->err, c->err_len, "mission: out of memory for the derivative tape");
+    return -1;
+}
+
+static int tape_op(mst_mission_ctx *c, int op)
+{
+    mst_mission_tape *t = c->tape;
+    int *o = grow(t->op, &t->cap_ops, t->n_ops, sizeof *o);
+    if (!o)
+        return tape_oom(c);
+    t->op = o;
+    t->op[t->n_ops++] = op;
+    return 0;
+}
+
+/* The value of a combination of recorded drags. */
+static double combo_value(const mst_mission_tape *t, const mst_mission_combo *k, double start_drag)
+{
+    double v = 0.0;
+    for (int i = 0; i < k->n; ++i)
+        v += k->w[i] * (k->idx[i] < 0 ? start_drag : t->points[k->idx[i]].drag);
+    return v;
+}
+
+/* Records the step just taken from z_cur with the held combination (checked against the drag input: the
+ * tape must describe what the unit flew) and its step sensitivities. */
+static int tape_step(mst_mission_ctx *c, double t0, double h)
+{
+    mst_mission_tape *t = c->tape;
+    mst_mission_tape_step *s = grow(t->steps, &t->cap_steps, t->n_steps, sizeof *s);
+    if (!s)
+        return tape_oom(c);
+    t->steps = s;
+    s = &t->steps[t->n_steps];
+    memset(s, 0, sizeof *s);
+    const double start_drag = c->res->mass_start * t->start_drag_per_mass;
+    const double v = combo_value(t, &c->hold, start_drag);
+    if (!(fabs(v - c->drag_in) <= 1e-12 * fabs(c->drag_in) + 1e-12)) {
+        snprintf(c->err, c->err_len, "mission: derivative tape out of step at t = %.3f s (held drag %.17g N, tape %.17g N)",
+                 t0, c->drag_in, v);
+        return -1;
+    }
+    s->z_in = c->z_cur;
+    s->z_out = t->n_z++;
+    s->hold = c->hold;
+    double j[MST_MISSION_NZ * (MST_MISSION_NZ + 2 + 3 * MST_MISSION_MAX_SEG)];
+    const size_t nj = (size_t)MST_MISSION_NZ * (size_t)c->n_jcol;
+    if (mst_fmu_get_real(c->f, c->vr_jac, nj, j) > fmi2Warning) {
+        snprintf(c->err, c->err_len, "mission: reading the step sensitivities after t = %.3f s, h = %.3f s failed", t0, h);
+        return -1;
+    }
+    for (int r = 0; r < MST_MISSION_NZ; ++r) {
+        const double *jr = j + (size_t)r * (size_t)c->n_jcol;
+        for (int k = 0; k <= MST_MISSION_NZ; ++k) /* z, then drag */
+            s->jac[r][k] = jr[k];
+        s->jac[r][MST_MISSION_NZ + 1 + MST_MISSION_P_OEM] = jr[MST_MISSION_NZ + 1];
+        for (int q = 0; q < t->n_seg; ++q)
+            for (int w = 0; w < 3; ++w)
+                s->jac[r][MST_MISSION_NZ + 1 + MST_MISSION_P_SEG(q, w)] = jr[MST_MISSION_NZ + 2 + 3 * q + w];
+    }
+    c->z_cur = s->z_out;
+    ++t->n_steps;
+    return tape_op(c, (int)t->n_steps - 1);
+}
+
+/* Records the analysis just done at the unit's current state (its outputs at drag input u) with the result a:
+ * the analysis' partial derivatives through the callback, the outputs' Jacobians from the unit (G.* for the
+ * state, directional derivatives for the inputs), chained to dA/dz, dA/du, dA/dP. */
+static int tape_point(mst_mission_ctx *c, const mst_mission_point *p, const mst_mission_aero *a, int converged,
+                      const mst_mission_combo *guess)
+{
+    mst_mission_tape *t = c->tape;
+    mst_mission_tape_point *pt = grow(t->points, &t->cap_points, t->n_points, sizeof *pt);
+    if (!pt)
+        return tape_oom(c);
+    t->points = pt;
+    if (t->n_x > 0 && t->cap_ax < t->cap_points) { /* a_x grows with the points: n_x per point */
+        double *ax = realloc(t->a_x, t->cap_points * t->n_x * sizeof *ax);
+        if (!ax)
+            return tape_oom(c);
+        t->a_x = ax;
+        t->cap_ax = t->cap_points;
+    }
+    pt = &t->points[t->n_points];
+    memset(pt, 0, sizeof *pt);
+    double dq[MST_MPT_N] = {0};
+    char msg[1024];
+    msg[0] = '\0';
+    double *ax = t->n_x > 0 ? t->a_x + t->n_points * t->n_x : NULL;
+    if (t->deriv(t->deriv_user, p, a, dq, ax, t->n_x, msg, sizeof msg) != 0) {
+        snprintf(c->err, c->err_len, "mission: the analysis' derivative failed at t = %.1f s (segment %d): %s", p->time,
+                 p->segment, msg);
+        return -1;
+    }
+    double g[6 * 4];
+    if (mst_fmu_get_real(c->f, c->vr_g, 6 * 4, g) > fmi2Warning) {
+        snprintf(c->err, c->err_len, "mission: reading the point Jacobian G.* at t = %.1f s failed", p->time);
+        return -1;
+    }
+    /* the states among the fields: altitude = h, tas = v, fuel = m_f, mass = OEM + payload + m_f */
+    pt->a_z[1] = dq[MST_MPT_ALTITUDE];
+    pt->a_z[2] = dq[MST_MPT_TAS];
+    pt->a_z[3] = dq[MST_MPT_FUEL] + dq[MST_MPT_MASS];
+    pt->a_p[MST_MISSION_P_OEM] = dq[MST_MPT_MASS];
+    for (int o = 0; o < 6; ++o)
+        if (g_field[o] >= 0)
+            for (int k = 0; k < 4; ++k)
+                pt->a_z[k] += dq[g_field[o]] * g[4 * o + k];
+    /* inputs: drag, OEM, the point's segment's c1 and c2, one directional derivative each (gamma, acceleration,
+     * load factor, thrust) */
+    const int js = p->segment - 1;
+    for (int in = 0; in < 4; ++in) {
+        if (in >= 2 && (js < 0 || js >= t->n_seg))
+            continue;
+        unsigned known = in < 2 ? c->vr_dirin[in] : c->vr_dirin[2] + (unsigned)(3 * js + (in - 2));
+        double one = 1.0, d[4];
+        if (mst_fmu_dirder(c->f, c->vr_dirout, 4, &known, 1, &one, d) > fmi2Warning) {
+            snprintf(c->err, c->err_len, "mission: Mission's directional derivative at t = %.1f s failed", p->time);
+            return -1;
+        }
+        double s = dq[MST_MPT_GAMMA] * d[0] + dq[MST_MPT_ACCEL] * d[1] + dq[MST_MPT_NZ] * d[2] +
+                   dq[MST_MPT_THRUST] * d[3];
+        if (in == 0)
+            pt->a_u = s;
+        else if (in == 1)
+            pt->a_p[MST_MISSION_P_OEM] += s;
+        else
+            pt->a_p[MST_MISSION_P_SEG(js, in - 2)] += s;
+    }
+    pt->z = c->z_cur;
+    pt->converged = converged;
+    if (guess)
+        pt->guess = *guess;
+    pt->drag = a->drag;
+    ++t->n_points;
+    return tape_op(c, -(int)t->n_points);
+}
+
+/* The tape's D node of the last row of the history (-1 when not recording). */
+static int row_dnode(const mst_mission_ctx *c)
+{
+    return c->tape && c->tape->n_rows > 0 ? c->tape->row_d[c->tape->n_rows - 1] : -1;
+}
+
+/* The D node of the last point recorded at the current z node (-1: none). */
+static int dnode_here(const mst_mission_ctx *c)
+{
+    const mst_mission_tape *t = c->tape;
+    for (size_t i = t->n_points; i-- > 0;) {
+        if (t->points[i].z == c->z_cur)
+            return (int)i;
+        if (t->points[i].z < c->z_cur)
+            break;
+    }
+    return -1;
+}
+
+static int tape_setup(mst_mission_ctx *c)
+{
+    mst_mission_tape *t = c->tape;
+    double ns = 0.0;
+    if (mst_fmu_get_by_name(c->f, "n_seg", &ns) > fmi2Warning || ns < 1 || ns > MST_MISSION_MAX_SEG) {
+        snprintf(c->err, c->err_len, "mission: cannot read the Mission unit's n_seg (%g)", ns);
+        return -1;
+    }
+    t->n_seg = (int)ns;
+    c->n_jcol = MST_MISSION_NZ + 2 + 3 * t->n_seg;
+    c->vr_jac = malloc((size_t)MST_MISSION_NZ * (size_t)c->n_jcol * sizeof *c->vr_jac);
+    if (!c->vr_jac)
+        return tape_oom(c);
+    char name[96], col[48];
+    for (int r = 0; r < MST_MISSION_NZ; ++r)
+        for (int k = 0; k < c->n_jcol; ++k) {
+            if (k < MST_MISSION_NZ)
+                snprintf(col, sizeof col, "%s", z_name[k]);
+            else if (k == MST_MISSION_NZ)
+                snprintf(col, sizeof col, "drag");
+            else if (k == MST_MISSION_NZ + 1)
+                snprintf(col, sizeof col, "m_oem");
+            else {
+                int q = k - MST_MISSION_NZ - 2;
+                snprintf(col, sizeof col, "seg[%d].%s", q / 3 + 1, q % 3 == 0 ? "c1" : q % 3 == 1 ? "c2" : "end_value");
+            }
+            snprintf(name, sizeof name, "J.%s.%s", z_name[r], col);
+            if (lookup(c, name, &c->vr_jac[r * c->n_jcol + k]) != 0)
+                return -1;
+        }
+    for (int o = 0; o < 6; ++o)
+        for (int k = 0; k < 4; ++k) {
+            snprintf(name, sizeof name, "G.%s.%s", g_name[o], z_name[k]);
+            if (lookup(c, name, &c->vr_g[4 * o + k]) != 0)
+                return -1;
+        }
+    if (lookup(c, "gamma", &c->vr_dirout[0]) || lookup(c, "acceleration", &c->vr_dirout[1]) ||
+        lookup(c, "load_factor", &c->vr_dirout[2]) || lookup(c, "thrust", &c->vr_dirout[3]) ||
+        lookup(c, "drag", &c->vr_dirin[0]) || lookup(c, "m_oem", &c->vr_dirin[1]) ||
+        lookup(c, "seg[1].c1", &c->vr_dirin[2]))
+        return -1;
+    /* the inputs seg[j].c1, .c2, .end_value follow each other in value-reference order (mission_fmu.c) */
+    unsigned v2 = 0;
+    if (lookup(c, "seg[2].end_value", &v2) || v2 != c->vr_dirin[2] + 5) {
+        snprintf(c->err, c->err_len, "mission: the Mission unit's seg[j] inputs are not in the expected order");
+        return -1;
+    }
+    t->n_z = 1; /* node 0: the state before the first step */
+    c->z_cur = 0;
+    return 0;
+}
+
+static int state_get(mst_mission_ctx *c, mst_fmu_state **sn, double t)
+{
+    if (mst_fmu_get_state(c->f, sn) > fmi2Warning) {
+        snprintf(c->err, c->err_len, "mission: fmi2GetFMUstate failed at t = %.3f s", t);
+        return -1;
+    }
+    c->z_saved = c->z_cur;
+    c->hold_saved = c->hold;
+    c->drag_saved = c->drag_in;
+    return 0;
+}
+
+static int state_set(mst_mission_ctx *c, mst_fmu_state *sn, double t)
+{
+    if (mst_fmu_set_state(c->f, sn) > fmi2Warning) {
+        snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", t);
+        return -1;
+    }
+    c->z_cur = c->z_saved;
+    c->hold = c->hold_saved;
+    c->drag_in = c->drag_saved;
     return 0;
 }
 
@@ -104,7 +394,8 @@ static int set_drag(mst_mission_ctx *c, double d)
  * (A depends on D only weakly, through thrust and the flight path angle: the plain iteration contracts
  * by that small factor, the secant step removes its linear part). On return the unit's drag input is D
  * and *r holds the outputs at D with the analysis' results. */
-static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int predictor)
+static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int predictor,
+                        const mst_mission_combo *guess)
 {
     double x = d0, x_prev = NAN, y_prev = NAN;
     for (int it = 0; it < c->set->loop_max_iter; ++it) {
@@ -148,9 +439,14 @@ static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int p
         /* a predictor's drag needs only the scheme's own O(h^2) accuracy: one analysis from the guess (its
          * error is s |guess - D|, with s ~ 3e-3 and an extrapolated guess) */
         if (predictor || s_est * fabs(y - x) <= c->set->loop_tol * fabs(y) || y == x) {
+            /* the analysis' derivatives at the outputs it saw (drag input x) */
+            if (c->tape && tape_point(c, &p, &a, !predictor, guess) != 0)
+                return -1;
             /* hold A's answer; the outputs at it move by at most loop_tol relative */
             if (set_drag(c, y) != 0)
                 return -1;
+            if (c->tape)
+                c->hold = combo1((int)c->tape->n_points - 1, 1.0);
             double keep[4] = {r->drag, r->lift, r->alpha, r->delta_e};
             if (read_row(c, r, NULL) != 0)
                 return -1;
@@ -174,21 +470,30 @@ static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int p
     return -1;
 }
 
-static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r) { return eval_point_n(c, d0, r, 0); }
+static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r) { return eval_point_n(c, d0, r, 0, NULL); }
 
-/* The guess for the next point's drag: linear extrapolation of the last two rows in the same segment. */
-static double guess_next(const mst_mission_result *res, const mst_mission_row *cur, double t_next)
+/* The guess for the next point's drag: linear extrapolation of the last two rows in the same segment (cur is
+ * the last row). With a tape, *k receives the guess as a combination of the rows' recorded drags. */
+static double guess_next(const mst_mission_ctx *c, const mst_mission_row *cur, double t_next, mst_mission_combo *k)
 {
-    if (res->n_rows < 2)
+    const mst_mission_result *res = c->res;
+    const size_t n = res->n_rows;
+    *k = combo1(c->tape && n > 0 ? c->tape->row_d[n - 1] : -1, 1.0);
+    if (n < 2)
         return cur->drag;
-    const mst_mission_row *a = &res->rows[res->n_rows - 2], *b = &res->rows[res->n_rows - 1];
+    const mst_mission_row *a = &res->rows[n - 2], *b = &res->rows[n - 1];
     if (a->segment != b->segment || !(b->time > a->time))
         return cur->drag;
-    return b->drag + (b->drag - a->drag) * (t_next - b->time) / (b->time - a->time);
+    const double q = (t_next - b->time) / (b->time - a->time);
+    if (c->tape)
+        *k = (mst_mission_combo){2, {c->tape->row_d[n - 1], c->tape->row_d[n - 2], 0}, {1.0 + q, -q, 0.0}};
+    return b->drag + (b->drag - a->drag) * q;
 }
 
-static int push_row(mst_mission_result *res, const mst_mission_row *r)
+/* Appends a row to the history (and its z and D nodes to the tape: the unit is at the row's state). */
+static int push_row(mst_mission_ctx *c, const mst_mission_row *r)
 {
+    mst_mission_result *res = c->res;
     if (res->n_rows == res->cap_rows) {
         size_t cap = res->cap_rows ? 2 * res->cap_rows : 256;
         mst_mission_row *p = realloc(res->rows, cap * sizeof *p);
@@ -198,6 +503,28 @@ static int push_row(mst_mission_result *res, const mst_mission_row *r)
         res->cap_rows = cap;
     }
     res->rows[res->n_rows++] = *r;
+    mst_mission_tape *t = c->tape;
+    if (t) {
+        size_t cap = t->cap_rows;
+        int *z = grow(t->row_z, &cap, t->n_rows, sizeof *z);
+        if (!z)
+            return -1;
+        t->row_z = z;
+        cap = t->cap_rows;
+        int *d = grow(t->row_d, &t->cap_rows, t->n_rows, sizeof *d);
+        if (!d)
+            return -1;
+        t->row_d = d;
+        if (t->cap_rows != cap) { /* keep row_z as large as row_d */
+            z = realloc(t->row_z, t->cap_rows * sizeof *z);
+            if (!z)
+                return -1;
+            t->row_z = z;
+        }
+        t->row_z[t->n_rows] = c->z_cur;
+        t->row_d[t->n_rows] = isfinite(r->drag) ? dnode_here(c) : -1;
+        ++t->n_rows;
+    }
     return 0;
 }
 
@@ -209,7 +536,7 @@ static int do_step(mst_mission_ctx *c, double t, double h)
                  st);
         return -1;
     }
-    return 0;
+    return c->tape ? tape_step(c, t, h) : 0;
 }
 
 /* Per-segment records and totals from the finished unit. */
@@ -324,13 +651,14 @@ static int seg_duration(mst_mission_ctx *c, int j, double *d)
  * from the predictor's by O(h^2), so what the split misses is O(h^2) too. Points inside the step are
  * extra communication points (rows). On return *row is the state at t_end (or the end of the mission). */
 #define MST_SWITCH_GAP 1e-3 /* s */
+/* The start step's drag per kg of take-off mass: g / (L/D = 17), SPEC.md's cruise L/D (see mst_mission_run) */
+#define MST_START_DRAG_PER_MASS (9.80665 / 17.0)
 static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission_row *row, int *fin,
                          mst_fmu_state **sn)
 {
-    mst_mission_result *res = c->res;
     double tc = t;
     for (int sub = 0; sub < 4 * MST_MISSION_MAX_SEG; ++sub) {
-        if (sub > 0 && push_row(res, row) != 0) {
+        if (sub > 0 && push_row(c, row) != 0) {
             snprintf(c->err, c->err_len, "mission: out of memory for the time history");
             return -1;
         }
@@ -338,10 +666,13 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
         const int j = row->segment;
         int split = 0;
         mst_mission_row rp = *row;
-        if (mst_fmu_get_state(c->f, sn) > fmi2Warning) {
-            snprintf(c->err, c->err_len, "mission: fmi2GetFMUstate failed at t = %.3f s", tc);
+        /* the drags as tape nodes (unused without a tape): the row's, the predictors' */
+        const int n_row = row_dnode(c);
+        int n_mid = n_row, n_end = n_row;
+        mst_mission_combo k_guess;
+        if (state_get(c, sn, tc) != 0)
             return -1;
-        }
+        c->hold = combo1(n_row, 1.0);
         if ((c->set->split_switches && seg_duration(c, j, &dur0) != 0) || set_drag(c, row->drag) != 0 ||
             do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
             return -1;
@@ -352,57 +683,63 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
             if (h1 > 2.0 * MST_SWITCH_GAP && h1 < hh - 2.0 * MST_SWITCH_GAP) {
                 hh = h1 - MST_SWITCH_GAP;
                 split = 1;
-                if (mst_fmu_set_state(c->f, *sn) > fmi2Warning) {
-                    snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", tc);
+                if (state_set(c, *sn, tc) != 0)
                     return -1;
-                }
+                c->hold = combo1(n_row, 1.0);
                 if (set_drag(c, row->drag) != 0 || do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
                     return -1;
             }
         }
         double d_hold, d_end = row->drag;
+        mst_mission_combo k_hold;
         if (c->set->scheme == MST_MISSION_SIMPSON) {
             /* midpoint drag from a half-step predictor, end drag from a full step with it; the held value
              * is Simpson's mean (D_0 + 4 D_m + D_1) / 6 */
             mst_mission_row rm = *row;
             int fm = 0;
             double d_mid = row->drag;
-            if (mst_fmu_set_state(c->f, *sn) > fmi2Warning) {
-                snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", tc);
+            if (state_set(c, *sn, tc) != 0)
                 return -1;
-            }
+            c->hold = combo1(n_row, 1.0);
             if (set_drag(c, row->drag) != 0 || do_step(c, tc, 0.5 * hh) != 0 || read_row(c, &rm, &fm) != 0)
                 return -1;
             if (!fm) {
-                if (eval_point_n(c, guess_next(res, row, rm.time), &rm, 1) != 0)
+                double g = guess_next(c, row, rm.time, &k_guess);
+                if (eval_point_n(c, g, &rm, 1, &k_guess) != 0)
                     return -1;
                 d_mid = rm.drag;
+                n_mid = c->tape ? (int)c->tape->n_points - 1 : -1;
             }
-            if (mst_fmu_set_state(c->f, *sn) > fmi2Warning) {
-                snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", tc);
+            if (state_set(c, *sn, tc) != 0)
                 return -1;
-            }
+            c->hold = combo1(n_mid, 1.0);
             if (set_drag(c, d_mid) != 0 || do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
                 return -1;
             d_end = d_mid;
+            n_end = n_mid;
             if (!*fin) {
-                if (eval_point_n(c, 2.0 * d_mid - row->drag, &rp, 1) != 0)
+                k_guess = (mst_mission_combo){2, {n_mid, n_row, 0}, {2.0, -1.0, 0.0}};
+                if (eval_point_n(c, 2.0 * d_mid - row->drag, &rp, 1, &k_guess) != 0)
                     return -1;
                 d_end = rp.drag;
+                n_end = c->tape ? (int)c->tape->n_points - 1 : -1;
             }
             d_hold = (row->drag + 4.0 * d_mid + d_end) / 6.0;
+            k_hold = (mst_mission_combo){3, {n_row, n_mid, n_end}, {1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0}};
         } else {
             if (!*fin) {
-                if (eval_point_n(c, guess_next(res, row, rp.time), &rp, 1) != 0)
+                double g = guess_next(c, row, rp.time, &k_guess);
+                if (eval_point_n(c, g, &rp, 1, &k_guess) != 0)
                     return -1;
                 d_end = rp.drag;
+                n_end = c->tape ? (int)c->tape->n_points - 1 : -1;
             }
             d_hold = 0.5 * (row->drag + d_end);
+            k_hold = (mst_mission_combo){2, {n_row, n_end, 0}, {0.5, 0.5, 0.0}};
         }
-        if (mst_fmu_set_state(c->f, *sn) > fmi2Warning) {
-            snprintf(c->err, c->err_len, "mission: fmi2SetFMUstate (rollback) failed at t = %.3f s", tc);
+        if (state_set(c, *sn, tc) != 0)
             return -1;
-        }
+        c->hold = k_hold;
         if (set_drag(c, d_hold) != 0 || do_step(c, tc, hh) != 0 || read_row(c, row, fin) != 0)
             return -1;
         tc += hh;
@@ -413,7 +750,7 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
         if (!split)
             return 0;
         /* across the switch: the drag from just before it, over 2 ms */
-        if (push_row(res, row) != 0) {
+        if (push_row(c, row) != 0) {
             snprintf(c->err, c->err_len, "mission: out of memory for the time history");
             return -1;
         }
@@ -436,7 +773,17 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
                     mst_mission_result *res, char *err, size_t err_len)
 {
     memset(res, 0, sizeof *res);
-    mst_mission_ctx c = {f, set, aero, aero_user, res, {0}, 0, 0, 0, err, err_len, NAN, -1};
+    mst_mission_ctx c;
+    memset(&c, 0, sizeof c);
+    c.f = f;
+    c.set = set;
+    c.aero = aero;
+    c.aero_user = aero_user;
+    c.res = res;
+    c.err = err;
+    c.err_len = err_len;
+    c.slope = NAN;
+    c.slope_segment = -1;
     mst_fmu_state *sn = NULL;
     if (set->n_steps < 1 || !(set->loop_tol > 0.0) || set->loop_max_iter < 1) {
         snprintf(err, err_len, "mission: steps %d must be >= 1, loop tolerance %g > 0, loop iterations %d >= 1",
@@ -456,6 +803,27 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
         return -1;
     }
     res->mass_start = res->m_oem + res->m_payload + res->m_fuel0;
+    double sens_was = 0.0;
+    c.tape = set->tape;
+    if (c.tape) {
+        if (!(set->t_est > 0.0) || (set->scheme != MST_MISSION_EULER && set->split_switches) || !c.tape->deriv) {
+            snprintf(err, err_len,
+                     "mission: derivatives need a fixed grid (t_est %g s must be > 0), split_switches 0 for heun and "
+                     "simpson (it is %d: split times move with the design) and the analysis' derivative callback",
+                     set->t_est, set->split_switches);
+            return -1;
+        }
+        mst_mission_tape_free(c.tape);
+        c.tape->start_drag_per_mass = MST_START_DRAG_PER_MASS;
+        if (tape_setup(&c) != 0 || mst_fmu_get_by_name(f, "step_sensitivities", &sens_was) > fmi2Warning ||
+            mst_fmu_set_by_name(f, "step_sensitivities", 1.0) > fmi2Warning) {
+            if (!err[0])
+                snprintf(err, err_len, "mission: cannot switch the Mission unit's step sensitivities on");
+            free(c.vr_jac);
+            return -1;
+        }
+        c.hold = combo1(-1, 1.0);
+    }
 
     int rc = -1, fin = 0;
     mst_mission_row row;
@@ -466,14 +834,14 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
      * first-order term in every scheme). A 1 ms first step applies them; the drag held over it is the
      * guess L/D = 17 (SPEC.md's cruise range), which moves the state by O(1e-3 s x its effect). */
     const double dt0 = 1e-3;
-    if (set_drag(&c, res->mass_start * 9.80665 / 17.0) != 0 || do_step(&c, set->t_start, dt0) != 0 ||
+    if (set_drag(&c, res->mass_start * MST_START_DRAG_PER_MASS) != 0 || do_step(&c, set->t_start, dt0) != 0 ||
         read_row(&c, &row, &fin) != 0)
         goto done;
     if (fin) {
         snprintf(err, err_len, "mission: the program ended within its first %g s", dt0);
         goto done;
     }
-    if (eval_point(&c, res->mass_start * 9.80665 / 17.0, &row) != 0)
+    if (eval_point(&c, res->mass_start * MST_START_DRAG_PER_MASS, &row) != 0)
         goto done;
     if (set->t_est > 0.0)
         res->t_est = set->t_est;
@@ -491,7 +859,7 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
                      res->t_est);
             goto done;
         }
-        if (push_row(res, &row) != 0) {
+        if (push_row(&c, &row) != 0) {
             snprintf(err, err_len, "mission: out of memory for the time history (%zu rows)", res->n_rows);
             goto done;
         }
@@ -500,7 +868,8 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
             if (heun_interval(&c, t, set->t_start + dt0 + (double)(n + 1) * h, &row, &fin, &sn) != 0)
                 goto done;
         } else {
-            double guess = guess_next(res, &row, row.time + h);
+            mst_mission_combo k_guess;
+            double guess = guess_next(&c, &row, row.time + h, &k_guess);
             if (do_step(&c, t, h) != 0 || read_row(&c, &row, &fin) != 0)
                 goto done;
             if (!fin && eval_point(&c, guess, &row) != 0)
@@ -511,7 +880,7 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
             set->progress(set->progress_user, res->t_est > 0.0 ? row.time / res->t_est : 1.0);
     }
     row.drag = row.lift = row.alpha = row.delta_e = NAN;
-    if (push_row(res, &row) != 0) {
+    if (push_row(&c, &row) != 0) {
         snprintf(err, err_len, "mission: out of memory for the time history");
         goto done;
     }
@@ -530,6 +899,15 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
     rc = 0;
 done:
     mst_fmu_free_state(f, &sn);
+    if (c.tape) {
+        free(c.vr_jac);
+        if (mst_fmu_set_by_name(f, "step_sensitivities", sens_was) > fmi2Warning && rc == 0) {
+            snprintf(err, err_len, "mission: cannot restore the Mission unit's step sensitivities");
+            rc = -1;
+        }
+        if (rc != 0)
+            mst_mission_tape_free(c.tape);
+    }
     if (rc != 0) {
         long evals = res->n_aero_evals;
         mst_mission_result_free(res);

@@ -83,6 +83,75 @@ typedef struct mst_mission_aero {
 /* Returns 0 on success; non-zero stops the mission with err (which should name the point and why). */
 typedef int (*mst_mission_aero_fn)(void *user, const mst_mission_point *p, mst_mission_aero *a, char *err,
                                    size_t err_len);
+/* Recording for total derivatives (master/deriv/mst_deriv_mission.h). The analysis' derivative: at the
+ * point p where the mission just called the mst_mission_aero_fn (which returned a), the partial derivatives
+ * of the drag w.r.t. the point's fields (d_point, indexed below) and w.r.t. the analysis' own design
+ * vector (d_x[0..n_x-1], written; e.g. Structure's design variables). Returns 0, or non-zero with err. */
+typedef enum {
+    MST_MPT_MACH, MST_MPT_ALTITUDE, MST_MPT_TAS, MST_MPT_GAMMA, MST_MPT_ACCEL, MST_MPT_NZ, MST_MPT_MASS,
+    MST_MPT_FUEL, MST_MPT_THRUST, MST_MPT_N
+} mst_mission_point_field;
+typedef int (*mst_mission_aero_deriv_fn)(void *user, const mst_mission_point *p, const mst_mission_aero *a,
+                                         double d_point[MST_MPT_N], double *d_x, size_t n_x, char *err,
+                                         size_t err_len);
+
+/* The mission inputs P the derivatives are taken against: OEM, initial fuel, then every segment's c1, c2 and
+ * end value (Mission.fmu's inputs of those names). */
+#define MST_MISSION_NZ 8 /* Mission.fmu's extended state z (x, h, v, m_f, seg_t0, seg_x0, seg_h0, seg_m_f0) */
+#define MST_MISSION_P_OEM 0
+#define MST_MISSION_P_FUEL0 1
+#define MST_MISSION_P_SEG(j, w) (2 + 3 * (j) + (w)) /* segment j (0-based); w 0 c1, 1 c2, 2 end_value */
+#define MST_MISSION_NP (2 + 3 * MST_MISSION_MAX_SEG)
+#define MST_MISSION_NCOL (MST_MISSION_NZ + 1 + MST_MISSION_NP) /* a step's columns: z, held drag, P */
+
+/* A linear combination sum w[k] D[idx[k]] of recorded drags (idx -1: the start step's drag, mass g / 17). */
+typedef struct mst_mission_combo {
+    int n;
+    int idx[3];
+    double w[3];
+} mst_mission_combo;
+
+/* One fmi2DoStep: z_out = Phi(z_in, held drag, P), its Jacobian from Mission.fmu's step sensitivities. */
+typedef struct mst_mission_tape_step {
+    int z_in, z_out;        /* z nodes (0: the state before the first step) */
+    mst_mission_combo hold; /* the drag held over the step */
+    double jac[MST_MISSION_NZ][MST_MISSION_NCOL]; /* d z_out / d (z_in, drag, P), SI */
+} mst_mission_tape_step;
+
+/* One analysis that produced a drag D = A(q(z, u, P), x): q the unit's outputs at state z and drag input u.
+ * Converged points solve D = A(q(z, D, P), x) (the drag/output fixed point: implicit derivative);
+ * predictor points take u = the guess (a combination of earlier drags). */
+typedef struct mst_mission_tape_point {
+    int z;                   /* z node */
+    int converged;           /* 1: fixed point; 0: one analysis from the guess */
+    mst_mission_combo guess; /* predictor points: u */
+    double drag;             /* N, the recorded D */
+    double a_z[MST_MISSION_NZ]; /* dA/dz through the outputs, at fixed u */
+    double a_u;              /* dA/du (the drag loop's slope) */
+    double a_p[MST_MISSION_NP]; /* dA/dP through the outputs (OEM; c1, c2 of the point's segment) */
+} mst_mission_tape_point;
+
+/* The tape: steps and points in the order they happened (op[k] >= 0: step op[k]; < 0: point -op[k] - 1), the
+ * analysis' design derivatives (a_x, n_x per point), the z and D node of every result row. */
+typedef struct mst_mission_tape {
+    mst_mission_aero_deriv_fn deriv; /* set by the caller */
+    void *deriv_user;
+    size_t n_x;                      /* length of the analysis' design vector (0: none) */
+    int n_seg;                       /* the program's segments (P beyond them stays 0) */
+    double start_drag_per_mass;      /* N/kg: the start step's drag per kg of take-off mass */
+    mst_mission_tape_step *steps;
+    mst_mission_tape_point *points;
+    int *op;
+    double *a_x;
+    int *row_z, *row_d;
+    size_t n_steps, n_points, n_ops, n_rows, cap_steps, cap_points, cap_ops, cap_rows, cap_ax;
+    int n_z;
+} mst_mission_tape;
+
+/* Clears a tape for mst_mission_run (deriv, deriv_user, n_x as given). */
+void mst_mission_tape_init(mst_mission_tape *t, mst_mission_aero_deriv_fn deriv, void *deriv_user, size_t n_x);
+void mst_mission_tape_free(mst_mission_tape *t);
+
 /* Progress: fraction of the estimated mission time done (0..1). */
 typedef void (*mst_mission_progress_fn)(void *user, double fraction);
 
@@ -97,6 +166,8 @@ typedef struct mst_mission_settings {
     const mst_callbacks *cb; /* logger for the estimating instance (NULL: its messages are dropped) */
     mst_mission_progress_fn progress;
     void *progress_user;
+    mst_mission_tape *tape; /* non-NULL: record for derivatives (needs t_est > 0: the grid is then fixed, and
+                             * split_switches 0 for HEUN/SIMPSON: split times would move with the design) */
 } mst_mission_settings;
 
 /* Defaults: EULER, 100 steps, loop_tol 1e-9, loop_max_iter 10, split_switches 1, t_start 0, no progress. */
