@@ -76,20 +76,25 @@ int mst_mission_coupled_prepare(mst_system *s, const mst_mission_program *p, mst
     return 0;
 }
 
+void mst_mission_coupled_point_in(const mst_mission_coupled *mc, const mst_mission_point *p, mst_point_in *in)
+{
+    memset(in, 0, sizeof *in);
+    in->mach = p->mach;
+    in->altitude = p->altitude;
+    in->gamma = p->gamma;
+    in->accel = p->accel;
+    in->nz = p->nz;
+    in->payload = mc->payload;
+    in->fuel = p->fuel;
+    in->thrust = p->thrust;
+    in->thrust_from_trim = 0;
+}
+
 int mst_mission_coupled_aero(void *user, const mst_mission_point *p, mst_mission_aero *a, char *err, size_t err_len)
 {
     mst_mission_coupled *mc = user;
     mst_point_in in;
-    memset(&in, 0, sizeof in);
-    in.mach = p->mach;
-    in.altitude = p->altitude;
-    in.gamma = p->gamma;
-    in.accel = p->accel;
-    in.nz = p->nz;
-    in.payload = mc->payload;
-    in.fuel = p->fuel;
-    in.thrust = p->thrust;
-    in.thrust_from_trim = 0;
+    mst_mission_coupled_point_in(mc, p, &in);
     mst_point_out out;
     memset(&out, 0, sizeof out);
     int rc = mst_point_trim(mc->sys, &in, &mc->pset, &out, err, err_len);

@@ -36,6 +36,9 @@ typedef struct mst_mission_coupled {
 int mst_mission_coupled_prepare(mst_system *s, const mst_mission_program *p, mst_mission_coupled *mc, char *err,
                                 size_t err_len);
 
+/* The trimmed point's inputs at a mission point (as the analysis below takes them). */
+void mst_mission_coupled_point_in(const mst_mission_coupled *mc, const mst_mission_point *p, mst_point_in *in);
+
 /* The mst_mission_aero_fn: user is an mst_mission_coupled. One trimmed aeroelastic point. */
 int mst_mission_coupled_aero(void *user, const mst_mission_point *p, mst_mission_aero *a, char *err, size_t err_len);
 

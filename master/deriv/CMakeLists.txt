@@ -5,6 +5,7 @@ add_library(acs_deriv STATIC
   mst_deriv_jac.c
   mst_deriv_point.c
   mst_deriv_mission.c
+  mst_deriv_mission_coupled.c
 )
 target_include_directories(acs_deriv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(acs_deriv PUBLIC acs_coupled ${LAPACK_LIBRARIES} m)

@@ -15,3 +15,12 @@ if(TARGET fmu_Mission)
   acs_add_test(NAME deriv.mission.analytic_quick COMMAND test_deriv_mission_analytic
                ${AEROCOSIM_FMU_DIR}/Mission.fmu quick VALGRIND)
 endif()
+
+# the fully coupled mission's derivatives on a short program (the point adjoint at every point)
+add_executable(test_deriv_mission_coupled test_mission_coupled.c)
+target_link_libraries(test_deriv_mission_coupled PRIVATE acs_deriv m)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
+acs_add_test(NAME deriv.mission.coupled COMMAND test_deriv_mission_coupled ${DERIV_CASE} ${AEROCOSIM_FMU_DIR}
+             ${CMAKE_CURRENT_BINARY_DIR}/work)
+acs_add_test(NAME deriv.mission.coupled_quick COMMAND test_deriv_mission_coupled ${DERIV_CASE}
+             ${AEROCOSIM_FMU_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work quick)
