@@ -13,3 +13,6 @@ target_link_libraries(aerocosim PRIVATE acs_coupled)
 # Total derivatives of the coupled analysis (interface Jacobian, point adjoint, load cases, samples, mission).
 add_subdirectory(deriv)
 target_link_libraries(aerocosim PRIVATE acs_deriv)
+# `aerocosim mission --convergence` (acs_coupled) tabulates the mission's derivatives (acs_deriv, which
+# builds on acs_coupled): a cycle of two static libraries, which CMake repeats on the link line.
+target_link_libraries(acs_coupled PUBLIC acs_deriv)

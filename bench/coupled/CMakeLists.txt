@@ -10,3 +10,9 @@ target_link_libraries(bench_coupled_mission acs_coupled m)
 target_compile_definitions(bench_coupled_mission PRIVATE BENCH_CASE="${PROJECT_SOURCE_DIR}/cases/a320"
                            BENCH_FMU_DIR="${AEROCOSIM_FMU_DIR}")
 add_dependencies(bench bench_coupled_mission)
+# the coupled mission's gradient against one analysis (mst_deriv_mission_coupled.h)
+add_executable(bench_mission_deriv bench_mission_deriv.c)
+target_link_libraries(bench_mission_deriv acs_deriv m)
+target_compile_definitions(bench_mission_deriv PRIVATE BENCH_CASE="${PROJECT_SOURCE_DIR}/cases/a320"
+                           BENCH_FMU_DIR="${AEROCOSIM_FMU_DIR}")
+add_dependencies(bench bench_mission_deriv)

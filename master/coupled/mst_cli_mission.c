@@ -6,6 +6,13 @@
  * error is about 1/16 of Simpson's at 320). Observed order between successive N: log2(e(N) / e(2N)). The climb's
  * short segments (26..60 s) are shorter than h up to N ~ 700, so the table is pre-asymptotic for them
  * (coupled.mission.polar shows the asymptotic orders). About 12,000 trimmed analyses: minutes, with progress.
+ * Derivative table (also with --convergence; mst_deriv_mission_coupled.h): for Euler, Heun and Simpson at
+ * N = 20, 40, ... up to --convergence-max (default 1280), trip fuel, d(trip fuel)/d(initial fuel) and
+ * d(trip fuel)/d(x[0]) (Structure's root upper-skin panel thickness, fmus/structure/README.md) by the
+ * reverse sweep, their errors against Simpson at the largest N, and the time of the recorded flight and
+ * the sweep. Heun and Simpson run with split_switches 0 there (the derivative needs a fixed step layout),
+ * the initial fuel held at the case's, the grid fixed by the base T_est. Each point also takes its point
+ * adjoint: the full table is hours of work on the project's machine.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -17,6 +24,7 @@
 #include "fmi2_types.h"
 #include "mst_case.h"
 #include "mst_commands.h"
+#include "mst_deriv_mission_coupled.h"
 #include "mst_mission.h"
 #include "mst_mission_coupled.h"
 #include "mst_mission_out.h"
@@ -31,7 +39,7 @@
 void mst_cmd_mission_help(void)
 {
     printf("usage: aerocosim mission <case dir> [--scheme euler|heun|simpson] [--steps N] [--out DIR] [--fmu-dir DIR]\n"
-           "                         [--convergence] [--verbose]\n"
+           "                         [--convergence] [--convergence-max N] [--verbose]\n"
            "The fully coupled mission of the case (mission.json): Mission.fmu stepped N times, a trimmed\n"
            "aeroelastic point at every communication point feeding its drag, the structure's mass in the OEM.\n"
            "  --scheme       euler: drag held from the start of each step (as the study); heun: predictor,\n"
@@ -41,8 +49,11 @@ void mst_cmd_mission_help(void)
            "  --steps N      communication steps per mission (default 100)\n"
            "  --out DIR      results folder (default out/<case name>-mission), written completely or not at all\n"
            "  --fmu-dir DIR  where the FMUs are (default $AEROCOSIM_FMU_DIR, else the build's fmus/)\n"
-           "  --convergence  also trip fuel against N for the three schemes against simpson at 1280 steps\n"
-           "Writes history.csv, segments.csv, samples_n<n>.csv, profile.svg, summary.txt (and convergence.csv);\n"
+           "  --convergence  also trip fuel against N for the three schemes against simpson at 1280 steps, and\n"
+           "                 trip fuel, d(trip fuel)/d(initial fuel), d(trip fuel)/d(x[0]) against N (20 .. the max)\n"
+           "                 against simpson at the max (convergence_derivatives.csv)\n"
+           "  --convergence-max N  largest N of the derivative table (default 1280, >= 20)\n"
+           "Writes history.csv, segments.csv, samples_n<n>.csv, profile.svg, summary.txt (and the convergence CSVs);\n"
            "prints trip fuel, block time, range, the segment table, the sample points and Breguet ranges.\n");
 }
 
@@ -175,10 +186,72 @@ static int convergence(mst_system *s, const mst_mission_program *prog, double t_
     return (*csv && *text) ? 0 : (snprintf(err, err_len, "out of memory"), -1);
 }
 
+/* The derivative table: N = 20, 40, ... n_max per scheme against simpson at n_max (see the top). */
+static int convergence_deriv(mst_system *s, const mst_mission_program *prog, double t_est, int n_max,
+                             const mst_callbacks *cb, char **csv, char **text, char *err, size_t err_len)
+{
+    static const mst_mission_scheme schemes[3] = {MST_MISSION_EULER, MST_MISSION_HEUN, MST_MISSION_SIMPSON};
+    enum { NMAX = 16 };
+    int ns[NMAX], nn = 0;
+    for (int n = 20; n <= n_max && nn < NMAX; n *= 2)
+        ns[nn++] = n;
+    double v[3][NMAX][3], secs[3][NMAX][2]; /* trip, d/d fuel0, d/d x[0]; flight, sweep */
+    long evals[3][NMAX];
+    mst_mission_coupled mc0;
+    if (mst_mission_coupled_prepare(s, prog, &mc0, err, err_len) != 0)
+        return -1;
+    const double fuel0 = mc0.m_fuel0;
+    for (int sc = 0; sc < 3; ++sc)
+        for (int i = 0; i < nn; ++i) {
+            fprintf(stderr, "convergence (derivatives): %s at %d steps\n", scheme_name(schemes[sc]), ns[i]);
+            mst_mission_settings set;
+            mst_mission_settings_default(&set);
+            set.scheme = schemes[sc];
+            set.n_steps = ns[i];
+            set.t_est = t_est;
+            set.split_switches = 0;
+            set.cb = cb;
+            mst_deriv_mission_coupled d;
+            if (mst_deriv_mission_coupled_run(s, prog, &set, NULL, fuel0, 1, &d, err, err_len) != 0)
+                return -1;
+            v[sc][i][0] = d.m.value[MST_DMS_TRIP_FUEL];
+            v[sc][i][1] = d.d_design[MST_DMS_TRIP_FUEL][0];
+            v[sc][i][2] = d.d_struct[0];
+            secs[sc][i][0] = d.t_analysis;
+            secs[sc][i][1] = d.t_derivative;
+            evals[sc][i] = d.res.n_aero_evals;
+            mst_deriv_mission_coupled_free(&d);
+        }
+    const double *ref = v[2][nn - 1];
+    size_t lc = 0, lt = 0;
+    sappend(csv, &lc, "# reference: simpson (split_switches 0) at %d steps: trip fuel %.6f kg, d/d(initial fuel) %.9f, "
+                      "d/d(x[0]) %.6f kg/m\n",
+            ns[nn - 1], ref[0], ref[1], ref[2]);
+    sappend(csv, &lc, "scheme,steps,trip_fuel_kg,error_kg,dtrip_dfuel0,error_dfuel0,dtrip_dx0_kg_per_m,error_dx0_kg_per_m,"
+                      "analyses,flight_seconds,sweep_seconds\n");
+    sappend(text, &lt, "\n  convergence of trip fuel and its derivatives (split_switches 0; reference: simpson at %d steps)\n",
+            ns[nn - 1]);
+    sappend(text, &lt, "  scheme  steps   trip fuel [kg]   error [kg]  d/d fuel0  error      d/d x[0] [kg/m]  error      "
+                       "analyses  flight [s] sweep [s]\n");
+    for (int sc = 0; sc < 3; ++sc)
+        for (int i = 0; i < nn; ++i) {
+            const double *w = v[sc][i];
+            double e[3];
+            for (int k = 0; k < 3; ++k)
+                e[k] = fabs(w[k] - ref[k]);
+            sappend(csv, &lc, "%s,%d,%.6f,%.6e,%.9f,%.6e,%.6f,%.6e,%ld,%.4f,%.4f\n", scheme_name(schemes[sc]), ns[i],
+                    w[0], e[0], w[1], e[1], w[2], e[2], evals[sc][i], secs[sc][i][0], secs[sc][i][1]);
+            sappend(text, &lt, "  %-7s %6d %16.4f %12.4e %10.6f %10.3e %16.3f %10.3e %9ld %10.2f %9.3f\n",
+                    scheme_name(schemes[sc]), ns[i], w[0], e[0], w[1], e[1], w[2], e[2], evals[sc][i],
+                    secs[sc][i][0], secs[sc][i][1]);
+        }
+    return (*csv && *text) ? 0 : (snprintf(err, err_len, "out of memory"), -1);
+}
+
 int mst_cmd_mission(int argc, char **argv)
 {
     const char *case_dir = NULL, *out_dir = NULL, *fmu_dir = NULL;
-    int steps = 100, conv = 0, verbose = 0;
+    int steps = 100, conv = 0, conv_max = 1280, verbose = 0;
     mst_mission_scheme scheme = MST_MISSION_SIMPSON;
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
@@ -210,6 +283,16 @@ int mst_cmd_mission(int argc, char **argv)
             fmu_dir = argv[++i];
         else if (!strcmp(argv[i], "--convergence"))
             conv = 1;
+        else if (!strcmp(argv[i], "--convergence-max") && i + 1 < argc) {
+            char *end = NULL;
+            long v = strtol(argv[++i], &end, 10);
+            if (!end || *end || v < 20 || v > 100000) {
+                fprintf(stderr, "aerocosim mission: --convergence-max \"%s\": must be an integer in 20..100000\n",
+                        argv[i]);
+                return 2;
+            }
+            conv_max = (int)v;
+        }
         else if (!strcmp(argv[i], "--verbose"))
             verbose = 1;
         else if (argv[i][0] != '-' && !case_dir)
@@ -251,7 +334,7 @@ int mst_cmd_mission(int argc, char **argv)
     mst_mission_sample samples[MST_MISSION_MAX_SAMPLE_SETS][64];
     mst_mission_report rep;
     memset(&rep, 0, sizeof rep);
-    char *csv = NULL, *text = NULL;
+    char *csv = NULL, *text = NULL, *dcsv = NULL, *dtext = NULL, *alltext = NULL;
     mst_callbacks cb = {cli_log, &verbose, 0};
     mst_mission_program prog;
 
@@ -292,8 +375,13 @@ int mst_cmd_mission(int argc, char **argv)
     if (conv) {
         if (convergence(s, &prog, res.t_est, &cb, &csv, &text, err, sizeof err) != 0)
             goto fail;
+        if (convergence_deriv(s, &prog, res.t_est, conv_max, &cb, &dcsv, &dtext, err, sizeof err) != 0)
+            goto fail;
+        size_t la = 0;
+        sappend(&alltext, &la, "%s%s", text, dtext);
         rep.convergence_csv = csv;
-        rep.convergence_text = text;
+        rep.convergence_deriv_csv = dcsv;
+        rep.convergence_text = alltext ? alltext : text;
     }
     if (mst_mission_write(out_dir, &rep, err, sizeof err) != 0)
         goto fail;
@@ -307,6 +395,9 @@ fail:
 done:
     free(csv);
     free(text);
+    free(dcsv);
+    free(dtext);
+    free(alltext);
     mst_mission_result_free(&res);
     mst_system_close(&s);
     mst_case_free(&c);

@@ -209,6 +209,13 @@ static int w_conv(FILE *f, const mst_mission_report *r, int k)
     return ferror(f) ? -1 : 0;
 }
 
+static int w_conv_deriv(FILE *f, const mst_mission_report *r, int k)
+{
+    (void)k;
+    fputs(r->convergence_deriv_csv, f);
+    return ferror(f) ? -1 : 0;
+}
+
 static int write_one(const char *tmp, const char *name, writer_fn w, const mst_mission_report *r, int k, char *err,
                      size_t err_len)
 {
@@ -253,6 +260,8 @@ int mst_mission_write(const char *dir, const mst_mission_report *r, char *err, s
     }
     if (rc == 0 && r->convergence_csv)
         rc = write_one(tmp, "convergence.csv", w_conv, r, 0, err, err_len);
+    if (rc == 0 && r->convergence_deriv_csv)
+        rc = write_one(tmp, "convergence_derivatives.csv", w_conv_deriv, r, 0, err, err_len);
     if (rc == 0)
         rc = write_one(tmp, "profile.svg", w_svg, r, 0, err, err_len);
     if (rc == 0)

@@ -4,7 +4,7 @@
  * segment, SI with the unit in each column name; drag, L/D, alpha, delta_e empty on the end row),
  * segments.csv (id, time, distance, fuel per segment), samples_n<n>.csv (one per sample set),
  * summary.txt (trip fuel, block time, range, step count, analyses, Breguet per set; the convergence table
- * when given), convergence.csv (when given), profile.svg (altitude and Mach against distance).
+ * when given), convergence.csv and convergence_derivatives.csv (when given), profile.svg (altitude and Mach against distance).
  * Everything is written into a fresh sibling directory <dir>.tmp-XXXXXX first and renamed onto <dir> only
  * when every file is complete; a previous <dir> is replaced (its regular files removed). On any failure
  * the temporary directory is removed and <dir> is untouched.
@@ -28,6 +28,7 @@ typedef struct mst_mission_report {
     mst_mission_breguet breguet[4];
     const char *convergence_csv;         /* the table as CSV text, or NULL */
     const char *convergence_text;        /* the table for people, or NULL */
+    const char *convergence_deriv_csv;   /* the derivatives' convergence table as CSV text, or NULL */
 } mst_mission_report;
 
 int mst_mission_write(const char *dir, const mst_mission_report *r, char *err, size_t err_len);
