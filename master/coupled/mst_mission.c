@@ -37,6 +37,8 @@ typedef struct mst_mission_ctx {
     mst_mission_tape *tape;
     int z_cur, z_saved;
     mst_mission_combo hold, hold_saved;
+    mst_mission_tcombo t_cur, t_saved, t_next; /* the unit's time, saved with the state, the next step's end */
+    unsigned vr_rate[4]; /* tas, gamma, acceleration, fuel_flow: the state's rate at a step's end */
     double drag_in, drag_saved; /* N, the unit's drag input as last set, and with the saved state */
     unsigned *vr_jac; /* J.<z>.<col>, MST_MISSION_NZ rows of n_jcol */
     int n_jcol;
@@ -152,6 +154,8 @@ void mst_mission_tape_free(mst_mission_tape *t)
     free(t->a_x);
     free(t->row_z);
     free(t->row_d);
+    free(t->row_t);
+    free(t->tau_z);
     mst_mission_tape_init(t, t->deriv, t->deriv_user, t->n_x);
 }
 
@@ -202,6 +206,22 @@ static int tape_step(mst_mission_ctx *c, double t0, double h)
     s->z_in = c->z_cur;
     s->z_out = t->n_z++;
     s->hold = c->hold;
+    s->t_in = c->t_cur;
+    s->t_out = c->t_next;
+    double rv[4];
+    int fin = 0;
+    if (mst_fmu_get_real(c->f, c->vr_rate, 4, rv) > fmi2Warning || mst_fmu_get_boolean(c->f, &c->vr_fin, 1, &fin) > fmi2Warning) {
+        snprintf(c->err, c->err_len, "mission: reading the state's rate after t = %.3f s failed", t0);
+        return -1;
+    }
+    if (!fin) { /* x' = V cos(gamma), h' = V sin(gamma), V' = acceleration, m_f' = -fuel flow; seg_* constant */
+        s->rate[0] = rv[0] * cos(rv[1]);
+        s->rate[1] = rv[0] * sin(rv[1]);
+        s->rate[2] = rv[2];
+        s->rate[3] = -rv[3];
+    }
+    c->t_cur = c->t_next;
+    c->t_next.n = 0;
     double j[MST_MISSION_NZ * (MST_MISSION_NZ + 2 + 3 * MST_MISSION_MAX_SEG)];
     const size_t nj = (size_t)MST_MISSION_NZ * (size_t)c->n_jcol;
     if (mst_fmu_get_real(c->f, c->vr_jac, nj, j) > fmi2Warning) {
@@ -226,7 +246,7 @@ static int tape_step(mst_mission_ctx *c, double t0, double h)
  * the analysis' partial derivatives through the callback, the outputs' Jacobians from the unit (G.* for the
  * state, directional derivatives for the inputs), chained to dA/dz, dA/du, dA/dP. */
 static int tape_point(mst_mission_ctx *c, const mst_mission_point *p, const mst_mission_aero *a, int converged,
-                      const mst_mission_combo *guess)
+                      const mst_mission_combo *guess, const mst_mission_tape_point *gt)
 {
     mst_mission_tape *t = c->tape;
     mst_mission_tape_point *pt = grow(t->points, &t->cap_points, t->n_points, sizeof *pt);
@@ -290,9 +310,42 @@ static int tape_point(mst_mission_ctx *c, const mst_mission_point *p, const mst_
     pt->converged = converged;
     if (guess)
         pt->guess = *guess;
+    if (gt) {
+        pt->n_gt = gt->n_gt;
+        memcpy(pt->gt_idx, gt->gt_idx, sizeof pt->gt_idx);
+        memcpy(pt->gt_w, gt->gt_w, sizeof pt->gt_w);
+    }
     pt->drag = a->drag;
     ++t->n_points;
     return tape_op(c, -(int)t->n_points);
+}
+
+/* Records a time node: the seg_t0 of the unit's current z node (a switch time; mst_mission_tcombo). */
+static int tape_tau(mst_mission_ctx *c, int *k)
+{
+    mst_mission_tape *t = c->tape;
+    int *z = grow(t->tau_z, &t->cap_tau, t->n_tau, sizeof *z);
+    if (!z)
+        return tape_oom(c);
+    t->tau_z = z;
+    t->tau_z[t->n_tau] = c->z_cur;
+    *k = (int)t->n_tau++;
+    return tape_op(c, -(MST_MISSION_OP_TAU + *k));
+}
+
+/* a t1 + b t2 of two time combinations (each at most one node here: a switch time). */
+static mst_mission_tcombo tc_mix(const mst_mission_tcombo *t1, double a, const mst_mission_tcombo *t2, double b)
+{
+    mst_mission_tcombo r = {0, {0, 0}, {0.0, 0.0}};
+    for (int i = 0; i < t1->n && r.n < 2; ++i) {
+        r.idx[r.n] = t1->idx[i];
+        r.w[r.n++] = a * t1->w[i];
+    }
+    for (int i = 0; i < t2->n && r.n < 2; ++i) {
+        r.idx[r.n] = t2->idx[i];
+        r.w[r.n++] = b * t2->w[i];
+    }
+    return r;
 }
 
 /* The tape's D node of the last row of the history (-1 when not recording). */
@@ -350,6 +403,9 @@ static int tape_setup(mst_mission_ctx *c)
             if (lookup(c, name, &c->vr_g[4 * o + k]) != 0)
                 return -1;
         }
+    if (lookup(c, "tas", &c->vr_rate[0]) || lookup(c, "gamma", &c->vr_rate[1]) ||
+        lookup(c, "acceleration", &c->vr_rate[2]) || lookup(c, "fuel_flow", &c->vr_rate[3]))
+        return -1;
     if (lookup(c, "gamma", &c->vr_dirout[0]) || lookup(c, "acceleration", &c->vr_dirout[1]) ||
         lookup(c, "load_factor", &c->vr_dirout[2]) || lookup(c, "thrust", &c->vr_dirout[3]) ||
         lookup(c, "drag", &c->vr_dirin[0]) || lookup(c, "m_oem", &c->vr_dirin[1]) ||
@@ -373,6 +429,7 @@ static int state_get(mst_mission_ctx *c, mst_fmu_state **sn, double t)
         return -1;
     }
     c->z_saved = c->z_cur;
+    c->t_saved = c->t_cur;
     c->hold_saved = c->hold;
     c->drag_saved = c->drag_in;
     return 0;
@@ -385,6 +442,7 @@ static int state_set(mst_mission_ctx *c, mst_fmu_state *sn, double t)
         return -1;
     }
     c->z_cur = c->z_saved;
+    c->t_cur = c->t_saved;
     c->hold = c->hold_saved;
     c->drag_in = c->drag_saved;
     return 0;
@@ -395,7 +453,7 @@ static int state_set(mst_mission_ctx *c, mst_fmu_state *sn, double t)
  * by that small factor, the secant step removes its linear part). On return the unit's drag input is D
  * and *r holds the outputs at D with the analysis' results. */
 static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int predictor,
-                        const mst_mission_combo *guess)
+                        const mst_mission_combo *guess, const mst_mission_tape_point *gt)
 {
     double x = d0, x_prev = NAN, y_prev = NAN;
     for (int it = 0; it < c->set->loop_max_iter; ++it) {
@@ -440,7 +498,7 @@ static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int p
          * error is s |guess - D|, with s ~ 3e-3 and an extrapolated guess) */
         if (predictor || s_est * fabs(y - x) <= c->set->loop_tol * fabs(y) || y == x) {
             /* the analysis' derivatives at the outputs it saw (drag input x) */
-            if (c->tape && tape_point(c, &p, &a, !predictor, guess) != 0)
+            if (c->tape && tape_point(c, &p, &a, !predictor, guess, gt) != 0)
                 return -1;
             /* hold A's answer; the outputs at it move by at most loop_tol relative */
             if (set_drag(c, y) != 0)
@@ -470,24 +528,51 @@ static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int p
     return -1;
 }
 
-static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r) { return eval_point_n(c, d0, r, 0, NULL); }
+static int eval_point(mst_mission_ctx *c, double d0, mst_mission_row *r)
+{
+    return eval_point_n(c, d0, r, 0, NULL, NULL);
+}
+
+/* Adds w times time combination k to the guess's time part gt (at most 6 terms). */
+static void gt_add(mst_mission_tape_point *gt, const mst_mission_tcombo *k, double w)
+{
+    for (int i = 0; i < k->n && gt->n_gt < 6; ++i) {
+        gt->gt_idx[gt->n_gt] = k->idx[i];
+        gt->gt_w[gt->n_gt++] = w * k->w[i];
+    }
+}
 
 /* The guess for the next point's drag: linear extrapolation of the last two rows in the same segment (cur is
- * the last row). With a tape, *k receives the guess as a combination of the rows' recorded drags. */
-static double guess_next(const mst_mission_ctx *c, const mst_mission_row *cur, double t_next, mst_mission_combo *k)
+ * the last row). With a tape, *k receives the guess as a combination of the rows' recorded drags and, when
+ * tn (the time combination of t_next) is given, *gt its derivatives w.r.t. the time nodes. */
+static double guess_next_t(const mst_mission_ctx *c, const mst_mission_row *cur, double t_next,
+                           const mst_mission_tcombo *tn, mst_mission_combo *k, mst_mission_tape_point *gt)
 {
     const mst_mission_result *res = c->res;
     const size_t n = res->n_rows;
     *k = combo1(c->tape && n > 0 ? c->tape->row_d[n - 1] : -1, 1.0);
+    if (gt)
+        gt->n_gt = 0;
     if (n < 2)
         return cur->drag;
     const mst_mission_row *a = &res->rows[n - 2], *b = &res->rows[n - 1];
     if (a->segment != b->segment || !(b->time > a->time))
         return cur->drag;
-    const double q = (t_next - b->time) / (b->time - a->time);
-    if (c->tape)
+    const double dt = b->time - a->time, q = (t_next - b->time) / dt, dd = b->drag - a->drag;
+    if (c->tape) {
         *k = (mst_mission_combo){2, {c->tape->row_d[n - 1], c->tape->row_d[n - 2], 0}, {1.0 + q, -q, 0.0}};
-    return b->drag + (b->drag - a->drag) * q;
+        if (gt && tn) { /* g = D_b + (D_b - D_a) (t_next - t_b) / (t_b - t_a) */
+            gt_add(gt, tn, dd / dt);
+            gt_add(gt, &c->tape->row_t[n - 1], -dd * (t_next - a->time) / (dt * dt));
+            gt_add(gt, &c->tape->row_t[n - 2], dd * (t_next - b->time) / (dt * dt));
+        }
+    }
+    return b->drag + dd * q;
+}
+
+static double guess_next(const mst_mission_ctx *c, const mst_mission_row *cur, double t_next, mst_mission_combo *k)
+{
+    return guess_next_t(c, cur, t_next, NULL, k, NULL);
 }
 
 /* Appends a row to the history (and its z and D nodes to the tape: the unit is at the row's state). */
@@ -505,22 +590,22 @@ static int push_row(mst_mission_ctx *c, const mst_mission_row *r)
     res->rows[res->n_rows++] = *r;
     mst_mission_tape *t = c->tape;
     if (t) {
-        size_t cap = t->cap_rows;
-        int *z = grow(t->row_z, &cap, t->n_rows, sizeof *z);
-        if (!z)
-            return -1;
-        t->row_z = z;
-        cap = t->cap_rows;
-        int *d = grow(t->row_d, &t->cap_rows, t->n_rows, sizeof *d);
-        if (!d)
-            return -1;
-        t->row_d = d;
-        if (t->cap_rows != cap) { /* keep row_z as large as row_d */
-            z = realloc(t->row_z, t->cap_rows * sizeof *z);
-            if (!z)
+        if (t->n_rows == t->cap_rows) {
+            size_t cap = t->cap_rows ? 2 * t->cap_rows : 256;
+            int *z = realloc(t->row_z, cap * sizeof *z);
+            if (z)
+                t->row_z = z;
+            int *d = realloc(t->row_d, cap * sizeof *d);
+            if (d)
+                t->row_d = d;
+            mst_mission_tcombo *tt = realloc(t->row_t, cap * sizeof *tt);
+            if (tt)
+                t->row_t = tt;
+            if (!z || !d || !tt)
                 return -1;
-            t->row_z = z;
+            t->cap_rows = cap;
         }
+        t->row_t[t->n_rows] = c->t_cur;
         t->row_z[t->n_rows] = c->z_cur;
         t->row_d[t->n_rows] = isfinite(r->drag) ? dnode_here(c) : -1;
         ++t->n_rows;
@@ -670,8 +755,12 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
         const int n_row = row_dnode(c);
         int n_mid = n_row, n_end = n_row;
         mst_mission_combo k_guess;
+        mst_mission_tape_point gt; /* a predictor guess's time part */
+        memset(&gt, 0, sizeof gt);
         if (state_get(c, sn, tc) != 0)
             return -1;
+        const mst_mission_tcombo t_c = c->t_cur; /* the step's start (a switch time after a split) */
+        mst_mission_tcombo t_full = {0, {0, 0}, {0.0, 0.0}}; /* its end: the grid's t_end unless split */
         c->hold = combo1(n_row, 1.0);
         if ((c->set->split_switches && seg_duration(c, j, &dur0) != 0) || set_drag(c, row->drag) != 0 ||
             do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
@@ -681,11 +770,33 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
                 return -1;
             double h1 = dur1 - dur0; /* time left in segment j at tc along the predictor */
             if (h1 > 2.0 * MST_SWITCH_GAP && h1 < hh - 2.0 * MST_SWITCH_GAP) {
+                if (c->tape) {
+                    /* the switch time as a time node: the same predictor to just after the switch (it is then
+                     * the new segment's seg_t0, whose step sensitivities carry its derivatives) */
+                    mst_mission_row rs = *row;
+                    int k = 0, fs = 0;
+                    if (state_set(c, *sn, tc) != 0)
+                        return -1;
+                    c->hold = combo1(n_row, 1.0);
+                    if (set_drag(c, row->drag) != 0 || do_step(c, tc, h1 + 0.5 * MST_SWITCH_GAP) != 0 ||
+                        read_row(c, &rs, &fs) != 0)
+                        return -1;
+                    if (rs.segment != j + 1 && !fs) {
+                        snprintf(c->err, c->err_len,
+                                 "mission: derivatives: segment %d follows segment %d within %g s at t = %.3f s", rs.segment,
+                                 j, 0.5 * MST_SWITCH_GAP, tc + h1);
+                        return -1;
+                    }
+                    if (tape_tau(c, &k) != 0)
+                        return -1;
+                    t_full = (mst_mission_tcombo){1, {k, 0}, {1.0, 0.0}};
+                }
                 hh = h1 - MST_SWITCH_GAP;
                 split = 1;
                 if (state_set(c, *sn, tc) != 0)
                     return -1;
                 c->hold = combo1(n_row, 1.0);
+                c->t_next = t_full;
                 if (set_drag(c, row->drag) != 0 || do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
                     return -1;
             }
@@ -701,11 +812,13 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
             if (state_set(c, *sn, tc) != 0)
                 return -1;
             c->hold = combo1(n_row, 1.0);
+            const mst_mission_tcombo t_mid = tc_mix(&t_c, 0.5, &t_full, 0.5);
+            c->t_next = t_mid;
             if (set_drag(c, row->drag) != 0 || do_step(c, tc, 0.5 * hh) != 0 || read_row(c, &rm, &fm) != 0)
                 return -1;
             if (!fm) {
-                double g = guess_next(c, row, rm.time, &k_guess);
-                if (eval_point_n(c, g, &rm, 1, &k_guess) != 0)
+                double g = guess_next_t(c, row, rm.time, &t_mid, &k_guess, &gt);
+                if (eval_point_n(c, g, &rm, 1, &k_guess, &gt) != 0)
                     return -1;
                 d_mid = rm.drag;
                 n_mid = c->tape ? (int)c->tape->n_points - 1 : -1;
@@ -713,13 +826,14 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
             if (state_set(c, *sn, tc) != 0)
                 return -1;
             c->hold = combo1(n_mid, 1.0);
+            c->t_next = t_full;
             if (set_drag(c, d_mid) != 0 || do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
                 return -1;
             d_end = d_mid;
             n_end = n_mid;
             if (!*fin) {
                 k_guess = (mst_mission_combo){2, {n_mid, n_row, 0}, {2.0, -1.0, 0.0}};
-                if (eval_point_n(c, 2.0 * d_mid - row->drag, &rp, 1, &k_guess) != 0)
+                if (eval_point_n(c, 2.0 * d_mid - row->drag, &rp, 1, &k_guess, NULL) != 0)
                     return -1;
                 d_end = rp.drag;
                 n_end = c->tape ? (int)c->tape->n_points - 1 : -1;
@@ -728,8 +842,8 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
             k_hold = (mst_mission_combo){3, {n_row, n_mid, n_end}, {1.0 / 6.0, 4.0 / 6.0, 1.0 / 6.0}};
         } else {
             if (!*fin) {
-                double g = guess_next(c, row, rp.time, &k_guess);
-                if (eval_point_n(c, g, &rp, 1, &k_guess) != 0)
+                double g = guess_next_t(c, row, rp.time, &t_full, &k_guess, &gt);
+                if (eval_point_n(c, g, &rp, 1, &k_guess, &gt) != 0)
                     return -1;
                 d_end = rp.drag;
                 n_end = c->tape ? (int)c->tape->n_points - 1 : -1;
@@ -740,6 +854,7 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
         if (state_set(c, *sn, tc) != 0)
             return -1;
         c->hold = k_hold;
+        c->t_next = t_full;
         if (set_drag(c, d_hold) != 0 || do_step(c, tc, hh) != 0 || read_row(c, row, fin) != 0)
             return -1;
         tc += hh;
@@ -754,6 +869,7 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
             snprintf(c->err, c->err_len, "mission: out of memory for the time history");
             return -1;
         }
+        c->t_next = t_full; /* switch time + gap: the same node */
         if (do_step(c, tc, 2.0 * MST_SWITCH_GAP) != 0 || read_row(c, row, fin) != 0)
             return -1;
         tc += 2.0 * MST_SWITCH_GAP;
@@ -806,11 +922,10 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
     double sens_was = 0.0;
     c.tape = set->tape;
     if (c.tape) {
-        if (!(set->t_est > 0.0) || (set->scheme != MST_MISSION_EULER && set->split_switches) || !c.tape->deriv) {
+        if (!(set->t_est > 0.0) || !c.tape->deriv) {
             snprintf(err, err_len,
-                     "mission: derivatives need a fixed grid (t_est %g s must be > 0), split_switches 0 for heun and "
-                     "simpson (it is %d: split times move with the design) and the analysis' derivative callback",
-                     set->t_est, set->split_switches);
+                     "mission: derivatives need a fixed grid (t_est %g s must be > 0) and the analysis' derivative "
+                     "callback", set->t_est);
             return -1;
         }
         mst_mission_tape_free(c.tape);

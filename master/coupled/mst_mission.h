@@ -111,10 +111,22 @@ typedef struct mst_mission_combo {
     double w[3];
 } mst_mission_combo;
 
-/* One fmi2DoStep: z_out = Phi(z_in, held drag, P), its Jacobian from Mission.fmu's step sensitivities. */
+/* A mission time that moves with the design: sum w[k] tau[idx[k]] + a constant (n = 0: a grid time). The
+ * time nodes tau are switch times (HEUN, SIMPSON with split_switches: a step split at a segment switch). */
+typedef struct mst_mission_tcombo {
+    int n;
+    int idx[2];
+    double w[2];
+} mst_mission_tcombo;
+
+/* One fmi2DoStep: z_out = Phi(z_in, held drag, P, t_in, t_out), its Jacobian from Mission.fmu's step
+ * sensitivities; the mission is autonomous but for segment times t - seg_t0, so d z_out / d t_out is the
+ * state's rate at the end and d z_out / d t_in = e_t0 - J e_t0 - rate (time shift invariance). */
 typedef struct mst_mission_tape_step {
     int z_in, z_out;        /* z nodes (0: the state before the first step) */
     mst_mission_combo hold; /* the drag held over the step */
+    mst_mission_tcombo t_in, t_out; /* its start and end time */
+    double rate[MST_MISSION_NZ]; /* d z / dt at the end (0 once finished), SI */
     double jac[MST_MISSION_NZ][MST_MISSION_NCOL]; /* d z_out / d (z_in, drag, P), SI */
 } mst_mission_tape_step;
 
@@ -129,9 +141,14 @@ typedef struct mst_mission_tape_point {
     double a_z[MST_MISSION_NZ]; /* dA/dz through the outputs, at fixed u */
     double a_u;              /* dA/du (the drag loop's slope) */
     double a_p[MST_MISSION_NP]; /* dA/dP through the outputs (OEM; c1, c2 of the point's segment) */
+    int n_gt;                /* predictor points: d guess / d tau (the extrapolation's times) */
+    int gt_idx[6];
+    double gt_w[6];
 } mst_mission_tape_point;
 
-/* The tape: steps and points in the order they happened (op[k] >= 0: step op[k]; < 0: point -op[k] - 1), the
+#define MST_MISSION_OP_TAU 1000000000
+/* The tape: steps, points and time nodes in the order they happened (op[k] >= 0: step op[k]; < 0 and >
+ * -MST_MISSION_OP_TAU: point -op[k] - 1; else time node -op[k] - MST_MISSION_OP_TAU), the
  * analysis' design derivatives (a_x, n_x per point), the z and D node of every result row. */
 typedef struct mst_mission_tape {
     mst_mission_aero_deriv_fn deriv; /* set by the caller */
@@ -144,6 +161,9 @@ typedef struct mst_mission_tape {
     int *op;
     double *a_x;
     int *row_z, *row_d;
+    mst_mission_tcombo *row_t;       /* every row's time */
+    int *tau_z;                      /* time node k: the seg_t0 of z node tau_z[k] (a switch time) */
+    size_t n_tau, cap_tau;
     size_t n_steps, n_points, n_ops, n_rows, cap_steps, cap_points, cap_ops, cap_rows, cap_ax;
     int n_z;
 } mst_mission_tape;
@@ -166,8 +186,7 @@ typedef struct mst_mission_settings {
     const mst_callbacks *cb; /* logger for the estimating instance (NULL: its messages are dropped) */
     mst_mission_progress_fn progress;
     void *progress_user;
-    mst_mission_tape *tape; /* non-NULL: record for derivatives (needs t_est > 0: the grid is then fixed, and
-                             * split_switches 0 for HEUN/SIMPSON: split times would move with the design) */
+    mst_mission_tape *tape; /* non-NULL: record for derivatives (needs t_est > 0: the grid is then fixed) */
 } mst_mission_settings;
 
 /* Defaults: EULER, 100 steps, loop_tol 1e-9, loop_max_iter 10, split_switches 1, t_start 0, no progress. */

@@ -58,6 +58,21 @@ static void add_combo(const mst_mission_tape *t, const mst_mission_combo *k, dou
     }
 }
 
+/* Adds w * b to the adjoints of the time nodes in k (bt: n_tau x MST_DMS_N). */
+static void add_tcombo(const mst_mission_tcombo *k, double b, double *bt, int f)
+{
+    for (int i = 0; i < k->n; ++i)
+        bt[(size_t)k->idx[i] * MST_DMS_N + (size_t)f] += k->w[i] * b;
+}
+
+static int tcombo_ok(const mst_mission_tcombo *k, size_t before)
+{
+    for (int i = 0; i < k->n; ++i)
+        if (k->idx[i] < 0 || (size_t)k->idx[i] >= before)
+            return 0;
+    return 1;
+}
+
 static int combo_ok(const mst_mission_combo *k, size_t before)
 {
     for (int i = 0; i < k->n; ++i)
@@ -78,10 +93,12 @@ int mst_deriv_mission_reverse(const mst_mission_tape *t, const mst_mission_resul
     const size_t nz = (size_t)t->n_z, np = t->n_points, nx = t->n_x;
     double *bz = calloc(nz * MST_MISSION_NZ * MST_DMS_N, sizeof *bz); /* [node][function][component] */
     double *bd = calloc(np ? np * MST_DMS_N : 1, sizeof *bd);          /* [point][function] */
+    double *bt = calloc(t->n_tau ? t->n_tau * MST_DMS_N : 1, sizeof *bt); /* [time node][function] */
     d->d_x = calloc(nx ? nx * MST_DMS_N : 1, sizeof *d->d_x);
-    if (!bz || !bd || !d->d_x) {
+    if (!bz || !bd || !bt || !d->d_x) {
         free(bz);
         free(bd);
+        free(bt);
         mst_deriv_mission_free(d);
         snprintf(err, err_len, "mission derivatives: out of memory (%zu z nodes, %zu points)", nz, np);
         return -1;
@@ -110,12 +127,20 @@ int mst_deriv_mission_reverse(const mst_mission_tape *t, const mst_mission_resul
     d->d_p[MST_DMS_TOW][MST_MISSION_P_FUEL0] = 1.0;
     BZ(t->row_z[i_max], MST_DMS_MAX_ALTITUDE, 1) = 1.0;
 
-    size_t n_pt_seen = np; /* points created before the current op (for the tape's consistency) */
+    size_t n_pt_seen = np, n_tau_seen = t->n_tau; /* made before the current op (the tape's consistency) */
     for (size_t k = t->n_ops; k-- > 0;) {
         const int op = t->op[k];
-        if (op >= 0) {
+        if (op <= -MST_MISSION_OP_TAU) { /* time node: a switch time, the seg_t0 of its z node */
+            const size_t q = (size_t)(-op - MST_MISSION_OP_TAU);
+            if (q + 1 != n_tau_seen || t->tau_z[q] < 0 || t->tau_z[q] >= t->n_z)
+                goto bad;
+            n_tau_seen = q;
+            for (int f = 0; f < MST_DMS_N; ++f)
+                BZ(t->tau_z[q], f, 4) += bt[q * MST_DMS_N + (size_t)f];
+        } else if (op >= 0) {
             const mst_mission_tape_step *s = &t->steps[op];
-            if (s->z_in < 0 || s->z_in >= s->z_out || s->z_out >= t->n_z || !combo_ok(&s->hold, n_pt_seen))
+            if (s->z_in < 0 || s->z_in >= s->z_out || s->z_out >= t->n_z || !combo_ok(&s->hold, n_pt_seen) ||
+                !tcombo_ok(&s->t_in, n_tau_seen) || !tcombo_ok(&s->t_out, n_tau_seen))
                 goto bad;
             for (int f = 0; f < MST_DMS_N; ++f) {
                 double b[MST_MISSION_NZ], acc[MST_MISSION_NCOL];
@@ -137,12 +162,21 @@ int mst_deriv_mission_reverse(const mst_mission_tape *t, const mst_mission_resul
                 add_combo(t, &s->hold, acc[MST_MISSION_NZ], bd, d->d_p, f);
                 for (int q = 0; q < MST_MISSION_NP; ++q)
                     d->d_p[f][q] += acc[MST_MISSION_NZ + 1 + q];
+                /* the step's times: d z_out / d t_out = rate, d z_out / d t_in = e_t0 - J e_t0 - rate */
+                double b_out = 0.0;
+                for (int r = 0; r < MST_MISSION_NZ; ++r)
+                    b_out += s->rate[r] * b[r];
+                add_tcombo(&s->t_out, b_out, bt, f);
+                add_tcombo(&s->t_in, b[4] - acc[4] - b_out, bt, f);
             }
         } else {
             const size_t i = (size_t)(-op - 1);
             const mst_mission_tape_point *p = &t->points[i];
             if (i + 1 != n_pt_seen || p->z < 0 || p->z >= t->n_z || (!p->converged && !combo_ok(&p->guess, i)))
                 goto bad;
+            for (int g = 0; g < p->n_gt; ++g)
+                if (p->gt_idx[g] < 0 || (size_t)p->gt_idx[g] >= n_tau_seen)
+                    goto bad;
             n_pt_seen = i;
             for (int f = 0; f < MST_DMS_N; ++f) {
                 double s = bd[i * MST_DMS_N + (size_t)f];
@@ -150,8 +184,11 @@ int mst_deriv_mission_reverse(const mst_mission_tape *t, const mst_mission_resul
                     continue;
                 if (p->converged)
                     s /= 1.0 - p->a_u; /* the fixed point D = A(q(z, D, P), x) */
-                else
+                else {
                     add_combo(t, &p->guess, s * p->a_u, bd, d->d_p, f);
+                    for (int g = 0; g < p->n_gt; ++g)
+                        bt[(size_t)p->gt_idx[g] * MST_DMS_N + (size_t)f] += s * p->a_u * p->gt_w[g];
+                }
                 for (int c = 0; c < MST_MISSION_NZ; ++c)
                     BZ(p->z, f, c) += s * p->a_z[c];
                 for (int q = 0; q < MST_MISSION_NP; ++q)
@@ -171,10 +208,12 @@ int mst_deriv_mission_reverse(const mst_mission_tape *t, const mst_mission_resul
 #undef BZ
     free(bz);
     free(bd);
+    free(bt);
     return 0;
 bad:
     free(bz);
     free(bd);
+    free(bt);
     mst_deriv_mission_free(d);
     snprintf(err, err_len, "mission derivatives: the tape is inconsistent (a node used before it was made)");
     return -1;

@@ -7,14 +7,15 @@
  *   D = q S CD0 (1 + x0) (1 + 0.2 M^2) + k (1 + x1) L^2 / (q S) + 3e-3 T + 1e-3 m a,   L = n m g,  q = rho V^2 / 2
  * CD0, k, S: Mission.fmu's built-in polar (fmus/mission/README.md); the Mach factor and the two small terms
  * are test choices that exercise every field of the point (no physics claimed for them).
- * Checks, for Euler, Heun and Simpson (split_switches 0) on the reference program at N = 60 steps with the
- * grid fixed (t_est of the base design): for three random directions in (12 mission design variables, OEM,
- * x), the directional derivative of trip fuel, range, landing fuel, take-off mass and highest altitude from
- * the reverse sweep equals the central difference (f(p + e d) - f(p - e d)) / (2 e) to 1e-5 relative (floor:
- * 1e-3 of the function's value per unit step, where the derivative is near zero). Tolerances: CVODES
- * rtol 1e-12 and loop_tol 1e-14 keep the noise of f far below e^2 |f'''| (e = 1e-3 of the direction's
- * scale: truncation about 1e-7 relative, noise 1e-12 / 1e-3 = 1e-9); the check runs at e and e/2 and
- * requires the better one (both are printed).
+ * Checks, for Euler, Heun and Simpson with their default switch splitting (split step times then move with
+ * the design) and Simpson without it, on the reference program at N = 60 steps with the grid fixed (t_est
+ * of the base design): for two random directions in (12 mission design variables, OEM, x), the directional
+ * derivative of trip fuel, range, landing fuel, take-off mass and highest altitude from the reverse sweep
+ * equals the Richardson extrapolation (4 c(e/2) - c(e)) / 3 of the central differences c(e) = (f(p + e d) -
+ * f(p - e d)) / (2 e) to 1e-5 relative (floor 1e-6 of the function's value, for derivatives near zero).
+ * Tolerances: CVODES rtol 1e-12 and loop_tol 1e-14 keep the noise of f (~1e-12 relative, over e = 1e-3 of
+ * the direction's scale: ~1e-9) far below the tolerance; the extrapolated truncation is O(e^4). Both
+ * central differences are printed (their difference shows the O(e^2) term the extrapolation removes).
  * Also: the tape says the drag loop was active (some |dA/du| > 1e-4) and the held drags were checked
  * against the tape at every step (mst_mission.c does that; a mismatch fails the run).
  * Usage: test_mission_analytic <path to Mission.fmu> [quick]   (quick: Euler only, one direction: valgrind)
@@ -133,7 +134,7 @@ static mst_fmu *start(const char *path, const design *dz, int n_seg)
     return f;
 }
 
-static int fly(const char *path, const design *dz, int n_seg, mst_mission_scheme sc, int n, double t_est,
+static int fly(const char *path, const design *dz, int n_seg, mst_mission_scheme sc, int split, int n, double t_est,
                mst_mission_tape *tape, double f_out[MST_DMS_N], mst_deriv_mission *dm)
 {
     mst_fmu *f = start(path, dz, n_seg);
@@ -151,7 +152,7 @@ static int fly(const char *path, const design *dz, int n_seg, mst_mission_scheme
     set.t_est = t_est;
     set.loop_tol = 1e-14;
     set.loop_max_iter = 30;
-    set.split_switches = 0;
+    set.split_switches = split;
     if (tape)
         mst_mission_tape_init(tape, model_deriv, &md, 2);
     set.tape = tape;
@@ -224,20 +225,29 @@ int main(int argc, char **argv)
                                                    0.05,  30.0, 0.003, 20.0, 5000.0};
 
     unsigned long long seed = 0x5eed10ULL;
-    const int n_schemes = quick ? 1 : 3, n_dir = quick ? 1 : 3;
-    for (int sc = 0; sc < n_schemes; ++sc) {
+    /* Euler; Heun and Simpson with their default switch splitting; Simpson without it */
+    static const struct {
+        mst_mission_scheme sc;
+        int split;
+    } cfg[4] = {{MST_MISSION_EULER, 0}, {MST_MISSION_HEUN, 1}, {MST_MISSION_SIMPSON, 1}, {MST_MISSION_SIMPSON, 0}};
+    const int n_cfg = quick ? 1 : 4, n_dir = quick ? 1 : 2;
+    for (int ic = 0; ic < n_cfg; ++ic) {
+        const mst_mission_scheme sc = cfg[ic].sc;
+        const int split = cfg[ic].split;
         mst_mission_tape tape;
         mst_deriv_mission dm;
         double f0[MST_DMS_N];
-        if (fly(path, &base, n_seg, (mst_mission_scheme)sc, 60, t_est, &tape, f0, &dm) != 0) {
+        if (fly(path, &base, n_seg, sc, split, 60, t_est, &tape, f0, &dm) != 0) {
             mst_mission_tape_free(&tape);
             continue;
         }
         double au_max = 0.0;
         for (size_t i = 0; i < tape.n_points; ++i)
             au_max = fabs(tape.points[i].a_u) > au_max ? fabs(tape.points[i].a_u) : au_max;
-        printf("scheme %d: %zu steps, %zu analyses on the tape, max |dA/du| %.3e; trip fuel %.6f kg\n", sc,
-               tape.n_steps, tape.n_points, au_max, f0[MST_DMS_TRIP_FUEL]);
+        printf("scheme %d split %d: %zu steps, %zu analyses, %zu switch times on the tape, max |dA/du| %.3e; trip fuel "
+               "%.6f kg\n", (int)sc, split, tape.n_steps, tape.n_points, tape.n_tau, au_max, f0[MST_DMS_TRIP_FUEL]);
+        if (split)
+            CHECK(tape.n_tau > 0, "steps were split at switches (their times move with the design)");
         CHECK(au_max > 1e-4, "the drag/output loop is active (the fixed point's derivative matters)");
         for (int r = 0; r < n_dir; ++r) {
             design dir;
@@ -266,19 +276,18 @@ int main(int argc, char **argv)
                     a.x[k] += e * dir.x[k];
                     b.x[k] -= e * dir.x[k];
                 }
-                ok = fly(path, &a, n_seg, (mst_mission_scheme)sc, 60, t_est, NULL, fp, NULL) == 0 &&
-                     fly(path, &b, n_seg, (mst_mission_scheme)sc, 60, t_est, NULL, fm, NULL) == 0;
+                ok = fly(path, &a, n_seg, sc, split, 60, t_est, NULL, fp, NULL) == 0 &&
+                     fly(path, &b, n_seg, sc, split, 60, t_est, NULL, fm, NULL) == 0;
                 for (int fn = 0; ok && fn < MST_DMS_N; ++fn)
                     fd[h][fn] = (fp[fn] - fm[fn]) / (2.0 * e);
             }
             for (int fn = 0; ok && fn < MST_DMS_N; ++fn) {
-                double e0 = fabs(fd[0][fn] - dd[fn]), e1 = fabs(fd[1][fn] - dd[fn]);
-                double best = e0 < e1 ? fd[0][fn] : fd[1][fn];
-                printf("  dir %d %-16s reverse %.10e  central(e) %.10e  central(e/2) %.10e  rel %.2e\n", r,
-                       mst_dms_name[fn], dd[fn], fd[0][fn], fd[1][fn],
-                       fmin(e0, e1) / fmax(fabs(dd[fn]), 1e-300));
-                snprintf(err, sizeof err, "scheme %d direction %d: d %s", sc, r, mst_dms_name[fn]);
-                CHECK_REL(dd[fn], best, 1e-5, 1e-3 * fabs(f0[fn]) * 1e-3, err);
+                const double rich = (4.0 * fd[1][fn] - fd[0][fn]) / 3.0; /* truncation O(e^4) */
+                printf("  dir %d %-16s reverse %.10e  central(e) %.10e  central(e/2) %.10e  Richardson %.10e  rel "
+                       "%.2e\n", r, mst_dms_name[fn], dd[fn], fd[0][fn], fd[1][fn], rich,
+                       fabs(dd[fn] - rich) / fmax(fabs(rich), 1e-300));
+                snprintf(err, sizeof err, "scheme %d split %d direction %d: d %s", (int)sc, split, r, mst_dms_name[fn]);
+                CHECK_REL(dd[fn], rich, 1e-5, 1e-6 * fabs(f0[fn]), err);
             }
         }
         mst_deriv_mission_free(&dm);
