@@ -7,6 +7,9 @@
  * column by column); and their ratios to one evaluation. Goal: a new flight state well under 1 ms at
  * about 500 panels. Optional argument: repetitions (default 200). The machine may be shared, so the
  * per-state and Jacobian times are the fastest of several batches.
+ * The assembly is compared first: the direct pairwise horseshoe assembly (the old path) against the column
+ * assembly (vectorised, trailing legs per node; the default), each with its LU, and the LU alone, in
+ * process CPU time (the fastest of 3), so that other jobs on the machine inflate them less.
  */
 #include "bench_clock.h"
 #include <stdio.h>
@@ -15,6 +18,51 @@
 #include <time.h>
 
 #include "vlm_model.h"
+
+extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
+
+/* Fastest CPU time of 3 builds of the system at Mach 0.78 with the given assembly (LU included). */
+static double time_build(const vlm_geom *g, int assembly)
+{
+    double best = 1e30;
+    for (int r = 0; r < 3; ++r) {
+        vlm_system s;
+        char err[256];
+        const double t0 = bench_cpu_now();
+        if (vlm_system_build_with(&s, g, 0.78, 1, assembly, err, sizeof err)) {
+            printf("%s\n", err);
+            return -1.0;
+        }
+        const double t = bench_cpu_now() - t0;
+        if (t < best) best = t;
+        vlm_system_free(&s);
+    }
+    return best;
+}
+
+/* Fastest CPU time of 3 LU factorisations (dgetrf, the linked LAPACK) of the n x n influence matrix. */
+static double time_lu(const vlm_geom *g)
+{
+    vlm_system s;
+    char err[256];
+    if (vlm_system_build_with(&s, g, 0.78, 1, VLM_ASSEMBLY_COLUMNS, err, sizeof err)) return -1.0;
+    const int n = s.n;
+    double *a = malloc((size_t)n * (size_t)n * sizeof(double));
+    int *ip = malloc((size_t)n * sizeof(int));
+    double best = 1e30;
+    for (int r = 0; a && ip && r < 3; ++r) {
+        memcpy(a, s.lu, (size_t)n * (size_t)n * sizeof(double)); /* an LU factor is as good a test matrix */
+        int info = 0;
+        const double t0 = bench_cpu_now();
+        dgetrf_(&n, &n, a, &n, ip, &info);
+        const double t = bench_cpu_now() - t0;
+        if (t < best) best = t;
+    }
+    free(a);
+    free(ip);
+    vlm_system_free(&s);
+    return best;
+}
 
 
 int main(int argc, char **argv)
@@ -36,6 +84,8 @@ int main(int argc, char **argv)
     in.alt = 10668.0;
     in.alpha = 0.025;
     vlm_out out;
+    const double t_direct = time_build(&m.g, VLM_ASSEMBLY_DIRECT), t_columns = time_build(&m.g, VLM_ASSEMBLY_COLUMNS);
+    const double t_lu = time_lu(&m.g);
     double t0 = bench_now();
     const int nf = 5;
     for (int k = 0; k < nf; ++k) {
@@ -85,7 +135,14 @@ int main(int argc, char **argv)
     }
     printf("panels %d (wing %d x %d, HTP %d x %d), strips %d\n", m.g.n_panel,
            mesh.ns_in + mesh.ns_mid + mesh.ns_out, mesh.nc_wing, mesh.ns_htp, mesh.nc_htp, m.g.n_strip);
-    printf("assembly + LU factorisation (new Mach):  %9.3f ms\n", 1e3 * t_fact);
+    printf("CPU time, assembly + LU, direct (old):   %9.3f ms  (assembly %.3f ms)\n", 1e3 * t_direct,
+           1e3 * (t_direct - t_lu));
+    printf("CPU time, assembly + LU, columns (new):  %9.3f ms  (assembly %.3f ms)\n", 1e3 * t_columns,
+           1e3 * (t_columns - t_lu));
+    printf("CPU time, LU alone (dgetrf):             %9.3f ms\n", 1e3 * t_lu);
+    printf("ratio old / new: assembly + LU %.2f, assembly alone %.2f\n", t_direct / t_columns,
+           (t_direct - t_lu) / (t_columns - t_lu));
+    printf("assembly + LU factorisation (new Mach):  %9.3f ms  (wall time, as the model does it)\n", 1e3 * t_fact);
     printf("Mach-derivative assembly (on demand):    %9.3f ms  (%.1f x factorisation)\n", 1e3 * t_dmach,
            t_dmach / t_fact);
     printf("new flight state (same Mach):            %9.3f ms  (factorisation / state = %.0f)\n", 1e3 * t_eval,

@@ -2,6 +2,10 @@
 add_library(acs_aero STATIC vlm_geom.c vlm_solve.c vlm_transfer.c vlm_drag.c vlm_body.c vlm_model.c)
 target_include_directories(acs_aero PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(acs_aero PUBLIC acs_physics ${LAPACK_LIBRARIES} m)
+# sqrt without errno (the lattice never reads errno) lets the compiler vectorise the Biot-Savart column loops
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(vlm_solve.c PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+endif()
 
 if(COMMAND aerocosim_add_fmu AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/aero_fmu.c)
   aerocosim_add_fmu(NAME Aerodynamics SOURCES aero_fmu.c LIBRARIES acs_aero)

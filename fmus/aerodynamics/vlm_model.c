@@ -170,7 +170,7 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
     if (!m->have_sys || m->sys_mach != in->mach) {
         if (m->have_sys) vlm_system_free(&m->sys);
         m->have_sys = 0;
-        if (vlm_system_build(&m->sys, &m->g, in->mach, 1, err, err_len)) return -1;
+        if (vlm_system_build_with(&m->sys, &m->g, in->mach, 1, m->assembly, err, err_len)) return -1;
         m->have_sys = 1;
         m->sys_mach = in->mach;
     }

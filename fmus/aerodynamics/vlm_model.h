@@ -83,6 +83,7 @@ typedef struct vlm_model {
     vlm_system sys;
     int have_sys;
     double sys_mach;
+    int assembly;           /* VLM_ASSEMBLY_COLUMNS (0, what init sets) or VLM_ASSEMBLY_DIRECT (the reference) */
     vlm_transfer tr;
     vlm_profile prof;
     vlm_body body;          /* fuselage pitching moment (Cm0 0 after init: vlm_model_set_fuselage_cm0) */

@@ -131,7 +131,8 @@ void vlm_system_free(vlm_system *s)
     free(s->B);
     free(s->dB);
     free(s->Q);
-    s->lu = s->dA = s->B = s->dB = s->Q = NULL;
+    free(s->work);
+    s->lu = s->dA = s->B = s->dB = s->Q = s->work = NULL;
     s->ipiv = NULL;
     s->n = s->ns = 0;
 }
@@ -149,9 +150,162 @@ static void vort2d(double y, double z, double y0, double z0, double w[2])
     w[1] = dy / (2.0 * M_PI * r2);
 }
 
+/* ---- Column assembly (the default path): one source horseshoe at all 2 n targets (control points, then
+ * force points) in structure-of-arrays form, so that the compiler vectorises the loops over targets.
+ * Same formulas and cut-offs as seg_r / semi_r; the differences are only in rounding: 1 / |r| is
+ * multiplied instead of divided, and the trailing legs are summed per lattice node (below). The cut-off
+ * is a 0/1 factor, not a branch (branches stop the vectoriser): masked lanes (points on a vortex line)
+ * get their denominators raised by 1, so no infinity or NaN is ever formed, and unmasked lanes are
+ * computed exactly as without the mask (x + 0 and 1 x are exact). */
+
+/* Velocity (times 4 pi) of the segment p1 -> p2 at the m targets (X, Y, Z stretched); adds to v[3][m]. */
+static void seg_col(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                    const double p1[3], const double p2[3], double *restrict vx, double *restrict vy, double *restrict vz)
+{
+    const double ax = p1[0], ay = p1[1], az = p1[2], bx = p2[0], by = p2[1], bz = p2[2];
+    const double r0x = bx - ax, r0y = by - ay, r0z = bz - az;
+    for (int i = 0; i < m; ++i) {
+        const double r1x = X[i] - ax, r1y = Y[i] - ay, r1z = Z[i] - az;
+        const double r2x = X[i] - bx, r2y = Y[i] - by, r2z = Z[i] - bz;
+        const double cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z, cz = r1x * r2y - r1y * r2x;
+        const double c2 = cx * cx + cy * cy + cz * cz;
+        const double q1 = r1x * r1x + r1y * r1y + r1z * r1z, q2 = r2x * r2x + r2y * r2y + r2z * r2z;
+        const double on = c2 > 1e-20 * q1 * q2 ? 1.0 : 0.0, off = 1.0 - on; /* off lanes: denominators + 1 */
+        const double i1 = 1.0 / sqrt(q1 + off), i2 = 1.0 / sqrt(q2 + off);
+        const double k = on * (r0x * (r1x * i1 - r2x * i2) + r0y * (r1y * i1 - r2y * i2) + r0z * (r1z * i1 - r2z * i2)) /
+                         (c2 + off);
+        vx[i] += k * cx;
+        vy[i] += k * cy;
+        vz[i] += k * cz;
+    }
+}
+
+/* Velocity (times 4 pi, y and z components; x is 0) of the semi-infinite line from a along +x at the m
+ * targets; stores (not adds) into ty, tz. */
+static void semi_col(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                     const double a[3], double *restrict ty, double *restrict tz)
+{
+    const double ax = a[0], ay = a[1], az = a[2];
+    for (int i = 0; i < m; ++i) {
+        const double rx = X[i] - ax, ry = Y[i] - ay, rz = Z[i] - az;
+        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
+        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double k = on * (1.0 + rx / sqrt(r2 + off)) / (d2 + off);
+        ty[i] = -k * rz;
+        tz[i] = k * ry;
+    }
+}
+
+/* Trailing legs of one lattice node at the m targets: T = semi(node) - semi(image node) (ty, tz), i.e. the
+ * leg leaving the node towards +x and, for image = 1, the reversed image leg. A horseshoe (a, b) with its
+ * image then has legs T(b) - T(a): semi(b) - semi(a) + semi(a') - semi(b') as in horseshoe_r. */
+static void node_legs(int m, const double *X, const double *Y, const double *Z, const double node[3], int image,
+                      double *restrict ty, double *restrict tz, double *restrict wy, double *restrict wz)
+{
+    semi_col(m, X, Y, Z, node, ty, tz);
+    if (!image) return;
+    const double q[3] = {node[0], -node[1], node[2]};
+    semi_col(m, X, Y, Z, q, wy, wz);
+    for (int i = 0; i < m; ++i) {
+        ty[i] -= wy[i];
+        tz[i] -= wz[i];
+    }
+}
+
+static int same_point(const double p[3], const double q[3]) { return p[0] == q[0] && p[1] == q[1] && p[2] == q[2]; }
+
+/* Assembles A (column-major into s->lu) and B by columns. Trailing legs are evaluated once per lattice node:
+ * the outboard nodes of a strip are the inboard nodes of the next strip of the same surface when the points
+ * agree exactly (they do for vlm_geom_build, which evaluates both from the same section call), so their
+ * legs are reused. Returns 0 or -1 (no memory). */
+static int assemble_columns(vlm_system *s, const vlm_geom *g, int image)
+{
+    const int n = g->n_panel, mt = 2 * n;
+    int cmax = 1;
+    for (int st = 0; st < g->n_strip; ++st)
+        if (g->strip[st].count > cmax) cmax = g->strip[st].count;
+    /* targets X Y Z (3 mt), one column v (3 mt), legs of the inboard and outboard nodes of a strip
+     * (2 x 2 mt each per chordwise panel), scratch for the image legs (2 mt) */
+    double *buf = malloc(((size_t)mt * (8 + 8 * (size_t)cmax)) * sizeof(double));
+    if (!buf) return -1;
+    double *X = buf, *Y = X + mt, *Z = Y + mt, *vx = Z + mt, *vy = vx + mt, *vz = vy + mt, *wy = vz + mt, *wz = wy + mt;
+    double *Ta = wz + mt, *Tb = Ta + 2 * (size_t)mt * cmax;
+    const double beta = s->beta, f = 1.0 / (4.0 * M_PI), fx = f / beta;
+    for (int i = 0; i < n; ++i) {
+        const vlm_panel *p = &g->panel[i];
+        X[i] = p->c[0] / beta, Y[i] = p->c[1], Z[i] = p->c[2];
+        X[n + i] = p->f[0] / beta, Y[n + i] = p->f[1], Z[n + i] = p->f[2];
+    }
+    for (int st = 0; st < g->n_strip; ++st) {
+        const vlm_strip *sp = &g->strip[st];
+        const vlm_panel *pp = g->panel + sp->first;
+        /* inboard legs: reuse the previous strip's outboard legs (now in Ta after the swap) if the nodes agree */
+        int shared = st > 0 && g->strip[st - 1].surf == sp->surf && g->strip[st - 1].count == sp->count;
+        for (int k = 0; shared && k < sp->count; ++k) shared = same_point(pp[k].a, g->panel[g->strip[st - 1].first + k].b);
+        for (int k = 0; k < sp->count; ++k) {
+            double *ta = Ta + 2 * (size_t)mt * k, *tb = Tb + 2 * (size_t)mt * k;
+            const double a[3] = {pp[k].a[0] / beta, pp[k].a[1], pp[k].a[2]};
+            const double b[3] = {pp[k].b[0] / beta, pp[k].b[1], pp[k].b[2]};
+            if (!shared) node_legs(mt, X, Y, Z, a, image, ta, ta + mt, wy, wz);
+            node_legs(mt, X, Y, Z, b, image, tb, tb + mt, wy, wz);
+            for (int i = 0; i < mt; ++i) {
+                vx[i] = 0.0;
+                vy[i] = tb[i] - ta[i];
+                vz[i] = tb[mt + i] - ta[mt + i];
+            }
+            seg_col(mt, X, Y, Z, a, b, vx, vy, vz);
+            if (image) {
+                const double qa[3] = {a[0], -a[1], a[2]}, qb[3] = {b[0], -b[1], b[2]};
+                seg_col(mt, X, Y, Z, qb, qa, vx, vy, vz);
+            }
+            const int j = sp->first + k;
+            double *col = s->lu + (size_t)j * n;
+            for (int i = 0; i < n; ++i) {
+                const double *nn = g->panel[i].n;
+                col[i] = nn[0] * (vx[i] * fx) + nn[1] * (vy[i] * f) + nn[2] * (vz[i] * f);
+            }
+            double *bx = s->B + (size_t)j * n, *by = bx + (size_t)n * n, *bz = by + (size_t)n * n;
+            for (int i = 0; i < n; ++i) {
+                bx[i] = vx[n + i] * fx;
+                by[i] = vy[n + i] * f;
+                bz[i] = vz[n + i] * f;
+            }
+        }
+        double *t = Ta;
+        Ta = Tb;
+        Tb = t;
+    }
+    free(buf);
+    return 0;
+}
+
+/* The direct assembly: horseshoe_r for every (target, source) pair (the reference the column path is tested
+ * against). */
+static void assemble_direct(vlm_system *s, const vlm_geom *g, int image)
+{
+    const int n = g->n_panel;
+    for (int j = 0; j < n; ++j) {
+        const vlm_panel *pj = &g->panel[j];
+        for (int i = 0; i < n; ++i) {
+            const vlm_panel *pi = &g->panel[i];
+            double v[3];
+            horseshoe_r(pi->c, pj->a, pj->b, s->beta, image, v);
+            s->lu[(size_t)j * n + i] = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
+            horseshoe_r(pi->f, pj->a, pj->b, s->beta, image, v);
+            for (int c = 0; c < 3; ++c) s->B[((size_t)c * n + j) * n + i] = v[c];
+        }
+    }
+}
+
 int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, char *err, size_t err_len)
 {
-    s->lu = s->dA = s->B = s->dB = s->Q = NULL;
+    return vlm_system_build_with(s, g, mach, image, VLM_ASSEMBLY_COLUMNS, err, err_len);
+}
+
+int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
+                          size_t err_len)
+{
+    s->lu = s->dA = s->B = s->dB = s->Q = s->work = NULL;
     s->ipiv = NULL;
     s->n = s->ns = 0;
     if (!(mach >= 0.0 && mach < VLM_MACH_MAX)) {
@@ -164,7 +318,8 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
     s->B = malloc(3 * nn * sizeof(double));
     s->Q = malloc((size_t)ns * (size_t)ns * sizeof(double));
     s->ipiv = malloc((size_t)n * sizeof(int));
-    if (!s->lu || !s->B || !s->Q || !s->ipiv) {
+    s->work = malloc((size_t)n * sizeof(double));
+    if (!s->lu || !s->B || !s->Q || !s->ipiv || !s->work) {
         vlm_system_free(s);
         snprintf(err, err_len, "vlm: out of memory for the %d x %d influence matrices", n, n);
         return -1;
@@ -173,16 +328,12 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
     s->ns = ns;
     s->beta = sqrt(1.0 - mach * mach);
     s->image = image;
-    for (int j = 0; j < n; ++j) {
-        const vlm_panel *pj = &g->panel[j];
-        for (int i = 0; i < n; ++i) {
-            const vlm_panel *pi = &g->panel[i];
-            double v[3];
-            horseshoe_r(pi->c, pj->a, pj->b, s->beta, image, v);
-            s->lu[(size_t)j * n + i] = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
-            horseshoe_r(pi->f, pj->a, pj->b, s->beta, image, v);
-            for (int c = 0; c < 3; ++c) s->B[((size_t)c * n + i) * n + j] = v[c];
-        }
+    if (assembly == VLM_ASSEMBLY_DIRECT)
+        assemble_direct(s, g, image);
+    else if (assemble_columns(s, g, image)) {
+        vlm_system_free(s);
+        snprintf(err, err_len, "vlm: out of memory for the %d x %d influence matrices", n, n);
+        return -1;
     }
     for (int m = 0; m < ns; ++m) {
         const vlm_strip *sm = &g->strip[m];
@@ -238,7 +389,7 @@ int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g)
             const cplx aij = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
             s->dA[(size_t)i * n + j] = cimag(aij) / VLM_H_CS;
             horseshoe(pi->f, pj->a, pj->b, beta, s->image, v);
-            for (int c = 0; c < 3; ++c) s->dB[((size_t)c * n + i) * n + j] = cimag(v[c]) / VLM_H_CS;
+            for (int c = 0; c < 3; ++c) s->dB[((size_t)c * n + j) * n + i] = cimag(v[c]) / VLM_H_CS;
         }
     }
     return 0;
@@ -268,12 +419,25 @@ static double dot_row(const double *row, const double *x, int n)
     return (a0 + a1) + (a2 + a3);
 }
 
+/* y (n) += M x for the column-major n x n M: one axpy per column (contiguous, vectorised). */
+static void gemv_cols(const double *restrict M, const double *restrict x, double *restrict y, int n)
+{
+    for (int j = 0; j < n; ++j) {
+        const double xj = x[j], *col = M + (size_t)j * n;
+        for (int i = 0; i < n; ++i) y[i] += xj * col[i];
+    }
+}
+
 void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB)
 {
     const int n = s->n;
     const double *M = use_dB ? s->dB : s->B;
-    for (int c = 0; c < 3; ++c)
-        for (int i = 0; i < n; ++i) w[3 * i + c] += dot_row(M + ((size_t)c * n + i) * n, gamma, n);
+    double *t = s->work;
+    for (int c = 0; c < 3; ++c) {
+        for (int i = 0; i < n; ++i) t[i] = 0.0;
+        gemv_cols(M + (size_t)c * n * n, gamma, t, n);
+        for (int i = 0; i < n; ++i) w[3 * i + c] += t[i];
+    }
 }
 
 void vlm_dA_times(const vlm_system *s, const double *gamma, double *y)

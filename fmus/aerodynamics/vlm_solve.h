@@ -51,15 +51,24 @@ typedef struct vlm_system {
     int *ipiv;
     int image;      /* 1: symmetry images included */
     double *dA;     /* n x n, row-major dA/dbeta; NULL until vlm_system_mach_derivatives */
-    double *B;      /* 3 x n x n, row-major: B[(c n + i) n + j] = component c of v at force point i of unit Gamma_j */
+    double *B;      /* 3 x n x n, by columns: B[(c n + j) n + i] = component c of v at force point i of unit Gamma_j */
     double *dB;     /* its derivative w.r.t. beta; NULL until vlm_system_mach_derivatives */
     double *Q;      /* ns x ns, row-major Trefftz form */
+    double *work;   /* n, scratch of vlm_induced */
 } vlm_system;
+
+/* Assembly methods. COLUMNS (the default): one source horseshoe at all targets at a time, in loops the
+ * compiler vectorises, with the trailing legs evaluated once per lattice node (shared by the two strips
+ * that meet there); it equals DIRECT up to rounding. DIRECT: the horseshoe formula for every
+ * (target, source) pair, kept as the reference the default is tested and benchmarked against. */
+enum { VLM_ASSEMBLY_COLUMNS = 0, VLM_ASSEMBLY_DIRECT = 1 };
 
 /* Assembles and factorises for Mach number mach (0 <= mach < 0.95); image = 1 adds the mirror image in
  * y = 0 of every horseshoe (half model), 0 models exactly the panels given (full model). Returns 0, or -1 with a message. The
- * caller frees with vlm_system_free. */
+ * caller frees with vlm_system_free. vlm_system_build uses VLM_ASSEMBLY_COLUMNS. */
 int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, char *err, size_t err_len);
+int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
+                          size_t err_len);
 void vlm_system_free(vlm_system *s);
 
 /* Computes dA/dbeta and dB/dbeta (complex step) if not yet there: about four times the cost of the
