@@ -5,11 +5,12 @@
  * with new alpha, delta_e, q and station motions at the same Mach (back-substitution, induced velocities,
  * forces, drag, loads); the time per tangent and for the 125 tangents of all inputs (the full Jacobian
  * column by column); and their ratios to one evaluation. Goal: a new flight state well under 1 ms at
- * about 500 panels. Optional argument: repetitions (default 200). The machine may be shared, so the
- * per-state and Jacobian times are the fastest of several batches.
+ * about 500 panels. Optional argument: repetitions (default 200). The machine may be shared, so every
+ * time is process CPU time (the lattice runs on one thread) and the per-state and Jacobian times are the
+ * fastest of several batches.
  * The assembly is compared first: the direct pairwise horseshoe assembly (the old path) against the column
  * assembly (vectorised, trailing legs per node; the default), each with its LU, and the LU alone, in
- * process CPU time (the fastest of 3), so that other jobs on the machine inflate them less.
+ * the fastest of 5 (the assembly alone is the difference of two minima, so it is the noisier number).
  */
 #include "bench_clock.h"
 #include <stdio.h>
@@ -21,11 +22,11 @@
 
 extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
 
-/* Fastest CPU time of 3 builds of the system at Mach 0.78 with the given assembly (LU included). */
+/* Fastest CPU time of 5 builds of the system at Mach 0.78 with the given assembly (LU included). */
 static double time_build(const vlm_geom *g, int assembly)
 {
     double best = 1e30;
-    for (int r = 0; r < 3; ++r) {
+    for (int r = 0; r < 5; ++r) {
         vlm_system s;
         char err[256];
         const double t0 = bench_cpu_now();
@@ -40,7 +41,7 @@ static double time_build(const vlm_geom *g, int assembly)
     return best;
 }
 
-/* Fastest CPU time of 3 LU factorisations (dgetrf, the linked LAPACK) of the n x n influence matrix. */
+/* Fastest CPU time of 5 LU factorisations (dgetrf, the linked LAPACK) of the n x n influence matrix. */
 static double time_lu(const vlm_geom *g)
 {
     vlm_system s;
@@ -50,7 +51,7 @@ static double time_lu(const vlm_geom *g)
     double *a = malloc((size_t)n * (size_t)n * sizeof(double));
     int *ip = malloc((size_t)n * sizeof(int));
     double best = 1e30;
-    for (int r = 0; a && ip && r < 3; ++r) {
+    for (int r = 0; a && ip && r < 5; ++r) {
         memcpy(a, s.lu, (size_t)n * (size_t)n * sizeof(double)); /* an LU factor is as good a test matrix */
         int info = 0;
         const double t0 = bench_cpu_now();
@@ -86,7 +87,7 @@ int main(int argc, char **argv)
     vlm_out out;
     const double t_direct = time_build(&m.g, VLM_ASSEMBLY_DIRECT), t_columns = time_build(&m.g, VLM_ASSEMBLY_COLUMNS);
     const double t_lu = time_lu(&m.g);
-    double t0 = bench_now();
+    double t0 = bench_cpu_now();
     const int nf = 5;
     for (int k = 0; k < nf; ++k) {
         in.mach = 0.78 + 1e-3 * k; /* a new Mach number: assembly + LU each time */
@@ -95,16 +96,16 @@ int main(int argc, char **argv)
             return 1;
         }
     }
-    const double t_fact = (bench_now() - t0) / nf;
-    t0 = bench_now();
+    const double t_fact = (bench_cpu_now() - t0) / nf;
+    t0 = bench_cpu_now();
     vlm_system_mach_derivatives(&m.sys, &m.g);
-    const double t_dmach = bench_now() - t0;
+    const double t_dmach = bench_cpu_now() - t0;
 
     /* the machine is shared: report the fastest of 10 batches (mean within a batch) */
     unsigned long long s = 12345;
     double t_eval = 1e30;
     for (int b = 0; b < 10; ++b) {
-        t0 = bench_now();
+        t0 = bench_cpu_now();
         const int nb = reps / 10 > 1 ? reps / 10 : 1;
         for (int r = 0; r < nb; ++r) {
             s = s * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -115,7 +116,7 @@ int main(int argc, char **argv)
             for (int i = 0; i < PF_N_ST; ++i) in.disp[i][4] = 1e-3 * u * i;
             vlm_model_eval(&m, &in, &out, err, sizeof err);
         }
-        const double t = (bench_now() - t0) / nb;
+        const double t = (bench_cpu_now() - t0) / nb;
         if (t < t_eval) t_eval = t;
     }
 
@@ -124,13 +125,13 @@ int main(int argc, char **argv)
     vlm_out dout;
     double t_jac = 1e30;
     for (int b = 0; b < 5; ++b) {
-        t0 = bench_now();
+        t0 = bench_cpu_now();
         for (int j = 0; j < nin; ++j) {
             memset(&d, 0, sizeof d);
             ((double *)&d)[j] = 1.0;
             vlm_model_tangent(&m, &d, &dout);
         }
-        const double t = bench_now() - t0;
+        const double t = bench_cpu_now() - t0;
         if (t < t_jac) t_jac = t;
     }
     printf("panels %d (wing %d x %d, HTP %d x %d), strips %d\n", m.g.n_panel,
@@ -142,7 +143,7 @@ int main(int argc, char **argv)
     printf("CPU time, LU alone (dgetrf):             %9.3f ms\n", 1e3 * t_lu);
     printf("ratio old / new: assembly + LU %.2f, assembly alone %.2f\n", t_direct / t_columns,
            (t_direct - t_lu) / (t_columns - t_lu));
-    printf("assembly + LU factorisation (new Mach):  %9.3f ms  (wall time, as the model does it)\n", 1e3 * t_fact);
+    printf("assembly + LU factorisation (new Mach):  %9.3f ms  (as the model does it)\n", 1e3 * t_fact);
     printf("Mach-derivative assembly (on demand):    %9.3f ms  (%.1f x factorisation)\n", 1e3 * t_dmach,
            t_dmach / t_fact);
     printf("new flight state (same Mach):            %9.3f ms  (factorisation / state = %.0f)\n", 1e3 * t_eval,

@@ -152,15 +152,19 @@ static void vort2d(double y, double z, double y0, double z0, double w[2])
 
 /* ---- Column assembly (the default path): one source horseshoe at all 2 n targets (control points, then
  * force points) in structure-of-arrays form, so that the compiler vectorises the loops over targets.
- * Same formulas and cut-offs as seg_r / semi_r; the differences are only in rounding: 1 / |r| is
- * multiplied instead of divided, and the trailing legs are summed per lattice node (below). The cut-off
- * is a 0/1 factor, not a branch (branches stop the vectoriser): masked lanes (points on a vortex line)
- * get their denominators raised by 1, so no infinity or NaN is ever formed, and unmasked lanes are
- * computed exactly as without the mask (x + 0 and 1 x are exact). */
+ * Same formulas and cut-offs as seg_r / semi_r. Work is shared per lattice node (a bound-vortex end point,
+ * where two trailing legs start): its inverse distance 1 / |P - node| to every target, and its trailing
+ * leg, serve the bound segments and horseshoes of both strips that meet there, and the image node's
+ * likewise. The results differ from horseshoe_r only in rounding (1 / |r| multiplied instead of divided,
+ * the legs summed in another order). The cut-off is a 0/1 factor, not a branch (branches stop the
+ * vectoriser): masked lanes (points on a vortex line) get their denominators raised by 1, so no infinity
+ * or NaN is ever formed, and unmasked lanes are computed as without the mask (x + 0 and 1 x are exact). */
 
-/* Velocity (times 4 pi) of the segment p1 -> p2 at the m targets (X, Y, Z stretched); adds to v[3][m]. */
+/* Velocity (times 4 pi) of the segment p1 -> p2 at the m targets (X, Y, Z stretched), given the inverse
+ * distances i1, i2 of the targets to p1 and p2; adds to vx, vy, vz. */
 static void seg_col(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
-                    const double p1[3], const double p2[3], double *restrict vx, double *restrict vy, double *restrict vz)
+                    const double p1[3], const double p2[3], const double *restrict i1, const double *restrict i2,
+                    double *restrict vx, double *restrict vy, double *restrict vz)
 {
     const double ax = p1[0], ay = p1[1], az = p1[2], bx = p2[0], by = p2[1], bz = p2[2];
     const double r0x = bx - ax, r0y = by - ay, r0z = bz - az;
@@ -170,9 +174,10 @@ static void seg_col(int m, const double *restrict X, const double *restrict Y, c
         const double cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z, cz = r1x * r2y - r1y * r2x;
         const double c2 = cx * cx + cy * cy + cz * cz;
         const double q1 = r1x * r1x + r1y * r1y + r1z * r1z, q2 = r2x * r2x + r2y * r2y + r2z * r2z;
-        const double on = c2 > 1e-20 * q1 * q2 ? 1.0 : 0.0, off = 1.0 - on; /* off lanes: denominators + 1 */
-        const double i1 = 1.0 / sqrt(q1 + off), i2 = 1.0 / sqrt(q2 + off);
-        const double k = on * (r0x * (r1x * i1 - r2x * i2) + r0y * (r1y * i1 - r2y * i2) + r0z * (r1z * i1 - r2z * i2)) /
+        const double on = c2 > 1e-20 * q1 * q2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double k = on *
+                         (r0x * (r1x * i1[i] - r2x * i2[i]) + r0y * (r1y * i1[i] - r2y * i2[i]) +
+                          r0z * (r1z * i1[i] - r2z * i2[i])) /
                          (c2 + off);
         vx[i] += k * cx;
         vy[i] += k * cy;
@@ -180,100 +185,115 @@ static void seg_col(int m, const double *restrict X, const double *restrict Y, c
     }
 }
 
-/* Velocity (times 4 pi, y and z components; x is 0) of the semi-infinite line from a along +x at the m
- * targets; stores (not adds) into ty, tz. */
-static void semi_col(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
-                     const double a[3], double *restrict ty, double *restrict tz)
+/* Per-node data at the m targets: inverse distances to the node (inv) and, with image, to its mirror
+ * image in y = 0 (invq; a target on a node gets 1, never used: its segments are cut off), and the
+ * trailing legs T = semi(node) - semi(image node) (ty, tz; x component 0), i.e. the leg leaving the node
+ * towards +x and the reversed image leg. A horseshoe (a, b) with its image then has legs T(b) - T(a):
+ * semi(b) - semi(a) + semi(a') - semi(b') as in horseshoe_r. */
+static void node_col(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                     const double node[3], int image, double *restrict inv, double *restrict invq,
+                     double *restrict ty, double *restrict tz)
 {
-    const double ax = a[0], ay = a[1], az = a[2];
+    const double ax = node[0], ay = node[1], az = node[2];
     for (int i = 0; i < m; ++i) {
         const double rx = X[i] - ax, ry = Y[i] - ay, rz = Z[i] - az;
         const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
         const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
-        const double k = on * (1.0 + rx / sqrt(r2 + off)) / (d2 + off);
+        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        inv[i] = ir;
+        const double k = on * (1.0 + rx * ir) / (d2 + off);
         ty[i] = -k * rz;
         tz[i] = k * ry;
     }
+    if (!image) return;
+    for (int i = 0; i < m; ++i) {
+        const double rx = X[i] - ax, ry = Y[i] + ay, rz = Z[i] - az;
+        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
+        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        invq[i] = ir;
+        const double k = on * (1.0 + rx * ir) / (d2 + off);
+        ty[i] += k * rz;
+        tz[i] -= k * ry;
+    }
 }
 
-/* Trailing legs of one lattice node at the m targets: T = semi(node) - semi(image node) (ty, tz), i.e. the
- * leg leaving the node towards +x and, for image = 1, the reversed image leg. A horseshoe (a, b) with its
- * image then has legs T(b) - T(a): semi(b) - semi(a) + semi(a') - semi(b') as in horseshoe_r. */
-static void node_legs(int m, const double *X, const double *Y, const double *Z, const double node[3], int image,
-                      double *restrict ty, double *restrict tz, double *restrict wy, double *restrict wz)
+/* A column's legs: v = (0, tby - tay, tbz - taz). */
+static void col_legs(int m, const double *restrict tby, const double *restrict tay, const double *restrict tbz,
+                     const double *restrict taz, double *restrict vx, double *restrict vy, double *restrict vz)
 {
-    semi_col(m, X, Y, Z, node, ty, tz);
-    if (!image) return;
-    const double q[3] = {node[0], -node[1], node[2]};
-    semi_col(m, X, Y, Z, q, wy, wz);
     for (int i = 0; i < m; ++i) {
-        ty[i] -= wy[i];
-        tz[i] -= wz[i];
+        vx[i] = 0.0;
+        vy[i] = tby[i] - tay[i];
+        vz[i] = tbz[i] - taz[i];
+    }
+}
+
+/* Scales a column's velocities (x by 1 / (4 pi beta), y and z by 1 / (4 pi), as horseshoe_r) and stores
+ * the normal wash at the n control points (col) and the velocities at the n force points (bx, by, bz). */
+static void col_store(int n, const double *restrict Nx, const double *restrict Ny, const double *restrict Nz,
+                      const double *restrict vx, const double *restrict vy, const double *restrict vz, double fx,
+                      double f, double *restrict col, double *restrict bx, double *restrict by, double *restrict bz)
+{
+    for (int i = 0; i < n; ++i) col[i] = Nx[i] * (vx[i] * fx) + Ny[i] * (vy[i] * f) + Nz[i] * (vz[i] * f);
+    for (int i = 0; i < n; ++i) {
+        bx[i] = vx[n + i] * fx;
+        by[i] = vy[n + i] * f;
+        bz[i] = vz[n + i] * f;
     }
 }
 
 static int same_point(const double p[3], const double q[3]) { return p[0] == q[0] && p[1] == q[1] && p[2] == q[2]; }
 
-/* Assembles A (column-major into s->lu) and B by columns. Trailing legs are evaluated once per lattice node:
- * the outboard nodes of a strip are the inboard nodes of the next strip of the same surface when the points
- * agree exactly (they do for vlm_geom_build, which evaluates both from the same section call), so their
- * legs are reused. Returns 0 or -1 (no memory). */
+/* Assembles A (column-major into s->lu) and B by columns, strip by strip. The outboard nodes of a strip
+ * are the inboard nodes of the next strip of the same surface when the points agree exactly (they do for
+ * vlm_geom_build, which evaluates both from the same section call), so their node data are reused.
+ * Returns 0 or -1 (no memory). */
 static int assemble_columns(vlm_system *s, const vlm_geom *g, int image)
 {
     const int n = g->n_panel, mt = 2 * n;
     int cmax = 1;
     for (int st = 0; st < g->n_strip; ++st)
         if (g->strip[st].count > cmax) cmax = g->strip[st].count;
-    /* targets X Y Z (3 mt), one column v (3 mt), legs of the inboard and outboard nodes of a strip
-     * (2 x 2 mt each per chordwise panel), scratch for the image legs (2 mt) */
-    double *buf = malloc(((size_t)mt * (8 + 8 * (size_t)cmax)) * sizeof(double));
+    /* targets X Y Z (3 mt), scaled control-point normals (3 n), one column v (3 mt), node data of the
+     * inboard and outboard edges of a strip (4 mt per chordwise panel each) */
+    const size_t per_node = 4 * (size_t)mt;
+    double *buf = malloc(((size_t)mt * 6 + 3 * (size_t)n + 2 * per_node * (size_t)cmax) * sizeof(double));
     if (!buf) return -1;
-    double *X = buf, *Y = X + mt, *Z = Y + mt, *vx = Z + mt, *vy = vx + mt, *vz = vy + mt, *wy = vz + mt, *wz = wy + mt;
-    double *Ta = wz + mt, *Tb = Ta + 2 * (size_t)mt * cmax;
+    double *X = buf, *Y = X + mt, *Z = Y + mt, *vx = Z + mt, *vy = vx + mt, *vz = vy + mt;
+    double *Nx = vz + mt, *Ny = Nx + n, *Nz = Ny + n, *Ea = Nz + n, *Eb = Ea + per_node * cmax;
     const double beta = s->beta, f = 1.0 / (4.0 * M_PI), fx = f / beta;
     for (int i = 0; i < n; ++i) {
         const vlm_panel *p = &g->panel[i];
         X[i] = p->c[0] / beta, Y[i] = p->c[1], Z[i] = p->c[2];
         X[n + i] = p->f[0] / beta, Y[n + i] = p->f[1], Z[n + i] = p->f[2];
+        Nx[i] = p->n[0], Ny[i] = p->n[1], Nz[i] = p->n[2];
     }
     for (int st = 0; st < g->n_strip; ++st) {
         const vlm_strip *sp = &g->strip[st];
         const vlm_panel *pp = g->panel + sp->first;
-        /* inboard legs: reuse the previous strip's outboard legs (now in Ta after the swap) if the nodes agree */
+        /* inboard node data: the previous strip's outboard data (in Ea after the swap) if the nodes agree */
         int shared = st > 0 && g->strip[st - 1].surf == sp->surf && g->strip[st - 1].count == sp->count;
         for (int k = 0; shared && k < sp->count; ++k) shared = same_point(pp[k].a, g->panel[g->strip[st - 1].first + k].b);
         for (int k = 0; k < sp->count; ++k) {
-            double *ta = Ta + 2 * (size_t)mt * k, *tb = Tb + 2 * (size_t)mt * k;
+            double *ea = Ea + per_node * k, *eb = Eb + per_node * k; /* inv, invq, ty, tz */
             const double a[3] = {pp[k].a[0] / beta, pp[k].a[1], pp[k].a[2]};
             const double b[3] = {pp[k].b[0] / beta, pp[k].b[1], pp[k].b[2]};
-            if (!shared) node_legs(mt, X, Y, Z, a, image, ta, ta + mt, wy, wz);
-            node_legs(mt, X, Y, Z, b, image, tb, tb + mt, wy, wz);
-            for (int i = 0; i < mt; ++i) {
-                vx[i] = 0.0;
-                vy[i] = tb[i] - ta[i];
-                vz[i] = tb[mt + i] - ta[mt + i];
-            }
-            seg_col(mt, X, Y, Z, a, b, vx, vy, vz);
-            if (image) {
+            if (!shared) node_col(mt, X, Y, Z, a, image, ea, ea + mt, ea + 2 * mt, ea + 3 * mt);
+            node_col(mt, X, Y, Z, b, image, eb, eb + mt, eb + 2 * mt, eb + 3 * mt);
+            col_legs(mt, eb + 2 * mt, ea + 2 * mt, eb + 3 * mt, ea + 3 * mt, vx, vy, vz);
+            seg_col(mt, X, Y, Z, a, b, ea, eb, vx, vy, vz);
+            if (image) { /* b' -> a' */
                 const double qa[3] = {a[0], -a[1], a[2]}, qb[3] = {b[0], -b[1], b[2]};
-                seg_col(mt, X, Y, Z, qb, qa, vx, vy, vz);
+                seg_col(mt, X, Y, Z, qb, qa, eb + mt, ea + mt, vx, vy, vz);
             }
             const int j = sp->first + k;
-            double *col = s->lu + (size_t)j * n;
-            for (int i = 0; i < n; ++i) {
-                const double *nn = g->panel[i].n;
-                col[i] = nn[0] * (vx[i] * fx) + nn[1] * (vy[i] * f) + nn[2] * (vz[i] * f);
-            }
             double *bx = s->B + (size_t)j * n, *by = bx + (size_t)n * n, *bz = by + (size_t)n * n;
-            for (int i = 0; i < n; ++i) {
-                bx[i] = vx[n + i] * fx;
-                by[i] = vy[n + i] * f;
-                bz[i] = vz[n + i] * f;
-            }
+            col_store(n, Nx, Ny, Nz, vx, vy, vz, fx, f, s->lu + (size_t)j * n, bx, by, bz);
         }
-        double *t = Ta;
-        Ta = Tb;
-        Tb = t;
+        double *t = Ea;
+        Ea = Eb;
+        Eb = t;
     }
     free(buf);
     return 0;
@@ -419,12 +439,22 @@ static double dot_row(const double *row, const double *x, int n)
     return (a0 + a1) + (a2 + a3);
 }
 
-/* y (n) += M x for the column-major n x n M: one axpy per column (contiguous, vectorised). */
+/* y (n) += M x for the column-major n x n M, four columns per pass over y (a quarter of the loads and
+ * stores of y; contiguous, vectorised loops). The sum order differs from a row-wise dot product only in
+ * rounding. */
 static void gemv_cols(const double *restrict M, const double *restrict x, double *restrict y, int n)
 {
-    for (int j = 0; j < n; ++j) {
-        const double xj = x[j], *col = M + (size_t)j * n;
-        for (int i = 0; i < n; ++i) y[i] += xj * col[i];
+    const size_t nz = (size_t)n;
+    int j = 0;
+    for (; j + 4 <= n; j += 4) {
+        const double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
+        const double *restrict c0 = M + (size_t)j * nz, *restrict c1 = c0 + nz, *restrict c2 = c1 + nz,
+                              *restrict c3 = c2 + nz;
+        for (int i = 0; i < n; ++i) y[i] += (x0 * c0[i] + x1 * c1[i]) + (x2 * c2[i] + x3 * c3[i]);
+    }
+    for (; j < n; ++j) {
+        const double xj = x[j], *restrict c = M + (size_t)j * nz;
+        for (int i = 0; i < n; ++i) y[i] += xj * c[i];
     }
 }
 
