@@ -10,7 +10,9 @@
  * fastest of several batches.
  * The assembly is compared first: the direct pairwise horseshoe assembly (the old path) against the column
  * assembly (vectorised, trailing legs per node; the default), each with its LU, and the LU alone, in
- * the fastest of 5 (the assembly alone is the difference of two minima, so it is the noisier number).
+ * the fastest of 5 (the assembly alone is the difference of two minima, so it is the noisier number), and
+ * likewise the Mach-derivative assembly (complex step of the direct kernel against the column kernel
+ * differentiated by hand; the fastest of 2).
  */
 #include "bench_clock.h"
 #include <stdio.h>
@@ -37,6 +39,24 @@ static double time_build(const vlm_geom *g, int assembly)
         const double t = bench_cpu_now() - t0;
         if (t < best) best = t;
         vlm_system_free(&s);
+    }
+    return best;
+}
+
+/* Fastest CPU time of 2 Mach-derivative assemblies (dA/dbeta, dB/dbeta) with the given method. */
+static double time_dmach(const vlm_geom *g, int assembly)
+{
+    double best = 1e30;
+    for (int r = 0; r < 2; ++r) {
+        vlm_system s;
+        char err[256];
+        if (vlm_system_build_with(&s, g, 0.78, 1, assembly, err, sizeof err)) return -1.0;
+        const double t0 = bench_cpu_now();
+        const int rc = vlm_system_mach_derivatives(&s, g);
+        const double t = bench_cpu_now() - t0;
+        vlm_system_free(&s);
+        if (rc) return -1.0;
+        if (t < best) best = t;
     }
     return best;
 }
@@ -87,6 +107,7 @@ int main(int argc, char **argv)
     vlm_out out;
     const double t_direct = time_build(&m.g, VLM_ASSEMBLY_DIRECT), t_columns = time_build(&m.g, VLM_ASSEMBLY_COLUMNS);
     const double t_lu = time_lu(&m.g);
+    const double t_dm_direct = time_dmach(&m.g, VLM_ASSEMBLY_DIRECT), t_dm_columns = time_dmach(&m.g, VLM_ASSEMBLY_COLUMNS);
     double t0 = bench_cpu_now();
     const int nf = 5;
     for (int k = 0; k < nf; ++k) {
@@ -143,6 +164,9 @@ int main(int argc, char **argv)
     printf("CPU time, LU alone (dgetrf):             %9.3f ms\n", 1e3 * t_lu);
     printf("ratio old / new: assembly + LU %.2f, assembly alone %.2f\n", t_direct / t_columns,
            (t_direct - t_lu) / (t_columns - t_lu));
+    printf("CPU time, Mach derivatives, complex step of the direct assembly (old): %9.3f ms\n", 1e3 * t_dm_direct);
+    printf("CPU time, Mach derivatives, columns by hand (new):                    %9.3f ms  (ratio %.1f)\n",
+           1e3 * t_dm_columns, t_dm_direct / t_dm_columns);
     printf("assembly + LU factorisation (new Mach):  %9.3f ms  (as the model does it)\n", 1e3 * t_fact);
     printf("Mach-derivative assembly (on demand):    %9.3f ms  (%.1f x factorisation)\n", 1e3 * t_dmach,
            t_dmach / t_fact);

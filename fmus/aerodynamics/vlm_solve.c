@@ -218,6 +218,82 @@ static void node_col(int m, const double *restrict X, const double *restrict Y, 
     }
 }
 
+/* Mach derivatives of the column kernels (forward mode by hand). In the stretched space every x
+ * coordinate is x / beta, so every relative vector has d r_x / d beta = s r_x with s = -1 / beta and
+ * d r_y = d r_z = 0; the chain rule through the formulas of seg_col and node_col gives their exact
+ * derivatives (the same cut-offs: a cut-off term has derivative 0, as in the complex step). */
+
+/* seg_col and its derivative: adds the velocity to vx, vy, vz and d/dbeta of it to ux, uy, uz, given the
+ * inverse distances i1, i2 and their derivatives j1, j2. */
+static void seg_col_d(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                      const double p1[3], const double p2[3], const double *restrict i1, const double *restrict i2,
+                      const double *restrict j1, const double *restrict j2, double sb, double *restrict vx,
+                      double *restrict vy, double *restrict vz, double *restrict ux, double *restrict uy,
+                      double *restrict uz)
+{
+    const double ax = p1[0], ay = p1[1], az = p1[2], bx = p2[0], by = p2[1], bz = p2[2];
+    const double r0x = bx - ax, r0y = by - ay, r0z = bz - az;
+    for (int i = 0; i < m; ++i) {
+        const double r1x = X[i] - ax, r1y = Y[i] - ay, r1z = Z[i] - az;
+        const double r2x = X[i] - bx, r2y = Y[i] - by, r2z = Z[i] - bz;
+        const double cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z, cz = r1x * r2y - r1y * r2x;
+        const double c2 = cx * cx + cy * cy + cz * cz;
+        const double q1 = r1x * r1x + r1y * r1y + r1z * r1z, q2 = r2x * r2x + r2y * r2y + r2z * r2z;
+        const double on = c2 > 1e-20 * q1 * q2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double e1x = r1x * i1[i] - r2x * i2[i], e1y = r1y * i1[i] - r2y * i2[i], e1z = r1z * i1[i] - r2z * i2[i];
+        const double num = r0x * e1x + r0y * e1y + r0z * e1z;
+        /* d e1 = (s r1x i1 + r1x j1 - s r2x i2 - r2x j2, r1y j1 - r2y j2, r1z j1 - r2z j2), d r0x = s r0x */
+        const double dnum = sb * r0x * e1x + r0x * (r1x * j1[i] - r2x * j2[i]) + r0y * (r1y * j1[i] - r2y * j2[i]) +
+                            r0z * (r1z * j1[i] - r2z * j2[i]) + sb * r0x * (r1x * i1[i] - r2x * i2[i]);
+        const double den = 1.0 / (c2 + off);
+        const double k = on * num * den, dc2 = 2.0 * sb * (cy * cy + cz * cz); /* d cx = 0, d cy,z = s cy,z */
+        const double dk = on * (dnum - num * den * dc2) * den;
+        vx[i] += k * cx;
+        vy[i] += k * cy;
+        vz[i] += k * cz;
+        ux[i] += dk * cx;
+        uy[i] += dk * cy + k * sb * cy;
+        uz[i] += dk * cz + k * sb * cz;
+    }
+}
+
+/* node_col and its derivative: e holds inv, invq, ty, tz (as node_col) and then their derivatives
+ * (4 more arrays of m). */
+static void node_col_d(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                       const double node[3], int image, double sb, double *restrict e)
+{
+    double *restrict inv = e, *restrict invq = e + m, *restrict ty = e + 2 * m, *restrict tz = e + 3 * m;
+    double *restrict dinv = e + 4 * m, *restrict dinvq = e + 5 * m, *restrict dty = e + 6 * m,
+                     *restrict dtz = e + 7 * m;
+    const double ax = node[0], ay = node[1], az = node[2];
+    for (int pass = 0; pass < 1 + (image != 0); ++pass) {
+        const double sy = pass == 0 ? -1.0 : 1.0, sg = pass == 0 ? 1.0 : -1.0; /* image: y -> -y, leg reversed */
+        double *restrict ir_out = pass == 0 ? inv : invq, *restrict dir_out = pass == 0 ? dinv : dinvq;
+        for (int i = 0; i < m; ++i) {
+            const double rx = X[i] - ax, ry = Y[i] + sy * ay, rz = Z[i] - az;
+            const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
+            const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
+            const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+            const double dir = -sb * rx * rx * ir * ir * ir; /* d r2 = 2 s rx^2 */
+            ir_out[i] = ir;
+            dir_out[i] = dir;
+            const double den = 1.0 / (d2 + off);
+            const double k = sg * on * (1.0 + rx * ir) * den, dk = sg * on * (sb * rx * ir + rx * dir) * den;
+            if (pass == 0) {
+                ty[i] = -k * rz;
+                tz[i] = k * ry;
+                dty[i] = -dk * rz;
+                dtz[i] = dk * ry;
+            } else {
+                ty[i] -= k * rz;
+                tz[i] += k * ry;
+                dty[i] -= dk * rz;
+                dtz[i] += dk * ry;
+            }
+        }
+    }
+}
+
 /* A column's legs: v = (0, tby - tay, tbz - taz). */
 static void col_legs(int m, const double *restrict tby, const double *restrict tay, const double *restrict tbz,
                      const double *restrict taz, double *restrict vx, double *restrict vy, double *restrict vz)
@@ -245,24 +321,27 @@ static void col_store(int n, const double *restrict Nx, const double *restrict N
 
 static int same_point(const double p[3], const double q[3]) { return p[0] == q[0] && p[1] == q[1] && p[2] == q[2]; }
 
-/* Assembles A (column-major into s->lu) and B by columns, strip by strip. The outboard nodes of a strip
- * are the inboard nodes of the next strip of the same surface when the points agree exactly (they do for
- * vlm_geom_build, which evaluates both from the same section call), so their node data are reused.
+/* Assembles A (column-major into s->lu) and B by columns, strip by strip, or with deriv their Mach
+ * derivatives dA/dbeta (column-major into s->dA) and dB/dbeta (s->dB) instead. The outboard nodes of a
+ * strip are the inboard nodes of the next strip of the same surface when the points agree exactly (they
+ * do for vlm_geom_build, which evaluates both from the same section call), so their node data are reused.
  * Returns 0 or -1 (no memory). */
-static int assemble_columns(vlm_system *s, const vlm_geom *g, int image)
+static int assemble_columns(vlm_system *s, const vlm_geom *g, int image, int deriv)
 {
     const int n = g->n_panel, mt = 2 * n;
     int cmax = 1;
     for (int st = 0; st < g->n_strip; ++st)
         if (g->strip[st].count > cmax) cmax = g->strip[st].count;
-    /* targets X Y Z (3 mt), scaled control-point normals (3 n), one column v (3 mt), node data of the
-     * inboard and outboard edges of a strip (4 mt per chordwise panel each) */
-    const size_t per_node = 4 * (size_t)mt;
-    double *buf = malloc(((size_t)mt * 6 + 3 * (size_t)n + 2 * per_node * (size_t)cmax) * sizeof(double));
+    /* targets X Y Z (3 mt), control-point normals (3 n), one column v and its derivative (6 mt), node data
+     * of the inboard and outboard edges of a strip per chordwise panel (inv, invq, ty, tz: 4 mt; with deriv
+     * their derivatives: 4 mt more) */
+    const size_t per_node = (deriv ? 8 : 4) * (size_t)mt;
+    double *buf = malloc(((size_t)mt * 9 + 3 * (size_t)n + 2 * per_node * (size_t)cmax) * sizeof(double));
     if (!buf) return -1;
     double *X = buf, *Y = X + mt, *Z = Y + mt, *vx = Z + mt, *vy = vx + mt, *vz = vy + mt;
-    double *Nx = vz + mt, *Ny = Nx + n, *Nz = Ny + n, *Ea = Nz + n, *Eb = Ea + per_node * cmax;
-    const double beta = s->beta, f = 1.0 / (4.0 * M_PI), fx = f / beta;
+    double *ux = vz + mt, *uy = ux + mt, *uz = uy + mt;
+    double *Nx = uz + mt, *Ny = Nx + n, *Nz = Ny + n, *Ea = Nz + n, *Eb = Ea + per_node * cmax;
+    const double beta = s->beta, f = 1.0 / (4.0 * M_PI), fx = f / beta, sb = -1.0 / beta;
     for (int i = 0; i < n; ++i) {
         const vlm_panel *p = &g->panel[i];
         X[i] = p->c[0] / beta, Y[i] = p->c[1], Z[i] = p->c[2];
@@ -276,20 +355,33 @@ static int assemble_columns(vlm_system *s, const vlm_geom *g, int image)
         int shared = st > 0 && g->strip[st - 1].surf == sp->surf && g->strip[st - 1].count == sp->count;
         for (int k = 0; shared && k < sp->count; ++k) shared = same_point(pp[k].a, g->panel[g->strip[st - 1].first + k].b);
         for (int k = 0; k < sp->count; ++k) {
-            double *ea = Ea + per_node * k, *eb = Eb + per_node * k; /* inv, invq, ty, tz */
+            double *ea = Ea + per_node * k, *eb = Eb + per_node * k; /* inv, invq, ty, tz (, derivatives) */
             const double a[3] = {pp[k].a[0] / beta, pp[k].a[1], pp[k].a[2]};
             const double b[3] = {pp[k].b[0] / beta, pp[k].b[1], pp[k].b[2]};
-            if (!shared) node_col(mt, X, Y, Z, a, image, ea, ea + mt, ea + 2 * mt, ea + 3 * mt);
-            node_col(mt, X, Y, Z, b, image, eb, eb + mt, eb + 2 * mt, eb + 3 * mt);
-            col_legs(mt, eb + 2 * mt, ea + 2 * mt, eb + 3 * mt, ea + 3 * mt, vx, vy, vz);
-            seg_col(mt, X, Y, Z, a, b, ea, eb, vx, vy, vz);
-            if (image) { /* b' -> a' */
-                const double qa[3] = {a[0], -a[1], a[2]}, qb[3] = {b[0], -b[1], b[2]};
-                seg_col(mt, X, Y, Z, qb, qa, eb + mt, ea + mt, vx, vy, vz);
-            }
+            const double qa[3] = {a[0], -a[1], a[2]}, qb[3] = {b[0], -b[1], b[2]};
             const int j = sp->first + k;
-            double *bx = s->B + (size_t)j * n, *by = bx + (size_t)n * n, *bz = by + (size_t)n * n;
-            col_store(n, Nx, Ny, Nz, vx, vy, vz, fx, f, s->lu + (size_t)j * n, bx, by, bz);
+            const size_t nn = (size_t)n * (size_t)n;
+            if (!deriv) {
+                if (!shared) node_col(mt, X, Y, Z, a, image, ea, ea + mt, ea + 2 * mt, ea + 3 * mt);
+                node_col(mt, X, Y, Z, b, image, eb, eb + mt, eb + 2 * mt, eb + 3 * mt);
+                col_legs(mt, eb + 2 * mt, ea + 2 * mt, eb + 3 * mt, ea + 3 * mt, vx, vy, vz);
+                seg_col(mt, X, Y, Z, a, b, ea, eb, vx, vy, vz);
+                if (image) seg_col(mt, X, Y, Z, qb, qa, eb + mt, ea + mt, vx, vy, vz); /* b' -> a' */
+                double *bx = s->B + (size_t)j * n;
+                col_store(n, Nx, Ny, Nz, vx, vy, vz, fx, f, s->lu + (size_t)j * n, bx, bx + nn, bx + 2 * nn);
+                continue;
+            }
+            if (!shared) node_col_d(mt, X, Y, Z, a, image, sb, ea);
+            node_col_d(mt, X, Y, Z, b, image, sb, eb);
+            col_legs(mt, eb + 2 * mt, ea + 2 * mt, eb + 3 * mt, ea + 3 * mt, vx, vy, vz);
+            col_legs(mt, eb + 6 * mt, ea + 6 * mt, eb + 7 * mt, ea + 7 * mt, ux, uy, uz);
+            seg_col_d(mt, X, Y, Z, a, b, ea, eb, ea + 4 * mt, eb + 4 * mt, sb, vx, vy, vz, ux, uy, uz);
+            if (image)
+                seg_col_d(mt, X, Y, Z, qb, qa, eb + mt, ea + mt, eb + 5 * mt, ea + 5 * mt, sb, vx, vy, vz, ux, uy, uz);
+            /* d(vx f / beta) = (dvx - vx / beta) f / beta; y and z scale by the constant f */
+            for (int i = 0; i < mt; ++i) ux[i] += sb * vx[i];
+            double *bx = s->dB + (size_t)j * n;
+            col_store(n, Nx, Ny, Nz, ux, uy, uz, fx, f, s->dA + (size_t)j * n, bx, bx + nn, bx + 2 * nn);
         }
         double *t = Ea;
         Ea = Eb;
@@ -348,9 +440,10 @@ int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int ima
     s->ns = ns;
     s->beta = sqrt(1.0 - mach * mach);
     s->image = image;
+    s->assembly = assembly;
     if (assembly == VLM_ASSEMBLY_DIRECT)
         assemble_direct(s, g, image);
-    else if (assemble_columns(s, g, image)) {
+    else if (assemble_columns(s, g, image, 0)) {
         vlm_system_free(s);
         snprintf(err, err_len, "vlm: out of memory for the %d x %d influence matrices", n, n);
         return -1;
@@ -399,6 +492,13 @@ int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g)
         s->dA = s->dB = NULL;
         return -1;
     }
+    if (s->assembly != VLM_ASSEMBLY_DIRECT) {
+        if (assemble_columns(s, g, s->image, 1) == 0) return 0;
+        free(s->dA);
+        free(s->dB);
+        s->dA = s->dB = NULL;
+        return -1;
+    }
     const cplx beta = s->beta + VLM_H_CS * I;
     for (int j = 0; j < n; ++j) {
         const vlm_panel *pj = &g->panel[j];
@@ -407,7 +507,7 @@ int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g)
             cplx v[3];
             horseshoe(pi->c, pj->a, pj->b, beta, s->image, v);
             const cplx aij = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
-            s->dA[(size_t)i * n + j] = cimag(aij) / VLM_H_CS;
+            s->dA[(size_t)j * n + i] = cimag(aij) / VLM_H_CS;
             horseshoe(pi->f, pj->a, pj->b, beta, s->image, v);
             for (int c = 0; c < 3; ++c) s->dB[((size_t)c * n + j) * n + i] = cimag(v[c]) / VLM_H_CS;
         }
@@ -421,22 +521,6 @@ int vlm_system_solve(const vlm_system *s, double *b, int nrhs)
     const char tr = 'N';
     dgetrs_(&tr, &s->n, &nrhs, s->lu, &s->n, s->ipiv, b, &s->n, &info, 1);
     return info == 0 ? 0 : -1;
-}
-
-/* row . x with four independent partial sums (the compiler may not reassociate one sum, so a single
- * accumulator would serialise on the add latency; the result differs from it only in rounding). */
-static double dot_row(const double *row, const double *x, int n)
-{
-    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
-    int j = 0;
-    for (; j + 4 <= n; j += 4) {
-        a0 += row[j] * x[j];
-        a1 += row[j + 1] * x[j + 1];
-        a2 += row[j + 2] * x[j + 2];
-        a3 += row[j + 3] * x[j + 3];
-    }
-    for (; j < n; ++j) a0 += row[j] * x[j];
-    return (a0 + a1) + (a2 + a3);
 }
 
 /* y (n) += M x for the column-major n x n M, four columns per pass over y (a quarter of the loads and
@@ -472,8 +556,7 @@ void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB
 
 void vlm_dA_times(const vlm_system *s, const double *gamma, double *y)
 {
-    const int n = s->n;
-    for (int i = 0; i < n; ++i) y[i] += dot_row(s->dA + (size_t)i * n, gamma, n);
+    gemv_cols(s->dA, gamma, y, s->n);
 }
 
 double vlm_trefftz(const vlm_system *s, const double *g1, const double *g2)

@@ -27,9 +27,11 @@
  * Points on a vortex line (|r1 x r2| <= 1e-10 |r1| |r2|, the sine of the angle the segment subtends) get
  * no velocity from it; semi-infinite lines likewise (|x_hat x r| <= 1e-10 |r|).
  *
- * Mach derivatives. dA/dbeta and dB/dbeta are computed (on demand) with the complex step (the kernel is evaluated
- * in complex arithmetic at beta + i h, h = 1e-20; imag / h is the derivative to round-off, with no
- * truncation or cancellation error, i.e. forward-mode algorithmic differentiation of the kernel).
+ * Mach derivatives. dA/dbeta and dB/dbeta are computed on demand: by the column path, differentiated by hand
+ * (in the stretched space every relative x coordinate is r_x = (x_P - x_A) / beta, so d r_x / d beta =
+ * -r_x / beta while r_y, r_z stay; the chain rule through the kernel), and by the direct path with the
+ * complex step (the kernel evaluated in complex arithmetic at beta + i h, h = 1e-20; imag / h is the
+ * derivative to round-off, with no truncation or cancellation error), which is the reference of the first.
  *
  * Trefftz plane (far wake, normal to x): the trailing legs of strip s (which all panels of the strip
  * share) become 2-D vortices of strength Gamma_s = sum of its panels' Gamma at the strip edges pa, pb.
@@ -50,7 +52,8 @@ typedef struct vlm_system {
     double *lu;     /* n x n, column-major LU of A (dgetrf) */
     int *ipiv;
     int image;      /* 1: symmetry images included */
-    double *dA;     /* n x n, row-major dA/dbeta; NULL until vlm_system_mach_derivatives */
+    int assembly;   /* VLM_ASSEMBLY_*: how A, B and their Mach derivatives are assembled */
+    double *dA;     /* n x n, column-major dA/dbeta; NULL until vlm_system_mach_derivatives */
     double *B;      /* 3 x n x n, by columns: B[(c n + j) n + i] = component c of v at force point i of unit Gamma_j */
     double *dB;     /* its derivative w.r.t. beta; NULL until vlm_system_mach_derivatives */
     double *Q;      /* ns x ns, row-major Trefftz form */
@@ -71,8 +74,9 @@ int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int ima
                           size_t err_len);
 void vlm_system_free(vlm_system *s);
 
-/* Computes dA/dbeta and dB/dbeta (complex step) if not yet there: about four times the cost of the
- * real assembly, so it is done only when a Mach derivative is asked for. Returns 0 or -1 (no memory). */
+/* Computes dA/dbeta and dB/dbeta if not yet there, with the system's assembly method (columns: about
+ * twice the real assembly; direct, complex step: 4 to 9 times), so it is done only when a Mach derivative
+ * is asked for. Returns 0 or -1 (no memory). */
 int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g);
 
 /* Solves A x = b in place for nrhs right-hand sides stored one after another (n each). */

@@ -1,11 +1,19 @@
-/* test_assembly.c: the column assembly (vectorised, trailing legs per lattice node; the default) against
- * the direct pairwise horseshoe assembly, which is the formula of vlm_solve.h term by term.
+/* test_assembly.c: the column assembly (vectorised, node data shared; the default) and its Mach derivative
+ * against the direct pairwise horseshoe assembly, which is the formula of vlm_solve.h term by term, and
+ * its complex-step derivative.
  *
  * The two differ only in rounding: reciprocal square roots multiplied instead of divided, and the legs
  * summed per node, in another order. On the A320 lattice (the FMU's spanwise division, 5 x 3 chordwise
  * panels for speed) at Mach 0.05, 0.9 and three random Mach numbers in between, the test compares
  *   - every force-point velocity entry of B (relative to the largest entry of B), and the circulation
  *     from a random right-hand side (relative to the largest circulation): bound 1e-12;
+ *   - every entry of the Mach derivatives dA/dbeta and dB/dbeta (the column path's chain rule by hand
+ *     against the direct path's complex step, which has no truncation error): bound 1e-12 relative to the
+ *     largest entry of dA, and of B and dB together for dB. Why B: a force point sits on its own bound
+ *     vortex, where dB is the nearly cancelling derivative of two trailing legs whose velocity is among the
+ *     largest entries of B (about 4 x the largest dB); both methods carry a rounding error of eps times
+ *     those terms there (measured: 2e-12 of the largest dB, 4e-13 of the largest B, in 22 of 3 n^2 entries);
+ *     a wrong derivative term would differ by 1e-3 or more;
  *   - every model output at a random flight state with random station motions (relative to the largest
  *     magnitude of its output group, as in test_tangent.c: loads per component kind, each scalar alone,
  *     the span loads), and the directional derivatives along a random direction of all inputs (Mach
@@ -76,6 +84,26 @@ static void check_system(const vlm_geom *g, double mach, unsigned long long *see
            dg / gmax);
     CHECK(db <= 1e-12 * bmax, "B: column assembly = direct assembly");
     CHECK(dg <= 1e-12 * gmax, "circulation: column assembly = direct assembly");
+    /* Mach derivatives: the hand-differentiated column kernel against the complex step of the direct one */
+    if (vlm_system_mach_derivatives(&sc, g) || vlm_system_mach_derivatives(&sd, g)) {
+        printf("Mach derivatives: out of memory\n");
+        ++test_n_fail;
+    } else {
+        double damax = 0.0, dda = 0.0, dbmax = 0.0, ddb = 0.0;
+        for (size_t k = 0; k < (size_t)n * (size_t)n; ++k) {
+            damax = fmax(damax, fabs(sd.dA[k]));
+            dda = fmax(dda, fabs(sc.dA[k] - sd.dA[k]));
+        }
+        for (size_t k = 0; k < nb; ++k) {
+            dbmax = fmax(dbmax, fabs(sd.dB[k]));
+            ddb = fmax(ddb, fabs(sc.dB[k] - sd.dB[k]));
+        }
+        const double sB = fmax(dbmax, bmax);
+        printf("Mach %.4f: dA/dbeta entries differ by %.2e (of the largest), dB/dbeta by %.2e (of the largest of B "
+               "and dB; %.2e of the largest dB)\n", mach, dda / damax, ddb / sB, ddb / dbmax);
+        CHECK(dda <= 1e-12 * damax, "dA/dbeta: column (by hand) = direct (complex step)");
+        CHECK(ddb <= 1e-12 * sB, "dB/dbeta: column (by hand) = direct (complex step)");
+    }
     free(gc);
     vlm_system_free(&sc);
     vlm_system_free(&sd);
