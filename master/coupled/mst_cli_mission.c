@@ -16,6 +16,7 @@
 
 #include "fmi2_types.h"
 #include "mst_case.h"
+#include "mst_cmd_common.h"
 #include "mst_commands.h"
 #include "mst_mission.h"
 #include "mst_mission_coupled.h"
@@ -254,7 +255,12 @@ int mst_cmd_mission(int argc, char **argv)
     char *csv = NULL, *text = NULL;
     mst_callbacks cb = {cli_log, &verbose, 0};
     mst_mission_program prog;
+    mst_result_dir *out = mst_result_begin(out_dir, case_dir, "mission", err, sizeof err);
+    if (!out)
+        goto fail;
 
+    if (mst_cmd_case_paths(case_dir, fmu_dir, &case_dir, &fmu_dir)) /* a case folder or an .ssp archive */
+        return 1;
     c = mst_case_load(case_dir, err, sizeof err);
     if (!c)
         goto fail;
@@ -295,7 +301,7 @@ int mst_cmd_mission(int argc, char **argv)
         rep.convergence_csv = csv;
         rep.convergence_text = text;
     }
-    if (mst_mission_write(out_dir, &rep, err, sizeof err) != 0)
+    if (mst_mission_write(&out, &rep, err, sizeof err) != 0)
         goto fail;
     mst_mission_print_summary(stdout, &rep);
     printf("results in %s/\n", out_dir);
@@ -305,6 +311,7 @@ fail:
     fprintf(stderr, "aerocosim mission: %s\n", err);
     fprintf(stderr, "aerocosim mission: nothing written\n");
 done:
+    mst_result_abort(&out);
     free(csv);
     free(text);
     mst_mission_result_free(&res);
