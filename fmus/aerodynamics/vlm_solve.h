@@ -61,8 +61,8 @@ typedef struct vlm_system {
 } vlm_system;
 
 /* Assembly methods. COLUMNS (the default): one source horseshoe at all targets at a time, in loops the
- * compiler vectorises, with the trailing legs evaluated once per lattice node (shared by the two strips
- * that meet there); it equals DIRECT up to rounding. DIRECT: the horseshoe formula for every
+ * compiler vectorises, with the inverse distances and trailing legs evaluated once per lattice node
+ * (shared by the two strips that meet there); it equals DIRECT up to rounding. DIRECT: the horseshoe formula for every
  * (target, source) pair, kept as the reference the default is tested and benchmarked against. */
 enum { VLM_ASSEMBLY_COLUMNS = 0, VLM_ASSEMBLY_DIRECT = 1 };
 
@@ -74,9 +74,10 @@ int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int ima
                           size_t err_len);
 void vlm_system_free(vlm_system *s);
 
-/* Computes dA/dbeta and dB/dbeta if not yet there, with the system's assembly method (columns: about
- * twice the real assembly; direct, complex step: 4 to 9 times), so it is done only when a Mach derivative
- * is asked for. Returns 0 or -1 (no memory). */
+/* Computes dA/dbeta and dB/dbeta if not yet there, with the system's assembly method (columns, by hand:
+ * about 3 times the real column assembly; direct, complex step: about 10 times the real direct one, 8 to
+ * 11 times the column derivative; bench_aero), so it is done only when a Mach derivative is asked for.
+ * Returns 0 or -1 (no memory). */
 int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g);
 
 /* Solves A x = b in place for nrhs right-hand sides stored one after another (n each). */
