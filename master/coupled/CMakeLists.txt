@@ -15,6 +15,7 @@ add_library(acs_coupled STATIC
   mst_mission_samples.c
   mst_mission_out.c
   mst_cli_mission.c
+  mst_cmd_reserve.c
 )
 target_include_directories(acs_coupled PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(acs_coupled PUBLIC acs_import acs_physics acs_cjson m)

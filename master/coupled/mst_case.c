@@ -642,3 +642,5 @@ int mst_case_jig(const mst_case *c, double jig[3])
 const char *mst_case_jig_file(const mst_case *c) { return c->jig_file[0] ? c->jig_file : NULL; }
 double mst_case_mtow(const mst_case *c) { return c->mtow; }
 double mst_case_owe(const mst_case *c) { return c->owe; }
+
+char *mst_case_read_text(const char *path, char *err, size_t err_len) { return mst_read_file(path, err, err_len); }

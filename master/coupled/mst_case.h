@@ -100,4 +100,7 @@ typedef struct mst_jig_state {
 } mst_jig_state;
 int mst_case_jig_state(const mst_case *c, mst_jig_state *js);
 
+/* The whole text of a file (malloc'ed, NUL-terminated; free it), or NULL with err naming the file. */
+char *mst_case_read_text(const char *path, char *err, size_t err_len);
+
 #endif

@@ -62,49 +62,6 @@ static double now_s(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-typedef struct progress_state {
-    int last; /* last tenth printed */
-    const char *what;
-} progress_state;
-
-static void progress(void *user, double fraction)
-{
-    progress_state *p = user;
-    int tenth = (int)floor(fraction * 10.0);
-    if (tenth > p->last && tenth <= 10) {
-        p->last = tenth;
-        fprintf(stderr, "%s: %d %%\n", p->what, 10 * tenth);
-    }
-}
-
-static const char *scheme_name(mst_mission_scheme s)
-{
-    return s == MST_MISSION_HEUN ? "heun" : s == MST_MISSION_SIMPSON ? "simpson" : "euler";
-}
-
-/* One coupled mission from a fresh Mission unit. */
-static int fly(mst_system *s, const mst_mission_program *prog, mst_mission_scheme scheme, int n, double t_est,
-               int show_progress, const mst_callbacks *cb, mst_mission_coupled *mc, mst_mission_result *res,
-               char *err, size_t err_len)
-{
-    if (mst_mission_coupled_prepare(s, prog, mc, err, err_len) != 0)
-        return -1;
-    mst_mission_settings set;
-    mst_mission_settings_default(&set);
-    set.scheme = scheme;
-    set.n_steps = n;
-    set.t_est = t_est;
-    set.cb = cb;
-    char what[96];
-    snprintf(what, sizeof what, "mission (%s, %d steps)", scheme_name(scheme), n);
-    progress_state ps = {0, what};
-    if (show_progress) {
-        set.progress = progress;
-        set.progress_user = &ps;
-    }
-    return mst_mission_run(mc->mission, &set, mst_mission_coupled_aero, mc, res, err, err_len);
-}
-
 /* Appends printf output to a growing string. */
 static void sappend(char **buf, size_t *len, const char *fmt, ...)
 {
@@ -136,15 +93,15 @@ static int convergence(mst_system *s, const mst_mission_program *prog, double t_
     mst_mission_coupled mc;
     mst_mission_result res;
     fprintf(stderr, "convergence: reference simpson at %d steps\n", n_ref);
-    if (fly(s, prog, MST_MISSION_SIMPSON, n_ref, t_est, 1, cb, &mc, &res, err, err_len) != 0)
+    if (mst_mission_coupled_fly(s, prog, MST_MISSION_SIMPSON, n_ref, t_est, 1, cb, &mc, &res, err, err_len) != 0)
         return -1;
     ref = res.trip_fuel;
     mst_mission_result_free(&res);
     for (int sc = 0; sc < 3; ++sc)
         for (int i = 0; i < NN; ++i) {
-            fprintf(stderr, "convergence: %s at %d steps\n", scheme_name(schemes[sc]), ns[i]);
+            fprintf(stderr, "convergence: %s at %d steps\n", mst_mission_scheme_name(schemes[sc]), ns[i]);
             double t0 = now_s();
-            if (fly(s, prog, schemes[sc], ns[i], t_est, 0, cb, &mc, &res, err, err_len) != 0)
+            if (mst_mission_coupled_fly(s, prog, schemes[sc], ns[i], t_est, 0, cb, &mc, &res, err, err_len) != 0)
                 return -1;
             secs[sc][i] = now_s() - t0;
             trip[sc][i] = res.trip_fuel;
@@ -160,7 +117,7 @@ static int convergence(mst_system *s, const mst_mission_program *prog, double t_
         for (int i = 0; i < NN; ++i) {
             double e = fabs(trip[sc][i] - ref);
             double p = i > 0 ? log(fabs(trip[sc][i - 1] - ref) / e) / log((double)ns[i] / ns[i - 1]) : NAN;
-            const char *name = scheme_name(schemes[sc]);
+            const char *name = mst_mission_scheme_name(schemes[sc]);
             sappend(csv, &lc, "%s,%d,%.6f,%.6e,", name, ns[i], trip[sc][i], e);
             if (isfinite(p))
                 sappend(csv, &lc, "%.4f", p);
@@ -178,8 +135,8 @@ static int convergence(mst_system *s, const mst_mission_program *prog, double t_
 int mst_cmd_mission(int argc, char **argv)
 {
     const char *case_dir = NULL, *out_dir = NULL, *fmu_dir = NULL;
-    int steps = 100, conv = 0, verbose = 0;
-    mst_mission_scheme scheme = MST_MISSION_SIMPSON;
+    int steps = MST_MISSION_DEFAULT_STEPS, conv = 0, verbose = 0;
+    mst_mission_scheme scheme = MST_MISSION_DEFAULT_SCHEME;
     for (int i = 1; i < argc; ++i) {
         if (!strcmp(argv[i], "--help") || !strcmp(argv[i], "-h")) {
             mst_cmd_mission_help();
@@ -276,11 +233,12 @@ int mst_cmd_mission(int argc, char **argv)
         goto fail;
     mst_mission_coupled mc;
     double t0 = now_s();
-    if (fly(s, &prog, scheme, steps, 0.0, 1, &cb, &mc, &res, err, sizeof err) != 0)
+    if (mst_mission_coupled_fly(s, &prog, scheme, steps, 0.0, 1, &cb, &mc, &res, err, sizeof err) != 0)
         goto fail;
     rep.seconds = now_s() - t0;
+    rep.m_tow_limit = mc.m_tow_limit;
     rep.res = &res;
-    rep.scheme = scheme_name(scheme);
+    rep.scheme = mst_mission_scheme_name(scheme);
     rep.n_sets = prog.n_sample_sets;
     for (int k = 0; k < prog.n_sample_sets; ++k) {
         rep.n[k] = prog.n_samples[k];

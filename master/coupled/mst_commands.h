@@ -1,4 +1,4 @@
-/* mst_commands.h: the coupled master's subcommands of `aerocosim` (loads, jig; mission by part 2).
+/* mst_commands.h: the coupled master's subcommands of `aerocosim` (loads, jig, mission, reserve).
  *
  * Each takes its own argv (argv[0] = the command name). Exit status: 0 success, 1 failure (message on
  * stderr), 2 usage error. Results go to files and a short table on stdout; progress lines on stderr.
@@ -14,8 +14,13 @@ void mst_cmd_loads_help(void);
 int mst_cmd_jig(int argc, char **argv);
 void mst_cmd_jig_help(void);
 
-/* aerocosim mission <case dir> ...: the coupled reference mission (implemented by part 2 in its own file). */
+/* aerocosim mission <case dir> ...: the coupled reference mission (mst_cli_mission.c). */
 int mst_cmd_mission(int argc, char **argv);
 void mst_cmd_mission_help(void);
+
+/* aerocosim reserve <case dir> [--fmu-dir DIR]: the fixed initial fuel and the default minimum landing
+ * fuel of the case's mission (rewrites mission.json's "start"). */
+int mst_cmd_reserve(int argc, char **argv);
+void mst_cmd_reserve_help(void);
 
 #endif

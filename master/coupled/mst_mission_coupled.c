@@ -1,6 +1,7 @@
 /* mst_mission_coupled.c: Mission unit set-up from mission.json and the trimmed point as the mission's drag. */
 #include "mst_mission_coupled.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -40,7 +41,11 @@ int mst_mission_coupled_prepare(mst_system *s, const mst_mission_program *p, mst
         get_named(tr, "Trim", "m_centre_tank_max", &cap_centre, err, err_len))
         return -1;
     mc->m_oem = mc->m_owe_ref + 2.0 * (mc->m_wing_half - mc->m_wing_half_ref);
-    mc->m_fuel0 = p->tow - p->payload - mc->m_oem;
+    /* A320.md: designs on the fixed reference profile take off with the initial design's fuel (start.fuel_kg);
+     * without it, with what the take-off mass leaves */
+    mc->m_fuel0 = p->has_fuel0 ? p->fuel0 : p->tow - p->payload - mc->m_oem;
+    mc->m_tow_limit = p->tow;
+    mc->m_takeoff = mc->m_oem + p->payload + mc->m_fuel0;
 
     if (mst_fmu_reset(m) > fmi2Warning || mst_fmu_setup(m, 0.0, 0, 0.0) > fmi2Warning) {
         snprintf(err, err_len, "mission: fmi2Reset of the Mission unit failed");
@@ -55,6 +60,11 @@ int mst_mission_coupled_prepare(mst_system *s, const mst_mission_program *p, mst
     }
     if (mst_mission_program_apply(m, p, err, err_len) != 0)
         return -1;
+    if (p->has_min_landing_fuel && mst_fmu_set_by_name(m, "m_reserve", p->min_landing_fuel) > fmi2Warning) {
+        snprintf(err, err_len, "%s: start.min_landing_fuel_kg: Mission refused %g kg",
+                 mst_case_mission_file(c) ? mst_case_mission_file(c) : mst_case_file(c), p->min_landing_fuel);
+        return -1;
+    }
     if (mst_fmu_set_by_name(m, "use_builtin_polar", 0) > fmi2Warning ||
         mst_fmu_set_by_name(m, "step_sensitivities", 0) > fmi2Warning || mst_fmu_enter_init(m) > fmi2Warning ||
         mst_fmu_set_by_name(m, "m_oem", mc->m_oem) > fmi2Warning ||
@@ -102,4 +112,46 @@ int mst_mission_coupled_aero(void *user, const mst_mission_point *p, mst_mission
     a->alpha = out.alpha;
     a->delta_e = out.delta_e;
     return 0;
+}
+
+const char *mst_mission_scheme_name(mst_mission_scheme s)
+{
+    return s == MST_MISSION_HEUN ? "heun" : s == MST_MISSION_SIMPSON ? "simpson" : "euler";
+}
+
+typedef struct progress_state {
+    int last; /* last tenth printed */
+    const char *what;
+} progress_state;
+
+static void progress(void *user, double fraction)
+{
+    progress_state *p = user;
+    int tenth = (int)floor(fraction * 10.0);
+    if (tenth > p->last && tenth <= 10) {
+        p->last = tenth;
+        fprintf(stderr, "%s: %d %%\n", p->what, 10 * tenth);
+    }
+}
+
+int mst_mission_coupled_fly(mst_system *s, const mst_mission_program *prog, mst_mission_scheme scheme, int n,
+                            double t_est, int show_progress, const mst_callbacks *cb, mst_mission_coupled *mc,
+                            mst_mission_result *res, char *err, size_t err_len)
+{
+    if (mst_mission_coupled_prepare(s, prog, mc, err, err_len) != 0)
+        return -1;
+    mst_mission_settings set;
+    mst_mission_settings_default(&set);
+    set.scheme = scheme;
+    set.n_steps = n;
+    set.t_est = t_est;
+    set.cb = cb;
+    char what[96];
+    snprintf(what, sizeof what, "mission (%s, %d steps)", mst_mission_scheme_name(scheme), n);
+    progress_state ps = {0, what};
+    if (show_progress) {
+        set.progress = progress;
+        set.progress_user = &ps;
+    }
+    return mst_mission_run(mc->mission, &set, mst_mission_coupled_aero, mc, res, err, err_len);
 }

@@ -5,7 +5,10 @@
  * Masses (A320.md): OEM = m_owe_ref + 2 (m_wing_half - m_wing_half_ref): the initial design's OWE moves by
  * twice the half-wing change (Trim's parameters m_owe_ref, m_wing_half_ref; Structure's output mass of the
  * current design); initial fuel = take-off mass - payload - OEM (mission.json start.tow_kg: the
- * payload-range corner), which must lie in (reserve, tank capacity].
+ * payload-range corner); with start.fuel_kg (the fixed initial fuel of the reference profile, A320.md) every
+ * design takes off with that fuel instead, and its take-off mass OEM + payload + fuel is reported against
+ * tow_kg (MTOW) for the caller to constrain (a heavier wing exceeds it; the mission is still flown). The
+ * initial fuel must lie in (reserve, tank capacity]; start.min_landing_fuel_kg sets Mission's m_reserve.
  * Point inputs from Mission's outputs: Mach, altitude, flight path angle, acceleration, load factor, fuel
  * on board; payload from the program; thrust as Mission gives it (along the path; Trim takes it along the
  * engine axis: the two differ by cos(alpha + tilt), below 0.1 % in cruise, and thrust enters the trim only
@@ -28,6 +31,8 @@ typedef struct mst_mission_coupled {
     double payload;          /* kg */
     double m_wing_half, m_wing_half_ref, m_owe_ref; /* kg */
     double m_oem, m_fuel0;   /* kg, as set on the Mission unit */
+    double m_takeoff;        /* kg, OEM + payload + initial fuel */
+    double m_tow_limit;      /* kg, start.tow_kg (MTOW): m_takeoff <= m_tow_limit is the design's constraint */
 } mst_mission_coupled;
 
 /* (Re)initialises the system's Mission unit for a fresh mission: fmi2Reset, the case's mission-role
@@ -38,5 +43,19 @@ int mst_mission_coupled_prepare(mst_system *s, const mst_mission_program *p, mst
 
 /* The mst_mission_aero_fn: user is an mst_mission_coupled. One trimmed aeroelastic point. */
 int mst_mission_coupled_aero(void *user, const mst_mission_point *p, mst_mission_aero *a, char *err, size_t err_len);
+
+/* The scheme and step count of `aerocosim mission` and `aerocosim reserve` by default (the reserve is the
+ * landing fuel of exactly the mission the mission command flies). */
+#define MST_MISSION_DEFAULT_SCHEME MST_MISSION_SIMPSON
+#define MST_MISSION_DEFAULT_STEPS 100
+
+/* "euler", "heun" or "simpson". */
+const char *mst_mission_scheme_name(mst_mission_scheme s);
+
+/* One coupled mission from a fresh Mission unit: prepare, then mst_mission_run with scheme, n steps, the
+ * mission-time estimate t_est (0: estimated) and, with show_progress, tenths of progress on stderr. */
+int mst_mission_coupled_fly(mst_system *s, const mst_mission_program *prog, mst_mission_scheme scheme, int n,
+                            double t_est, int show_progress, const mst_callbacks *cb, mst_mission_coupled *mc,
+                            mst_mission_result *res, char *err, size_t err_len);
 
 #endif

@@ -74,13 +74,17 @@ void mst_mission_print_summary(FILE *out, const mst_mission_report *r)
     fprintf(out, "coupled mission (%s, %d communication steps of %.2f s, %ld trimmed aeroelastic analyses, "
                  "%ld trim and %ld FSI iterations, %.3f s)\n",
             r->scheme, res->n_steps, res->h, res->n_aero_evals, res->trim_iterations, res->fsi_iterations, r->seconds);
-    fprintf(out, "  OEM %.2f kg, payload %.1f kg, initial fuel %.2f kg, reserve %.1f kg\n", res->m_oem, res->m_payload,
-            res->m_fuel0, res->m_reserve);
+    fprintf(out, "  OEM %.2f kg, payload %.1f kg, initial fuel %.2f kg, minimum landing fuel (reserve) %.1f kg\n",
+            res->m_oem, res->m_payload, res->m_fuel0, res->m_reserve);
+    if (r->m_tow_limit > 0.0)
+        fprintf(out, "  take-off mass %.2f kg: %s the MTOW %.1f kg by %.2f kg\n", res->mass_start,
+                res->mass_start <= r->m_tow_limit ? "within" : "ABOVE", r->m_tow_limit,
+                fabs(r->m_tow_limit - res->mass_start));
     fprintf(out, "  trip fuel  %.3f kg\n  block time %.2f s (%.0f min)\n  range      %.3f km\n", res->trip_fuel,
             res->block_time, res->block_time / 60.0, res->range / 1000.0);
     double landing_fuel = res->m_fuel0 - res->trip_fuel;
-    fprintf(out, "  landing fuel %.2f kg: %s the reserve %.1f kg by %.2f kg\n", landing_fuel,
-            landing_fuel >= res->m_reserve ? "above" : "BELOW", res->m_reserve, fabs(landing_fuel - res->m_reserve));
+    fprintf(out, "  landing fuel %.2f kg, landing-fuel margin %+.2f kg (%s the minimum landing fuel)\n", landing_fuel,
+            landing_fuel - res->m_reserve, landing_fuel >= res->m_reserve ? "above" : "BELOW");
     fprintf(out, "  segment     time [s]  distance [km]   fuel [kg]\n");
     for (int j = 0; j < res->n_seg; ++j)
         fprintf(out, "  %-7s %12.2f %14.3f %11.3f\n", res->seg[j].id, res->seg[j].time, res->seg[j].distance / 1000.0,

@@ -28,6 +28,7 @@ typedef struct mst_mission_report {
     mst_mission_breguet breguet[4];
     const char *convergence_csv;         /* the table as CSV text, or NULL */
     const char *convergence_text;        /* the table for people, or NULL */
+    double m_tow_limit;                  /* kg, take-off mass limit (MTOW, start.tow_kg); 0: not reported */
 } mst_mission_report;
 
 int mst_mission_write(const char *dir, const mst_mission_report *r, char *err, size_t err_len);

@@ -9,6 +9,7 @@
 
 #include "atm.h"
 #include "fmi2_types.h"
+#include "mst_case.h"
 
 typedef struct kind_map {
     const char *name;
@@ -165,32 +166,9 @@ static int parse_segment(const char *file, int j, const cJSON *s, mst_mission_pr
 int mst_mission_program_load(const char *path, mst_mission_program *p, char *err, size_t err_len)
 {
     memset(p, 0, sizeof *p);
-    FILE *fp = fopen(path, "rb");
-    if (!fp) {
-        snprintf(err, err_len, "%s: cannot open the mission file", path);
+    char *buf = mst_case_read_text(path, err, err_len);
+    if (!buf)
         return -1;
-    }
-    char *buf = NULL;
-    size_t len = 0, cap = 0;
-    for (;;) {
-        if (len + 4096 + 1 > cap) {
-            cap = cap ? 2 * cap : 16384;
-            char *b = realloc(buf, cap);
-            if (!b) {
-                free(buf);
-                fclose(fp);
-                snprintf(err, err_len, "%s: out of memory", path);
-                return -1;
-            }
-            buf = b;
-        }
-        size_t got = fread(buf + len, 1, 4096, fp);
-        len += got;
-        if (got < 4096)
-            break;
-    }
-    fclose(fp);
-    buf[len] = '\0';
     cJSON *root = cJSON_Parse(buf);
     free(buf);
     int rc = -1;
@@ -222,6 +200,26 @@ int mst_mission_program_load(const char *path, mst_mission_program *p, char *err
     }
     if (!(p->payload >= 0.0) || !(p->tow > p->payload)) {
         snprintf(err, err_len, "%s: start: payload_kg %g must be >= 0 and below tow_kg %g", path, p->payload, p->tow);
+        goto out;
+    }
+    for (const cJSON *it = st->child; it; it = it->next)
+        if (it->string[0] != '_' && strcmp(it->string, "payload_kg") && strcmp(it->string, "tow_kg") &&
+            strcmp(it->string, "fuel_kg") && strcmp(it->string, "min_landing_fuel_kg")) {
+            snprintf(err, err_len, "%s: start: unknown key \"%s\"", path, it->string);
+            goto out;
+        }
+    p->has_fuel0 = cJSON_GetObjectItemCaseSensitive(st, "fuel_kg") != NULL;
+    if (p->has_fuel0 && (get_num(st, "fuel_kg", &p->fuel0) || !(p->fuel0 > 0.0) || !(p->fuel0 < p->tow - p->payload))) {
+        snprintf(err, err_len, "%s: start: fuel_kg %g must be a number in (0, tow_kg - payload_kg = %g)", path,
+                 p->has_fuel0 ? p->fuel0 : NAN, p->tow - p->payload);
+        goto out;
+    }
+    p->has_min_landing_fuel = cJSON_GetObjectItemCaseSensitive(st, "min_landing_fuel_kg") != NULL;
+    if (p->has_min_landing_fuel &&
+        (get_num(st, "min_landing_fuel_kg", &p->min_landing_fuel) || !(p->min_landing_fuel >= 0.0) ||
+         (p->has_fuel0 && !(p->min_landing_fuel < p->fuel0)))) {
+        snprintf(err, err_len, "%s: start: min_landing_fuel_kg %g must be a number >= 0 (and below fuel_kg)", path,
+                 p->min_landing_fuel);
         goto out;
     }
     const cJSON *sp = cJSON_GetObjectItemCaseSensitive(root, "sample_points");
@@ -272,6 +270,97 @@ int mst_mission_program_apply(mst_fmu *f, const mst_mission_program *p, char *er
     }
     if (mst_fmu_set_by_name(f, "m_payload", p->payload) > fmi2Warning) {
         snprintf(err, err_len, "mission: Mission refused m_payload = %g kg", p->payload);
+        return -1;
+    }
+    return 0;
+}
+
+/* [*b, *e) of the value of the top-level key "start" in the JSON text t (strings skipped), or -1. */
+static int find_start_value(const char *t, size_t *b, size_t *e)
+{
+    int depth = 0, want_value = 0;
+    for (size_t i = 0; t[i]; ++i) {
+        const char ch = t[i];
+        if (ch == '"') {
+            size_t j = i + 1;
+            while (t[j] && t[j] != '"')
+                j += t[j] == '\\' && t[j + 1] ? 2 : 1;
+            if (!t[j])
+                return -1;
+            if (depth == 1 && j - i - 1 == 5 && strncmp(t + i + 1, "start", 5) == 0) {
+                size_t k = j + 1;
+                while (t[k] == ' ' || t[k] == '\t' || t[k] == '\n' || t[k] == '\r')
+                    ++k;
+                if (t[k] == ':')
+                    want_value = 1;
+            }
+            i = j;
+        } else if (ch == '{' || ch == '[') {
+            if (want_value && depth == 1 && ch == '{') {
+                *b = i;
+                want_value = 0;
+                ++depth;
+                /* the matching brace */
+                for (size_t k = i + 1; t[k]; ++k) {
+                    if (t[k] == '"') {
+                        ++k;
+                        while (t[k] && t[k] != '"')
+                            k += t[k] == '\\' && t[k + 1] ? 2 : 1;
+                        if (!t[k])
+                            return -1;
+                    } else if (t[k] == '{' || t[k] == '[')
+                        ++depth;
+                    else if ((t[k] == '}' || t[k] == ']') && --depth == 1) {
+                        *e = k + 1;
+                        return 0;
+                    }
+                }
+                return -1;
+            }
+            ++depth;
+        } else if (ch == '}' || ch == ']')
+            --depth;
+    }
+    return -1;
+}
+
+int mst_mission_program_write_start(const char *path, const mst_mission_program *p, const char *doc, char *err,
+                                    size_t err_len)
+{
+    char *t = mst_case_read_text(path, err, err_len);
+    if (!t)
+        return -1;
+    size_t b = 0, e = 0;
+    if (find_start_value(t, &b, &e) != 0) {
+        snprintf(err, err_len, "%s: no top-level \"start\" object to rewrite", path);
+        free(t);
+        return -1;
+    }
+    cJSON *d = cJSON_CreateString(doc ? doc : "");
+    char *doc_json = d ? cJSON_PrintUnformatted(d) : NULL;
+    cJSON_Delete(d);
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = doc_json ? fopen(tmp, "wb") : NULL;
+    if (!f) {
+        snprintf(err, err_len, "%s: cannot write", tmp);
+        free(doc_json);
+        free(t);
+        return -1;
+    }
+    /* %.17g: the values read back bit for bit */
+    fprintf(f, "%.*s{\"_doc\": %s,\n            \"payload_kg\": %.17g, \"tow_kg\": %.17g", (int)b, t, doc_json, p->payload,
+            p->tow);
+    if (p->has_fuel0)
+        fprintf(f, ", \"fuel_kg\": %.17g", p->fuel0);
+    if (p->has_min_landing_fuel)
+        fprintf(f, ", \"min_landing_fuel_kg\": %.17g", p->min_landing_fuel);
+    fprintf(f, "}%s", t + e);
+    free(doc_json);
+    free(t);
+    if (fclose(f) != 0 || rename(tmp, path) != 0) {
+        snprintf(err, err_len, "%s: cannot write", path);
+        remove(tmp);
         return -1;
     }
     return 0;

@@ -13,7 +13,12 @@
  *    than Euler's (second order in the coupling: shown on the full mission in coupled.mission.polar);
  *  - error paths: a program with an unknown key fails naming the file, the segment and the key; a case
  *    whose points cannot trim (alpha_max 0.5 deg) stops `aerocosim mission` with the point's message and
- *    leaves no output folder.
+ *    leaves no output folder; a negative start.fuel_kg fails naming the file, the key and the value;
+ *  - fixed reference profile: with start.fuel_kg the heavier design takes off with that fuel and its
+ *    take-off mass exceeds the MTOW by the OEM change (1e-9);
+ *  - `aerocosim reserve` (not quick): rewrites only mission.json's start; fuel_kg = tow - payload - OEM of
+ *    the initial design (1e-12); the mission flown again from the stored values lands with exactly the
+ *    stored minimum landing fuel (margin below 1e-6 kg: the same flight, values stored with %.17g).
  * Usage: test_mission_coupled <a320 case dir> <fmu dir> <work dir> [quick]  (quick: no convergence runs)
  */
 #include <stdio.h>
@@ -242,6 +247,17 @@ int main(int argc, char **argv)
         double oem = NAN;
         mst_fmu_get_by_name(mc.mission, "m_oem", &oem);
         CHECK_REL(oem, mc.m_oem, 1e-12, 1.0, "Mission's m_oem input set");
+        /* the fixed reference profile: the heavier design takes off with the initial design's fuel and its
+         * take-off mass exceeds the MTOW by the OEM change (reported, not refused) */
+        mst_mission_program fixed = prog;
+        fixed.has_fuel0 = 1;
+        fixed.fuel0 = prog.tow - prog.payload - mc.m_owe_ref;
+        CHECK(mst_mission_coupled_prepare(s, &fixed, &mc, err, sizeof err) == 0, err);
+        double fuel_set = NAN;
+        mst_fmu_get_by_name(mc.mission, "m_fuel0", &fuel_set);
+        CHECK_REL(fuel_set, fixed.fuel0, 1e-12, 1.0, "fixed initial fuel set on Mission");
+        CHECK_REL(mc.m_takeoff - mc.m_tow_limit, mc.m_oem - mc.m_owe_ref, 1e-9, 1e-6,
+                  "take-off mass above MTOW by the OEM change");
     }
     mst_system_close(&s);
     mst_case_free(&c);
@@ -296,6 +312,61 @@ int main(int argc, char **argv)
         }
         mst_system_close(&s2);
         mst_case_free(&cb2);
+    }
+    {
+        char bad[2048], path[2100];
+        snprintf(bad, sizeof bad, "%s/badstart", work);
+        make_case(a320, bad, NULL, NULL);
+        char *t = malloc(strlen(short_program) + 64);
+        const char *k = strstr(short_program, "\"tow_kg\": 77000");
+        sprintf(t, "%.*s\"fuel_kg\": -5, %s", (int)(k - short_program), short_program, k);
+        put(bad, "mission.json", t);
+        free(t);
+        snprintf(path, sizeof path, "%s/mission.json", bad);
+        rc = mst_mission_program_load(path, &prog, err, sizeof err);
+        CHECK(rc != 0 && strstr(err, "mission.json") && strstr(err, "fuel_kg") && strstr(err, "-5"),
+              "a negative start.fuel_kg is refused naming the file, the key and the value");
+        printf("bad start: %s\n", err);
+    }
+    if (!quick) {
+        /* aerocosim reserve: initial fuel = tow - payload - OEM of the initial design, minimum landing fuel =
+         * its landing fuel on the program flown as `aerocosim mission` flies it; the rest of the file kept */
+        char rdir[2048], path[2100];
+        snprintf(rdir, sizeof rdir, "%s/reserve", work);
+        make_case(a320, rdir, NULL, NULL);
+        snprintf(path, sizeof path, "%s/mission.json", rdir);
+        char *av[] = {"reserve", rdir, "--fmu-dir", (char *)fmu_dir, NULL};
+        rc = mst_cmd_reserve(4, av);
+        CHECK(rc == 0, "aerocosim reserve on the short program");
+        char *after = test_read_file(path);
+        const char *s0 = strstr(short_program, "\"start\""), *s1 = strstr(short_program, ",\n \"sample_points\"");
+        CHECK(after && strncmp(after, short_program, (size_t)(s0 - short_program)) == 0 &&
+                  strstr(after, s1) && strcmp(strstr(after, s1), s1) == 0,
+              "reserve rewrites only the start object");
+        free(after);
+        mst_case *cr = mst_case_load(rdir, err, sizeof err);
+        mst_system *sr = cr ? mst_system_open(cr, fmu_dir, &cb, err, sizeof err) : NULL;
+        CHECK(sr != NULL, err);
+        mst_mission_program rp;
+        if (sr && mst_mission_program_load(path, &rp, err, sizeof err) == 0) {
+            CHECK(rp.has_fuel0 && rp.has_min_landing_fuel, "fuel_kg and min_landing_fuel_kg stored");
+            rc = mst_mission_coupled_fly(sr, &rp, MST_MISSION_DEFAULT_SCHEME, MST_MISSION_DEFAULT_STEPS, 0.0, 0, &cb,
+                                         &mc, &res, err, sizeof err);
+            CHECK(rc == 0, err);
+            if (rc == 0) {
+                CHECK_REL(rp.fuel0, rp.tow - rp.payload - mc.m_oem, 1e-12, 1.0, "fuel_kg = tow - payload - OEM");
+                CHECK_REL(res.m_reserve, rp.min_landing_fuel, 1e-15, 1.0, "Mission's m_reserve from the case");
+                /* the same flight (the reserve does not enter it) read back with %.17g: equal to round-off */
+                CHECK_ABS(res.m_fuel0 - res.trip_fuel - res.m_reserve, 0.0, 1e-6,
+                          "initial design's landing-fuel margin is zero");
+                printf("reserve: fuel %.4f kg, min landing fuel %.4f kg, margin %.3e kg\n", rp.fuel0,
+                       rp.min_landing_fuel, res.m_fuel0 - res.trip_fuel - res.m_reserve);
+                mst_mission_result_free(&res);
+            }
+        } else
+            CHECK(0, err);
+        mst_system_close(&sr);
+        mst_case_free(&cr);
     }
     return test_summary();
 }
