@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{f92941b4-f58f-049f-1fa3-8d6d8180053a}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{3b70928f-ddc3-c1fb-5c34-33f4c8e18f12}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mission" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -3128,63 +3128,75 @@
       <Real start="0.35"/>
     </ScalarVariable>
     <!-- 768 -->
-    <ScalarVariable name="engine.tsfc_ref" valueReference="767" description="TSFC at the reference point (A320.md: 0.545 lb/(lbf h))" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg/(N.s)" start="1.5437370446471416e-05"/>
+    <ScalarVariable name="engine.tsfc_ref" valueReference="767" description="installed TSFC at the reference point (A320.md: bare 0.545 lb/(lbf h) x 1.05 bleed and off-take)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/(N.s)" start="1.620923896879499e-05"/>
     </ScalarVariable>
     <!-- 769 -->
     <ScalarVariable name="engine.tsfc_mach_ref" valueReference="768" description="Mach of the TSFC reference point" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.78"/>
+      <Real start="0.8"/>
     </ScalarVariable>
     <!-- 770 -->
     <ScalarVariable name="engine.tsfc_altitude_ref" valueReference="769" description="altitude of the TSFC reference point (FL350)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="10668"/>
     </ScalarVariable>
     <!-- 771 -->
-    <ScalarVariable name="m_payload" valueReference="770" description="payload (A320.md: maximum 20,000 kg)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="20000"/>
+    <ScalarVariable name="engine.idle_thrust_fraction" valueReference="770" description="idle thrust / maximum thrust (ICAO idle: 7 % of rated thrust)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.07"/>
     </ScalarVariable>
     <!-- 772 -->
-    <ScalarVariable name="m_reserve" valueReference="771" description="reserve fuel that must remain at landing (assumed typical A320 value)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="2700"/>
+    <ScalarVariable name="engine.idle_fuel_flow" valueReference="771" description="idle fuel flow per engine at sea level (ICAO: 0.104 kg/s)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/s" start="0.104"/>
     </ScalarVariable>
     <!-- 773 -->
-    <ScalarVariable name="h0" valueReference="772" description="altitude at the mission start" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="engine.idle_fuel_flow_zero_altitude" valueReference="772" description="altitude where the linear idle fuel-flow law reaches zero (BADA-style, 52,300 ft)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="15941.04"/>
     </ScalarVariable>
     <!-- 774 -->
-    <ScalarVariable name="cas0" valueReference="773" description="CAS at the start, the speed after take-off (about V2 + 15 kt)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="82.31111111111112"/>
+    <ScalarVariable name="m_payload" valueReference="773" description="payload (A320.md: maximum 20,000 kg)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="20000"/>
     </ScalarVariable>
     <!-- 775 -->
-    <ScalarVariable name="use_builtin_polar" valueReference="774" description="0: drag input, 1: built-in parabolic polar, 2: constant L/D" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="m_reserve" valueReference="774" description="reserve fuel that must remain at landing (assumed typical A320 value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="2700"/>
     </ScalarVariable>
     <!-- 776 -->
-    <ScalarVariable name="polar.cd0" valueReference="775" description="zero-lift drag coefficient of the built-in polar" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.022"/>
+    <ScalarVariable name="h0" valueReference="775" description="altitude at the mission start" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- 777 -->
-    <ScalarVariable name="polar.k" valueReference="776" description="induced drag factor of the built-in polar, 1/(pi A e)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="0.04"/>
+    <ScalarVariable name="cas0" valueReference="776" description="CAS at the start, the speed after take-off (about V2 + 15 kt)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="102.8888888888889"/>
     </ScalarVariable>
     <!-- 778 -->
-    <ScalarVariable name="polar.s_ref" valueReference="777" description="reference area of the built-in polar (A320.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m2" start="122.41"/>
+    <ScalarVariable name="use_builtin_polar" valueReference="777" description="0: drag input, 1: built-in parabolic polar, 2: constant L/D" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0"/>
     </ScalarVariable>
     <!-- 779 -->
-    <ScalarVariable name="polar.ld" valueReference="778" description="lift-to-drag ratio of use_builtin_polar = 2" causality="parameter" variability="fixed" initial="exact">
-      <Real start="17"/>
+    <ScalarVariable name="polar.cd0" valueReference="778" description="zero-lift drag coefficient of the built-in polar" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.022"/>
     </ScalarVariable>
     <!-- 780 -->
-    <ScalarVariable name="solver.rtol" valueReference="779" description="CVODES relative tolerance" causality="parameter" variability="fixed" initial="exact">
-      <Real start="1e-10"/>
+    <ScalarVariable name="polar.k" valueReference="779" description="induced drag factor of the built-in polar, 1/(pi A e)" causality="parameter" variability="fixed" initial="exact">
+      <Real start="0.04"/>
     </ScalarVariable>
     <!-- 781 -->
-    <ScalarVariable name="step_sensitivities" valueReference="780" description="compute the step sensitivities J.* at every step (CVODES forward sensitivities; tunable: off, J.* keep their last values)" causality="parameter" variability="tunable" initial="exact">
-      <Boolean start="true"/>
+    <ScalarVariable name="polar.s_ref" valueReference="780" description="reference area of the built-in polar (A320.md)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2" start="122.41"/>
     </ScalarVariable>
     <!-- 782 -->
-    <ScalarVariable name="solver.max_time" valueReference="781" description="bound on the mission time (a mission that does not end stops here)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="polar.ld" valueReference="781" description="lift-to-drag ratio of use_builtin_polar = 2" causality="parameter" variability="fixed" initial="exact">
+      <Real start="17"/>
+    </ScalarVariable>
+    <!-- 783 -->
+    <ScalarVariable name="solver.rtol" valueReference="782" description="CVODES relative tolerance" causality="parameter" variability="fixed" initial="exact">
+      <Real start="1e-10"/>
+    </ScalarVariable>
+    <!-- 784 -->
+    <ScalarVariable name="step_sensitivities" valueReference="783" description="compute the step sensitivities J.* at every step (CVODES forward sensitivities; tunable: off, J.* keep their last values)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 785 -->
+    <ScalarVariable name="solver.max_time" valueReference="784" description="bound on the mission time (a mission that does not end stops here)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="172800"/>
     </ScalarVariable>
   </ModelVariables>

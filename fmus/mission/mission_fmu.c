@@ -276,9 +276,14 @@ static int mission_describe(fmu_vars *v)
     EP(n_sigma, "engine.lapse_sigma_exponent", NULL, "thrust lapse: density-ratio exponent");
     EP(a1, "engine.lapse_a1", NULL, "thrust lapse: Mach coefficient");
     EP(a2, "engine.lapse_a2", NULL, "thrust lapse: Mach^2 coefficient");
-    EP(tsfc_ref, "engine.tsfc_ref", "kg/(N.s)", "TSFC at the reference point (A320.md: 0.545 lb/(lbf h))");
+    EP(tsfc_ref, "engine.tsfc_ref", "kg/(N.s)",
+       "installed TSFC at the reference point (A320.md: bare 0.545 lb/(lbf h) x 1.05 bleed and off-take)");
     EP(mach_ref, "engine.tsfc_mach_ref", NULL, "Mach of the TSFC reference point");
     EP(h_ref, "engine.tsfc_altitude_ref", "m", "altitude of the TSFC reference point (FL350)");
+    EP(k_idle, "engine.idle_thrust_fraction", NULL, "idle thrust / maximum thrust (ICAO idle: 7 % of rated thrust)");
+    EP(ff_idle0, "engine.idle_fuel_flow", "kg/s", "idle fuel flow per engine at sea level (ICAO: 0.104 kg/s)");
+    EP(h_idle0, "engine.idle_fuel_flow_zero_altitude", "m",
+       "altitude where the linear idle fuel-flow law reaches zero (BADA-style, 52,300 ft)");
 #define SP(f, nm, u, ds) add_param_real(v, nm, offsetof(msn_fmu_state, f), d.f, u, ds)
     SP(m_payload, "m_payload", "kg", "payload (A320.md: maximum 20,000 kg)");
     SP(m_reserve, "m_reserve", "kg", "reserve fuel that must remain at landing (assumed typical A320 value)");

@@ -62,14 +62,14 @@ int msn_point_jacobian(const msn_mission *m, const msn_segment *sg, const msn_se
         hdot = c1;
         sgam = dl_div(hdot, v);
         cg = dl_sqrt(dl_addc(dl_scale(dl_mul(sgam, sgam), -1.0), 1.0));
-        thrust = dl_mul(c2, tmax);
+        thrust = sg->c2 < m->eng.k_idle ? dl_scale(tmax, m->eng.k_idle) : dl_mul(c2, tmax);
         d = drag_dual(m, din, rho, v, mass, cg);
         vdot = dl_sub(dl_div(dl_sub(thrust, d), mass), dl_scale(sgam, MSN_G));
         break;
     case MSN_SEG_CLIMB_CAS:
     case MSN_SEG_CLIMB_MACH: {
         msn_dual f = share_factor(sg->kind == MSN_SEG_CLIMB_CAS, y[1], mach);
-        thrust = dl_mul(c2, tmax);
+        thrust = sg->c2 < m->eng.k_idle ? dl_scale(tmax, m->eng.k_idle) : dl_mul(c2, tmax);
         /* F(H) = H - f (T - D(cos gamma(H))) V/(m g) = 0 at H0 = the converged climb rate; one Newton step
          * H = H0 - F/F_H with H0 constant carries the implicit derivative -F_z/F_H exactly */
         double h0 = j->p.dy[1];
@@ -116,8 +116,10 @@ int msn_point_jacobian(const msn_mission *m, const msn_segment *sg, const msn_se
         return -1;
     }
     msn_dual xdot = dl_mul(v, cg);
-    /* at idle (T = 0) the right derivative: thrust settings live in [0, 1] */
-    msn_dual ff = thrust.v >= 0.0 ? dl_mul(tsfc, thrust) : dl_c(0.0);
+    /* fuel flow max(TSFC T, ff_idle(h)) as msn_engine_fuel_flow: the branch of the value, its derivative */
+    int at_idle = 0;
+    msn_engine_fuel_flow(&e, thrust.v > 0.0 ? thrust.v : 0.0, &at_idle);
+    msn_dual ff = at_idle ? dl_f1(e.ff_idle, e.dff_idle_dh, &h) : dl_mul(tsfc, thrust);
     msn_dual gam = dl_asin(sgam), eta = dl_div(thrust, tmax);
     put(j->dy[0], &xdot);
     put(j->dy[1], &hdot);

@@ -40,7 +40,10 @@ void msn_mission_default(msn_mission *m)
     /* Assumed typical A320 reserve (5 % contingency, 200 NM alternate, 30 min holding: about 2.5-3 t). */
     m->m_reserve = 2700.0;
     m->h0 = 0.0;
-    m->cas0 = 160.0 * ATM_KT; /* A320 V2 at MTOW is about 145-150 kt; initial climb at about V2 + 15 kt */
+    /* A320.md (Reference mission start): the first segment starts clean at FL30 at about 200 kt, where the
+     * clean wing flies at CL = m g / (q S) = 0.9959 x 77 t x g / (6.5 kPa x 122.41 m^2) = 0.95 (the units
+     * have no high-lift devices; a take-off speed of 160 kt would need CL 1.4) */
+    m->cas0 = 200.0 * ATM_KT;
     m->use_polar = 0;
     /* Polar: k = 1/(pi A e) with A = b^2/S = 34.07^2/122.41 = 9.48 and a cruise Oswald factor e = 0.84
      * (Raymer, Aircraft Design, 6th ed., sec. 12.6 range for swept wings); CD0 0.022 is the usual
@@ -266,7 +269,7 @@ int msn_point_eval(const msn_mission *m, const msn_segment *sg, const msn_seg_st
         if (fabs(sg_) >= 1.0)
             goto steep;
         cg = sqrt(1.0 - sg_ * sg_);
-        thrust = sg->c2 * e.t_max;
+        thrust = msn_engine_thrust(&m->eng, &e, sg->c2, NULL);
         d = drag_at(m, drag, a.rho, v, mass, cg);
         vdot = (thrust - d) / mass - MSN_G * sg_;
         break;
@@ -274,7 +277,7 @@ int msn_point_eval(const msn_mission *m, const msn_segment *sg, const msn_seg_st
     case MSN_SEG_CLIMB_MACH: {
         double kv = sg->kind == MSN_SEG_CLIMB_CAS ? kv_cas : kv_mach;
         double f = 1.0 / (1.0 + v * kv / MSN_G); /* energy-share factor */
-        thrust = sg->c2 * e.t_max;
+        thrust = msn_engine_thrust(&m->eng, &e, sg->c2, NULL);
         /* The polar's induced drag depends on n = cos(gamma), gamma on the climb rate: fixed point, a
          * contraction because dD/dn * dn/dhdot is tiny for |gamma| << 1 (converges in a few passes). */
         for (int it = 0; it < 50; ++it) {
@@ -316,7 +319,7 @@ int msn_point_eval(const msn_mission *m, const msn_segment *sg, const msn_seg_st
     p->dy[0] = v * cg;
     p->dy[1] = hdot;
     p->dy[2] = vdot;
-    p->fuel_flow = thrust > 0.0 ? e.tsfc * thrust : 0.0;
+    p->fuel_flow = msn_engine_fuel_flow(&e, thrust > 0.0 ? thrust : 0.0, NULL);
     p->dy[3] = -p->fuel_flow;
     p->mass = mass;
     p->gamma = asin(sg_);

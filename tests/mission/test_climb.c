@@ -7,8 +7,12 @@
  *   phi = (1 + (kappa-1)/2 M^2)^(-1/(kappa-1)) [(1 + (kappa-1)/2 M^2)^(kappa/(kappa-1)) - 1]
  * These are derived from the isentropic CAS-Mach relation independently of our implementation, which
  * differentiates atm.c's conversions.
- * Idle descent at constant Mach in the stratosphere (f = 1, V constant) with constant drag D and zero
- * fuel flow: dh/dt = -D V/(m g) is constant, so t = dh m g/(D V) and x = V cos(gamma) t exactly.
+ * Idle descent at constant Mach in the stratosphere (f = 1, V constant) with constant drag D, idle thrust
+ * set to 0 (engine.k_idle = 0) and the idle fuel flow burnt: the mass changes by under 0.1 %, so dh/dt =
+ * -D V/(m g) with m the start mass gives t = dh m g/(D V), x = V cos(gamma) t to 1e-3 (the mass effect),
+ * and the fuel is the idle law integrated along the linear descent: n ff0 (1 - h_mean/h_idle0) t (1e-3).
+ * With the default idle thrust (7 % of T_max) the start point's sink rate is (D - k_idle T_max) V/(m g)
+ * (1e-12: the same closed form) and the fuel flow max(TSFC T_idle, idle law) (1e-12).
  */
 #include "atm.h"
 #include "msn_flight.h"
@@ -82,6 +86,23 @@ int main(void)
     m.seg[0] = (msn_segment){4.1, MSN_SEG_CLIMB_MACH, mach, 0.0, MSN_EV_ALTITUDE, h2};
     m.h0 = h1;
     m.cas0 = atm_cas_from_mach(mach, h1, NULL, NULL);
+    {
+        msn_fstate f0;
+        CHECK(msn_fstate_init(&m, &f0, err, sizeof err) == 0, "init descent point");
+        msn_point p;
+        double y0[4] = {0.0, h1, atm_tas_from_mach(mach, h1, NULL, NULL), m.m_fuel0};
+        CHECK(msn_point_eval(&m, &m.seg[0], &f0.s0, drag, 0.0, y0, &p, err, sizeof err) == 0, "idle point");
+        msn_engine_eval e;
+        msn_engine_evaluate(&m.eng, h1, mach, &e);
+        const double w = (m.m_oem + m.m_payload + m.m_fuel0) * ATM_G0;
+        CHECK_REL(p.thrust, m.eng.k_idle * e.t_max, 1e-12, 1.0, "thrust setting 0 flies at idle thrust");
+        CHECK_REL(p.dy[1], (m.eng.k_idle * e.t_max - drag) * y0[2] / w, 1e-9, 1.0, "idle sink rate (D - T_idle) V/(m g)");
+        /* at FL390 TSFC x idle thrust exceeds the linear idle law: the fuel flow is the larger of the two */
+        CHECK_REL(p.fuel_flow,
+                  fmax(e.tsfc * m.eng.k_idle * e.t_max, m.eng.n_eng * m.eng.ff_idle0 * (1.0 - h1 / m.eng.h_idle0)),
+                  1e-12, 1.0, "idle fuel flow at FL390: max(TSFC T_idle, idle law)");
+    }
+    m.eng.k_idle = 0.0;
     CHECK(msn_fstate_init(&m, &f, err, sizeof err) == 0, "init descent");
     rc = msn_flight_run(s, &m, &f, drag, err, sizeof err);
     if (rc)
@@ -90,10 +111,11 @@ int main(void)
     double v = atm_tas_from_mach(mach, h1, NULL, NULL), mass = m.m_oem + m.m_payload + m.m_fuel0;
     double sink = drag * v / (mass * ATM_G0), t = (h1 - h2) / sink;
     double x = v * sqrt(1.0 - (sink / v) * (sink / v)) * t;
-    CHECK(f.y[3] == m.m_fuel0, "no fuel burnt at idle (zero-thrust idle model)");
-    /* exact solution of the integrated ODE (constant rates): integration error ~rtol */
-    CHECK_REL(f.t, t, 1e-9, 1.0, "idle descent time");
-    CHECK_REL(f.y[0], x, 1e-9, 1.0, "idle descent distance");
+    const double fuel = m.eng.n_eng * m.eng.ff_idle0 * (1.0 - 0.5 * (h1 + h2) / m.eng.h_idle0) * t;
+    CHECK_REL(m.m_fuel0 - f.y[3], fuel, 1e-3, 1e-9, "idle fuel burnt: the linear idle law integrated");
+    /* constant rates but for the mass, which falls by < 0.1 %: the sink rate with it, 1e-3 */
+    CHECK_REL(f.t, t, 1e-3, 1.0, "idle descent time");
+    CHECK_REL(f.y[0], x, 1e-3, 1.0, "idle descent distance");
     CHECK_REL(f.y[2], v, 1e-9, 1.0, "constant TAS at constant Mach in the stratosphere");
     msn_solver_free(&s);
     return test_summary();

@@ -21,10 +21,32 @@ int main(void)
     CHECK(v.t_max / 2 >= 30.0e3 && v.t_max / 2 <= 40.0e3, "max thrust per engine at FL350 M0.8 in 30-40 kN");
     printf("max thrust per engine at FL350 M0.80: %.1f kN\n", v.t_max / 2e3);
 
-    /* A320.md: cruise TSFC 0.545 lb/(lbf h) at M 0.78, FL350: the model's reference point, exact up to
-     * rounding of the unit conversion */
+    /* A320.md: bare-engine 0.545 lb/(lbf h) at Mach 0.80, FL350, installed x 1.05: the reference point, exact
+     * up to rounding of the unit conversion; at the study's cruise Mach 0.78 the installed value lies in
+     * A320.md's installed band 0.565-0.58 */
+    msn_engine_evaluate(&e, atm_alt_from_fl(350.0), 0.80, &v);
+    CHECK_REL(v.tsfc * 3600.0 * ATM_G0, 1.05 * 0.545, 1e-12, 1.0, "installed TSFC at FL350 M0.80 in lb/(lbf h)");
     msn_engine_evaluate(&e, atm_alt_from_fl(350.0), 0.78, &v);
-    CHECK_REL(v.tsfc * 3600.0 * ATM_G0, 0.545, 1e-12, 1.0, "TSFC at FL350 M0.78 in lb/(lbf h)");
+    const double tsfc78 = v.tsfc * 3600.0 * ATM_G0;
+    CHECK(tsfc78 >= 0.565 && tsfc78 <= 0.58, "installed TSFC at FL350 M0.78 in A320.md's 0.565-0.58");
+    printf("installed TSFC at FL350 M0.78: %.4f lb/(lbf h)\n", tsfc78);
+
+    /* idle: ICAO 0.104 kg/s per engine at sea level (exact), falling linearly to 0 at h_idle0; thrust setting
+     * 0 gives k_idle T_max, settings above k_idle give eta T_max; fuel flow max(TSFC T, idle law) */
+    msn_engine_evaluate(&e, 0.0, 0.0, &v);
+    CHECK_REL(v.ff_idle, 2.0 * 0.104, 1e-15, 1.0, "idle fuel flow at sea level, two engines");
+    msn_engine_evaluate(&e, 0.5 * e.h_idle0, 0.5, &v);
+    CHECK_REL(v.ff_idle, 0.104, 1e-12, 1.0, "idle fuel flow halved half-way to h_idle0");
+    double dt_de = 0.0;
+    CHECK_REL(msn_engine_thrust(&e, &v, 0.0, &dt_de), 0.07 * v.t_max, 1e-15, 1.0, "setting 0: idle thrust");
+    CHECK(dt_de == 0.0, "no thrust change with the setting below idle");
+    CHECK_REL(msn_engine_thrust(&e, &v, 0.6, &dt_de), 0.6 * v.t_max, 1e-15, 1.0, "setting 0.6: 0.6 T_max");
+    CHECK_REL(dt_de, v.t_max, 1e-15, 1.0, "dT/deta = T_max above idle");
+    int idle = 0;
+    CHECK_REL(msn_engine_fuel_flow(&v, 0.0, &idle), v.ff_idle, 1e-15, 1.0, "zero thrust burns the idle fuel flow");
+    CHECK(idle == 1, "idle branch flagged");
+    CHECK_REL(msn_engine_fuel_flow(&v, 0.6 * v.t_max, &idle), v.tsfc * 0.6 * v.t_max, 1e-15, 1.0, "TSFC x thrust");
+    CHECK(idle == 0, "thrust branch flagged");
 
     /* TSFC and thrust grow/fall the expected way: thrust falls with altitude, TSFC grows with Mach */
     msn_engine_eval lo, hi;
@@ -45,6 +67,7 @@ int main(void)
         msn_engine_evaluate(&e, h - 1e-3, mach, &b);
         CHECK_REL(p.dt_max_dh, (a.t_max - b.t_max) / 2e-3, 1e-6, 1e-3, "dTmax/dh");
         CHECK_REL(p.dtsfc_dh, (a.tsfc - b.tsfc) / 2e-3, 1e-6, 1e-15, "dTSFC/dh");
+        CHECK_REL(p.dff_idle_dh, (a.ff_idle - b.ff_idle) / 2e-3, 1e-6, 1e-12, "d ff_idle/dh");
         msn_engine_evaluate(&e, h, mach + 1e-6, &a);
         msn_engine_evaluate(&e, h, mach - 1e-6, &b);
         CHECK_REL(p.dt_max_dm, (a.t_max - b.t_max) / 2e-6, 1e-6, 1.0, "dTmax/dM");

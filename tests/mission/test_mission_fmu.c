@@ -283,8 +283,11 @@ int main(int argc, char **argv)
         for (int e = 0; e < 4; ++e) {
             int j = ends[e];
             double ta = floor(rd.rec[j].t1 / 20.0) * 20.0;
-            if (rd.rec[j].t1 - ta < 2.0 || ta + 20.0 - rd.rec[j].t1 < 2.0)
-                ta -= 10.0; /* keep the switch inside, away from the step ends */
+            /* keep the switch inside the step [ta, ta + 20], away from its ends */
+            if (rd.rec[j].t1 - ta < 2.0)
+                ta -= 10.0;
+            else if (ta + 20.0 - rd.rec[j].t1 < 2.0)
+                ta += 10.0;
             int rc = fmi2OK;
             /* fly to the window without sensitivities (tunable), then step with them */
             CHECK(mst_fmu_set_by_name(f, "step_sensitivities", 0) == fmi2OK, "sensitivities off");
