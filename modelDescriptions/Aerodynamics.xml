@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{1baebb87-0fee-715c-0bec-c189aac05add}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, empirical fuselage pitching moment (Raymer eq. 16.25), station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{a665f4f0-588c-0f2b-3f42-9195bd9b0c68}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, empirical fuselage pitching moment (Raymer eq. 16.25), station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aerodynamics" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -1023,7 +1023,7 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 247 -->
-    <ScalarVariable name="drag" valueReference="246" description="total drag: induced (Trefftz) + friction and form + wave" causality="output" variability="continuous">
+    <ScalarVariable name="drag" valueReference="246" description="total drag: induced (Trefftz) + friction and form + wave + viscous drag due to lift" causality="output" variability="continuous">
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 248 -->
@@ -1043,127 +1043,131 @@
       <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 252 -->
-    <ScalarVariable name="pitching_moment" valueReference="251" description="pitching moment about the reference point (x_ref, z_ref), nose up +: lattice + Gilruth-White fuselage term" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="drag_viscous_lift" valueReference="251" description="viscous drag due to lift, 0.38 cd_p0 cl^2 per exposed wing strip (Kroo/Shevell)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 253 -->
-    <ScalarVariable name="CL" valueReference="252" description="lift coefficient on S_ref" causality="output" variability="continuous">
-      <Real unit="1"/>
+    <ScalarVariable name="pitching_moment" valueReference="252" description="pitching moment about the reference point (x_ref, z_ref), nose up +: lattice + Gilruth-White fuselage term" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- 254 -->
-    <ScalarVariable name="CD" valueReference="253" description="drag coefficient on S_ref" causality="output" variability="continuous">
+    <ScalarVariable name="CL" valueReference="253" description="lift coefficient on S_ref" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 255 -->
-    <ScalarVariable name="Cm" valueReference="254" description="pitching-moment coefficient on S_ref and the MAC" causality="output" variability="continuous">
+    <ScalarVariable name="CD" valueReference="254" description="drag coefficient on S_ref" causality="output" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
     <!-- 256 -->
-    <ScalarVariable name="lift_htp" valueReference="255" description="lift of the HTP (both sides)" causality="output" variability="continuous">
-      <Real unit="N" displayUnit="kN"/>
+    <ScalarVariable name="Cm" valueReference="255" description="pitching-moment coefficient on S_ref and the MAC" causality="output" variability="continuous">
+      <Real unit="1"/>
     </ScalarVariable>
     <!-- 257 -->
-    <ScalarVariable name="cl_c[0]" valueReference="256" description="span load cl c at wing station 0" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="lift_htp" valueReference="256" description="lift of the HTP (both sides)" causality="output" variability="continuous">
+      <Real unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- 258 -->
-    <ScalarVariable name="cl_c[1]" valueReference="257" description="span load cl c at wing station 1" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[0]" valueReference="257" description="span load cl c at wing station 0" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 259 -->
-    <ScalarVariable name="cl_c[2]" valueReference="258" description="span load cl c at wing station 2" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[1]" valueReference="258" description="span load cl c at wing station 1" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 260 -->
-    <ScalarVariable name="cl_c[3]" valueReference="259" description="span load cl c at wing station 3" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[2]" valueReference="259" description="span load cl c at wing station 2" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 261 -->
-    <ScalarVariable name="cl_c[4]" valueReference="260" description="span load cl c at wing station 4" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[3]" valueReference="260" description="span load cl c at wing station 3" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 262 -->
-    <ScalarVariable name="cl_c[5]" valueReference="261" description="span load cl c at wing station 5" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[4]" valueReference="261" description="span load cl c at wing station 4" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 263 -->
-    <ScalarVariable name="cl_c[6]" valueReference="262" description="span load cl c at wing station 6" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[5]" valueReference="262" description="span load cl c at wing station 5" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 264 -->
-    <ScalarVariable name="cl_c[7]" valueReference="263" description="span load cl c at wing station 7" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[6]" valueReference="263" description="span load cl c at wing station 6" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 265 -->
-    <ScalarVariable name="cl_c[8]" valueReference="264" description="span load cl c at wing station 8" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[7]" valueReference="264" description="span load cl c at wing station 7" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 266 -->
-    <ScalarVariable name="cl_c[9]" valueReference="265" description="span load cl c at wing station 9" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[8]" valueReference="265" description="span load cl c at wing station 8" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 267 -->
-    <ScalarVariable name="cl_c[10]" valueReference="266" description="span load cl c at wing station 10" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[9]" valueReference="266" description="span load cl c at wing station 9" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 268 -->
-    <ScalarVariable name="cl_c[11]" valueReference="267" description="span load cl c at wing station 11" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[10]" valueReference="267" description="span load cl c at wing station 10" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 269 -->
-    <ScalarVariable name="cl_c[12]" valueReference="268" description="span load cl c at wing station 12" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[11]" valueReference="268" description="span load cl c at wing station 11" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 270 -->
-    <ScalarVariable name="cl_c[13]" valueReference="269" description="span load cl c at wing station 13" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[12]" valueReference="269" description="span load cl c at wing station 12" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 271 -->
-    <ScalarVariable name="cl_c[14]" valueReference="270" description="span load cl c at wing station 14" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[13]" valueReference="270" description="span load cl c at wing station 13" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 272 -->
-    <ScalarVariable name="cl_c[15]" valueReference="271" description="span load cl c at wing station 15" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[14]" valueReference="271" description="span load cl c at wing station 14" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 273 -->
-    <ScalarVariable name="cl_c[16]" valueReference="272" description="span load cl c at wing station 16" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[15]" valueReference="272" description="span load cl c at wing station 15" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 274 -->
-    <ScalarVariable name="cl_c[17]" valueReference="273" description="span load cl c at wing station 17" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[16]" valueReference="273" description="span load cl c at wing station 16" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 275 -->
-    <ScalarVariable name="cl_c[18]" valueReference="274" description="span load cl c at wing station 18" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[17]" valueReference="274" description="span load cl c at wing station 17" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 276 -->
-    <ScalarVariable name="cl_c[19]" valueReference="275" description="span load cl c at wing station 19" causality="output" variability="continuous">
+    <ScalarVariable name="cl_c[18]" valueReference="275" description="span load cl c at wing station 18" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
     <!-- 277 -->
-    <ScalarVariable name="jig_twist[0]" valueReference="276" description="jig twist (incidence about the quarter chord) of the centreline (reference trapezoid) wing section" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-0.2" max="0.2" start="0.061086523819801536"/>
+    <ScalarVariable name="cl_c[19]" valueReference="276" description="span load cl c at wing station 19" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- 278 -->
-    <ScalarVariable name="jig_twist[1]" valueReference="277" description="jig twist (incidence about the quarter chord) of the kink wing section" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-0.2" max="0.2" start="0.017453292519943295"/>
+    <ScalarVariable name="jig_twist[0]" valueReference="277" description="jig twist (incidence about the quarter chord) of the centreline (reference trapezoid) wing section" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-0.2" max="0.2" start="0.061086523819801536"/>
     </ScalarVariable>
     <!-- 279 -->
-    <ScalarVariable name="jig_twist[2]" valueReference="278" description="jig twist (incidence about the quarter chord) of the tip wing section" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="rad" displayUnit="deg" min="-0.2" max="0.2" start="-0.026179938779914945"/>
+    <ScalarVariable name="jig_twist[1]" valueReference="278" description="jig twist (incidence about the quarter chord) of the kink wing section" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-0.2" max="0.2" start="0.017453292519943295"/>
     </ScalarVariable>
     <!-- 280 -->
-    <ScalarVariable name="fuselage_length" valueReference="279" description="fuselage length (A320.md): profile drag and the Gilruth-White pitching moment" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="5" max="100" start="37.57"/>
+    <ScalarVariable name="jig_twist[2]" valueReference="279" description="jig twist (incidence about the quarter chord) of the tip wing section" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rad" displayUnit="deg" min="-0.2" max="0.2" start="-0.026179938779914945"/>
     </ScalarVariable>
     <!-- 281 -->
-    <ScalarVariable name="fuselage_diameter" valueReference="280" description="maximum fuselage width (A320.md): profile drag and the Gilruth-White pitching moment" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="m" min="0.5" max="10" start="3.95"/>
+    <ScalarVariable name="fuselage_length" valueReference="280" description="fuselage length (A320.md): profile drag and the Gilruth-White pitching moment" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" min="5" max="100" start="37.57"/>
     </ScalarVariable>
     <!-- 282 -->
-    <ScalarVariable name="fuselage_cm0" valueReference="281" description="fuselage pitching-moment coefficient at alpha = 0 (S_ref, MAC); 0: axisymmetric body on the x axis" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="fuselage_diameter" valueReference="281" description="maximum fuselage width (A320.md): profile drag and the Gilruth-White pitching moment" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m" min="0.5" max="10" start="3.95"/>
+    </ScalarVariable>
+    <!-- 283 -->
+    <ScalarVariable name="fuselage_cm0" valueReference="282" description="fuselage pitching-moment coefficient at alpha = 0 (S_ref, MAC); 0: axisymmetric body on the x axis" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1320,6 +1324,7 @@
       <Unknown index="274" dependencies="1 2 3 4 5 9 10 11 15 16 17 21 22 23 27 28 29 33 34 35 39 40 41 45 46 47 51 52 53 57 58 59 63 64 65 69 70 71 75 76 77 81 82 83 87 88 89 93 94 95 99 100 101 105 106 107 111 112 113 117 118 119 123 124 125"/>
       <Unknown index="275" dependencies="1 2 3 4 5 9 10 11 15 16 17 21 22 23 27 28 29 33 34 35 39 40 41 45 46 47 51 52 53 57 58 59 63 64 65 69 70 71 75 76 77 81 82 83 87 88 89 93 94 95 99 100 101 105 106 107 111 112 113 117 118 119 123 124 125"/>
       <Unknown index="276" dependencies="1 2 3 4 5 9 10 11 15 16 17 21 22 23 27 28 29 33 34 35 39 40 41 45 46 47 51 52 53 57 58 59 63 64 65 69 70 71 75 76 77 81 82 83 87 88 89 93 94 95 99 100 101 105 106 107 111 112 113 117 118 119 123 124 125"/>
+      <Unknown index="277" dependencies="1 2 3 4 5 9 10 11 15 16 17 21 22 23 27 28 29 33 34 35 39 40 41 45 46 47 51 52 53 57 58 59 63 64 65 69 70 71 75 76 77 81 82 83 87 88 89 93 94 95 99 100 101 105 106 107 111 112 113 117 118 119 123 124 125"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="126"/>
@@ -1473,6 +1478,7 @@
       <Unknown index="274"/>
       <Unknown index="275"/>
       <Unknown index="276"/>
+      <Unknown index="277"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,8 +1,9 @@
 /* aero_fmu.c: the Aerodynamics.fmu adapter: maps value references to the vortex-lattice model (vlm_model.h).
  *
  * Value references: inputs 0..124 in vlm_in order (mach, altitude, alpha, delta_e, q, then
- * disp[i].ux uy uz rx ry rz for i = 0..19), outputs 125..279 in vlm_out order (load[i].fx fy fz mx my mz,
- * lift, drag, drag_induced, drag_induced_nearfield, drag_friction, drag_wave, pitching_moment, CL, CD, Cm,
+ * disp[i].ux uy uz rx ry rz for i = 0..19), outputs 125..280 in vlm_out order (load[i].fx fy fz mx my mz,
+ * lift, drag, drag_induced, drag_induced_nearfield, drag_friction, drag_wave, drag_viscous_lift, pitching_moment,
+ * CL, CD, Cm,
  * lift_htp, cl_c[i]), then the parameters jig_twist[0..2] (incidence of the centreline, kink and tip
  * sections; default: the cruise-shape twist of A320.md until the master sets the jig twist), then the
  * fuselage parameters fuselage_length, fuselage_diameter (A320.md; they set the fuselage's profile drag and
@@ -67,13 +68,14 @@ typedef struct aero_out_info {
     const char *name, *unit, *display, *desc;
 } aero_out_info;
 
-static const aero_out_info aero_scalar_out[11] = {
+static const aero_out_info aero_scalar_out[12] = {
     {"lift", "N", "kN", "lift of the whole aircraft (wing + HTP), normal to the free stream"},
-    {"drag", "N", "kN", "total drag: induced (Trefftz) + friction and form + wave"},
+    {"drag", "N", "kN", "total drag: induced (Trefftz) + friction and form + wave + viscous drag due to lift"},
     {"drag_induced", "N", "kN", "induced drag from the Trefftz plane"},
     {"drag_induced_nearfield", "N", "kN", "induced drag from the Kutta-Joukowski panel forces (for comparison)"},
     {"drag_friction", "N", "kN", "profile drag: turbulent skin friction with form and interference factors"},
     {"drag_wave", "N", "kN", "wave drag, Korn equation with Lock's 20 (M - M_crit)^4 per strip"},
+    {"drag_viscous_lift", "N", "kN", "viscous drag due to lift, 0.38 cd_p0 cl^2 per exposed wing strip (Kroo/Shevell)"},
     {"pitching_moment", "N.m", NULL,
      "pitching moment about the reference point (x_ref, z_ref), nose up +: lattice + Gilruth-White fuselage term"},
     {"CL", "1", NULL, "lift coefficient on S_ref"},
@@ -112,7 +114,7 @@ static int aero_describe(fmu_vars *v)
                                            FMU_OUTPUT, FMU_CONTINUOUS, FMU_INITIAL_DEFAULT, 0.0, c < 3 ? "N" : "N.m", desc);
             if (vr != AERO_VR_OUT0 + (size_t)(6 * i + c)) return -1;
         }
-    for (int k = 0; k < 11; ++k) {
+    for (int k = 0; k < 12; ++k) {
         const aero_out_info *o = &aero_scalar_out[k];
         const size_t off = offsetof(aero_fmu_state, out.lift) + (size_t)k * sizeof(double);
         const size_t vr = fmu_add_real(v, o->name, off, FMU_OUTPUT, FMU_CONTINUOUS, FMU_INITIAL_DEFAULT, 0.0, o->unit, o->desc);

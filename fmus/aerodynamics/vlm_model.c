@@ -227,20 +227,24 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
     integrate(m, m->F, ca, sa, &L, &Dnf, &My, &Lh);
     vlm_strip_gamma(&m->g, m->gamma, m->gs);
     const double Di = 0.5 * m->rho * vlm_trefftz(&m->sys, m->gs, m->gs);
-    double Dw = 0.0;
+    double Dw = 0.0, Dvl = 0.0;
+    const double cdp0 = vlm_wing_cdp0(&m->prof, in->mach, in->alt, NULL, NULL);
     for (int s = 0; s < m->g.n_strip; ++s) {
         if (!exposed(m, s)) continue;
         const vlm_strip *st = &m->g.strip[s];
         const double cl = 2.0 * m->gs[s] / (m->V * st->chord);
-        Dw += m->qinf * vlm_wave_cd(in->mach, cl, st->tc, st->sweep, NULL, NULL) * st->chord * st->width;
+        Dw += m->qinf * vlm_wave_cd(m->prof.korn_kappa, in->mach, cl, st->tc, st->sweep, NULL, NULL) * st->chord *
+              st->width;
+        if (st->surf == 0) Dvl += m->qinf * vlm_viscous_lift_cd(cdp0, cl, NULL) * st->chord * st->width;
     }
     out->drag_friction = vlm_profile_drag(&m->prof, in->mach, in->alt, NULL, NULL);
+    out->drag_viscous_lift = 2.0 * Dvl;
     out->lift = 2.0 * L;
     out->lift_htp = 2.0 * Lh;
     out->drag_induced = 2.0 * Di;
     out->drag_induced_nf = 2.0 * Dnf;
     out->drag_wave = 2.0 * Dw;
-    out->drag = out->drag_induced + out->drag_friction + out->drag_wave;
+    out->drag = out->drag_induced + out->drag_friction + out->drag_wave + out->drag_viscous_lift;
     const double S = m->ac.s_ref;
     out->moment = 2.0 * My + m->qinf * S * m->ac.c_ref * (m->body.cm0 + m->body.cm_alpha * in->alpha);
     out->CL = out->lift / (m->qinf * S);
@@ -328,15 +332,25 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
     const double Tq = vlm_trefftz(&m->sys, m->gs, m->gs);
     const double dDi = 0.5 * drho * Tq + 0.5 * rho * (vlm_trefftz(&m->sys, dgs, m->gs) + vlm_trefftz(&m->sys, m->gs, dgs));
     const double qinf = m->qinf, dqinf = 0.5 * drho * V * V + rho * V * dV;
-    double dDw = 0.0;
+    double dDw = 0.0, dDvl = 0.0, Dvl = 0.0;
+    double cdp0M, cdp0h;
+    const double cdp0 = vlm_wing_cdp0(&m->prof, M, in->alt, &cdp0M, &cdp0h);
+    const double dcdp0 = cdp0M * din->mach + cdp0h * din->alt;
     for (int s = 0; s < ns; ++s) {
         if (!exposed(m, s)) continue;
         const vlm_strip *st = &m->g.strip[s];
         const double cl = 2.0 * m->gs[s] / (V * st->chord);
         const double dcl = 2.0 * dgs[s] / (V * st->chord) - cl * dV / V;
         double cdM, cdcl;
-        const double cd = vlm_wave_cd(M, cl, st->tc, st->sweep, &cdM, &cdcl);
+        const double cd = vlm_wave_cd(m->prof.korn_kappa, M, cl, st->tc, st->sweep, &cdM, &cdcl);
         dDw += (dqinf * cd + qinf * (cdM * din->mach + cdcl * dcl)) * st->chord * st->width;
+        if (st->surf == 0) {
+            double cvl;
+            const double cv = vlm_viscous_lift_cd(cdp0, cl, &cvl);
+            Dvl += qinf * cv * st->chord * st->width;
+            /* d(K cdp0 cl^2) = K cl^2 dcdp0 + 2 K cdp0 cl dcl */
+            dDvl += (dqinf * cv + qinf * (cv / cdp0 * dcdp0 + cvl * dcl)) * st->chord * st->width;
+        }
     }
     double dpM, dph;
     vlm_profile_drag(&m->prof, M, in->alt, &dpM, &dph);
@@ -346,7 +360,8 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
     dout->drag_induced = 2.0 * dDi;
     dout->drag_induced_nf = 2.0 * dDnf;
     dout->drag_wave = 2.0 * dDw;
-    dout->drag = dout->drag_induced + dout->drag_friction + dout->drag_wave;
+    dout->drag_viscous_lift = 2.0 * dDvl;
+    dout->drag = dout->drag_induced + dout->drag_friction + dout->drag_wave + dout->drag_viscous_lift;
     /* coefficients: recompute the values to avoid storing them */
     const double S = m->ac.s_ref, cref = m->ac.c_ref;
     /* fuselage: M_fus = q_inf S c Cm_fus(alpha), so dM_fus = dq_inf S c Cm_fus + q_inf S c Cm_alpha,fus dalpha */
@@ -356,10 +371,10 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
     for (int s = 0; s < ns; ++s) {
         if (!exposed(m, s)) continue;
         const vlm_strip *st = &m->g.strip[s];
-        Dw += qinf * vlm_wave_cd(M, 2.0 * m->gs[s] / (V * st->chord), st->tc, st->sweep, NULL, NULL) * st->chord *
-              st->width;
+        Dw += qinf * vlm_wave_cd(m->prof.korn_kappa, M, 2.0 * m->gs[s] / (V * st->chord), st->tc, st->sweep, NULL, NULL) *
+              st->chord * st->width;
     }
-    const double drag = rho * Tq + vlm_profile_drag(&m->prof, M, in->alt, NULL, NULL) + 2.0 * Dw;
+    const double drag = rho * Tq + vlm_profile_drag(&m->prof, M, in->alt, NULL, NULL) + 2.0 * Dw + 2.0 * Dvl;
     const double CL = 2.0 * L / (qinf * S), CD = drag / (qinf * S), Cm = 2.0 * My / (qinf * S * cref) + cm_fus;
     dout->CL = dout->lift / (qinf * S) - CL * dqinf / qinf;
     dout->CD = dout->drag / (qinf * S) - CD * dqinf / qinf;

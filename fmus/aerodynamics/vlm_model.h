@@ -65,11 +65,12 @@ typedef struct vlm_in {
 typedef struct vlm_out {
     double load[PF_N_ST][6];  /* N, N m: fx fy fz mx my mz per station, half wing, about the station */
     double lift;              /* N, whole aircraft, normal to the free stream */
-    double drag;              /* N, induced + profile + wave */
+    double drag;              /* N, induced + profile + wave + viscous drag due to lift */
     double drag_induced;      /* N, Trefftz plane */
     double drag_induced_nf;   /* N, near field (Kutta-Joukowski), for comparison */
     double drag_friction;     /* N, friction + form (profile) */
     double drag_wave;         /* N */
+    double drag_viscous_lift; /* N, viscous drag due to lift of the exposed wing strips (vlm_drag.h) */
     double moment;            /* N m, pitching moment about the reference point, nose up + (lattice + fuselage) */
     double CL, CD, Cm;        /* - */
     double lift_htp;          /* N, both sides */

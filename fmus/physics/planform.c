@@ -6,6 +6,7 @@
 #include "planform.h"
 
 #include <math.h>
+#include <stddef.h>
 
 #define DEG (M_PI / 180.0)
 
@@ -70,10 +71,12 @@ void pf_a320(pf_aircraft *ac)
     h->x_pivot = 31.40 + 0.25 * cr;
     h->z_pivot = 0.60;
 
-    ac->s_ref = 122.41;
+    ac->s_ref = 122.41; /* SPEC.md Table 1 (the planform's own area is within 0.3 %: test_planform) */
     ac->b_ref = 34.07;
-    ac->c_ref = 4.18;
-    ac->x_ref = 16.34;
+    /* MAC, its station and leading edge from the planform (compound-wing method: pf_wing_reference); the
+     * moment reference point is 25 % of it (A320.md: c_mac 4.179 m, x_le 16.164 m, x_ref 17.209 m) */
+    pf_wing_reference(w, NULL, NULL, &ac->c_ref, &ac->y_mac, &ac->x_mac_le);
+    ac->x_ref = pf_x_mac(ac, 0.25);
     ac->z_ref = 0.0;
     ac->s_vtp = 21.5;
     ac->tc_vtp = 0.10;
@@ -110,16 +113,17 @@ void pf_htp_at(const pf_htp *h, double y, pf_section *s)
     s->y = y;
 }
 
-/* Exact integrals over the piecewise-linear chord c(y) on each panel: S = 2 int c dy,
- * MAC = (2/S) int c^2 dy; the MAC's position is chord-squared weighted, y_mac = int c^2 y dy / int c^2 dy
- * and x_mac = int c^2 x_le dy / int c^2 dy (the convention of A320.md's y = 4.96 m, x = 15.29 m). */
+/* Exact integrals over the piecewise-linear chord c(y) on each panel (compound-wing method, A320.md; e.g.
+ * Torenbeek, Synthesis of Subsonic Airplane Design, app. A: each trapezoid's MAC, station and MAC leading
+ * edge averaged with the panel area as the weight, which equals the area-weighted integrals):
+ *   S = 2 int c dy,  c_mac = (2/S) int c^2 dy,  y_mac = (2/S) int c y dy,  x_le,mac = (2/S) int c x_le dy. */
 void pf_wing_reference(const pf_wing *w, double *area, double *span, double *mac, double *y_mac, double *x_mac)
 {
     double S = 0.0, C2 = 0.0, CY = 0.0, CX = 0.0;
     for (int k = 0; k + 1 < PF_N_WSEC; ++k) {
         const pf_section *a = &w->sec[k], *b = &w->sec[k + 1];
         const double L = b->y - a->y;
-        /* Gauss-Legendre, 3 points: exact for the (at most cubic) polynomial integrands here. */
+        /* Gauss-Legendre, 3 points: exact for the (at most quadratic) polynomial integrands here. */
         static const double gx[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
         static const double gw[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
         for (int q = 0; q < 3; ++q) {
@@ -128,16 +132,20 @@ void pf_wing_reference(const pf_wing *w, double *area, double *span, double *mac
             const double x = lerp(a->x_le, b->x_le, t);
             S += wq * c;
             C2 += wq * c * c;
-            CY += wq * c * c * y;
-            CX += wq * c * c * x;
+            CY += wq * c * y;
+            CX += wq * c * x;
         }
     }
     if (area) *area = 2.0 * S;
     if (span) *span = 2.0 * w->sec[PF_N_WSEC - 1].y;
     if (mac) *mac = C2 / S;
-    if (y_mac) *y_mac = CY / C2;
-    if (x_mac) *x_mac = CX / C2;
+    if (y_mac) *y_mac = CY / S;
+    if (x_mac) *x_mac = CX / S;
 }
+
+double pf_x_mac(const pf_aircraft *ac, double fraction) { return ac->x_mac_le + fraction * ac->c_ref; }
+
+double pf_mac_fraction(const pf_aircraft *ac, double x) { return (x - ac->x_mac_le) / ac->c_ref; }
 
 static void box_point(const pf_section *s, double p[3])
 {

@@ -48,7 +48,9 @@ typedef struct pf_aircraft {
     pf_htp htp;
     double s_ref;          /* m^2, reference area (both sides) */
     double b_ref;          /* m, span */
-    double c_ref;          /* m, mean aerodynamic chord */
+    double c_ref;          /* m, mean aerodynamic chord (compound-wing method, from the planform) */
+    double y_mac;          /* m, its spanwise station */
+    double x_mac_le;       /* m, x of its leading edge */
     double x_ref, z_ref;   /* m, moment reference point (25 % MAC) */
     double s_vtp, tc_vtp;  /* m^2, - */
     double l_fus, d_fus;   /* m */
@@ -71,8 +73,14 @@ void pf_wing_at(const pf_wing *w, double y, pf_section *s);
 void pf_htp_at(const pf_htp *h, double y, pf_section *s);
 
 /* Reference-trapezoid integrals over the whole span (both sides): area (m^2), span (m), mean aerodynamic
- * chord (m), its spanwise position (m) and the x of its leading edge (m). */
+ * chord (m), its spanwise position (m) and the x of its leading edge (m), by the compound-wing method
+ * (area-weighted; planform.c). Any output may be NULL. */
 void pf_wing_reference(const pf_wing *w, double *area, double *span, double *mac, double *y_mac, double *x_mac);
+
+/* x (m) of the point at `fraction` of the MAC (0.25: the quarter chord), and the MAC fraction of x: the one
+ * place every CG, reference point and "% MAC" comes from. */
+double pf_x_mac(const pf_aircraft *ac, double fraction);
+double pf_mac_fraction(const pf_aircraft *ac, double x);
 
 /* Station points on the wing-box reference axis. */
 void pf_wing_stations(const pf_wing *w, pf_stations *st);

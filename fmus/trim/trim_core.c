@@ -11,7 +11,8 @@
  *           d/dz_cg = -(F_x,a - T cos tau), chained to the mass inputs through the CG partials.
  *
  * Default parameters (trim_params_a320), sources:
- *   m_owe_ref 42,100 kg: SPEC.md Table 1 (OWE). x_owe = 15.29 + 0.25 * 4.18 m (25 % MAC, A320.md).
+ *   m_owe_ref 42,100 kg: SPEC.md Table 1 (OWE). x_owe at 25 % MAC, x_payload at 27 % MAC (A320.md), the
+ *   MAC from the planform (pf_x_mac: compound-wing method, leading edge x = 16.164 m, 4.179 m).
  *   z_owe = 0 m: on the fuselage axis. Assumption: no public vertical CG of the A320 OWE; a vertical CG
  *     offset dz changes M_cg by about dz (T - D), a few kN m in cruise.
  *   x_pay = 15.29 + 0.27 * 4.18 m (27 % MAC, A320.md); z_pay = -0.3 m: assumption, passengers above the
@@ -79,11 +80,10 @@ void trim_params_a320(trim_params *p)
 {
     pf_aircraft ac;
     pf_a320(&ac);
-    const double x_mac = 15.29, mac = 4.18; /* A320.md reference values */
     p->m_owe_ref = 42100.0;
-    p->x_owe = x_mac + 0.25 * mac;
+    p->x_owe = pf_x_mac(&ac, 0.25); /* A320.md: OWE CG at 25 % MAC */
     p->z_owe = 0.0;
-    p->x_pay = x_mac + 0.27 * mac;
+    p->x_pay = pf_x_mac(&ac, 0.27); /* A320.md: payload CG at 27 % MAC */
     p->z_pay = -0.3;
     p->m_ct_max = 6718.0;
     p->x_ct = 15.8;

@@ -1,5 +1,5 @@
 # Aerodynamics tests: the vortex-lattice core against closed-form and published results, and the FMU.
-foreach(t flat_plate elliptic compressibility symmetry transfer body a320 tangent)
+foreach(t flat_plate elliptic compressibility symmetry transfer body a320 tangent drag)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.c)
     add_executable(test_aero_${t} test_${t}.c)
     target_link_libraries(test_aero_${t} acs_aero)

@@ -138,10 +138,11 @@ int main(void)
     }
     vlm_model_eval(&m, &in, &o, err, sizeof err);
     const double q = o.lift / (o.CL * ac.s_ref);
-    printf("CL %.4f at alpha %.3f deg: CD %.5f = induced %.5f (near field %.5f) + profile %.5f + wave %.5f; "
-           "L/D %.2f; Cm %.4f; HTP lift %.0f N\n",
+    printf("CL %.4f at alpha %.3f deg: CD %.5f = induced %.5f (near field %.5f) + profile %.5f + wave %.5f + viscous "
+           "drag due to lift %.5f; L/D %.2f; Cm %.4f; HTP lift %.0f N\n",
            o.CL, in.alpha * 180 / M_PI, o.CD, o.drag_induced / (q * ac.s_ref), o.drag_induced_nf / (q * ac.s_ref),
-           o.drag_friction / (q * ac.s_ref), o.drag_wave / (q * ac.s_ref), o.lift / o.drag, o.Cm, o.lift_htp);
+           o.drag_friction / (q * ac.s_ref), o.drag_wave / (q * ac.s_ref), o.drag_viscous_lift / (q * ac.s_ref),
+           o.lift / o.drag, o.Cm, o.lift_htp);
     for (int c = 0; c < m.prof.n; ++c)
         printf("  profile part %d: S_wet %.1f m^2, L %.2f m, FF0 %.3f, Q %.2f\n", c, m.prof.swet[c], m.prof.lref[c],
                m.prof.ff0[c], m.prof.q[c]);

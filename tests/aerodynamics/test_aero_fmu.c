@@ -76,9 +76,9 @@ int main(int argc, char **argv) {
     static const char *const sc_in[5] = {"mach", "altitude", "alpha", "delta_e", "q"};
     static const char *const dn[6] = {"ux", "uy", "uz", "rx", "ry", "rz"}, *const ln[6] = {"fx", "fy", "fz",
                                                                                            "mx", "my", "mz"};
-    static const char *const sc_out[11] = {
-        "lift", "drag", "drag_induced", "drag_induced_nearfield", "drag_friction", "drag_wave", "pitching_moment", "CL",
-        "CD",   "Cm",   "lift_htp"};
+    static const char *const sc_out[12] = {
+        "lift", "drag", "drag_induced", "drag_induced_nearfield", "drag_friction", "drag_wave", "drag_viscous_lift", "pitching_moment", "CL",
+        "CD", "Cm", "lift_htp"};
     char name[64];
     int found = 1;
     mst_type t;
@@ -92,10 +92,10 @@ int main(int argc, char **argv) {
     for (int j = 0; j < N_OUT; ++j) {
         if (j < 6 * PF_N_ST)
             snprintf(name, sizeof name, "load[%d].%s", j / 6, ln[j % 6]);
-        else if (j < 6 * PF_N_ST + 11)
+        else if (j < 6 * PF_N_ST + 12)
             snprintf(name, sizeof name, "%s", sc_out[j - 6 * PF_N_ST]);
         else
-            snprintf(name, sizeof name, "cl_c[%d]", j - 6 * PF_N_ST - 11);
+            snprintf(name, sizeof name, "cl_c[%d]", j - 6 * PF_N_ST - 12);
         found &= mst_fmu_vr(f, name, &vout[j], &t) == 0;
     }
     CHECK(found, "every input and output found by name");
@@ -276,7 +276,7 @@ int main(int argc, char **argv) {
         pf_a320(&ac);
         set_in(f, &x);
         double a0[N_OUT], a1[N_OUT], d0, d1;
-        const int jcm = 6 * PF_N_ST + 9, jcl = 6 * PF_N_ST + 7, jm = 6 * PF_N_ST + 6, jl = 6 * PF_N_ST;
+        const int jcm = 6 * PF_N_ST + 10, jcl = 6 * PF_N_ST + 8, jm = 6 * PF_N_ST + 7, jl = 6 * PF_N_ST;
         CHECK(mst_fmu_get_real(f, vout, N_OUT, a0) == 0, "outputs at Cm0 0");
         const double one = 1.0, cm0 = 0.02, zero = 0.0;
         CHECK(mst_fmu_dirder(f, &vout[jcm], 1, &vin[2], 1, &one, &d0) == 0, "dCm/dalpha at Cm0 0");
@@ -292,7 +292,9 @@ int main(int argc, char **argv) {
         if (!quick) {
             const double lf = 40.0, lf0 = 37.57;
             const double x40 = (12.50 + 6.61 / 4.0) / lf, x37 = (12.50 + 6.61 / 4.0) / lf0;
-            const double k = 3.95 * 3.95 / (122.41 * 4.18) * 180 / M_PI; /* w_f^2 / (S c), per rad */
+            pf_aircraft pa;
+            pf_a320(&pa); /* c: the planform's MAC */
+            const double k = 3.95 * 3.95 / (122.41 * pa.c_ref) * 180 / M_PI; /* w_f^2 / (S c), per rad */
             const double s40 = (0.01 - 0.063 * x40 + 0.211 * x40 * x40) * k * lf;
             const double s37 = (0.01 - 0.063 * x37 + 0.211 * x37 * x37) * k * lf0;
             CHECK(mst_fmu_set_real(f, &vlf, 1, &lf) == 0, "set fuselage_length");

@@ -22,14 +22,15 @@
 
 int main(void)
 {
+    pf_aircraft ac;
+    pf_a320(&ac);
+    /* the MAC is the planform's (compound-wing method, 4.179 m: test_planform) */
     const double x0 = (12.50 + 6.61 / 4.0) / 37.57;
     const double kf = 0.01 - 0.063 * x0 + 0.211 * x0 * x0;
-    const double slope_deg = kf * 3.95 * 3.95 * 37.57 / (122.41 * 4.18);
+    const double slope_deg = kf * 3.95 * 3.95 * 37.57 / (122.41 * ac.c_ref);
     const double slope = slope_deg * 180.0 / M_PI;
     printf("hand: x0 %.6f, K_f %.6f /deg, dCm/dalpha_fus %.6f /deg = %.5f /rad\n", x0, kf, slope_deg, slope);
 
-    pf_aircraft ac;
-    pf_a320(&ac);
     char err[256];
     vlm_body b;
     CHECK(vlm_body_build(&b, &ac, 0.0, err, sizeof err) == 0, "A320 fuselage data accepted");

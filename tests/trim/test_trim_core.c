@@ -52,7 +52,7 @@ static void test_centroid(const trim_params *p)
     /* Physical plausibility: the tank is in the box, so its CG lies between the spars at the kink-ish
      * span and the fuel (5,980 kg / 785 kg/m^3 = 7.62 m^3) fits in the box volume between the spars. */
     CHECK(V * p->rho_fuel >= p->m_wt_max, "wing tank fuel fits in the box between the spars");
-    CHECK(p->x_wt > 15.29 && p->x_wt < 20.0, "wing tank x centroid aft of the MAC leading edge");
+    CHECK(p->x_wt > 15.29 && p->x_wt < 20.0, "wing tank x centroid aft of x = 15.29 m (the box's front spar region)");
     simpson_box(&ac.wing, ac.wing.y_sob, ac.wing.sec[2].y, &x, &z, &V);
     CHECK_REL(p->x_wing, x, 1e-11, 0.0, "wing box centroid x");
     CHECK_REL(p->z_wing, z, 1e-11, 1.0, "wing box centroid z");
@@ -267,7 +267,7 @@ static void test_derivatives(const trim_params *p)
 
 /* Plausibility of the default data: the mass configurations of SPEC.md's load cases and the reference
  * mission start lie inside the A320's certified CG envelope, which public weight-and-balance data put
- * within about 15 % to 41 % MAC (MAC 4.18 m from x = 15.29 m). A bound, not a value: it fails only if a
+ * within about 15 % to 41 % MAC (the planform's MAC: 4.179 m from x = 16.164 m). A bound, not a value: it fails only if a
  * default CG or the tank centroid is badly wrong (e.g. a wing tank CG taken at the leading edge). */
 static void test_cg_envelope(const trim_params *p)
 {
@@ -286,7 +286,9 @@ static void test_cg_envelope(const trim_params *p)
         in[TRIM_IN_PAYLOAD] = cfg[k].payload;
         in[TRIM_IN_FUEL] = cfg[k].fuel;
         trim_eval(p, in, out, NULL, NULL, 0);
-        const double mac = 100.0 * (out[TRIM_OUT_X_CG] - 15.29) / 4.18;
+        pf_aircraft ac;
+        pf_a320(&ac);
+        const double mac = 100.0 * pf_mac_fraction(&ac, out[TRIM_OUT_X_CG]);
         printf("  %-48s m %8.0f kg  x_cg %.3f m = %5.1f %% MAC  z_cg %+.3f m\n", cfg[k].what,
                out[TRIM_OUT_M_TOTAL], out[TRIM_OUT_X_CG], mac, out[TRIM_OUT_Z_CG]);
         CHECK(mac > 15.0 && mac < 41.0, "CG inside the A320 envelope (15..41 % MAC)");
@@ -329,6 +331,19 @@ int main(void)
     /* The hand calculations below are written for a reference half-wing mass of 3,000 kg (a test
      * choice; the default is the structure unit's initial design). */
     p.m_wing_half_ref = 3000.0;
+    /* The defaults' CG and reference positions come from the planform's MAC (A320.md): 25 % MAC for OWE and
+     * reference point, 27 % for the payload (exact: the same expression). */
+    pf_aircraft ac;
+    pf_a320(&ac);
+    CHECK(p.x_owe == pf_x_mac(&ac, 0.25) && p.x_ref == ac.x_ref && p.x_pay == pf_x_mac(&ac, 0.27),
+          "OWE CG, reference point and payload CG at 25 / 25 / 27 % of the planform's MAC");
+    test_cg_envelope(&p);
+    /* The hand states were worked out with the earlier A320.md positions x_owe = 15.29 + 0.25 x 4.18 = 16.335,
+     * x_payload = 15.29 + 0.27 x 4.18 = 16.4186 and x_ref 16.34 m (test choices: they check the trim
+     * equations, not the data; the same expressions keep the derivative sweep's points bit for bit) */
+    p.x_owe = 15.29 + 0.25 * 4.18;
+    p.x_pay = 15.29 + 0.27 * 4.18;
+    p.x_ref = 16.34;
     printf("wing tank centroid x %.4f y %.4f z %.4f m; wing box centroid x %.4f z %.4f m\n", p.x_wt, p.y_wt,
            p.z_wt, p.x_wing, p.z_wing);
     test_centroid(&p);
@@ -338,6 +353,5 @@ int main(void)
     test_conservation(&p);
     test_derivatives(&p);
     test_bad_arguments(&p);
-    test_cg_envelope(&p);
     return test_summary();
 }
