@@ -16,9 +16,11 @@ add_library(acs_coupled STATIC
   mst_mission_out.c
   mst_cli_mission.c
   mst_cmd_reserve.c
+  mst_validate.c
+  mst_cmd_validate.c
 )
 target_include_directories(acs_coupled PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(acs_coupled PUBLIC acs_import acs_physics acs_cjson m)
+target_link_libraries(acs_coupled PUBLIC acs_import acs_physics acs_mission acs_cjson m)
 # Commands find the FMUs here unless --fmu-dir or $AEROCOSIM_FMU_DIR says otherwise.
 set_property(SOURCE mst_cmd_common.c APPEND PROPERTY COMPILE_DEFINITIONS MST_DEFAULT_FMU_DIR="${AEROCOSIM_FMU_DIR}")
 set_property(SOURCE mst_cli_mission.c APPEND PROPERTY COMPILE_DEFINITIONS MST_DEFAULT_FMU_DIR="${AEROCOSIM_FMU_DIR}")

@@ -23,4 +23,8 @@ void mst_cmd_mission_help(void);
 int mst_cmd_reserve(int argc, char **argv);
 void mst_cmd_reserve_help(void);
 
+/* aerocosim validate <case dir> [--fmu-dir DIR]: the cruise point and stability against public A320 data. */
+int mst_cmd_validate(int argc, char **argv);
+void mst_cmd_validate_help(void);
+
 #endif

@@ -1,0 +1,40 @@
+/* mst_validate.h: the case's cruise point against public A320 data (issue 9's validation table).
+ *
+ * Cruise point: the trimmed aeroelastic point at mass m (payload 20,000 kg, fuel m - payload - OEM of the
+ * current design), Mach 0.78, FL350, level (thrust = Trim's thrust required). Its drag break-down is read
+ * from the aero unit (drag_friction, drag_induced, drag_wave, drag_viscous_lift). Fuel flow = TSFC D with
+ * the Mission unit's installed engine model at its defaults (msn_engine.h: the case's mission parameters
+ * are not applied here), specific range = V / fuel flow.
+ * Overall Oswald factor from two trimmed points of the same Mach and altitude (masses m and m - 5 t):
+ *   e = (CL1^2 - CL2^2) / (pi A (CD1 - CD2)),  A = b^2 / S_ref
+ * (the lift-dependent drag of the trimmed, aeroelastic aircraft: induced, viscous, wave and trim drag).
+ * Neutral point (stick fixed, rigid: the aero unit's own tangent at the trimmed cruise state):
+ *   x_np = x_ref - (dCm/dalpha) / (dCL/dalpha) c_ref, in % of the planform's MAC (pf_mac_fraction);
+ *   static margin = (x_np - x_cg) / c_ref with the cruise point's CG.
+ */
+#ifndef MST_VALIDATE_H
+#define MST_VALIDATE_H
+
+#include <stddef.h>
+
+#include "mst_system.h"
+
+typedef struct mst_validation {
+    double mass;                          /* kg, cruise point */
+    double mach, altitude;                /* -, m */
+    double CL, CD, ld;                    /* - */
+    double cd_profile, cd_induced, cd_wave, cd_viscous_lift; /* - on S_ref */
+    double alpha, delta_e;                /* rad */
+    double drag;                          /* N */
+    double tsfc;                          /* kg/(N s), installed */
+    double fuel_flow;                     /* kg/s, both engines */
+    double specific_range;                /* m/kg */
+    double oswald;                        /* -, overall */
+    double x_np, np_mac, static_margin;   /* m, fraction of MAC, fraction of MAC */
+    double x_cg, cg_mac;                  /* m, fraction of MAC */
+} mst_validation;
+
+/* Computes the table at mass (kg), Mach 0.78 and FL350. Returns 0, or -1 with err. */
+int mst_validate_cruise(mst_system *s, double mass, mst_validation *v, char *err, size_t err_len);
+
+#endif
