@@ -52,3 +52,9 @@ acs_add_test(NAME coupled.mission.coupled_quick COMMAND test_mission_coupled ${C
 # valgrind twin with valgrind.supp (the ld.so false positive on Structure's bundled libraries)
 coupled_valgrind(coupled.mission.coupled_quick test_mission_coupled ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR}
                  ${COUPLED_WORK}/vg_mission_quick quick)
+
+# issue 9: the validation cruise point (docs/validation.md)
+add_executable(test_coupled_validate test_validate.c)
+target_link_libraries(test_coupled_validate acs_coupled m)
+acs_add_test(NAME coupled.validate COMMAND test_coupled_validate ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR})
+coupled_valgrind(coupled.validate test_coupled_validate ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR})
