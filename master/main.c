@@ -19,6 +19,8 @@ static const mst_command mst_commands[] = {
     {"jig", mst_cmd_jig, mst_cmd_jig_help, "set the case's jig twist from the target 1 g cruise twist"},
     {"mission", mst_cmd_mission, mst_cmd_mission_help, "the fully coupled mission: trip fuel, block time, range, sample points"},
     {"export-ssp", mst_cmd_export_ssp, mst_cmd_export_ssp_help, "the case's coupled system as an SSP 1.0 archive (.ssp)"},
+    {"validate", mst_cmd_validate, mst_cmd_validate_help, "the cruise point, Oswald factor and neutral point against public A320 data"},
+    {"reserve", mst_cmd_reserve, mst_cmd_reserve_help, "store the mission's fixed initial fuel and default minimum landing fuel"},
 };
 static const size_t mst_n_commands = sizeof mst_commands / sizeof mst_commands[0];
 

@@ -53,7 +53,7 @@ cJSON *mst_json_parse(const char *path, const char *text, size_t len, char *err,
     return root;
 }
 
-cJSON *mst_json_load(const char *path, char *err, size_t err_len)
+char *mst_json_read_text(const char *path, size_t *len, char *err, size_t err_len)
 {
     int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0) {
@@ -92,6 +92,15 @@ cJSON *mst_json_load(const char *path, char *err, size_t err_len)
         return NULL;
     }
     buf[n] = '\0';
+    if (len) *len = n;
+    return buf;
+}
+
+cJSON *mst_json_load(const char *path, char *err, size_t err_len)
+{
+    size_t n = 0;
+    char *buf = mst_json_read_text(path, &n, err, err_len);
+    if (!buf) return NULL;
     cJSON *root = mst_json_parse(path, buf, n, err, err_len);
     free(buf);
     return root;
