@@ -1,0 +1,343 @@
+/* opt_ipopt.c: the Ipopt C-interface driver: cached evaluations, scaling, checkpoint, resume, signals.
+ *
+ * Ipopt options and why:
+ *   hessian_approximation limited-memory: the problems give exact first derivatives only (a Hessian of a
+ *     coupled aeroelastic analysis is out of reach); L-BFGS with Ipopt's default memory (6 pairs).
+ *   nlp_scaling_method user-scaling: the caller scales (x to O(1), functions to O(1)); Ipopt's own
+ *     gradient-based scaling would rescale the criteria again at every restart and break a resume.
+ *   tol / acceptable_tol from the settings (scaled problem), max_iter = what remains of the total budget.
+ *   mu_strategy adaptive: fewer iterations than the monotone default on the test problems and on the
+ *     sizing problem, where many bounds become active (measured: bench_optimise).
+ * On resume additionally: warm_start_init_point no (the 3.11 C interface gives no multipliers during the
+ * run), mu_init = the checkpoint's mu, bound_mult_init_method mu-based (z = mu / slack: the central-path
+ * value), bound_push = bound_frac = 1e-10 (the checkpointed x is already interior: keep it where it was).
+ */
+#include "opt_ipopt.h"
+
+#include <IpStdCInterface.h>
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "opt_checkpoint.h"
+
+static volatile sig_atomic_t opt_signalled = 0;
+
+static void opt_on_signal(int sig)
+{
+    opt_signalled = sig;
+}
+
+typedef struct opt_run {
+    const opt_problem *p;
+    const opt_settings *s;
+    /* the value cache: f, g at xv; grad, jac at xd */
+    double *xv, *xd, f, *g, *grad, *jac;
+    int have_v, have_d, err_v, err_d;
+    double *x_last;           /* the last x whose derivatives Ipopt asked for: the current iterate */
+    opt_iter *hist;
+    int n_hist, cap_hist;
+    int iter0;                /* iteration number of this run's Ipopt iteration 0 */
+    double t0, t_before;      /* clock at start, time of earlier runs */
+    opt_result *r;
+    char err[512];
+} opt_run;
+
+static double opt_clock(void)
+{
+    struct timespec t;
+    clock_gettime(CLOCK_MONOTONIC, &t);
+    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+void opt_settings_default(opt_settings *s)
+{
+    memset(s, 0, sizeof *s);
+    s->max_iter = 200;
+    s->tol = 1e-6;
+}
+
+const char *opt_status_name(opt_status s)
+{
+    switch (s) {
+    case OPT_CONVERGED: return "converged";
+    case OPT_ACCEPTABLE: return "acceptable";
+    case OPT_MAX_ITER: return "iteration limit";
+    case OPT_INTERRUPTED: return "interrupted";
+    default: return "failed";
+    }
+}
+
+static int opt_values(opt_run *w, const double *x)
+{
+    const int n = w->p->n;
+    if (w->have_v && memcmp(x, w->xv, (size_t)n * sizeof *x) == 0) return w->err_v;
+    memcpy(w->xv, x, (size_t)n * sizeof *x);
+    w->have_v = 1;
+    w->r->n_eval++;
+    w->err_v = w->p->eval(w->p->user, x, &w->f, w->g) != 0;
+    if (!w->err_v && !isfinite(w->f)) w->err_v = 1;
+    for (int i = 0; !w->err_v && i < w->p->m; ++i)
+        if (!isfinite(w->g[i])) w->err_v = 1;
+    if (w->err_v) w->r->n_eval_errors++;
+    return w->err_v;
+}
+
+static int opt_derivs(opt_run *w, const double *x)
+{
+    const int n = w->p->n;
+    memcpy(w->x_last, x, (size_t)n * sizeof *x);
+    if (w->have_d && memcmp(x, w->xd, (size_t)n * sizeof *x) == 0) return w->err_d;
+    memcpy(w->xd, x, (size_t)n * sizeof *x);
+    w->have_d = 1;
+    w->r->n_deriv++;
+    /* derivative callbacks may rely on the analysis at x having run (adjoints need its state) */
+    w->err_d = opt_values(w, x) || w->p->eval_deriv(w->p->user, x, w->grad, w->jac) != 0;
+    for (int i = 0; !w->err_d && i < n; ++i)
+        if (!isfinite(w->grad[i])) w->err_d = 1;
+    for (int i = 0; !w->err_d && i < w->p->nnz; ++i)
+        if (!isfinite(w->jac[i])) w->err_d = 1;
+    if (w->err_d) w->r->n_eval_errors++;
+    return w->err_d;
+}
+
+static Bool opt_cb_f(Index n, Number *x, Bool new_x, Number *f, UserDataPtr u)
+{
+    opt_run *w = u;
+    (void)n, (void)new_x;
+    if (opt_values(w, x)) return FALSE;
+    *f = w->f;
+    return TRUE;
+}
+
+static Bool opt_cb_g(Index n, Number *x, Bool new_x, Index m, Number *g, UserDataPtr u)
+{
+    opt_run *w = u;
+    (void)n, (void)new_x;
+    if (opt_values(w, x)) return FALSE;
+    memcpy(g, w->g, (size_t)m * sizeof *g);
+    return TRUE;
+}
+
+static Bool opt_cb_grad(Index n, Number *x, Bool new_x, Number *grad, UserDataPtr u)
+{
+    opt_run *w = u;
+    (void)new_x;
+    if (opt_derivs(w, x)) return FALSE;
+    memcpy(grad, w->grad, (size_t)n * sizeof *grad);
+    return TRUE;
+}
+
+static Bool opt_cb_jac(Index n, Number *x, Bool new_x, Index m, Index nele, Index *row, Index *col, Number *v,
+                       UserDataPtr u)
+{
+    opt_run *w = u;
+    (void)n, (void)new_x, (void)m;
+    if (!v) {
+        memcpy(row, w->p->jac_row, (size_t)nele * sizeof *row);
+        memcpy(col, w->p->jac_col, (size_t)nele * sizeof *col);
+        return TRUE;
+    }
+    if (opt_derivs(w, x)) return FALSE;
+    memcpy(v, w->jac, (size_t)nele * sizeof *v);
+    return TRUE;
+}
+
+/* Never called with the limited-memory Hessian; the C interface wants a function. */
+static Bool opt_cb_h(Index n, Number *x, Bool new_x, Number obj_factor, Index m, Number *lambda, Bool new_lambda,
+                     Index nele, Index *row, Index *col, Number *v, UserDataPtr u)
+{
+    (void)n, (void)x, (void)new_x, (void)obj_factor, (void)m, (void)lambda, (void)new_lambda, (void)nele;
+    (void)row, (void)col, (void)v, (void)u;
+    return FALSE;
+}
+
+static int opt_push_hist(opt_run *w, const opt_iter *it)
+{
+    if (w->n_hist == w->cap_hist) {
+        int cap = w->cap_hist ? 2 * w->cap_hist : 64;
+        opt_iter *h = realloc(w->hist, (size_t)cap * sizeof *h);
+        if (!h) return -1;
+        w->hist = h;
+        w->cap_hist = cap;
+    }
+    w->hist[w->n_hist++] = *it;
+    return 0;
+}
+
+static Bool opt_cb_iter(Index alg_mod, Index iter_count, Number obj, Number inf_pr, Number inf_du, Number mu,
+                        Number d_norm, Number reg, Number alpha_du, Number alpha_pr, Index ls_trials, UserDataPtr u)
+{
+    opt_run *w = u;
+    (void)d_norm, (void)reg, (void)alpha_du;
+    /* iteration 0 of a resumed run is the checkpointed iterate, already in the history */
+    if (iter_count == 0 && w->iter0 > 0) return opt_signalled ? FALSE : TRUE;
+    opt_iter it = {.iter = w->iter0 + iter_count, .alg_mod = alg_mod, .f = obj, .inf_pr = inf_pr, .inf_du = inf_du,
+                   .mu = mu, .time = w->t_before + opt_clock() - w->t0};
+    const opt_problem *p = w->p;
+    if (p->n_extra > 0 && p->extra && p->extra(p->user, w->x_last, it.extra))
+        for (int e = 0; e < p->n_extra; ++e) it.extra[e] = NAN;
+    if (opt_push_hist(w, &it)) {
+        snprintf(w->err, sizeof w->err, "out of memory for the history");
+        return FALSE;
+    }
+    if (w->s->checkpoint) {
+        opt_checkpoint c = {.n = p->n, .x = w->x_last, .mu = mu, .iter = it.iter, .n_extra = p->n_extra,
+                            .hist = w->hist, .n_hist = w->n_hist};
+        if (opt_checkpoint_write(w->s->checkpoint, &c, w->err, sizeof w->err)) return FALSE;
+    }
+    if (w->s->progress) {
+        fprintf(w->s->progress, "iter %4d%s f %.10g  inf_pr %.3e  inf_du %.3e  mu %.2e  step %.3g (%d cuts)",
+                it.iter, alg_mod ? "r" : " ", obj, inf_pr, inf_du, mu, alpha_pr, ls_trials > 0 ? ls_trials - 1 : 0);
+        for (int e = 0; e < p->n_extra; ++e) fprintf(w->s->progress, "  %s %.8g", p->extra_names[e], it.extra[e]);
+        fprintf(w->s->progress, "  %.1f s\n", it.time);
+        fflush(w->s->progress);
+    }
+    if (w->s->on_iter && w->s->on_iter(w->s->on_iter_user, &it)) opt_signalled = -1;
+    return opt_signalled ? FALSE : TRUE;
+}
+
+static double opt_violation(const opt_problem *p, const double *x, const double *g)
+{
+    double v = 0;
+    for (int i = 0; i < p->n; ++i) v = fmax(v, fmax(p->x_lo[i] - x[i], x[i] - p->x_up[i]));
+    for (int j = 0; g && j < p->m; ++j) v = fmax(v, fmax(p->g_lo[j] - g[j], g[j] - p->g_up[j]));
+    return v;
+}
+
+int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result *r)
+{
+    memset(r, 0, sizeof *r);
+    opt_run w = {.p = p, .s = s, .r = r, .t0 = opt_clock()};
+    const size_t n = (size_t)p->n, m = (size_t)p->m;
+    int rc = -1;
+    IpoptProblem ip = NULL;
+    opt_checkpoint ck = {0};
+    struct sigaction sa, old_int, old_term;
+    int handlers = 0;
+    w.xv = malloc(n * sizeof *w.xv);
+    w.xd = malloc(n * sizeof *w.xd);
+    w.x_last = malloc(n * sizeof *w.x_last);
+    w.grad = malloc(n * sizeof *w.grad);
+    w.g = malloc((m ? m : 1) * sizeof *w.g);
+    w.jac = malloc((p->nnz ? (size_t)p->nnz : 1) * sizeof *w.jac);
+    r->lambda = calloc(m ? m : 1, sizeof *r->lambda);
+    double *zl = calloc(n, sizeof *zl), *zu = calloc(n, sizeof *zu);
+    if (!w.xv || !w.xd || !w.x_last || !w.grad || !w.g || !w.jac || !r->lambda || !zl || !zu) {
+        snprintf(r->message, sizeof r->message, "out of memory");
+        goto out;
+    }
+    memcpy(w.x_last, x, n * sizeof *x);
+    if (s->resume) {
+        if (!s->checkpoint) {
+            snprintf(r->message, sizeof r->message, "resume asked for without a checkpoint file");
+            goto out;
+        }
+        if (opt_checkpoint_read(s->checkpoint, &ck, r->message, sizeof r->message)) goto out;
+        if (ck.n != p->n || ck.n_extra != p->n_extra) {
+            snprintf(r->message, sizeof r->message,
+                     "checkpoint %s: field \"n\" = %d (n_extra %d) does not match the problem's %d variables (%d extras)",
+                     s->checkpoint, ck.n, ck.n_extra, p->n, p->n_extra);
+            goto out;
+        }
+        memcpy(x, ck.x, n * sizeof *x);
+        memcpy(w.x_last, x, n * sizeof *x);
+        for (int k = 0; k < ck.n_hist; ++k)
+            if (opt_push_hist(&w, &ck.hist[k])) goto out;
+        w.iter0 = ck.iter;
+        w.t_before = ck.n_hist ? ck.hist[ck.n_hist - 1].time : 0;
+    }
+    r->start_iter = w.iter0;
+    const int remaining = s->max_iter - w.iter0;
+    ip = CreateIpoptProblem(p->n, (Number *)p->x_lo, (Number *)p->x_up, p->m, (Number *)p->g_lo, (Number *)p->g_up,
+                            p->nnz, 0, 0, opt_cb_f, opt_cb_g, opt_cb_grad, opt_cb_jac, opt_cb_h);
+    if (!ip) {
+        snprintf(r->message, sizeof r->message, "Ipopt refused the problem (n %d, m %d, nnz %d)", p->n, p->m, p->nnz);
+        goto out;
+    }
+    AddIpoptStrOption(ip, "hessian_approximation", "limited-memory");
+    AddIpoptStrOption(ip, "nlp_scaling_method", "user-scaling");
+    AddIpoptStrOption(ip, "mu_strategy", "adaptive");
+    AddIpoptNumOption(ip, "tol", s->tol);
+    if (s->acceptable_tol > 0) AddIpoptNumOption(ip, "acceptable_tol", s->acceptable_tol);
+    AddIpoptIntOption(ip, "max_iter", remaining > 0 ? remaining : 0);
+    AddIpoptIntOption(ip, "print_level", 0);
+    AddIpoptStrOption(ip, "sb", "yes"); /* no banner on stdout: commands print their own results there */
+    if (s->log_file && !OpenIpoptOutputFile(ip, (char *)s->log_file, 5)) {
+        snprintf(r->message, sizeof r->message, "cannot open Ipopt's log %s", s->log_file);
+        goto out;
+    }
+    if (s->resume) {
+        AddIpoptNumOption(ip, "mu_init", ck.mu);
+        AddIpoptStrOption(ip, "bound_mult_init_method", "mu-based");
+        AddIpoptNumOption(ip, "bound_push", 1e-10);
+        AddIpoptNumOption(ip, "bound_frac", 1e-10);
+    }
+    {
+        double *xs = NULL, *gs = NULL;
+        if (p->x_scale) xs = (double *)p->x_scale;
+        if (p->g_scale) gs = (double *)p->g_scale;
+        SetIpoptProblemScaling(ip, p->f_scale != 0 ? p->f_scale : 1.0, xs, gs);
+    }
+    SetIntermediateCallback(ip, opt_cb_iter);
+    opt_signalled = 0;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = opt_on_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+    handlers = 1;
+    double f_end = NAN;
+    const int st = IpoptSolve(ip, x, NULL, &f_end, r->lambda, zl, zu, &w);
+    r->ipopt_status = st;
+    r->f = f_end;
+    if (opt_signalled)
+        r->status = OPT_INTERRUPTED;
+    else if (st == Solve_Succeeded)
+        r->status = OPT_CONVERGED;
+    else if (st == Solved_To_Acceptable_Level)
+        r->status = OPT_ACCEPTABLE;
+    else if (st == Maximum_Iterations_Exceeded)
+        r->status = OPT_MAX_ITER;
+    else {
+        r->status = OPT_FAILED;
+        snprintf(r->message, sizeof r->message, "Ipopt stopped with status %d%s%.400s", st, w.err[0] ? ": " : "", w.err);
+    }
+    if (r->status == OPT_INTERRUPTED && w.err[0]) {
+        r->status = OPT_FAILED;
+        memcpy(r->message, w.err, sizeof r->message);
+    }
+    /* Ipopt hands back its last iterate; report the violation there from a fresh (cached) evaluation */
+    r->max_violation = opt_values(&w, x) ? INFINITY : opt_violation(p, x, w.g);
+    if (!opt_values(&w, x)) r->f = w.f;
+    rc = 0;
+out:
+    if (handlers) {
+        sigaction(SIGINT, &old_int, NULL);
+        sigaction(SIGTERM, &old_term, NULL);
+    }
+    if (ip) FreeIpoptProblem(ip);
+    opt_checkpoint_free(&ck);
+    r->hist = w.hist;
+    r->n_hist = w.n_hist;
+    free(w.xv);
+    free(w.xd);
+    free(w.x_last);
+    free(w.grad);
+    free(w.g);
+    free(w.jac);
+    free(zl);
+    free(zu);
+    return rc;
+}
+
+void opt_result_free(opt_result *r)
+{
+    free(r->lambda);
+    free(r->hist);
+    r->lambda = NULL;
+    r->hist = NULL;
+    r->n_hist = 0;
+}
