@@ -6,6 +6,7 @@ add_library(acs_coupled STATIC
   mst_point.c
   mst_svg.c
   mst_cmd_common.c
+  mst_design.c
   mst_cmd_loads.c
   mst_cmd_jig.c
   # part 2: the coupled mission

@@ -17,6 +17,7 @@
 #include "fmi2_types.h"
 #include "mst_case.h"
 #include "mst_commands.h"
+#include "mst_design.h"
 #include "mst_mission.h"
 #include "mst_mission_coupled.h"
 #include "mst_mission_out.h"
@@ -31,7 +32,7 @@
 void mst_cmd_mission_help(void)
 {
     printf("usage: aerocosim mission <case dir> [--scheme euler|heun|simpson] [--steps N] [--out DIR] [--fmu-dir DIR]\n"
-           "                         [--convergence] [--verbose]\n"
+           "                         [--design FILE] [--convergence] [--verbose]\n"
            "The fully coupled mission of the case (mission.json): Mission.fmu stepped N times, a trimmed\n"
            "aeroelastic point at every communication point feeding its drag, the structure's mass in the OEM.\n"
            "  --scheme       euler: drag held from the start of each step (as the study); heun: predictor,\n"
@@ -41,6 +42,7 @@ void mst_cmd_mission_help(void)
            "  --steps N      communication steps per mission (default 100)\n"
            "  --out DIR      results folder (default out/<case name>-mission), written completely or not at all\n"
            "  --fmu-dir DIR  where the FMUs are (default $AEROCOSIM_FMU_DIR, else the build's fmus/)\n"
+           "  --design FILE  the wing design (design.json, e.g. from `aerocosim optimise`) instead of the FMU's\n"
            "  --convergence  also trip fuel against N for the three schemes against simpson at 1280 steps\n"
            "Writes history.csv, segments.csv, samples_n<n>.csv, profile.svg, summary.txt (and convergence.csv);\n"
            "prints trip fuel, block time, range, the segment table, the sample points and Breguet ranges.\n");
@@ -177,7 +179,7 @@ static int convergence(mst_system *s, const mst_mission_program *prog, double t_
 
 int mst_cmd_mission(int argc, char **argv)
 {
-    const char *case_dir = NULL, *out_dir = NULL, *fmu_dir = NULL;
+    const char *case_dir = NULL, *out_dir = NULL, *fmu_dir = NULL, *design = NULL;
     int steps = 100, conv = 0, verbose = 0;
     mst_mission_scheme scheme = MST_MISSION_SIMPSON;
     for (int i = 1; i < argc; ++i) {
@@ -208,6 +210,8 @@ int mst_cmd_mission(int argc, char **argv)
             out_dir = argv[++i];
         else if (!strcmp(argv[i], "--fmu-dir") && i + 1 < argc)
             fmu_dir = argv[++i];
+        else if (!strcmp(argv[i], "--design") && i + 1 < argc)
+            design = argv[++i];
         else if (!strcmp(argv[i], "--convergence"))
             conv = 1;
         else if (!strcmp(argv[i], "--verbose"))
@@ -272,7 +276,7 @@ int mst_cmd_mission(int argc, char **argv)
         }
     fprintf(stderr, "mission: opening the case %s (FMUs from %s)\n", case_dir, fmu_dir);
     s = mst_system_open(c, fmu_dir, &cb, err, sizeof err);
-    if (!s)
+    if (!s || (design && mst_design_apply_file(s, design, err, sizeof err)))
         goto fail;
     mst_mission_coupled mc;
     double t0 = now_s();

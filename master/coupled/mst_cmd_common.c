@@ -1,6 +1,8 @@
 /* mst_cmd_common.c: option parsing, logging and opening for the coupled commands. */
 #include "mst_cmd_common.h"
 
+#include "mst_design.h"
+
 #include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,6 +25,8 @@ int mst_cmd_parse(int argc, char **argv, mst_cmd_opts *o, void (*help)(void))
             o->out_dir = argv[++i];
         else if (strcmp(argv[i], "--fmu-dir") == 0 && i + 1 < argc)
             o->fmu_dir = argv[++i];
+        else if (strcmp(argv[i], "--design") == 0 && i + 1 < argc)
+            o->design = argv[++i];
         else if (strcmp(argv[i], "--verbose") == 0)
             o->verbose = 1;
         else if (argv[i][0] != '-' && !o->case_dir)
@@ -66,6 +70,12 @@ int mst_cmd_open(const mst_cmd_opts *o, mst_case **c, mst_system **s)
     *s = mst_system_open(*c, o->fmu_dir, &cb, err, sizeof err);
     if (!*s) {
         fprintf(stderr, "aerocosim: %s\n", err);
+        mst_case_free(c);
+        return 1;
+    }
+    if (o->design && mst_design_apply_file(*s, o->design, err, sizeof err)) {
+        fprintf(stderr, "aerocosim: %s\n", err);
+        mst_system_close(s);
         mst_case_free(c);
         return 1;
     }

@@ -35,9 +35,10 @@
 
 void mst_cmd_jig_help(void)
 {
-    printf("usage: aerocosim jig <case dir> [--fmu-dir DIR] [--verbose]\n"
+    printf("usage: aerocosim jig <case dir> [--fmu-dir DIR] [--design FILE] [--verbose]\n"
            "  Sets the jig twist so that the trimmed aeroelastic 1 g shape at the case's jig_state equals the\n"
-           "  target cruise twist at the side of body, kink and tip; writes <case dir>/jig.json.\n");
+           "  target cruise twist at the side of body, kink and tip; writes <case dir>/jig.json.\n"
+           "  --design FILE: the wing design (design.json) instead of the FMU's.\n");
 }
 
 /* the target at y, linear between the three defining sections */

@@ -29,10 +29,11 @@
 
 void mst_cmd_loads_help(void)
 {
-    printf("usage: aerocosim loads <case dir> [--out DIR] [--fmu-dir DIR] [--verbose]\n"
+    printf("usage: aerocosim loads <case dir> [--out DIR] [--fmu-dir DIR] [--design FILE] [--verbose]\n"
            "  Trims every load case of <case dir>/load_cases.json as a steady aeroelastic manoeuvre (gusts as\n"
            "  their load factor) and writes summary.csv, criteria.csv, stations_<id>.csv and SVG pictures into\n"
-           "  DIR (default out/<case name>-loads/). FMUs from --fmu-dir, $AEROCOSIM_FMU_DIR or the build.\n");
+           "  DIR (default out/<case name>-loads/). FMUs from --fmu-dir, $AEROCOSIM_FMU_DIR or the build.\n"
+           "  --design FILE: the wing design (design.json, e.g. from `aerocosim optimise`) instead of the FMU's.\n");
 }
 
 typedef struct mst_lc_result {

@@ -4,4 +4,4 @@ add_library(acs_optimise STATIC
   opt_checkpoint.c
 )
 target_include_directories(acs_optimise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(acs_optimise PUBLIC PkgConfig::IPOPT acs_cjson m)
+target_link_libraries(acs_optimise PUBLIC acs_coupled PkgConfig::IPOPT acs_cjson m)

@@ -9,21 +9,13 @@
 #include <string.h>
 #include <unistd.h>
 
-/* cJSON prints numbers to 15 digits when they compare equal within its epsilon: not a round trip. The
- * numbers go in as raw "%.17g" text instead (exact for IEEE doubles; cJSON reads them back with strtod). */
-cJSON *opt_json_number(double v)
-{
-    char b[40];
-    if (!isfinite(v)) return cJSON_CreateNull();
-    snprintf(b, sizeof b, "%.17g", v);
-    return cJSON_CreateRaw(b);
-}
+#include "mst_design.h"
 
 static cJSON *opt_ck_array(const double *v, int n)
 {
     cJSON *a = cJSON_CreateArray();
     for (int i = 0; a && i < n; ++i) {
-        cJSON *e = opt_json_number(v[i]);
+        cJSON *e = mst_json_exact_number(v[i]);
         if (!e) {
             cJSON_Delete(a);
             return NULL;
@@ -40,7 +32,7 @@ int opt_checkpoint_write(const char *path, const opt_checkpoint *c, char *err, s
     if (!bad) {
         bad |= !cJSON_AddNumberToObject(root, "n", c->n);
         bad |= !cJSON_AddNumberToObject(root, "iter", c->iter);
-        cJSON *mu = opt_json_number(c->mu);
+        cJSON *mu = mst_json_exact_number(c->mu);
         bad |= !mu;
         if (mu) cJSON_AddItemToObject(root, "mu", mu);
         bad |= !cJSON_AddNumberToObject(root, "n_extra", c->n_extra);

@@ -29,8 +29,4 @@ int opt_checkpoint_read(const char *path, opt_checkpoint *c, char *err, size_t e
 
 void opt_checkpoint_free(opt_checkpoint *c);
 
-/* A JSON number that reads back bit for bit (raw "%.17g"; null for a non-finite value). */
-struct cJSON;
-struct cJSON *opt_json_number(double v);
-
 #endif
