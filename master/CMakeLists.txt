@@ -10,6 +10,10 @@ target_link_libraries(aerocosim PRIVATE acs_import)
 add_subdirectory(coupled)
 target_link_libraries(aerocosim PRIVATE acs_coupled)
 
-# The optimiser (Ipopt driver, `aerocosim optimise`).
+# Total derivatives of the coupled analysis (interface Jacobian, point adjoint, load cases, samples).
+add_subdirectory(deriv)
+target_link_libraries(aerocosim PRIVATE acs_deriv)
+
+# The optimiser (Ipopt driver, `aerocosim optimise`), on top of the derivatives.
 add_subdirectory(optimise)
 target_link_libraries(aerocosim PRIVATE acs_optimise)
