@@ -4,6 +4,7 @@
 
 #include "mst_cli.h"
 #include "mst_commands.h"
+#include "opt_commands.h"
 
 typedef struct mst_command {
     const char *name;
@@ -18,6 +19,7 @@ static const mst_command mst_commands[] = {
     {"loads", mst_cmd_loads, mst_cmd_loads_help, "trim the case's load cases aeroelastically; criteria, deflections, SVG"},
     {"jig", mst_cmd_jig, mst_cmd_jig_help, "set the case's jig twist from the target 1 g cruise twist"},
     {"mission", mst_cmd_mission, mst_cmd_mission_help, "the fully coupled mission: trip fuel, block time, range, sample points"},
+    {"optimise", opt_cmd_optimise, opt_cmd_optimise_help, "Ipopt over the wing-box design for one of the study's objectives"},
 };
 static const size_t mst_n_commands = sizeof mst_commands / sizeof mst_commands[0];
 

@@ -1,7 +1,11 @@
-# The optimiser (acs_optimise): the Ipopt driver with checkpoint and resume, and `aerocosim optimise`.
+# The optimiser (acs_optimise): the Ipopt driver with checkpoint and resume, the study's problems on a case,
+# and the `aerocosim optimise` command.
 add_library(acs_optimise STATIC
   opt_ipopt.c
   opt_checkpoint.c
+  opt_study.c
+  opt_svg_map.c
+  opt_cmd.c
 )
 target_include_directories(acs_optimise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(acs_optimise PUBLIC acs_coupled PkgConfig::IPOPT acs_cjson m)
+target_link_libraries(acs_optimise PUBLIC acs_deriv acs_coupled acs_physics PkgConfig::IPOPT acs_cjson m)

@@ -42,9 +42,9 @@ int opt_checkpoint_write(const char *path, const opt_checkpoint *c, char *err, s
         if (h) cJSON_AddItemToObject(root, "history", h);
         for (int k = 0; !bad && k < c->n_hist; ++k) {
             const opt_iter *it = &c->hist[k];
-            double row[7 + OPT_MAX_EXTRA] = {it->iter, it->alg_mod, it->f, it->inf_pr, it->inf_du, it->mu, it->time};
-            for (int e = 0; e < c->n_extra; ++e) row[7 + e] = it->extra[e];
-            cJSON *r = opt_ck_array(row, 7 + c->n_extra);
+            double row[8 + OPT_MAX_EXTRA] = {it->iter, it->alg_mod, it->f, it->inf_pr, it->inf_du, it->mu, it->time, it->viol};
+            for (int e = 0; e < c->n_extra; ++e) row[8 + e] = it->extra[e];
+            cJSON *r = opt_ck_array(row, 8 + c->n_extra);
             if (!r)
                 bad = 1;
             else
@@ -143,8 +143,8 @@ int opt_checkpoint_read(const char *path, opt_checkpoint *c, char *err, size_t e
     const cJSON *r;
     cJSON_ArrayForEach(r, h)
     {
-        double row[7 + OPT_MAX_EXTRA];
-        if (opt_ck_numbers(r, row, 7 + c->n_extra, 1) || (int)row[0] != k || !isfinite(row[2])) goto bad;
+        double row[8 + OPT_MAX_EXTRA];
+        if (opt_ck_numbers(r, row, 8 + c->n_extra, 1) || (int)row[0] != k || !isfinite(row[2])) goto bad;
         opt_iter *o = &c->hist[k++];
         o->iter = (int)row[0];
         o->alg_mod = (int)row[1];
@@ -153,13 +153,14 @@ int opt_checkpoint_read(const char *path, opt_checkpoint *c, char *err, size_t e
         o->inf_du = row[4];
         o->mu = row[5];
         o->time = row[6];
-        for (int e = 0; e < c->n_extra; ++e) o->extra[e] = row[7 + e];
+        o->viol = row[7];
+        for (int e = 0; e < c->n_extra; ++e) o->extra[e] = row[8 + e];
     }
     cJSON_Delete(root);
     return 0;
 bad:
     snprintf(err, err_len, "checkpoint %s: field \"%s\" missing or invalid (expected n, iter, mu, n_extra, x[n], "
-             "history[iter + 1] rows of iter, alg_mod, f, inf_pr, inf_du, mu, time and the extras)", path, field);
+             "history[iter + 1] rows of iter, alg_mod, f, inf_pr, inf_du, mu, time, viol and the extras)", path, field);
     cJSON_Delete(root);
     opt_checkpoint_free(c);
     return -1;

@@ -167,6 +167,14 @@ static int opt_push_hist(opt_run *w, const opt_iter *it)
     return 0;
 }
 
+static double opt_violation(const opt_problem *p, const double *x, const double *g)
+{
+    double v = 0;
+    for (int i = 0; i < p->n; ++i) v = fmax(v, fmax(p->x_lo[i] - x[i], x[i] - p->x_up[i]));
+    for (int j = 0; g && j < p->m; ++j) v = fmax(v, fmax(p->g_lo[j] - g[j], g[j] - p->g_up[j]));
+    return v;
+}
+
 static Bool opt_cb_iter(Index alg_mod, Index iter_count, Number obj, Number inf_pr, Number inf_du, Number mu,
                         Number d_norm, Number reg, Number alpha_du, Number alpha_pr, Index ls_trials, UserDataPtr u)
 {
@@ -177,6 +185,8 @@ static Bool opt_cb_iter(Index alg_mod, Index iter_count, Number obj, Number inf_
     opt_iter it = {.iter = w->iter0 + iter_count, .alg_mod = alg_mod, .f = obj, .inf_pr = inf_pr, .inf_du = inf_du,
                    .mu = mu, .time = w->t_before + opt_clock() - w->t0};
     const opt_problem *p = w->p;
+    /* the iterate's own values are cached: its derivatives (evaluated with them) were the last asked for */
+    it.viol = opt_values(w, w->x_last) ? NAN : opt_violation(p, w->x_last, w->g);
     if (p->n_extra > 0 && p->extra && p->extra(p->user, w->x_last, it.extra))
         for (int e = 0; e < p->n_extra; ++e) it.extra[e] = NAN;
     if (opt_push_hist(w, &it)) {
@@ -189,22 +199,14 @@ static Bool opt_cb_iter(Index alg_mod, Index iter_count, Number obj, Number inf_
         if (opt_checkpoint_write(w->s->checkpoint, &c, w->err, sizeof w->err)) return FALSE;
     }
     if (w->s->progress) {
-        fprintf(w->s->progress, "iter %4d%s f %.10g  inf_pr %.3e  inf_du %.3e  mu %.2e  step %.3g (%d cuts)",
-                it.iter, alg_mod ? "r" : " ", obj, inf_pr, inf_du, mu, alpha_pr, ls_trials > 0 ? ls_trials - 1 : 0);
+        fprintf(w->s->progress, "iter %4d%s f %.10g  max viol %.3e  inf_pr %.3e  inf_du %.3e  mu %.2e  step %.3g (%d cuts)",
+                it.iter, alg_mod ? "r" : " ", obj, it.viol, inf_pr, inf_du, mu, alpha_pr, ls_trials > 0 ? ls_trials - 1 : 0);
         for (int e = 0; e < p->n_extra; ++e) fprintf(w->s->progress, "  %s %.8g", p->extra_names[e], it.extra[e]);
         fprintf(w->s->progress, "  %.1f s\n", it.time);
         fflush(w->s->progress);
     }
     if (w->s->on_iter && w->s->on_iter(w->s->on_iter_user, &it)) opt_signalled = -1;
     return opt_signalled ? FALSE : TRUE;
-}
-
-static double opt_violation(const opt_problem *p, const double *x, const double *g)
-{
-    double v = 0;
-    for (int i = 0; i < p->n; ++i) v = fmax(v, fmax(p->x_lo[i] - x[i], x[i] - p->x_up[i]));
-    for (int j = 0; g && j < p->m; ++j) v = fmax(v, fmax(p->g_lo[j] - g[j], g[j] - p->g_up[j]));
-    return v;
 }
 
 int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result *r)
@@ -260,6 +262,8 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
     AddIpoptStrOption(ip, "hessian_approximation", "limited-memory");
     AddIpoptStrOption(ip, "nlp_scaling_method", "user-scaling");
     AddIpoptStrOption(ip, "mu_strategy", "adaptive");
+    if (s->theta_max_fact > 0) AddIpoptNumOption(ip, "theta_max_fact", s->theta_max_fact);
+    if (s->lbfgs_history > 0) AddIpoptIntOption(ip, "limited_memory_max_history", s->lbfgs_history);
     AddIpoptNumOption(ip, "tol", s->tol);
     if (s->acceptable_tol > 0) AddIpoptNumOption(ip, "acceptable_tol", s->acceptable_tol);
     AddIpoptIntOption(ip, "max_iter", remaining > 0 ? remaining : 0);

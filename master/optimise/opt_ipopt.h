@@ -52,7 +52,8 @@ typedef struct opt_iter {
     int iter;                 /* continues across resumes */
     int alg_mod;              /* 0 regular, 1 restoration phase */
     double f;                 /* objective (unscaled) */
-    double inf_pr;            /* max constraint violation (unscaled) */
+    double inf_pr;            /* Ipopt's primal infeasibility: of g(x) - s = 0 with slacks s (scaled problem) */
+    double viol;              /* max violation of the constraints g_lo <= g(x) <= g_up at the iterate (unscaled) */
     double inf_du;            /* dual infeasibility (scaled problem) */
     double mu;                /* barrier parameter */
     double time;              /* s since the first run started (runs before a resume included) */
@@ -63,6 +64,9 @@ typedef struct opt_settings {
     int max_iter;             /* total iterations, across resumes */
     double tol;               /* Ipopt tol (scaled problem) */
     double acceptable_tol;    /* Ipopt acceptable_tol; 0 = Ipopt's default */
+    double theta_max_fact;    /* Ipopt theta_max_fact (the filter's ceiling on the constraint violation,
+                                 relative to max(1, the start's)); 0 = Ipopt's default 1e4 */
+    int lbfgs_history;        /* Ipopt limited_memory_max_history; 0 = Ipopt's default 6 */
     const char *log_file;     /* Ipopt's own log (output_file), or NULL */
     const char *checkpoint;   /* checkpoint path, or NULL for none */
     int resume;               /* 1: start from the checkpoint (it must exist and match n) */

@@ -1,0 +1,72 @@
+/* opt_study.h: the study's optimisation problems on a case: variables, bounds, scaling, constraints and their
+ * declared sparsity, objective, evaluated through the coupled system and its total derivatives.
+ *
+ * Variables: Structure's design inputs x[0..n_x-1] (m, m^2), bounds = their declared min/max (minimum and
+ * maximum gauges, cases/README.md), scaled by 1 / (initial value) so every scaled variable starts at 1.
+ * With the study's trim formulation also alpha_i and delta_e_i of every load case (rad), bounded by the
+ * case's validity limits (settings alpha_max_deg, delta_e_max_deg), scaled by 10 (0.1 rad = 1).
+ *
+ * Constraints: every per-patch criterion of every selected load case <= 0 (Structure's 152 von Mises,
+ * 114 panel and 114 stringer KS values per case; scale 1: they are already relative margins).
+ *   nested trim (default): each evaluation trims every load case (mst_point_trim); a criterion depends on
+ *     every design variable (mass -> trim -> loads; stiffness -> deformation -> loads): dense rows;
+ *   study: alpha_i, delta_e_i are variables; each case is an FSI solve at them (mst_point_residual) and
+ *     the trim residuals R_n / (m g), R_m / (m g c_ref) of each case are equality constraints (scale 1:
+ *     already relative); a case's rows depend on the design and on its own two trim variables only.
+ * Objective owe: OWE = m_owe_ref + 2 (mass - m_wing_half_ref) (Trim's OWE model), kg, scaled by
+ * 1 / (0.1 % of the initial OWE) (opt_study.c says why).
+ * Derivatives: the total derivatives of the converged point (acs_deriv: dense station interface
+ * Jacobian, direct method for nested trim, study formulation with alpha and delta_e as inputs).
+ * A load case that fails to converge is an evaluation error for Ipopt (it shortens the step).
+ */
+#ifndef OPT_STUDY_H
+#define OPT_STUDY_H
+
+#include <stddef.h>
+
+#include "mst_case.h"
+#include "mst_system.h"
+#include "opt_ipopt.h"
+
+typedef enum { OPT_OBJ_OWE, OPT_OBJ_DRAG2, OPT_OBJ_DRAG6, OPT_OBJ_LD2, OPT_OBJ_LD6, OPT_OBJ_BREGUET, OPT_OBJ_FUEL,
+               OPT_OBJ_RANGE, OPT_OBJ_FUEL_PROFILE, OPT_OBJ_N } opt_objective;
+typedef enum { OPT_TRIM_NESTED, OPT_TRIM_STUDY } opt_trim;
+
+/* "owe", "drag2", ...: the objective's command-line name; parse returns -1 for an unknown name. */
+const char *opt_objective_name(opt_objective o);
+int opt_objective_parse(const char *name, opt_objective *o);
+
+typedef struct opt_study_settings {
+    opt_objective objective;
+    opt_trim trim;
+    const char *load_cases;   /* comma-separated ids to constrain ("LC01,LC05"), NULL for all */
+    int verbose;
+} opt_study_settings;
+
+typedef struct opt_study opt_study;
+
+/* Builds the problem on an open system (its Structure holds the starting design; the caller keeps s and
+ * c alive and owns them). Trims every selected load case once at the start. NULL with err on failure
+ * (an objective whose derivatives are not available says so). */
+opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_settings *set, char *err,
+                            size_t err_len);
+void opt_study_free(opt_study **st);
+
+/* The problem (valid while st lives) and its starting point (n values). */
+const opt_problem *opt_study_problem(const opt_study *st);
+const double *opt_study_x0(const opt_study *st);
+
+/* Name of variable k ("x[12]", or "LC03.alpha" / "LC03.delta_e" in the study's formulation). */
+const char *opt_study_var_name(const opt_study *st, int k);
+/* Number of Structure design variables (the first n_x variables). */
+int opt_study_n_design(const opt_study *st);
+/* Description of constraint j ("LC02 g_panel[3,1]"), into buf. */
+void opt_study_constraint_name(const opt_study *st, int j, char *buf, size_t len);
+/* OWE (kg) of design x (the first n_x variables). 0, or -1 if the structure refused x. */
+int opt_study_owe(opt_study *st, const double *x, double *owe);
+/* The starting design's largest criterion (> 0: an infeasible start) and the constraint's name. */
+double opt_study_initial_violation(const opt_study *st, char *name, size_t len);
+/* The last evaluation's message (what failed), or "". */
+const char *opt_study_error(const opt_study *st);
+
+#endif
