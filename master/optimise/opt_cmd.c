@@ -477,8 +477,11 @@ int opt_cmd_optimise(int argc, char **argv)
     set.checkpoint = ck;
     set.resume = o.resume;
     set.progress = stderr;
-    set.theta_max_fact = getenv("OPT_THETA") ? atof(getenv("OPT_THETA")) : 0;
-    set.lbfgs_history = getenv("OPT_HIST") ? atoi(getenv("OPT_HIST")) : 0;
+    /* 20 L-BFGS pairs for 266+ variables (Ipopt's default 6 is meant for small memory; 20 is what the measured
+     * runs used, not compared with 6). The filter's ceiling stays Ipopt's: theta_max_fact 1 (a near-feasible
+     * path) was measured on LC02: 41,387 kg after 22 iterations against 39,654 kg after 40 with the default,
+     * whose intermediate iterates violate the criteria by up to 3 but recover. */
+    set.lbfgs_history = 20;
     const double t1 = mst_cmd_now();
     if (opt_solve(p, &set, x, &r)) {
         fprintf(stderr, "aerocosim optimise: %s\n", r.message);

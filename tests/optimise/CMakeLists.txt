@@ -7,3 +7,13 @@ target_link_libraries(test_opt_driver acs_optimise m)
 foreach(t hs71 quadratic evalerror kill sigint badcheckpoint)
   acs_add_test(NAME optimise.driver.${t} COMMAND test_opt_driver ${OPT_WORK} ${t})
 endforeach()
+
+# `aerocosim optimise` on the a320 case, reduced (one load case, a few iterations; the full run is bench_optimise).
+if(TARGET fmu_Structure AND TARGET fmu_Aerodynamics AND TARGET fmu_Trim)
+  add_executable(test_opt_cmd test_opt_cmd.c)
+  target_link_libraries(test_opt_cmd acs_optimise acs_coupled acs_cjson m)
+  foreach(t design owe resume sigint)
+    acs_add_test(NAME optimise.cmd.${t} COMMAND test_opt_cmd ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR}
+                 ${OPT_WORK}/cmd_${t} ${t})
+  endforeach()
+endif()

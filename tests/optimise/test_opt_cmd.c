@@ -1,0 +1,309 @@
+/* test_opt_cmd.c: `aerocosim optimise` on the a320 case (reduced: one load case, a few iterations) and
+ * design.json, checked against independent computations.
+ *
+ * Usage: test_opt_cmd <a320 case dir> <fmu dir> <work dir> design|owe|resume|sigint
+ *   design  a design written by mst_design_write and applied by --design reads back bit for bit (17-digit
+ *           numbers); an out-of-range value, an unknown variable and a wrong version are refused with a
+ *           message naming the file, the field and the value.
+ *   owe     --objective owe --load-cases LC02 --max-iter 6 (a reduced run: convergence to Ipopt's tolerance
+ *           takes ~100 iterations and is measured by bench_optimise, not here): history.csv has rows 0..6,
+ *           the OWE of the last iterate is below the initial 42,100 kg, and `aerocosim loads --design` on the
+ *           written design.json (an independent run of the analysis) finds the largest LC02 criterion equal
+ *           to the history's last max violation (when positive; relative 1e-5: FSI and trim converge to
+ *           1e-9, criteria.csv prints 6 digits) or <= 1e-6 (when 0).
+ *   resume  --max-iter 2 (results written, work folder kept), then --resume --max-iter 4: history rows 0..2
+ *           equal the first run's byte for byte and the rows continue 3, 4 (no iteration repeated).
+ *   sigint  a child runs the command; once its checkpoint exists the parent sends SIGINT: exit code 130,
+ *           no result folder and no temporary sibling, the checkpoint readable; --resume then finishes.
+ */
+#include <cjson/cJSON.h>
+#include <dirent.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "mst_case.h"
+#include "mst_commands.h"
+#include "mst_design.h"
+#include "mst_system.h"
+#include "opt_checkpoint.h"
+#include "opt_commands.h"
+#include "test_util.h"
+
+static const char *g_case, *g_fmu, *g_work;
+
+static int run_optimise(const char *out, const char *extra1, const char *extra2, const char *extra3)
+{
+    const char *argv[20] = {"optimise", g_case, "--objective", "owe", "--load-cases", "LC02", "--fmu-dir", g_fmu,
+                            "--out", out};
+    int n = 10;
+    if (extra1) argv[n++] = extra1;
+    if (extra2) argv[n++] = extra2;
+    if (extra3) argv[n++] = extra3;
+    argv[n] = NULL;
+    fflush(stdout);
+    return opt_cmd_optimise(n, (char **)argv);
+}
+
+/* Rows of a CSV file (header excluded) as malloc'd lines; returns the count. */
+static int csv_rows(const char *path, char rows[][512], int max)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return -1;
+    char line[512];
+    int n = -1;
+    while (fgets(line, sizeof line, f)) {
+        if (n >= 0 && n < max) snprintf(rows[n], 512, "%s", line);
+        ++n;
+    }
+    fclose(f);
+    return n;
+}
+
+static int exists(const char *p)
+{
+    struct stat sb;
+    return stat(p, &sb) == 0;
+}
+
+/* any entry of dir's parent whose name starts with base(dir) + ".tmp" */
+static int has_tmp_sibling(const char *dir)
+{
+    char parent[1024];
+    snprintf(parent, sizeof parent, "%s", dir);
+    char *slash = strrchr(parent, '/');
+    const char *base = slash ? slash + 1 : dir;
+    char pre[1100];
+    snprintf(pre, sizeof pre, "%s.tmp", base);
+    if (slash) *slash = '\0';
+    DIR *d = opendir(slash ? parent : ".");
+    if (!d) return 0;
+    struct dirent *e;
+    int found = 0;
+    while ((e = readdir(d)) != NULL)
+        if (strncmp(e->d_name, pre, strlen(pre)) == 0) found = 1;
+    closedir(d);
+    return found;
+}
+
+static void test_design(void)
+{
+    char err[4096];
+    mst_case *c = mst_case_load(g_case, err, sizeof err);
+    CHECK(c != NULL, "case loads");
+    if (!c) return;
+    mst_callbacks cb = {NULL, NULL, 0};
+    mst_system *s = mst_system_open(c, g_fmu, &cb, err, sizeof err);
+    CHECK(s != NULL, "system opens");
+    if (!s) {
+        mst_case_free(&c);
+        return;
+    }
+    mst_fmu *st = mst_system_unit(s, MST_ROLE_STRUCTURE);
+    enum { N = 266 };
+    double x[N], back[N];
+    char names[N][16];
+    const char *np[N];
+    unsigned vr[N];
+    unsigned long long seed = 12345;
+    for (int k = 0; k < N; ++k) {
+        snprintf(names[k], sizeof names[k], "x[%d]", k);
+        np[k] = names[k];
+        mst_system_vr(s, MST_ROLE_STRUCTURE, names[k], &vr[k]);
+        /* inside the gauges of the Structure README (1..40 mm, 20..3000 mm^2), 17 significant digits */
+        const double lo = k < 152 ? 1e-3 : 2e-5, hi = k < 152 ? 4e-2 : 3e-3;
+        x[k] = lo + (hi - lo) * (0.5 + 0.4 * test_rand(&seed));
+    }
+    char path[1024];
+    snprintf(path, sizeof path, "%s/design_rt.json", g_work);
+    CHECK(mst_design_write(path, np, x, N, NULL, err, sizeof err) == 0, "design written");
+    CHECK(mst_design_apply_file(s, path, err, sizeof err) == 0, "design applied");
+    mst_fmu_get_real(st, vr, N, back);
+    int same = 1;
+    for (int k = 0; k < N; ++k) same &= memcmp(&x[k], &back[k], sizeof x[k]) == 0;
+    CHECK(same, "design round trip bit for bit");
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fputs("{\"aerocosim_design\": 1, \"structure\": {\"x[3]\": 0.5}}", f);
+        fclose(f);
+    }
+    CHECK(mst_design_apply_file(s, path, err, sizeof err) != 0 && strstr(err, path) && strstr(err, "structure.x[3]") &&
+              strstr(err, "0.5"),
+          "out-of-range thickness refused naming file, field and value");
+    printf("message: %s\n", err);
+    f = fopen(path, "w");
+    if (f) {
+        fputs("{\"aerocosim_design\": 1, \"structure\": {\"thickness\": 0.005}}", f);
+        fclose(f);
+    }
+    CHECK(mst_design_apply_file(s, path, err, sizeof err) != 0 && strstr(err, "structure.thickness"),
+          "unknown variable refused");
+    f = fopen(path, "w");
+    if (f) {
+        fputs("{\"aerocosim_design\": 2, \"structure\": {}}", f);
+        fclose(f);
+    }
+    CHECK(mst_design_apply_file(s, path, err, sizeof err) != 0 && strstr(err, "aerocosim_design"),
+          "wrong format version refused");
+    mst_system_close(&s);
+    mst_case_free(&c);
+}
+
+/* reads the owe_kg and infeasibility columns of the last history row and the row count */
+static int history_last(const char *dir, double *owe, double *viol, int *rows)
+{
+    static char r[1000][512];
+    char p[1200];
+    snprintf(p, sizeof p, "%s/history.csv", dir);
+    *rows = csv_rows(p, r, 1000);
+    if (*rows < 1) return -1;
+    /* iteration,restoration,objective,infeasibility,ipopt_inf_pr,optimality,mu,owe_kg,... */
+    const char *q = r[*rows - 1];
+    for (int k = 0; k < 7 && q; ++k) {
+        if (k == 3) *viol = atof(q);
+        q = strchr(q, ',');
+        if (q) ++q;
+    }
+    return q ? (*owe = atof(q), 0) : -1;
+}
+
+/* A copy of the case in dir whose load_cases.json keeps only load case id (the optimised design is sized
+ * for it alone: the other cases may leave the model's validity). 0 or -1. */
+static int copy_case_one_lc(const char *dir, const char *id)
+{
+    static const char *const files[] = {"case.json", "jig.json", "mission.json", "load_cases.json"};
+    mkdir(dir, 0755);
+    for (int i = 0; i < 4; ++i) {
+        char src[1200], dst[1200];
+        snprintf(src, sizeof src, "%s/%s", g_case, files[i]);
+        snprintf(dst, sizeof dst, "%s/%s", dir, files[i]);
+        char *t = test_read_file(src);
+        if (!t) return -1;
+        if (i == 3) {
+            cJSON *root = cJSON_Parse(t);
+            cJSON *lcs = root ? cJSON_GetObjectItemCaseSensitive(root, "load_cases") : NULL;
+            for (int k = cJSON_GetArraySize(lcs) - 1; k >= 0; --k) {
+                const cJSON *idj = cJSON_GetObjectItemCaseSensitive(cJSON_GetArrayItem(lcs, k), "id");
+                if (!cJSON_IsString(idj) || strcmp(idj->valuestring, id)) cJSON_DeleteItemFromArray(lcs, k);
+            }
+            free(t);
+            t = root && cJSON_GetArraySize(lcs) == 1 ? cJSON_Print(root) : NULL;
+            cJSON_Delete(root);
+            if (!t) return -1;
+        }
+        FILE *f = fopen(dst, "w");
+        const int bad = !f || fputs(t, f) < 0;
+        if (f) fclose(f);
+        free(t);
+        if (bad) return -1;
+    }
+    return 0;
+}
+
+static void test_owe(void)
+{
+    char out[1024], loads_out[1024], design[1100], crit[1200];
+    snprintf(out, sizeof out, "%s/owe", g_work);
+    snprintf(loads_out, sizeof loads_out, "%s/owe_loads", g_work);
+    CHECK(run_optimise(out, "--max-iter", "6", NULL) == 0, "optimise owe runs");
+    double owe = NAN, viol = NAN;
+    int rows = 0;
+    CHECK(history_last(out, &owe, &viol, &rows) == 0, "history readable");
+    CHECK(rows == 7, "history rows 0..6");
+    CHECK(owe < 42100.0 - 1.0, "OWE below the initial 42,100 kg by more than 1 kg");
+    printf("OWE after 6 iterations: %.3f kg\n", owe);
+    snprintf(design, sizeof design, "%s/design.json", out);
+    char lc_case[1100];
+    snprintf(lc_case, sizeof lc_case, "%s/case_LC02", g_work);
+    CHECK(copy_case_one_lc(lc_case, "LC02") == 0, "a copy of the case with LC02 only");
+    const char *argv[] = {"loads", lc_case, "--fmu-dir", g_fmu, "--out", loads_out, "--design", design, NULL};
+    fflush(stdout);
+    CHECK(mst_cmd_loads(8, (char **)argv) == 0, "loads --design runs on the optimised design");
+    snprintf(crit, sizeof crit, "%s/criteria.csv", loads_out);
+    static char r[400][512];
+    const int n = csv_rows(crit, r, 400);
+    CHECK(n == 380, "380 criteria rows");
+    /* "name",LC02,max: the LC02 column is the first value */
+    double worst = -INFINITY;
+    for (int i = 0; i < n && i < 400; ++i) {
+        const char *q = r[i];
+        q = strchr(q, ',');
+        if (q) worst = fmax(worst, atof(q + 1));
+    }
+    if (viol > 0)
+        CHECK_REL(worst, viol, 1e-5, 1e-6, "largest LC02 criterion (independent loads run) = the history's max violation");
+    else
+        CHECK(worst <= 1e-6, "every LC02 criterion <= 0 (independent loads run) as the history says");
+    printf("largest LC02 criterion of the written design: %.6g (history: max violation %.6g)\n", worst, viol);
+}
+
+static void test_resume(void)
+{
+    char out[1024], hist[1200], work[1100];
+    snprintf(out, sizeof out, "%s/resume", g_work);
+    snprintf(hist, sizeof hist, "%s/history.csv", out);
+    snprintf(work, sizeof work, "%s.work", out);
+    CHECK(run_optimise(out, "--max-iter", "2", NULL) == 0, "first run to iteration 2");
+    CHECK(exists(work), "work folder kept after the iteration limit");
+    static char a[10][512], b[10][512];
+    CHECK(csv_rows(hist, a, 10) == 3, "3 rows after the first run");
+    CHECK(run_optimise(out, "--max-iter", "4", "--resume") == 0, "resumed run to iteration 4");
+    CHECK(csv_rows(hist, b, 10) == 5, "5 rows after the resume");
+    int same = 1;
+    for (int k = 0; k < 3; ++k) same &= strcmp(a[k], b[k]) == 0;
+    CHECK(same, "rows 0..2 unchanged by the resume");
+    CHECK(atoi(b[3]) == 3 && atoi(b[4]) == 4, "rows continue 3, 4");
+}
+
+static void test_sigint(void)
+{
+    char out[1024], ck[1200], work[1100];
+    snprintf(out, sizeof out, "%s/sigint", g_work);
+    snprintf(work, sizeof work, "%s.work", out);
+    snprintf(ck, sizeof ck, "%s/checkpoint.json", work);
+    fflush(stdout);
+    pid_t pid = fork();
+    if (pid == 0) _exit(run_optimise(out, "--max-iter", "40", NULL));
+    const struct timespec pause = {0, 50000000}; /* 50 ms */
+    for (int t = 0; t < 6000 && !exists(ck); ++t) nanosleep(&pause, NULL);
+    CHECK(exists(ck), "checkpoint appeared");
+    kill(pid, SIGINT);
+    int wst = 0;
+    waitpid(pid, &wst, 0);
+    CHECK(WIFEXITED(wst) && WEXITSTATUS(wst) == 130, "exit status 130 after SIGINT");
+    CHECK(!exists(out), "no result folder after the interrupt");
+    CHECK(!has_tmp_sibling(out), "no temporary folder left beside it");
+    opt_checkpoint c;
+    char err[512];
+    CHECK(opt_checkpoint_read(ck, &c, err, sizeof err) == 0, "checkpoint readable");
+    const int it = c.iter;
+    opt_checkpoint_free(&c);
+    char mi[16];
+    snprintf(mi, sizeof mi, "%d", it + 1);
+    CHECK(run_optimise(out, "--max-iter", mi, "--resume") == 0, "resume after SIGINT finishes");
+    CHECK(exists(out), "results written by the resumed run");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 5) {
+        fprintf(stderr, "usage: %s <case dir> <fmu dir> <work dir> design|owe|resume|sigint\n", argv[0]);
+        return 2;
+    }
+    g_case = argv[1];
+    g_fmu = argv[2];
+    g_work = argv[3];
+    mkdir(g_work, 0755);
+    if (!strcmp(argv[4], "design")) test_design();
+    else if (!strcmp(argv[4], "owe")) test_owe();
+    else if (!strcmp(argv[4], "resume")) test_resume();
+    else if (!strcmp(argv[4], "sigint")) test_sigint();
+    else return 2;
+    return test_summary();
+}
