@@ -232,9 +232,8 @@ static void test_owe(void)
     /* "name",LC02,max: the LC02 column is the first value */
     double worst = -INFINITY;
     for (int i = 0; i < n && i < 400; ++i) {
-        const char *q = r[i];
-        q = strchr(q, ',');
-        if (q) worst = fmax(worst, atof(q + 1));
+        const char *q = strstr(r[i], "\","); /* the quoted name holds a comma itself */
+        if (q) worst = fmax(worst, atof(q + 2));
     }
     if (viol > 0)
         CHECK_REL(worst, viol, 1e-5, 1e-6, "largest LC02 criterion (independent loads run) = the history's max violation");
