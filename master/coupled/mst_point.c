@@ -54,6 +54,12 @@ void mst_point_settings_from_case(const mst_case *c, mst_point_settings *s)
     s->trim_max_iter = cs->trim_max_iter;
 }
 
+void mst_point_in_load_case(const mst_load_case *l, mst_point_in *in)
+{
+    *in = (mst_point_in){.mach = l->mach, .altitude = l->altitude, .gamma = 0, .accel = 0, .nz = l->nz,
+                         .payload = l->payload, .fuel = l->fuel, .thrust = 0, .thrust_from_trim = 1};
+}
+
 /* Value references and constants of one solve. */
 typedef struct mst_pt {
     mst_system *sys;
@@ -362,6 +368,18 @@ static int mst_pt_begin(mst_pt *p, mst_system *s, const mst_point_in *in, const 
         return -1;
     }
     return 0;
+}
+
+int mst_point_set_state(mst_system *s, const mst_point_in *in, char *err, size_t err_len)
+{
+    mst_pt *p = calloc(1, sizeof *p);
+    if (!p) return snprintf(err, err_len, "point: out of memory"), -1;
+    mst_point_settings set;
+    mst_point_settings_default(&set);
+    double a0, d0;
+    const int rc = mst_pt_begin(p, s, in, &set, err, err_len, &a0, &d0);
+    free(p);
+    return rc;
 }
 
 int mst_point_residual(mst_system *s, const mst_point_in *in, const mst_point_settings *set, double alpha,

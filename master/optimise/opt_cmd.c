@@ -6,12 +6,12 @@
  * log of each run (ipopt_from<k>.log). It survives a kill or Ctrl-C so that --resume continues; it is
  * removed once a converged result is in place (kept after an iteration limit, so a resume with a larger
  * --max-iter continues). The result DIR (design.json, history.csv, ipopt.log, convergence.svg,
- * thickness.svg, summary.txt) is written into a temporary sibling and renamed into place.
+ * thickness.svg, summary.txt) is written through mst_result_dir (temporary sibling, atomic swap; refuses
+ * the case folder and folders that are not earlier results).
  * Exit status: 0 converged (or stopped by --max-iter: results written, status says so), 1 failure,
  * 2 usage, 130 interrupted (checkpoint written; rerun with --resume).
  */
 #include <cjson/cJSON.h>
-#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -21,7 +21,9 @@
 #include <unistd.h>
 
 #include "mst_cmd_common.h"
+#include "mst_cleanup.h"
 #include "mst_design.h"
+#include "mst_result_dir.h"
 #include "mst_svg.h"
 #include "opt_checkpoint.h"
 #include "opt_commands.h"
@@ -124,69 +126,6 @@ static int opt_cmd_parse(int argc, char **argv, opt_cmd_opts *o)
     return 0;
 }
 
-/* ---- the result folder: temporary sibling + rename (the previous result replaced as a whole) ---- */
-#define OPT_RESULT_MARKER ".aerocosim-result"
-
-static int opt_dir_is_ours_or_empty(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d) return 0;
-    int empty = 1, marker = 0;
-    struct dirent *e;
-    while ((e = readdir(d)) != NULL) {
-        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
-        empty = 0;
-        if (!strcmp(e->d_name, OPT_RESULT_MARKER)) marker = 1;
-    }
-    closedir(d);
-    return empty || marker;
-}
-
-static int opt_out_begin(const char *dir, char *tmp, size_t len, char *err, size_t err_len)
-{
-    struct stat sb;
-    if (lstat(dir, &sb) == 0 && (!S_ISDIR(sb.st_mode) || !opt_dir_is_ours_or_empty(dir))) {
-        snprintf(err, err_len, "--out %s: exists and is not an (empty or earlier) aerocosim result folder", dir);
-        return -1;
-    }
-    snprintf(tmp, len, "%s.tmp-XXXXXX", dir);
-    if (!mkdtemp(tmp)) {
-        snprintf(err, err_len, "--out %s: cannot create a folder beside it: %s", dir, strerror(errno));
-        return -1;
-    }
-    char m[1600];
-    snprintf(m, sizeof m, "%s/%s", tmp, OPT_RESULT_MARKER);
-    FILE *f = fopen(m, "w");
-    if (!f || fprintf(f, "optimise %ld\n", (long)getpid()) < 0 || fclose(f)) {
-        snprintf(err, err_len, "--out %.1200s: cannot write into %.1400s", dir, tmp);
-        mst_cmd_rmdir_flat(tmp);
-        return -1;
-    }
-    return 0;
-}
-
-static int opt_out_commit(const char *tmp, const char *dir, char *err, size_t err_len)
-{
-    char old[1600];
-    struct stat sb;
-    int had_old = 0;
-    if (stat(dir, &sb) == 0) {
-        snprintf(old, sizeof old, "%s.old-%ld", dir, (long)getpid());
-        if (rename(dir, old)) {
-            snprintf(err, err_len, "--out %s: cannot move the previous result aside: %s", dir, strerror(errno));
-            return -1;
-        }
-        had_old = 1;
-    }
-    if (rename(tmp, dir)) {
-        snprintf(err, err_len, "--out %.1200s: cannot rename %.1200s to it: %s", dir, tmp, strerror(errno));
-        if (had_old) rename(old, dir);
-        return -1;
-    }
-    if (had_old) mst_cmd_rmdir_flat(old);
-    return 0;
-}
-
 /* ---- the work folder's problem.json: what a resume must match ---- */
 static cJSON *opt_problem_json(const opt_cmd_opts *o, const char *case_dir, int n, int m)
 {
@@ -264,7 +203,9 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
                              const char *work)
 {
     char tmp[1400], path[1600];
-    if (opt_out_begin(dir, tmp, sizeof tmp, err, err_len)) return -1;
+    mst_result_dir *rd = mst_result_begin(dir, o->base.case_dir, "optimise", err, err_len);
+    if (!rd) return -1;
+    snprintf(tmp, sizeof tmp, "%s", mst_result_path(rd));
     const opt_problem *p = opt_study_problem(st);
     const int nx = opt_study_n_design(st);
     /* design.json */
@@ -373,12 +314,11 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
         if (opt_write_text(path, s)) goto fail_io;
         fputs(s, stdout);
     }
-    if (opt_out_commit(tmp, dir, err, err_len)) goto fail;
-    return 0;
+    return mst_result_commit(&rd, err, err_len) ? -1 : 0;
 fail_io:
     snprintf(err, err_len, "writing %.1600s failed: %s", path, strerror(errno));
 fail:
-    mst_cmd_rmdir_flat(tmp);
+    mst_result_abort(&rd);
     return -1;
 }
 
@@ -446,7 +386,7 @@ int opt_cmd_optimise(int argc, char **argv)
         }
     } else {
         struct stat sb;
-        if (stat(work, &sb) == 0 && mst_cmd_rmdir_flat(work)) {
+        if (stat(work, &sb) == 0 && mst_rmtree(work)) {
             fprintf(stderr, "aerocosim optimise: cannot clear the old work folder %s: %s\n", work, strerror(errno));
             goto out;
         }
@@ -507,7 +447,7 @@ int opt_cmd_optimise(int argc, char **argv)
         fprintf(stderr, "aerocosim optimise: %s\n", err);
         goto out;
     }
-    if (r.status == OPT_CONVERGED || r.status == OPT_ACCEPTABLE) mst_cmd_rmdir_flat(work);
+    if (r.status == OPT_CONVERGED || r.status == OPT_ACCEPTABLE) mst_rmtree(work);
     printf("results in %s/ (%.1f s in all)\n", o.base.out_dir, mst_cmd_now() - t0);
     rc = 0;
 out:

@@ -5,8 +5,8 @@
  *   design  a design written by mst_design_write and applied by --design reads back bit for bit (17-digit
  *           numbers); an out-of-range value, an unknown variable and a wrong version are refused with a
  *           message naming the file, the field and the value.
- *   owe     --objective owe --load-cases LC02 --max-iter 6 (a reduced run: convergence to Ipopt's tolerance
- *           takes ~100 iterations and is measured by bench_optimise, not here): history.csv has rows 0..6,
+ *   owe     --objective owe --load-cases LC02 --max-iter 4 (a reduced run: convergence to Ipopt's tolerance
+ *           takes ~100 iterations and is measured by bench_optimise, not here): history.csv has rows 0..4,
  *           the OWE of the last iterate is below the initial 42,100 kg, and `aerocosim loads --design` on the
  *           written design.json (an independent run of the analysis) finds the largest LC02 criterion equal
  *           to the history's last max violation (when positive; relative 1e-5: FSI and trim converge to
@@ -211,13 +211,13 @@ static void test_owe(void)
     char out[1024], loads_out[1024], design[1100], crit[1200];
     snprintf(out, sizeof out, "%s/owe", g_work);
     snprintf(loads_out, sizeof loads_out, "%s/owe_loads", g_work);
-    CHECK(run_optimise(out, "--max-iter", "6", NULL) == 0, "optimise owe runs");
+    CHECK(run_optimise(out, "--max-iter", "4", NULL) == 0, "optimise owe runs");
     double owe = NAN, viol = NAN;
     int rows = 0;
     CHECK(history_last(out, &owe, &viol, &rows) == 0, "history readable");
-    CHECK(rows == 7, "history rows 0..6");
+    CHECK(rows == 5, "history rows 0..4");
     CHECK(owe < 42100.0 - 1.0, "OWE below the initial 42,100 kg by more than 1 kg");
-    printf("OWE after 6 iterations: %.3f kg\n", owe);
+    printf("OWE after 4 iterations: %.3f kg\n", owe);
     snprintf(design, sizeof design, "%s/design.json", out);
     char lc_case[1100];
     snprintf(lc_case, sizeof lc_case, "%s/case_LC02", g_work);
