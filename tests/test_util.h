@@ -6,6 +6,7 @@
 #ifndef TEST_UTIL_H
 #define TEST_UTIL_H
 
+#include <dirent.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -78,6 +79,26 @@ static inline char *test_read_file(const char *path)
         b[n] = '\0';
     fclose(f);
     return b;
+}
+
+/* How many entries beside path (in its folder) are named <base name of path><after>...: for example the
+ * temporary siblings "DIR.tmp-*" of a result folder (after ".tmp") or anything "DIR.*" (after "."). */
+static inline int test_siblings(const char *path, const char *after)
+{
+    char parent[2048];
+    snprintf(parent, sizeof parent, "%s", path);
+    char *s = strrchr(parent, '/');
+    const char *base = s ? s + 1 : path;
+    char pre[2100];
+    snprintf(pre, sizeof pre, "%s%s", base, after);
+    if (s) *s = '\0';
+    DIR *d = opendir(s ? parent : ".");
+    int n = 0;
+    struct dirent *e;
+    while (d && (e = readdir(d)))
+        if (!strncmp(e->d_name, pre, strlen(pre))) ++n;
+    if (d) closedir(d);
+    return n;
 }
 
 #endif

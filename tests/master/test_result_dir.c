@@ -46,20 +46,7 @@ static int has_text(const char *path, const char *text)
 /* Entries beside dir whose name starts with its base name and a dot (DIR.tmp-*, DIR.old-*). */
 static int siblings(const char *dir)
 {
-    char parent[2048];
-    snprintf(parent, sizeof parent, "%s", dir);
-    char *s = strrchr(parent, '/');
-    const char *base = s ? s + 1 : dir;
-    char pre[512];
-    snprintf(pre, sizeof pre, "%s.", base);
-    if (s) *s = '\0';
-    DIR *d = opendir(s ? parent : ".");
-    int n = 0;
-    struct dirent *e;
-    while (d && (e = readdir(d)))
-        if (!strncmp(e->d_name, pre, strlen(pre))) ++n;
-    if (d) closedir(d);
-    return n;
+    return test_siblings(dir, ".");
 }
 
 /* One result of generation g: MST_RD_FILES files each holding g. */

@@ -17,7 +17,6 @@
  *           no result folder and no temporary sibling, the checkpoint readable; --resume then finishes.
  */
 #include <cjson/cJSON.h>
-#include <dirent.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -29,6 +28,7 @@
 #include <unistd.h>
 
 #include "mst_case.h"
+#include "mst_cleanup.h"
 #include "mst_commands.h"
 #include "mst_design.h"
 #include "mst_system.h"
@@ -70,26 +70,6 @@ static int exists(const char *p)
 {
     struct stat sb;
     return stat(p, &sb) == 0;
-}
-
-/* any entry of dir's parent whose name starts with base(dir) + ".tmp" */
-static int has_tmp_sibling(const char *dir)
-{
-    char parent[1024];
-    snprintf(parent, sizeof parent, "%s", dir);
-    char *slash = strrchr(parent, '/');
-    const char *base = slash ? slash + 1 : dir;
-    char pre[1100];
-    snprintf(pre, sizeof pre, "%s.tmp", base);
-    if (slash) *slash = '\0';
-    DIR *d = opendir(slash ? parent : ".");
-    if (!d) return 0;
-    struct dirent *e;
-    int found = 0;
-    while ((e = readdir(d)) != NULL)
-        if (strncmp(e->d_name, pre, strlen(pre)) == 0) found = 1;
-    closedir(d);
-    return found;
 }
 
 static void test_design(void)
@@ -277,7 +257,7 @@ static void test_sigint(void)
     waitpid(pid, &wst, 0);
     CHECK(WIFEXITED(wst) && WEXITSTATUS(wst) == 130, "exit status 130 after SIGINT");
     CHECK(!exists(out), "no result folder after the interrupt");
-    CHECK(!has_tmp_sibling(out), "no temporary folder left beside it");
+    CHECK(test_siblings(out, ".tmp") == 0, "no temporary folder left beside it");
     opt_checkpoint c;
     char err[512];
     CHECK(opt_checkpoint_read(ck, &c, err, sizeof err) == 0, "checkpoint readable");
@@ -298,6 +278,7 @@ int main(int argc, char **argv)
     g_case = argv[1];
     g_fmu = argv[2];
     g_work = argv[3];
+    mst_rmtree(g_work); /* every run starts from nothing: results of an earlier run would be refused or read */
     mkdir(g_work, 0755);
     if (!strcmp(argv[4], "design")) test_design();
     else if (!strcmp(argv[4], "owe")) test_owe();
