@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mst_deriv_jac.h"
+#include "mst_deriv_loads.h"
 #include "mst_point.h"
 #include "planform.h"
 
@@ -35,9 +35,7 @@ int opt_objective_parse(const char *name, opt_objective *o)
 
 typedef struct opt_lc {
     const mst_load_case *lc;
-    mst_point_in in;
-    double alpha, delta_e;    /* rad, last converged (nested) or given (study) */
-    double r_scale[2];        /* 1/N, 1/(N m): R_n / (m g), R_m / (m g c_ref) at the initial trim */
+    double r_scale[2];        /* 1/N, 1/(N m): R_n / (m g), R_m / (m g c_ref), m the start's total mass */
 } opt_lc;
 
 struct opt_study {
@@ -54,20 +52,15 @@ struct opt_study {
     double *x0, *lo, *up, *xs, *glo, *gup;
     int *jrow, *jcol, nnz;
     char (*names)[32];
-    unsigned crit_vr[OPT_NC], mass_vr;
+    unsigned mass_vr;
     double owe_ref, mass_ref; /* kg: Trim's m_owe_ref and m_wing_half_ref */
-    double *dydz;             /* scratch for the derivatives of one case */
+    size_t *idx;              /* n_lc indices of the selected load cases in the case file */
+    double *alpha, *delta_e;  /* n_lc scratch: the study's trim variables (rad) */
     double viol0;             /* largest criterion of the starting design (> 0: infeasible start) */
     int viol0_row;
     opt_problem p;
     char err[1024];
 };
-
-static int opt_fail(opt_study *st, const char *fmt, const char *a, const char *b)
-{
-    snprintf(st->err, sizeof st->err, fmt, a, b);
-    return -1;
-}
 
 static int opt_set_x(opt_study *st, const double *x)
 {
@@ -83,42 +76,41 @@ int opt_study_owe(opt_study *st, const double *x, double *owe)
     return 0;
 }
 
-/* One load case at the current design: trimmed (nested) or FSI-converged at the given alpha, delta_e
- * (study; R the trim residuals). Criteria into g[0..OPT_NC-1]. */
-static int opt_case(opt_study *st, opt_lc *l, const double *ad, double *g, double R[2])
+/* The selected load cases at design x (and, in the study's formulation, the trim variables of x), with or
+ * without derivatives (acs_deriv's mst_deriv_loads_*: the same analysis either way). 0, or -1 with st->err. */
+static int opt_cases(opt_study *st, const double *x, int with_derivs, mst_deriv_lc_result *r)
 {
-    char e[2048];
-    mst_fmu *str = mst_system_unit(st->s, MST_ROLE_STRUCTURE);
-    if (st->set.trim == OPT_TRIM_NESTED) {
-        mst_point_out out;
-        if (mst_point_trim(st->s, &l->in, &st->pset, &out, e, sizeof e))
-            return opt_fail(st, "load case %s: %.960s", l->lc->id, e);
-        l->alpha = out.alpha;
-        l->delta_e = out.delta_e;
-    } else {
-        l->alpha = ad[0];
-        l->delta_e = ad[1];
-        if (mst_point_residual(st->s, &l->in, &st->pset, ad[0], ad[1], R, e, sizeof e))
-            return opt_fail(st, "load case %s (study trim): %.960s", l->lc->id, e);
-    }
-    if (mst_fmu_get_real(str, st->crit_vr, OPT_NC, g) >= 3)
-        return opt_fail(st, "load case %s: %s", l->lc->id, "reading Structure's criteria failed");
-    return 0;
+    char e[4096];
+    memset(r, 0, sizeof *r);
+    if (opt_set_x(st, x)) return -1;
+    int rc;
+    if (st->set.trim == OPT_TRIM_STUDY) {
+        for (int k = 0; k < st->n_lc; ++k) {
+            st->alpha[k] = x[st->n_x + 2 * k];
+            st->delta_e[k] = x[st->n_x + 2 * k + 1];
+        }
+        rc = mst_deriv_loads_study(st->s, &st->pset, st->idx, (size_t)st->n_lc, st->alpha, st->delta_e,
+                                   (size_t)st->n_x, with_derivs, r, e, sizeof e);
+    } else
+        rc = mst_deriv_loads_nested(st->s, &st->pset, st->idx, (size_t)st->n_lc, (size_t)st->n_x, with_derivs, r, e,
+                                    sizeof e);
+    if (rc) snprintf(st->err, sizeof st->err, "%.1000s", e);
+    return rc;
 }
 
 static int opt_eval(void *u, const double *x, double *f, double *g)
 {
     opt_study *st = u;
-    if (opt_study_owe(st, x, f)) return 1;
+    mst_deriv_lc_result r;
+    if (opt_study_owe(st, x, f) || opt_cases(st, x, 0, &r)) return 1;
     for (int k = 0; k < st->n_lc; ++k) {
-        double R[2] = {0, 0};
-        const double *ad = st->set.trim == OPT_TRIM_STUDY ? x + st->n_x + 2 * k : NULL;
-        if (opt_case(st, &st->lcs[k], ad, g + k * st->per_lc, R)) return 1;
+        memcpy(g + k * st->per_lc, r.g + (size_t)k * MST_DJ_N_CRIT, OPT_NC * sizeof *g);
         if (st->set.trim == OPT_TRIM_STUDY) {
-            g[k * st->per_lc + OPT_NC] = R[0] * st->lcs[k].r_scale[0];
-            g[k * st->per_lc + OPT_NC + 1] = R[1] * st->lcs[k].r_scale[1];
+            g[k * st->per_lc + OPT_NC] = r.residual[2 * k] * st->lcs[k].r_scale[0];
+            g[k * st->per_lc + OPT_NC + 1] = r.residual[2 * k + 1] * st->lcs[k].r_scale[1];
         }
     }
+    mst_deriv_lc_result_free(&r);
     return 0;
 }
 
@@ -127,45 +119,37 @@ static int opt_eval(void *u, const double *x, double *f, double *g)
 static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
 {
     opt_study *st = u;
-    const int nx = st->n_x, study = st->set.trim == OPT_TRIM_STUDY;
-    double *v = jac;
-    if (opt_set_x(st, x)) return 1;
+    const size_t nx = (size_t)st->n_x, nc = MST_DJ_N_CRIT;
+    const int study = st->set.trim == OPT_TRIM_STUDY;
+    double owe;
+    char e[2048];
     memset(grad, 0, (size_t)st->n * sizeof *grad);
-    for (int k = 0; k < st->n_lc; ++k) {
-        opt_lc *l = &st->lcs[k];
-        double gk[OPT_NC], R[2];
-        /* the derivatives are those of the converged point the units hold: solve this case again */
-        if (opt_case(st, l, study ? x + nx + 2 * k : NULL, gk, R)) return 1;
-        mst_deriv_jac j;
-        memset(&j, 0, sizeof j);
-        char e[2048];
-        if (mst_deriv_jac_form(st->s, &l->in, (size_t)nx, 1, 0, &j, e, sizeof e)) {
-            mst_deriv_jac_free(&j);
-            opt_fail(st, "load case %s derivatives: %.960s", l->lc->id, e);
-            return 1;
-        }
-        const size_t ny = j.n_y;
-        /* column c of the design block: nested dy/dz column MST_DPT_N_IN + c; study dy/dp column
-         * 2 + MST_DPT_N_IN + c, alpha 0, delta_e 1 */
-        const size_t c0 = study ? 2 + MST_DPT_N_IN : MST_DPT_N_IN;
-        const int rc = study ? mst_deriv_jac_study(&j, st->dydz) : mst_deriv_jac_direct(&j, st->dydz);
-        mst_deriv_jac_free(&j);
-        if (rc) {
-            opt_fail(st, "load case %s: %s", l->lc->id, "the derivative solve failed");
-            return 1;
-        }
-        if (k == 0) /* d OWE / dx = 2 d mass / dx (mass depends on the design only) */
-            for (int c = 0; c < nx; ++c) grad[c] = 2 * st->dydz[MST_DJ_Y_MASS + ny * (c0 + (size_t)c)];
-        for (int r = 0; r < st->per_lc; ++r) {
-            const size_t y = r < OPT_NC ? (size_t)(MST_DJ_Y_CRIT0 + r) : (size_t)(r == OPT_NC ? MST_DJ_Y_RN : MST_DJ_Y_RM);
-            const double sc = r < OPT_NC ? 1.0 : l->r_scale[r - OPT_NC];
-            for (int c = 0; c < nx; ++c) *v++ = sc * st->dydz[y + ny * (c0 + (size_t)c)];
+    if (opt_set_x(st, x)) return 1;
+    if (mst_deriv_owe(st->s, nx, &owe, grad, e, sizeof e)) {
+        snprintf(st->err, sizeof st->err, "%.1000s", e);
+        return 1;
+    }
+    mst_deriv_lc_result r;
+    if (opt_cases(st, x, 1, &r)) return 1;
+    double *v = jac;
+    for (size_t k = 0; k < (size_t)st->n_lc; ++k) {
+        const double *dg = r.dg_dx + k * nc * nx; /* 383 x n_x, column-major */
+        for (int i = 0; i < OPT_NC; ++i) {
+            for (size_t c = 0; c < nx; ++c) *v++ = dg[(size_t)i + nc * c];
             if (study) {
-                *v++ = sc * st->dydz[y + ny * 0];
-                *v++ = sc * st->dydz[y + ny * 1];
+                *v++ = r.dg_dp[k * nc * 2 + (size_t)i];
+                *v++ = r.dg_dp[k * nc * 2 + nc + (size_t)i];
             }
         }
+        if (study)
+            for (int q = 0; q < 2; ++q) {
+                const double sc = st->lcs[k].r_scale[q];
+                for (size_t c = 0; c < nx; ++c) *v++ = sc * r.dr_dx[k * 2 * nx + 2 * c + (size_t)q];
+                *v++ = sc * r.dr_dp[k * 4 + (size_t)q];
+                *v++ = sc * r.dr_dp[k * 4 + 2 + (size_t)q];
+            }
     }
+    mst_deriv_lc_result_free(&r);
     return 0;
 }
 
@@ -215,38 +199,23 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     }
     const size_t n_all = mst_case_n_load_cases(c);
     st->lcs = calloc(n_all ? n_all : 1, sizeof *st->lcs);
-    if (!st->lcs) goto oom;
+    st->idx = calloc(n_all ? n_all : 1, sizeof *st->idx);
+    st->alpha = calloc(n_all ? n_all : 1, sizeof *st->alpha);
+    st->delta_e = calloc(n_all ? n_all : 1, sizeof *st->delta_e);
+    if (!st->lcs || !st->idx || !st->alpha || !st->delta_e) goto oom;
     for (size_t k = 0; k < n_all; ++k) {
         const mst_load_case *l = mst_case_load_case(c, k);
         if (!opt_select(st, l)) continue;
-        opt_lc *o = &st->lcs[st->n_lc++];
-        o->lc = l;
-        o->in = (mst_point_in){.mach = l->mach, .altitude = l->altitude, .gamma = 0, .accel = 0, .nz = l->nz,
-                               .payload = l->payload, .fuel = l->fuel, .thrust = 0, .thrust_from_trim = 1};
+        st->idx[st->n_lc] = k;
+        st->lcs[st->n_lc++].lc = l;
     }
     if (st->n_lc == 0) {
         snprintf(err, err_len, "--load-cases \"%s\": names none of the case's load cases", set->load_cases);
         goto fail;
     }
-    /* criteria value references, in acs_deriv's order (kind, element, wall) */
-    {
-        static const char *const kind[3] = {"g_stress", "g_panel", "g_stringer"};
-        static const int per[3] = {8, 6, 6}; /* Structure README: 6 skin panels + 2 webs per element */
-        char name[64];
-        int q = 0;
-        for (int kd = 0; kd < 3; ++kd)
-            for (int e = 0; e < PF_N_ST - 1; ++e)
-                for (int w = 0; w < per[kd]; ++w) {
-                    snprintf(name, sizeof name, "%s[%d,%d]", kind[kd], e, w);
-                    if (mst_system_vr(s, MST_ROLE_STRUCTURE, name, &st->crit_vr[q++])) {
-                        snprintf(err, err_len, "Structure has no criterion %s", name);
-                        goto fail;
-                    }
-                }
-        if (mst_system_vr(s, MST_ROLE_STRUCTURE, "mass", &st->mass_vr)) {
-            snprintf(err, err_len, "Structure has no output mass");
-            goto fail;
-        }
+    if (mst_system_vr(s, MST_ROLE_STRUCTURE, "mass", &st->mass_vr)) {
+        snprintf(err, err_len, "Structure has no output mass");
+        goto fail;
     }
     if (mst_fmu_get_by_name(trim, "m_owe_ref", &st->owe_ref) >= 3 ||
         mst_fmu_get_by_name(trim, "m_wing_half_ref", &st->mass_ref) >= 3) {
@@ -268,9 +237,7 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->gup = malloc((size_t)st->m * sizeof *st->gup);
     st->jrow = malloc((size_t)st->nnz * sizeof *st->jrow);
     st->jcol = malloc((size_t)st->nnz * sizeof *st->jcol);
-    st->dydz = malloc((size_t)(MST_DJ_Y_CRIT0 + MST_DJ_N_CRIT) * (size_t)(2 + MST_DPT_N_IN + st->n_x) * sizeof *st->dydz);
-    if (!st->x0 || !st->lo || !st->up || !st->xs || !st->names || !st->glo || !st->gup || !st->jrow || !st->jcol ||
-        !st->dydz)
+    if (!st->x0 || !st->lo || !st->up || !st->xs || !st->names || !st->glo || !st->gup || !st->jrow || !st->jcol)
         goto oom;
     if (mst_deriv_get_design(s, st->x0, (size_t)st->n_x, err, err_len)) goto fail;
     const mst_md *md = mst_fmu_md(str);
@@ -288,30 +255,34 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
         st->xs[k] = 1.0 / st->x0[k];
     }
     /* trim every case once: feasibility report, the study's initial alpha, delta_e, residual scales */
+    double owe0;
+    if (opt_study_owe(st, st->x0, &owe0)) {
+        snprintf(err, err_len, "%s", st->err);
+        goto fail;
+    }
     {
         const mst_case_settings *cs = mst_case_get_settings(c);
         pf_aircraft ac;
         pf_a320(&ac); /* c_ref of the shared planform: the moment residual's length scale */
-        opt_trim saved = st->set.trim;
-        st->set.trim = OPT_TRIM_NESTED;
-        double g[OPT_NC], R[2];
+        mst_deriv_lc_result r;
+        char e[4096];
+        if (mst_deriv_loads_nested(s, &st->pset, st->idx, (size_t)st->n_lc, (size_t)st->n_x, 0, &r, e, sizeof e)) {
+            snprintf(err, err_len, "initial design: %.3000s", e);
+            goto fail;
+        }
         st->viol0 = -INFINITY;
         for (int k = 0; k < st->n_lc; ++k) {
-            if (opt_case(st, &st->lcs[k], NULL, g, R)) {
-                snprintf(err, err_len, "initial design: %s", st->err);
-                goto fail;
-            }
-            for (int r = 0; r < OPT_NC; ++r)
-                if (g[r] > st->viol0) st->viol0 = g[r], st->viol0_row = k * st->per_lc + r;
-            double m_tot = 0;
-            mst_fmu_get_by_name(trim, "m_total", &m_tot);
-            const double mg = (m_tot > 0 ? m_tot : 70000.0) * 9.80665; /* standard gravity */
+            for (int q = 0; q < OPT_NC; ++q)
+                if (r.g[(size_t)k * MST_DJ_N_CRIT + (size_t)q] > st->viol0)
+                    st->viol0 = r.g[(size_t)k * MST_DJ_N_CRIT + (size_t)q], st->viol0_row = k * st->per_lc + q;
+            /* Trim's total mass at the start design: OWE + payload + fuel */
+            const double mg = (owe0 + st->lcs[k].lc->payload + st->lcs[k].lc->fuel) * 9.80665; /* standard gravity */
             st->lcs[k].r_scale[0] = 1.0 / mg;
             st->lcs[k].r_scale[1] = 1.0 / (mg * ac.c_ref);
             if (study) {
                 const int a = st->n_x + 2 * k;
-                st->x0[a] = st->lcs[k].alpha;
-                st->x0[a + 1] = st->lcs[k].delta_e;
+                st->x0[a] = r.alpha[k];
+                st->x0[a + 1] = r.delta_e[k];
                 st->lo[a] = -cs->alpha_max;
                 st->up[a] = cs->alpha_max;
                 st->lo[a + 1] = -cs->delta_e_max;
@@ -321,7 +292,7 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
                 snprintf(st->names[a + 1], sizeof st->names[a + 1], "%s.delta_e", st->lcs[k].lc->id);
             }
         }
-        st->set.trim = saved;
+        mst_deriv_lc_result_free(&r);
     }
     int q = 0;
     for (int k = 0; k < st->n_lc; ++k)
@@ -335,11 +306,6 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
                 st->jrow[q] = row, st->jcol[q++] = st->n_x + 2 * k + 1;
             }
         }
-    double owe0;
-    if (opt_study_owe(st, st->x0, &owe0)) {
-        snprintf(err, err_len, "%s", st->err);
-        goto fail;
-    }
     st->p = (opt_problem){.n = st->n, .m = st->m, .x_lo = st->lo, .x_up = st->up, .g_lo = st->glo, .g_up = st->gup,
                           .nnz = st->nnz, .jac_row = st->jrow, .jac_col = st->jcol, .f_scale = 1.0 / (1e-3 * owe0),
                           .x_scale = st->xs, .g_scale = NULL, .eval = opt_eval, .eval_deriv = opt_eval_deriv,
@@ -366,7 +332,9 @@ void opt_study_free(opt_study **pst)
     free(st->gup);
     free(st->jrow);
     free(st->jcol);
-    free(st->dydz);
+    free(st->idx);
+    free(st->alpha);
+    free(st->delta_e);
     free(st);
     *pst = NULL;
 }

@@ -15,8 +15,9 @@
  *     already relative); a case's rows depend on the design and on its own two trim variables only.
  * Objective owe: OWE = m_owe_ref + 2 (mass - m_wing_half_ref) (Trim's OWE model), kg, scaled by
  * 1 / (0.1 % of the initial OWE) (opt_study.c says why).
- * Derivatives: the total derivatives of the converged point (acs_deriv: dense station interface
- * Jacobian, direct method for nested trim, study formulation with alpha and delta_e as inputs).
+ * Analyses and derivatives: acs_deriv's mst_deriv_loads_nested / mst_deriv_loads_study (the dense station
+ * interface Jacobian, direct method; checked against central differences by deriv.loads) and
+ * mst_deriv_owe.
  * A load case that fails to converge is an evaluation error for Ipopt (it shortens the step).
  */
 #ifndef OPT_STUDY_H
