@@ -352,6 +352,16 @@ int opt_cmd_optimise(int argc, char **argv)
     int rc = 1;
     const double t0 = mst_cmd_now();
     if (mst_cmd_open(&o.base, &c, &s)) return 1;
+    char samples[1500];
+    snprintf(samples, sizeof samples, "%s/samples.json", work);
+    o.study.samples_file = samples;
+    if (!o.resume) { /* a fresh start: the work folder of an earlier run goes */
+        struct stat sb;
+        if ((stat(work, &sb) == 0 && mst_rmtree(work)) || mkdir(work, 0755)) {
+            fprintf(stderr, "aerocosim optimise: cannot make a fresh work folder %s: %s\n", work, strerror(errno));
+            goto out;
+        }
+    }
     fprintf(stderr, "optimise: setting up %s (objective %s, trim %s): trimming the load cases of the start design\n",
             o.base.case_dir, opt_objective_name(o.study.objective), o.study.trim == OPT_TRIM_STUDY ? "study" : "nested");
     st = opt_study_create(s, c, &o.study, err, sizeof err);
@@ -385,13 +395,8 @@ int opt_cmd_optimise(int argc, char **argv)
             goto out;
         }
     } else {
-        struct stat sb;
-        if (stat(work, &sb) == 0 && mst_rmtree(work)) {
-            fprintf(stderr, "aerocosim optimise: cannot clear the old work folder %s: %s\n", work, strerror(errno));
-            goto out;
-        }
         char *text = cJSON_Print(pj);
-        if (mkdir(work, 0755) || !text || opt_write_text(prob, text)) {
+        if (!text || opt_write_text(prob, text)) {
             fprintf(stderr, "aerocosim optimise: cannot create the work folder %s: %s\n", work, strerror(errno));
             free(text);
             goto out;

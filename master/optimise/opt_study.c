@@ -10,6 +10,9 @@
 #include <string.h>
 
 #include "mst_deriv_loads.h"
+#include "mst_deriv_samples.h"
+#include "mst_mission.h"
+#include "mst_mission_program.h"
 #include "mst_point.h"
 #include "planform.h"
 
@@ -53,6 +56,8 @@ struct opt_study {
     int *jrow, *jcol, nnz;
     char (*names)[32];
     unsigned mass_vr;
+    int n_samples;            /* sampled objectives: 2 or 6 points; 0 for owe */
+    mst_deriv_samples smp;    /* the fixed sample states */
     double owe_ref, mass_ref; /* kg: Trim's m_owe_ref and m_wing_half_ref */
     size_t *idx;              /* n_lc indices of the selected load cases in the case file */
     double *alpha, *delta_e;  /* n_lc scratch: the study's trim variables (rad) */
@@ -75,6 +80,8 @@ int opt_study_owe(opt_study *st, const double *x, double *owe)
     *owe = st->owe_ref + 2 * (mass - st->mass_ref);
     return 0;
 }
+
+static int opt_eval_objective(opt_study *st, const double *x, double *f, double *grad);
 
 /* The selected load cases at design x (and, in the study's formulation, the trim variables of x), with or
  * without derivatives (acs_deriv's mst_deriv_loads_*: the same analysis either way). 0, or -1 with st->err. */
@@ -102,7 +109,7 @@ static int opt_eval(void *u, const double *x, double *f, double *g)
 {
     opt_study *st = u;
     mst_deriv_lc_result r;
-    if (opt_study_owe(st, x, f) || opt_cases(st, x, 0, &r)) return 1;
+    if (opt_eval_objective(st, x, f, NULL) || opt_cases(st, x, 0, &r)) return 1;
     for (int k = 0; k < st->n_lc; ++k) {
         memcpy(g + k * st->per_lc, r.g + (size_t)k * MST_DJ_N_CRIT, OPT_NC * sizeof *g);
         if (st->set.trim == OPT_TRIM_STUDY) {
@@ -121,14 +128,9 @@ static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
     opt_study *st = u;
     const size_t nx = (size_t)st->n_x, nc = MST_DJ_N_CRIT;
     const int study = st->set.trim == OPT_TRIM_STUDY;
-    double owe;
-    char e[2048];
+    double f;
     memset(grad, 0, (size_t)st->n * sizeof *grad);
-    if (opt_set_x(st, x)) return 1;
-    if (mst_deriv_owe(st->s, nx, &owe, grad, e, sizeof e)) {
-        snprintf(st->err, sizeof st->err, "%.1000s", e);
-        return 1;
-    }
+    if (opt_eval_objective(st, x, &f, grad)) return 1;
     mst_deriv_lc_result r;
     if (opt_cases(st, x, 1, &r)) return 1;
     double *v = jac;
@@ -153,6 +155,73 @@ static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
     return 0;
 }
 
+/* The objective at x and, if grad is not NULL, its gradient over the n_x design variables (the rest 0). */
+static int opt_eval_objective(opt_study *st, const double *x, double *f, double *grad)
+{
+    char e[2048];
+    if (st->n_samples == 0) {
+        if (!grad) return opt_study_owe(st, x, f) ? -1 : 0;
+        if (opt_set_x(st, x) || mst_deriv_owe(st->s, (size_t)st->n_x, f, grad, e, sizeof e)) {
+            snprintf(st->err, sizeof st->err, "OWE: %.1000s", e);
+            return -1;
+        }
+        return 0;
+    }
+    if (opt_set_x(st, x)) return -1;
+    mst_deriv_samples_out o;
+    memset(&o, 0, sizeof o);
+    const opt_objective obj = st->set.objective;
+    double **slot = obj == OPT_OBJ_DRAG2 || obj == OPT_OBJ_DRAG6 ? &o.d_psi_drag
+                    : obj == OPT_OBJ_BREGUET                    ? &o.d_range
+                                                                : &o.d_psi_ld;
+    if (grad) *slot = grad;
+    if (mst_deriv_samples_eval(st->s, &st->smp, &st->pset, (size_t)st->n_x, &o, e, sizeof e)) {
+        snprintf(st->err, sizeof st->err, "sample points: %.1000s", e);
+        return -1;
+    }
+    /* minimise drag; maximise L/D and range (Ipopt minimises: the sign turns) */
+    const double sign = slot == &o.d_psi_drag ? 1.0 : -1.0;
+    *f = sign * (slot == &o.d_psi_drag ? o.psi_drag : slot == &o.d_range ? o.range : o.psi_ld);
+    if (grad && sign < 0)
+        for (int k = 0; k < st->n_x; ++k) grad[k] = -grad[k];
+    return 0;
+}
+
+/* The fixed sample states: from the file if it exists, else from the reference mission flown with the
+ * design the system holds (the initial design), then saved. 0, or -1 with err. */
+static int opt_samples(opt_study *st, char *err, size_t err_len)
+{
+    const char *file = st->set.samples_file;
+    FILE *probe = file ? fopen(file, "r") : NULL;
+    if (probe) {
+        fclose(probe);
+        return mst_deriv_samples_load(file, &st->smp, err, err_len) ? -1 : (st->smp.n == st->n_samples ? 0 :
+               (snprintf(err, err_len, "%s: %d sample points, the objective needs %d", file, st->smp.n,
+                         st->n_samples), -1));
+    }
+    mst_mission_program prog;
+    mst_mission_coupled mc;
+    mst_mission_result res;
+    memset(&res, 0, sizeof res);
+    const char *mfile = mst_case_mission_file(st->c);
+    int rc = -1;
+    if (!mfile) {
+        snprintf(err, err_len, "%s: the case names no mission file (the sample points need it)", mst_case_dir(st->c));
+        return -1;
+    }
+    mst_mission_settings ms;
+    mst_mission_settings_default(&ms);
+    if (mst_mission_program_load(mfile, &prog, err, err_len) || mst_mission_coupled_prepare(st->s, &prog, &mc, err, err_len) ||
+        mst_mission_run(mc.mission, &ms, mst_mission_coupled_aero, &mc, &res, err, err_len) ||
+        mst_deriv_samples_from_mission(&res, &mc, st->n_samples, &st->smp, err, err_len))
+        goto out;
+    if (file && mst_deriv_samples_save(&st->smp, file, err, err_len)) goto out;
+    rc = 0;
+out:
+    mst_mission_result_free(&res);
+    return rc;
+}
+
 static int opt_extra(void *u, const double *x, double *v)
 {
     return opt_study_owe(u, x, &v[0]);
@@ -175,10 +244,10 @@ static int opt_select(opt_study *st, const mst_load_case *l)
 opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_settings *set, char *err,
                             size_t err_len)
 {
-    if (set->objective != OPT_OBJ_OWE) {
+    if (set->objective == OPT_OBJ_FUEL || set->objective == OPT_OBJ_RANGE || set->objective == OPT_OBJ_FUEL_PROFILE) {
         snprintf(err, err_len,
-                 "objective %s: not available in this build (its total derivatives are not in acs_deriv yet); "
-                 "available: owe",
+                 "objective %s: not available in this build (the coupled mission's total derivatives are not in "
+                 "acs_deriv yet); available: owe, drag2, drag6, ld2, ld6, breguet",
                  opt_objective_name(set->objective));
         return NULL;
     }
@@ -191,6 +260,9 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->c = c;
     st->set = *set;
     mst_point_settings_from_case(c, &st->pset);
+    st->n_samples = set->objective == OPT_OBJ_OWE                                  ? 0
+                    : set->objective == OPT_OBJ_DRAG2 || set->objective == OPT_OBJ_LD2 ? 2
+                                                                                   : 6;
     const int study = set->trim == OPT_TRIM_STUDY;
     mst_fmu *str = mst_system_unit(s, MST_ROLE_STRUCTURE), *trim = mst_system_unit(s, MST_ROLE_TRIM);
     if (!str || !trim) {
@@ -306,8 +378,17 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
                 st->jrow[q] = row, st->jcol[q++] = st->n_x + 2 * k + 1;
             }
         }
+    double f0 = owe0;
+    if (st->n_samples) {
+        fprintf(stderr, "optimise: %s sample points of the reference mission (%s)\n", st->n_samples == 2 ? "2" : "6",
+                set->samples_file ? set->samples_file : "not saved");
+        if (opt_samples(st, err, err_len) || opt_eval_objective(st, st->x0, &f0, NULL)) {
+            if (!err[0]) snprintf(err, err_len, "%s", st->err);
+            goto fail;
+        }
+    }
     st->p = (opt_problem){.n = st->n, .m = st->m, .x_lo = st->lo, .x_up = st->up, .g_lo = st->glo, .g_up = st->gup,
-                          .nnz = st->nnz, .jac_row = st->jrow, .jac_col = st->jcol, .f_scale = 1.0 / (1e-3 * owe0),
+                          .nnz = st->nnz, .jac_row = st->jrow, .jac_col = st->jcol, .f_scale = 1.0 / (1e-3 * fabs(f0)),
                           .x_scale = st->xs, .g_scale = NULL, .eval = opt_eval, .eval_deriv = opt_eval_deriv,
                           .n_extra = 1, .extra_names = {"OWE_kg"}, .extra = opt_extra, .user = st};
     return st;

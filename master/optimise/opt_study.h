@@ -15,6 +15,10 @@
  *     already relative); a case's rows depend on the design and on its own two trim variables only.
  * Objective owe: OWE = m_owe_ref + 2 (mass - m_wing_half_ref) (Trim's OWE model), kg, scaled by
  * 1 / (0.1 % of the initial OWE) (opt_study.c says why).
+ * Sampled objectives (mst_deriv_samples.h): drag2 / drag6 minimise psi_D = sum D_i dt_i over 2 / 6 cruise
+ * sample points, ld2 / ld6 maximise psi_LD = sum (L/D)_i dt_i, breguet maximises the Breguet range over 6
+ * points; the sample states are those of the initial design's reference mission (the study's choice),
+ * fixed, every point re-trimmed for each design. Scaled by 1 / (0.1 % of the start value).
  * Analyses and derivatives: acs_deriv's mst_deriv_loads_nested / mst_deriv_loads_study (the dense station
  * interface Jacobian, direct method; checked against central differences by deriv.loads) and
  * mst_deriv_owe.
@@ -41,6 +45,8 @@ typedef struct opt_study_settings {
     opt_objective objective;
     opt_trim trim;
     const char *load_cases;   /* comma-separated ids to constrain ("LC01,LC05"), NULL for all */
+    const char *samples_file; /* sampled objectives: the fixed sample states (JSON); loaded if it exists,
+                                 else computed from the reference mission and saved there (NULL: not saved) */
     int verbose;
 } opt_study_settings;
 
