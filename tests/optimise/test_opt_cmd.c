@@ -1,7 +1,7 @@
 /* test_opt_cmd.c: `aerocosim optimise` on the a320 case (reduced: one load case, a few iterations) and
  * design.json, checked against independent computations.
  *
- * Usage: test_opt_cmd <a320 case dir> <fmu dir> <work dir> design|owe|resume|sigint
+ * Usage: test_opt_cmd <a320 case dir> <fmu dir> <work dir> design|owe|drag2|resume|sigint
  *   design  a design written by mst_design_write and applied by --design reads back bit for bit (17-digit
  *           numbers); an out-of-range value, an unknown variable and a wrong version are refused with a
  *           message naming the file, the field and the value.
@@ -11,6 +11,9 @@
  *           written design.json (an independent run of the analysis) finds the largest LC02 criterion equal
  *           to the history's last max violation (when positive; relative 1e-5: FSI and trim converge to
  *           1e-9, criteria.csv prints 6 digits) or <= 1e-6 (when 0).
+ *   drag2   --objective drag2 --load-cases LC02 --max-iter 2: the sample states were saved (samples.json in
+ *           the work folder, kept after the iteration limit) and the objective psi_D = sum D_i dt_i of the
+ *           last iterate is below the start's (history rows 0 and 2).
  *   resume  --max-iter 2 (results written, work folder kept), then --resume --max-iter 4: history rows 0..2
  *           equal the first run's byte for byte and the rows continue 3, 4 (no iteration repeated).
  *   sigint  a child runs the command; once its checkpoint exists the parent sends SIGINT: exit code 130,
@@ -38,9 +41,11 @@
 
 static const char *g_case, *g_fmu, *g_work;
 
+static const char *g_objective = "owe";
+
 static int run_optimise(const char *out, const char *extra1, const char *extra2, const char *extra3)
 {
-    const char *argv[20] = {"optimise", g_case, "--objective", "owe", "--load-cases", "LC02", "--fmu-dir", g_fmu,
+    const char *argv[20] = {"optimise", g_case, "--objective", g_objective, "--load-cases", "LC02", "--fmu-dir", g_fmu,
                             "--out", out};
     int n = 10;
     if (extra1) argv[n++] = extra1;
@@ -222,6 +227,24 @@ static void test_owe(void)
     printf("largest LC02 criterion of the written design: %.6g (history: max violation %.6g)\n", worst, viol);
 }
 
+static void test_drag2(void)
+{
+    char out[1024], hist[1200], smp[1200];
+    snprintf(out, sizeof out, "%s/drag2", g_work);
+    snprintf(hist, sizeof hist, "%s/history.csv", out);
+    snprintf(smp, sizeof smp, "%s.work/samples.json", out);
+    g_objective = "drag2";
+    CHECK(run_optimise(out, "--max-iter", "2", NULL) == 0, "optimise drag2 runs");
+    CHECK(exists(smp), "sample states saved in the work folder");
+    static char r[10][512];
+    CHECK(csv_rows(hist, r, 10) == 3, "history rows 0..2");
+    /* iteration,restoration,objective,...: the objective is the third field */
+    const char *a = strchr(strchr(r[0], ',') + 1, ','), *b = strchr(strchr(r[2], ',') + 1, ',');
+    const double f0 = atof(a + 1), f2 = atof(b + 1);
+    CHECK(f2 < f0, "psi_D lower after two iterations");
+    printf("psi_D %.6e -> %.6e N s\n", f0, f2);
+}
+
 static void test_resume(void)
 {
     char out[1024], hist[1200], work[1100];
@@ -272,7 +295,7 @@ static void test_sigint(void)
 int main(int argc, char **argv)
 {
     if (argc < 5) {
-        fprintf(stderr, "usage: %s <case dir> <fmu dir> <work dir> design|owe|resume|sigint\n", argv[0]);
+        fprintf(stderr, "usage: %s <case dir> <fmu dir> <work dir> design|owe|drag2|resume|sigint\n", argv[0]);
         return 2;
     }
     g_case = argv[1];
@@ -283,6 +306,7 @@ int main(int argc, char **argv)
     if (!strcmp(argv[4], "design")) test_design();
     else if (!strcmp(argv[4], "owe")) test_owe();
     else if (!strcmp(argv[4], "resume")) test_resume();
+    else if (!strcmp(argv[4], "drag2")) test_drag2();
     else if (!strcmp(argv[4], "sigint")) test_sigint();
     else return 2;
     return test_summary();
