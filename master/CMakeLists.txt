@@ -17,3 +17,7 @@ target_link_libraries(aerocosim PRIVATE acs_deriv)
 # `aerocosim mission --convergence` (acs_coupled) tabulates the mission's derivatives (acs_deriv, which
 # builds on acs_coupled): a cycle of two static libraries, which CMake repeats on the link line.
 target_link_libraries(acs_coupled PUBLIC acs_deriv)
+
+# The optimiser (Ipopt driver, `aerocosim optimise`), on top of the derivatives.
+add_subdirectory(optimise)
+target_link_libraries(aerocosim PRIVATE acs_optimise)

@@ -1,0 +1,465 @@
+/* opt_study.c: the study's problems assembled from trimmed aeroelastic load cases and their total derivatives.
+ *
+ * Equations, scaling and sparsity: opt_study.h. Units: x in m and m^2, angles in rad, OWE in kg.
+ */
+#include "opt_study.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "mst_deriv_loads.h"
+#include "mst_deriv_samples.h"
+#include "mst_mission.h"
+#include "mst_mission_program.h"
+#include "mst_point.h"
+#include "planform.h"
+
+#define OPT_NC 380 /* per-patch criteria of one load case: 152 von Mises + 114 panel + 114 stringer */
+
+static const char *const opt_obj_names[OPT_OBJ_N] = {"owe", "drag2", "drag6", "ld2", "ld6", "breguet",
+                                                     "fuel", "range", "fuel+profile"};
+
+const char *opt_objective_name(opt_objective o)
+{
+    return o >= 0 && o < OPT_OBJ_N ? opt_obj_names[o] : "?";
+}
+
+int opt_objective_parse(const char *name, opt_objective *o)
+{
+    for (int k = 0; k < OPT_OBJ_N; ++k)
+        if (strcmp(name, opt_obj_names[k]) == 0) {
+            *o = (opt_objective)k;
+            return 0;
+        }
+    return -1;
+}
+
+typedef struct opt_lc {
+    const mst_load_case *lc;
+    double r_scale[2];        /* 1/N, 1/(N m): R_n / (m g), R_m / (m g c_ref), m the start's total mass */
+} opt_lc;
+
+struct opt_study {
+    mst_system *s;
+    const mst_case *c;
+    opt_study_settings set;
+    mst_point_settings pset;
+    opt_lc *lcs;
+    int n_lc;
+    int n_x;                  /* Structure design variables */
+    int n;                    /* n_x (+ 2 n_lc in the study's formulation) */
+    int m;                    /* constraints */
+    int per_lc;               /* constraint rows per load case: OPT_NC (+ 2 trim residuals) */
+    double *x0, *lo, *up, *xs, *glo, *gup;
+    int *jrow, *jcol, nnz;
+    char (*names)[32];
+    unsigned mass_vr;
+    int n_samples;            /* sampled objectives: 2 or 6 points; 0 for owe */
+    mst_deriv_samples smp;    /* the fixed sample states */
+    double owe_ref, mass_ref; /* kg: Trim's m_owe_ref and m_wing_half_ref */
+    size_t *idx;              /* n_lc indices of the selected load cases in the case file */
+    double *alpha, *delta_e;  /* n_lc scratch: the study's trim variables (rad) */
+    double viol0;             /* largest criterion of the starting design (> 0: infeasible start) */
+    int viol0_row;
+    opt_problem p;
+    char err[1024];
+};
+
+static int opt_set_x(opt_study *st, const double *x)
+{
+    return mst_deriv_set_design(st->s, x, (size_t)st->n_x, st->err, sizeof st->err);
+}
+
+int opt_study_owe(opt_study *st, const double *x, double *owe)
+{
+    double mass;
+    if (opt_set_x(st, x) || mst_fmu_get_real(mst_system_unit(st->s, MST_ROLE_STRUCTURE), &st->mass_vr, 1, &mass) >= 3)
+        return -1;
+    *owe = st->owe_ref + 2 * (mass - st->mass_ref);
+    return 0;
+}
+
+static int opt_eval_objective(opt_study *st, const double *x, double *f, double *grad);
+
+/* The selected load cases at design x (and, in the study's formulation, the trim variables of x), with or
+ * without derivatives (acs_deriv's mst_deriv_loads_*: the same analysis either way). 0, or -1 with st->err. */
+static int opt_cases(opt_study *st, const double *x, int with_derivs, mst_deriv_lc_result *r)
+{
+    char e[4096];
+    memset(r, 0, sizeof *r);
+    if (opt_set_x(st, x)) return -1;
+    int rc;
+    if (st->set.trim == OPT_TRIM_STUDY) {
+        for (int k = 0; k < st->n_lc; ++k) {
+            st->alpha[k] = x[st->n_x + 2 * k];
+            st->delta_e[k] = x[st->n_x + 2 * k + 1];
+        }
+        rc = mst_deriv_loads_study(st->s, &st->pset, st->idx, (size_t)st->n_lc, st->alpha, st->delta_e,
+                                   (size_t)st->n_x, with_derivs, r, e, sizeof e);
+    } else
+        rc = mst_deriv_loads_nested(st->s, &st->pset, st->idx, (size_t)st->n_lc, (size_t)st->n_x, with_derivs, r, e,
+                                    sizeof e);
+    if (rc) snprintf(st->err, sizeof st->err, "%.1000s", e);
+    return rc;
+}
+
+static int opt_eval(void *u, const double *x, double *f, double *g)
+{
+    opt_study *st = u;
+    mst_deriv_lc_result r;
+    if (opt_eval_objective(st, x, f, NULL) || opt_cases(st, x, 0, &r)) return 1;
+    for (int k = 0; k < st->n_lc; ++k) {
+        memcpy(g + k * st->per_lc, r.g + (size_t)k * MST_DJ_N_CRIT, OPT_NC * sizeof *g);
+        if (st->set.trim == OPT_TRIM_STUDY) {
+            g[k * st->per_lc + OPT_NC] = r.residual[2 * k] * st->lcs[k].r_scale[0];
+            g[k * st->per_lc + OPT_NC + 1] = r.residual[2 * k + 1] * st->lcs[k].r_scale[1];
+        }
+    }
+    mst_deriv_lc_result_free(&r);
+    return 0;
+}
+
+/* Jacobian values in the declared order: per case, row-major over its rows; nested rows span the n_x
+ * design columns, study rows the n_x design columns then the case's alpha and delta_e. */
+static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
+{
+    opt_study *st = u;
+    const size_t nx = (size_t)st->n_x, nc = MST_DJ_N_CRIT;
+    const int study = st->set.trim == OPT_TRIM_STUDY;
+    double f;
+    memset(grad, 0, (size_t)st->n * sizeof *grad);
+    if (opt_eval_objective(st, x, &f, grad)) return 1;
+    mst_deriv_lc_result r;
+    if (opt_cases(st, x, 1, &r)) return 1;
+    double *v = jac;
+    for (size_t k = 0; k < (size_t)st->n_lc; ++k) {
+        const double *dg = r.dg_dx + k * nc * nx; /* 383 x n_x, column-major */
+        for (int i = 0; i < OPT_NC; ++i) {
+            for (size_t c = 0; c < nx; ++c) *v++ = dg[(size_t)i + nc * c];
+            if (study) {
+                *v++ = r.dg_dp[k * nc * 2 + (size_t)i];
+                *v++ = r.dg_dp[k * nc * 2 + nc + (size_t)i];
+            }
+        }
+        if (study)
+            for (int q = 0; q < 2; ++q) {
+                const double sc = st->lcs[k].r_scale[q];
+                for (size_t c = 0; c < nx; ++c) *v++ = sc * r.dr_dx[k * 2 * nx + 2 * c + (size_t)q];
+                *v++ = sc * r.dr_dp[k * 4 + (size_t)q];
+                *v++ = sc * r.dr_dp[k * 4 + 2 + (size_t)q];
+            }
+    }
+    mst_deriv_lc_result_free(&r);
+    return 0;
+}
+
+/* The objective at x and, if grad is not NULL, its gradient over the n_x design variables (the rest 0). */
+static int opt_eval_objective(opt_study *st, const double *x, double *f, double *grad)
+{
+    char e[2048];
+    if (st->n_samples == 0) {
+        if (!grad) return opt_study_owe(st, x, f) ? -1 : 0;
+        if (opt_set_x(st, x) || mst_deriv_owe(st->s, (size_t)st->n_x, f, grad, e, sizeof e)) {
+            snprintf(st->err, sizeof st->err, "OWE: %.1000s", e);
+            return -1;
+        }
+        return 0;
+    }
+    if (opt_set_x(st, x)) return -1;
+    mst_deriv_samples_out o;
+    memset(&o, 0, sizeof o);
+    const opt_objective obj = st->set.objective;
+    double **slot = obj == OPT_OBJ_DRAG2 || obj == OPT_OBJ_DRAG6 ? &o.d_psi_drag
+                    : obj == OPT_OBJ_BREGUET                    ? &o.d_range
+                                                                : &o.d_psi_ld;
+    if (grad) *slot = grad;
+    if (mst_deriv_samples_eval(st->s, &st->smp, &st->pset, (size_t)st->n_x, &o, e, sizeof e)) {
+        snprintf(st->err, sizeof st->err, "sample points: %.1000s", e);
+        return -1;
+    }
+    /* minimise drag; maximise L/D and range (Ipopt minimises: the sign turns) */
+    const double sign = slot == &o.d_psi_drag ? 1.0 : -1.0;
+    *f = sign * (slot == &o.d_psi_drag ? o.psi_drag : slot == &o.d_range ? o.range : o.psi_ld);
+    if (grad && sign < 0)
+        for (int k = 0; k < st->n_x; ++k) grad[k] = -grad[k];
+    return 0;
+}
+
+/* The fixed sample states: from the file if it exists, else from the reference mission flown with the
+ * design the system holds (the initial design), then saved. 0, or -1 with err. */
+static int opt_samples(opt_study *st, char *err, size_t err_len)
+{
+    const char *file = st->set.samples_file;
+    FILE *probe = file ? fopen(file, "r") : NULL;
+    if (probe) {
+        fclose(probe);
+        return mst_deriv_samples_load(file, &st->smp, err, err_len) ? -1 : (st->smp.n == st->n_samples ? 0 :
+               (snprintf(err, err_len, "%s: %d sample points, the objective needs %d", file, st->smp.n,
+                         st->n_samples), -1));
+    }
+    mst_mission_program prog;
+    mst_mission_coupled mc;
+    mst_mission_result res;
+    memset(&res, 0, sizeof res);
+    const char *mfile = mst_case_mission_file(st->c);
+    int rc = -1;
+    if (!mfile) {
+        snprintf(err, err_len, "%s: the case names no mission file (the sample points need it)", mst_case_dir(st->c));
+        return -1;
+    }
+    mst_mission_settings ms;
+    mst_mission_settings_default(&ms);
+    if (mst_mission_program_load(mfile, &prog, err, err_len) || mst_mission_coupled_prepare(st->s, &prog, &mc, err, err_len) ||
+        mst_mission_run(mc.mission, &ms, mst_mission_coupled_aero, &mc, &res, err, err_len) ||
+        mst_deriv_samples_from_mission(&res, &mc, st->n_samples, &st->smp, err, err_len))
+        goto out;
+    if (file && mst_deriv_samples_save(&st->smp, file, err, err_len)) goto out;
+    rc = 0;
+out:
+    mst_mission_result_free(&res);
+    return rc;
+}
+
+static int opt_extra(void *u, const double *x, double *v)
+{
+    return opt_study_owe(u, x, &v[0]);
+}
+
+static int opt_select(opt_study *st, const mst_load_case *l)
+{
+    const char *list = st->set.load_cases;
+    if (!list) return 1;
+    const size_t n = strlen(l->id);
+    for (const char *p = list; *p;) {
+        const char *q = strchr(p, ',');
+        const size_t len = q ? (size_t)(q - p) : strlen(p);
+        if (len == n && strncmp(p, l->id, n) == 0) return 1;
+        p += len + (q ? 1 : 0);
+    }
+    return 0;
+}
+
+opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_settings *set, char *err,
+                            size_t err_len)
+{
+    if (set->objective == OPT_OBJ_FUEL || set->objective == OPT_OBJ_RANGE || set->objective == OPT_OBJ_FUEL_PROFILE) {
+        snprintf(err, err_len,
+                 "objective %s: not available in this build (the coupled mission's total derivatives are not in "
+                 "acs_deriv yet); available: owe, drag2, drag6, ld2, ld6, breguet",
+                 opt_objective_name(set->objective));
+        return NULL;
+    }
+    opt_study *st = calloc(1, sizeof *st);
+    if (!st) {
+        snprintf(err, err_len, "out of memory");
+        return NULL;
+    }
+    st->s = s;
+    st->c = c;
+    st->set = *set;
+    mst_point_settings_from_case(c, &st->pset);
+    st->n_samples = set->objective == OPT_OBJ_OWE                                  ? 0
+                    : set->objective == OPT_OBJ_DRAG2 || set->objective == OPT_OBJ_LD2 ? 2
+                                                                                   : 6;
+    const int study = set->trim == OPT_TRIM_STUDY;
+    mst_fmu *str = mst_system_unit(s, MST_ROLE_STRUCTURE), *trim = mst_system_unit(s, MST_ROLE_TRIM);
+    if (!str || !trim) {
+        snprintf(err, err_len, "case %s: optimisation needs a structure and a trim unit", mst_case_dir(c));
+        goto fail;
+    }
+    const size_t n_all = mst_case_n_load_cases(c);
+    st->lcs = calloc(n_all ? n_all : 1, sizeof *st->lcs);
+    st->idx = calloc(n_all ? n_all : 1, sizeof *st->idx);
+    st->alpha = calloc(n_all ? n_all : 1, sizeof *st->alpha);
+    st->delta_e = calloc(n_all ? n_all : 1, sizeof *st->delta_e);
+    if (!st->lcs || !st->idx || !st->alpha || !st->delta_e) goto oom;
+    for (size_t k = 0; k < n_all; ++k) {
+        const mst_load_case *l = mst_case_load_case(c, k);
+        if (!opt_select(st, l)) continue;
+        st->idx[st->n_lc] = k;
+        st->lcs[st->n_lc++].lc = l;
+    }
+    if (st->n_lc == 0) {
+        snprintf(err, err_len, "--load-cases \"%s\": names none of the case's load cases", set->load_cases);
+        goto fail;
+    }
+    if (mst_system_vr(s, MST_ROLE_STRUCTURE, "mass", &st->mass_vr)) {
+        snprintf(err, err_len, "Structure has no output mass");
+        goto fail;
+    }
+    if (mst_fmu_get_by_name(trim, "m_owe_ref", &st->owe_ref) >= 3 ||
+        mst_fmu_get_by_name(trim, "m_wing_half_ref", &st->mass_ref) >= 3) {
+        snprintf(err, err_len, "Trim has no m_owe_ref / m_wing_half_ref");
+        goto fail;
+    }
+    st->n_x = (int)mst_deriv_n_design(s);
+    st->n = st->n_x + (study ? 2 * st->n_lc : 0);
+    st->per_lc = OPT_NC + (study ? 2 : 0);
+    st->m = st->per_lc * st->n_lc;
+    const int row_nnz = st->n_x + (study ? 2 : 0);
+    st->nnz = st->m * row_nnz;
+    st->x0 = malloc((size_t)st->n * sizeof *st->x0);
+    st->lo = malloc((size_t)st->n * sizeof *st->lo);
+    st->up = malloc((size_t)st->n * sizeof *st->up);
+    st->xs = malloc((size_t)st->n * sizeof *st->xs);
+    st->names = malloc((size_t)st->n * sizeof *st->names);
+    st->glo = malloc((size_t)st->m * sizeof *st->glo);
+    st->gup = malloc((size_t)st->m * sizeof *st->gup);
+    st->jrow = malloc((size_t)st->nnz * sizeof *st->jrow);
+    st->jcol = malloc((size_t)st->nnz * sizeof *st->jcol);
+    if (!st->x0 || !st->lo || !st->up || !st->xs || !st->names || !st->glo || !st->gup || !st->jrow || !st->jcol)
+        goto oom;
+    if (mst_deriv_get_design(s, st->x0, (size_t)st->n_x, err, err_len)) goto fail;
+    const mst_md *md = mst_fmu_md(str);
+    for (int k = 0; k < st->n_x; ++k) {
+        snprintf(st->names[k], sizeof st->names[k], "x[%d]", k);
+        const mst_var *v = NULL;
+        for (size_t i = 0; i < md->n_vars && !v; ++i)
+            if (strcmp(md->vars[i].name, st->names[k]) == 0) v = &md->vars[i];
+        if (!v || !v->has_min || !v->has_max || !(v->min > 0)) {
+            snprintf(err, err_len, "Structure's %s: needs a declared min > 0 and max (the gauges)", st->names[k]);
+            goto fail;
+        }
+        st->lo[k] = v->min;
+        st->up[k] = v->max;
+        st->xs[k] = 1.0 / st->x0[k];
+    }
+    /* trim every case once: feasibility report, the study's initial alpha, delta_e, residual scales */
+    double owe0;
+    if (opt_study_owe(st, st->x0, &owe0)) {
+        snprintf(err, err_len, "%s", st->err);
+        goto fail;
+    }
+    {
+        const mst_case_settings *cs = mst_case_get_settings(c);
+        pf_aircraft ac;
+        pf_a320(&ac); /* c_ref of the shared planform: the moment residual's length scale */
+        mst_deriv_lc_result r;
+        char e[4096];
+        if (mst_deriv_loads_nested(s, &st->pset, st->idx, (size_t)st->n_lc, (size_t)st->n_x, 0, &r, e, sizeof e)) {
+            snprintf(err, err_len, "initial design: %.3000s", e);
+            goto fail;
+        }
+        st->viol0 = -INFINITY;
+        for (int k = 0; k < st->n_lc; ++k) {
+            for (int q = 0; q < OPT_NC; ++q)
+                if (r.g[(size_t)k * MST_DJ_N_CRIT + (size_t)q] > st->viol0)
+                    st->viol0 = r.g[(size_t)k * MST_DJ_N_CRIT + (size_t)q], st->viol0_row = k * st->per_lc + q;
+            /* Trim's total mass at the start design: OWE + payload + fuel */
+            const double mg = (owe0 + st->lcs[k].lc->payload + st->lcs[k].lc->fuel) * 9.80665; /* standard gravity */
+            st->lcs[k].r_scale[0] = 1.0 / mg;
+            st->lcs[k].r_scale[1] = 1.0 / (mg * ac.c_ref);
+            if (study) {
+                const int a = st->n_x + 2 * k;
+                st->x0[a] = r.alpha[k];
+                st->x0[a + 1] = r.delta_e[k];
+                st->lo[a] = -cs->alpha_max;
+                st->up[a] = cs->alpha_max;
+                st->lo[a + 1] = -cs->delta_e_max;
+                st->up[a + 1] = cs->delta_e_max;
+                st->xs[a] = st->xs[a + 1] = 10.0;
+                snprintf(st->names[a], sizeof st->names[a], "%s.alpha", st->lcs[k].lc->id);
+                snprintf(st->names[a + 1], sizeof st->names[a + 1], "%s.delta_e", st->lcs[k].lc->id);
+            }
+        }
+        mst_deriv_lc_result_free(&r);
+    }
+    int q = 0;
+    for (int k = 0; k < st->n_lc; ++k)
+        for (int r = 0; r < st->per_lc; ++r) {
+            const int row = k * st->per_lc + r;
+            st->glo[row] = r < OPT_NC ? -2e19 : 0.0;
+            st->gup[row] = 0.0;
+            for (int cidx = 0; cidx < st->n_x; ++cidx) st->jrow[q] = row, st->jcol[q++] = cidx;
+            if (study) {
+                st->jrow[q] = row, st->jcol[q++] = st->n_x + 2 * k;
+                st->jrow[q] = row, st->jcol[q++] = st->n_x + 2 * k + 1;
+            }
+        }
+    double f0 = owe0;
+    if (st->n_samples) {
+        fprintf(stderr, "optimise: %s sample points of the reference mission (%s)\n", st->n_samples == 2 ? "2" : "6",
+                set->samples_file ? set->samples_file : "not saved");
+        if (opt_samples(st, err, err_len) || opt_eval_objective(st, st->x0, &f0, NULL)) {
+            if (!err[0]) snprintf(err, err_len, "%s", st->err);
+            goto fail;
+        }
+    }
+    st->p = (opt_problem){.n = st->n, .m = st->m, .x_lo = st->lo, .x_up = st->up, .g_lo = st->glo, .g_up = st->gup,
+                          .nnz = st->nnz, .jac_row = st->jrow, .jac_col = st->jcol, .f_scale = 1.0 / (1e-3 * fabs(f0)),
+                          .x_scale = st->xs, .g_scale = NULL, .eval = opt_eval, .eval_deriv = opt_eval_deriv,
+                          .n_extra = 1, .extra_names = {"OWE_kg"}, .extra = opt_extra, .user = st};
+    return st;
+oom:
+    snprintf(err, err_len, "out of memory");
+fail:
+    opt_study_free(&st);
+    return NULL;
+}
+
+void opt_study_free(opt_study **pst)
+{
+    opt_study *st = *pst;
+    if (!st) return;
+    free(st->lcs);
+    free(st->x0);
+    free(st->lo);
+    free(st->up);
+    free(st->xs);
+    free(st->names);
+    free(st->glo);
+    free(st->gup);
+    free(st->jrow);
+    free(st->jcol);
+    free(st->idx);
+    free(st->alpha);
+    free(st->delta_e);
+    free(st);
+    *pst = NULL;
+}
+
+const opt_problem *opt_study_problem(const opt_study *st)
+{
+    return &st->p;
+}
+
+const double *opt_study_x0(const opt_study *st)
+{
+    return st->x0;
+}
+
+const char *opt_study_var_name(const opt_study *st, int k)
+{
+    return st->names[k];
+}
+
+int opt_study_n_design(const opt_study *st)
+{
+    return st->n_x;
+}
+
+void opt_study_constraint_name(const opt_study *st, int j, char *buf, size_t len)
+{
+    const int k = j / st->per_lc, r = j % st->per_lc;
+    if (r >= OPT_NC) {
+        snprintf(buf, len, "%s trim residual %s", st->lcs[k].lc->id, r == OPT_NC ? "R_n" : "R_m");
+        return;
+    }
+    static const char *const kind[3] = {"g_stress", "g_panel", "g_stringer"};
+    const int kd = r < 152 ? 0 : r < 266 ? 1 : 2, off = kd == 0 ? r : kd == 1 ? r - 152 : r - 266,
+              per = kd == 0 ? 8 : 6;
+    snprintf(buf, len, "%s %s[%d,%d]", st->lcs[k].lc->id, kind[kd], off / per, off % per);
+}
+
+double opt_study_initial_violation(const opt_study *st, char *name, size_t len)
+{
+    opt_study_constraint_name(st, st->viol0_row, name, len);
+    return st->viol0;
+}
+
+const char *opt_study_error(const opt_study *st)
+{
+    return st->err;
+}

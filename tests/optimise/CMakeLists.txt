@@ -1,0 +1,19 @@
+# Tests of the optimiser ("optimise.*"): the Ipopt driver on problems with known optima, checkpoint, resume.
+set(OPT_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+file(MAKE_DIRECTORY ${OPT_WORK})
+
+add_executable(test_opt_driver test_opt_driver.c)
+target_link_libraries(test_opt_driver acs_optimise m)
+foreach(t hs71 quadratic evalerror kill sigint badcheckpoint)
+  acs_add_test(NAME optimise.driver.${t} COMMAND test_opt_driver ${OPT_WORK} ${t})
+endforeach()
+
+# `aerocosim optimise` on the a320 case, reduced (one load case, a few iterations; the full run is bench_optimise).
+if(TARGET fmu_Structure AND TARGET fmu_Aerodynamics AND TARGET fmu_Trim)
+  add_executable(test_opt_cmd test_opt_cmd.c)
+  target_link_libraries(test_opt_cmd acs_optimise acs_coupled acs_cjson m)
+  foreach(t design owe drag2 resume sigint)
+    acs_add_test(NAME optimise.cmd.${t} COMMAND test_opt_cmd ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR}
+                 ${OPT_WORK}/cmd_${t} ${t})
+  endforeach()
+endif()
