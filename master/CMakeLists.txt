@@ -9,3 +9,7 @@ target_link_libraries(aerocosim PRIVATE acs_import)
 # The coupled master (case files, trimmed aeroelastic points, load cases, jig, mission).
 add_subdirectory(coupled)
 target_link_libraries(aerocosim PRIVATE acs_coupled)
+
+# The study (payload-range, study).
+add_subdirectory(study)
+target_link_libraries(aerocosim PRIVATE acs_study)

@@ -4,6 +4,7 @@
 
 #include "mst_cli.h"
 #include "mst_commands.h"
+#include "mst_study_commands.h"
 
 typedef struct mst_command {
     const char *name;
@@ -18,6 +19,7 @@ static const mst_command mst_commands[] = {
     {"loads", mst_cmd_loads, mst_cmd_loads_help, "trim the case's load cases aeroelastically; criteria, deflections, SVG"},
     {"jig", mst_cmd_jig, mst_cmd_jig_help, "set the case's jig twist from the target 1 g cruise twist"},
     {"mission", mst_cmd_mission, mst_cmd_mission_help, "the fully coupled mission: trip fuel, block time, range, sample points"},
+    {"payload-range", mst_cmd_payload_range, mst_cmd_payload_range_help, "the payload-range envelope of a design (three corners, coupled missions)"},
 };
 static const size_t mst_n_commands = sizeof mst_commands / sizeof mst_commands[0];
 
