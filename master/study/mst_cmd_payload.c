@@ -1,5 +1,6 @@
 /* mst_cmd_payload.c: `aerocosim payload-range <case>`: the envelope's three corners of a design (mst_payload.h)
  * flown as coupled missions; payload_range.csv, payload_range.svg, summary.txt. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -28,6 +29,11 @@ static void progress(void *user, int corner, int flight, double cruise2, double 
 {
     static const char *const names[] = {"max_payload", "max_fuel", "ferry"};
     (void)user;
+    if (isnan(g)) {
+        fprintf(stderr, "payload-range: %s flight %d: second cruise %.3f km failed; retrying halfway back\n",
+                names[corner], flight, cruise2 / 1000.0);
+        return;
+    }
     fprintf(stderr, "payload-range: %s flight %d: second cruise %.3f km, landing fuel - reserve %+.3f kg\n",
             names[corner], flight, cruise2 / 1000.0, g);
 }

@@ -64,18 +64,24 @@ int mst_design_file_apply(mst_system *s, const char *path, char *err, size_t err
         snprintf(err, err_len, "%s: the case has no structure unit to apply the design to", path);
         rc = -1;
     }
+    /* every member checked before any is set: a bad file changes nothing */
     for (const cJSON *it = rc == 0 ? st->child : NULL; it && rc == 0; it = it->next) {
-        if (it->string[0] == '_')
-            continue;
         unsigned vr;
         mst_type type;
+        if (it->string[0] == '_')
+            continue;
         if (!cJSON_IsNumber(it) || !isfinite(it->valuedouble)) {
             snprintf(err, err_len, "%s: structure.%s: must be a finite number", path, it->string);
             rc = -1;
         } else if (mst_fmu_vr(f, it->string, &vr, &type) != 0) {
             snprintf(err, err_len, "%s: structure.%s: Structure has no such variable", path, it->string);
             rc = -1;
-        } else if (mst_fmu_set_by_name(f, it->string, it->valuedouble) > fmi2Warning) {
+        }
+    }
+    for (const cJSON *it = rc == 0 ? st->child : NULL; it && rc == 0; it = it->next) {
+        if (it->string[0] == '_')
+            continue;
+        if (mst_fmu_set_by_name(f, it->string, it->valuedouble) > fmi2Warning) {
             snprintf(err, err_len, "%s: structure.%s: Structure refused %.17g (outside its bounds?)", path, it->string,
                      it->valuedouble);
             rc = -1;

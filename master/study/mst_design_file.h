@@ -4,7 +4,8 @@
  * SI: m and m^2); members whose name starts with "_" are comments, other top-level members (the mission
  * and trim variables of an optimisation) are not structural and are left to their users. Every name must
  * be an input of the Structure unit and every value a finite number inside the unit's bounds (the unit
- * refuses values outside them): an error names the file, the member and the value.
+ * refuses values outside them): an error names the file, the member and the value. Names and numbers are
+ * all checked before anything is set (a value the unit refuses stops the rest).
  */
 #ifndef MST_DESIGN_FILE_H
 #define MST_DESIGN_FILE_H

@@ -46,9 +46,12 @@ static double now_s(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* One plain coupled mission of program q (the mission command's flight: fresh unit, estimated T). */
-static int fly(mst_system *s, const mst_mission_program *q, const mst_payload_settings *set, mst_mission_result *res,
-               char *err, size_t err_len)
+/* One plain coupled mission of program q (the mission command's flight: fresh unit, T estimated with the
+ * built-in polar). Where that estimate fails (the polar burns more than the coupled aircraft: near the
+ * ferry corner its flight can run dry where the coupled one does not) and t_hint > 0, T = t_hint instead and
+ * *scaled = 1: such a corner is flown, but `aerocosim mission` cannot fly it (its estimate fails too). */
+static int fly(mst_system *s, const mst_mission_program *q, const mst_payload_settings *set, double t_hint,
+               int *scaled, mst_mission_result *res, char *err, size_t err_len)
 {
     mst_mission_coupled mc;
     if (mst_mission_coupled_prepare(s, q, &mc, err, err_len) != 0)
@@ -58,6 +61,13 @@ static int fly(mst_system *s, const mst_mission_program *q, const mst_payload_se
     ms.scheme = set->scheme;
     ms.n_steps = set->n_steps;
     ms.cb = set->cb;
+    *scaled = 0;
+    if (mst_mission_estimate_time(mc.mission, set->cb, &ms.t_est, err, err_len) != 0) {
+        if (!(t_hint > 0.0))
+            return -1;
+        ms.t_est = t_hint;
+        *scaled = 1;
+    }
     return mst_mission_run(mc.mission, &ms, mst_mission_coupled_aero, &mc, res, err, err_len);
 }
 
@@ -71,23 +81,43 @@ static double tow_of(double oem, double payload, double fuel)
     return tow;
 }
 
-/* The root find of one corner; c has payload, fuel0 and tow set and cruise2 the starting length. */
+/* The root find of one corner; c has payload, fuel0 and tow set and cruise2 the starting length. *slope_out:
+ * dg/dL at the end (kg/m, for the next corner's start). A flight that fails after a successful one (the
+ * built-in-polar time estimate can run out of fuel where the coupled flight does not) is retried halfway
+ * back towards the last successful length. */
+typedef struct last_flight {
+    double t_per_m;          /* s/m, estimated mission time per metre of range of the last estimated flight */
+    double range, cruise2;   /* m, of the last successful flight */
+} last_flight;
+
 static int solve_corner(mst_system *s, const mst_mission_program *p, int ci, int j, const mst_payload_settings *set,
-                        double reserve, mst_payload_corner *c, long *n_evals, char *err, size_t err_len)
+                        double reserve, mst_payload_corner *c, double *slope_out, last_flight *last, long *n_evals,
+                        char *err, size_t err_len)
 {
-    double l_prev = NAN, g_prev = NAN, l = c->cruise2;
+    double l_prev = NAN, g_prev = NAN, l = c->cruise2, slope = NAN;
+    int last_failed = 0, scaled = 0;
+    double t_hint = NAN;
     for (int k = 1; k <= set->max_flights; ++k) {
         mst_mission_program q;
         c->cruise2 = l;
         mst_payload_corner_program(p, c, &q);
         mst_mission_result res;
         char e2[4096];
-        if (fly(s, &q, set, &res, e2, sizeof e2) != 0) {
+        if (isfinite(last->t_per_m))
+            t_hint = last->t_per_m * (last->range + (l - last->cruise2));
+        if (fly(s, &q, set, t_hint, &scaled, &res, e2, sizeof e2) != 0) {
             snprintf(err, err_len, "payload-range: corner %s (payload %.1f kg, fuel %.1f kg, take-off %.1f kg, second "
                                    "cruise %.3f km): %s",
                      c->name, c->payload, c->fuel0, c->tow, l / 1000.0, e2);
-            return -1;
+            if (!isfinite(l_prev))
+                return -1;
+            last_failed = 1;
+            if (set->progress)
+                set->progress(set->progress_user, ci, k, l, NAN);
+            l = 0.5 * (l + l_prev);
+            continue;
         }
+        last_failed = 0;
         *n_evals += res.n_aero_evals;
         double g = res.m_fuel0 - res.trip_fuel - reserve;
         c->flights = k;
@@ -95,10 +125,22 @@ static int solve_corner(mst_system *s, const mst_mission_program *p, int ci, int
         c->trip_fuel = res.trip_fuel;
         c->landing_fuel = res.m_fuel0 - res.trip_fuel;
         c->block_time = res.block_time;
+        c->cruise2_flown = l;
+        c->t_est = res.t_est;
+        c->t_est_scaled = scaled;
+        if (!scaled)
+            last->t_per_m = res.t_est / res.range;
+        last->range = res.range;
+        last->cruise2 = l;
         double seg_slope = j < res.n_seg && res.seg[j].distance > 0.0 ? -res.seg[j].fuel / res.seg[j].distance : NAN;
         mst_mission_result_free(&res);
         if (set->progress)
             set->progress(set->progress_user, ci, k, l, g);
+        /* dg/dL: the secant of the last two flights, else the cruise segment's own fuel per metre */
+        slope = isfinite(l_prev) && l != l_prev ? (g - g_prev) / (l - l_prev) : seg_slope;
+        if (!(slope < 0.0))
+            slope = isfinite(seg_slope) && seg_slope < 0.0 ? seg_slope : -3e-3; /* about 3 kg/km (a320 cruise) */
+        *slope_out = slope;
         if (fabs(g) <= set->tol_kg)
             return 0;
         if (l <= MST_PAYLOAD_L_MIN && g < 0.0) {
@@ -108,18 +150,15 @@ static int solve_corner(mst_system *s, const mst_mission_program *p, int ci, int
                      c->name, c->payload, c->fuel0, c->tow, reserve, MST_PAYLOAD_L_MIN / 1000.0, g + reserve);
             return -1;
         }
-        /* dg/dL: the secant of the last two flights, else the cruise segment's own fuel per metre */
-        double slope = isfinite(l_prev) && l != l_prev ? (g - g_prev) / (l - l_prev) : seg_slope;
-        if (!(slope < 0.0))
-            slope = isfinite(seg_slope) && seg_slope < 0.0 ? seg_slope : -3e-3; /* about 3 kg/km (a320 cruise) */
         l_prev = l;
         g_prev = g;
         l = l - g / slope;
         if (l < MST_PAYLOAD_L_MIN)
             l = MST_PAYLOAD_L_MIN;
     }
-    snprintf(err, err_len, "payload-range: corner %s: landing fuel not within %.3g kg of the reserve after %d flights",
-             c->name, set->tol_kg, set->max_flights);
+    if (!last_failed)
+        snprintf(err, err_len, "payload-range: corner %s: landing fuel not within %.3g kg of the reserve after %d flights",
+                 c->name, set->tol_kg, set->max_flights);
     return -1;
 }
 
@@ -182,9 +221,18 @@ int mst_payload_range(mst_system *s, const mst_mission_program *p, const mst_pay
                  b->payload, mtow, oem, fmax, pmax);
         return -1;
     }
+    /* starts: the reference length; the next corner from the previous one, its extra fuel spent at the
+     * previous corner's final dg/dL (the ferry has max_fuel's fuel: it starts from max_fuel's length) */
+    double slope = NAN, l0 = p->end_value[j];
+    last_flight last = {NAN, NAN, NAN};
     for (int ci = 0; ci < MST_PAYLOAD_N_CORNERS; ++ci) {
-        out->c[ci].cruise2 = p->end_value[j];
-        if (solve_corner(s, p, ci, j, set, out->reserve, &out->c[ci], &out->n_aero_evals, err, err_len) != 0)
+        if (ci > 0) {
+            const mst_payload_corner *pc = &out->c[ci - 1];
+            l0 = pc->cruise2 - (out->c[ci].fuel0 - pc->fuel0) / slope;
+        }
+        out->c[ci].cruise2 = l0 > MST_PAYLOAD_L_MIN ? l0 : MST_PAYLOAD_L_MIN;
+        if (solve_corner(s, p, ci, j, set, out->reserve, &out->c[ci], &slope, &last, &out->n_aero_evals, err,
+                         err_len) != 0)
             return -1;
     }
     out->seconds = now_s() - t0;

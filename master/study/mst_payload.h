@@ -17,7 +17,10 @@
  * L_min = 1 km (a segment must have a length). Converged when |g| <= tol_kg. If even L_min lands below
  * the reserve, the corner is unreachable and that is an error naming the corner.
  * Every flight is the plain mission (mst_mission_run with the step rule of `aerocosim mission`), so a
- * corner re-flown by `aerocosim mission` with its payload, take-off mass and L reproduces its range.
+ * corner re-flown by `aerocosim mission` with its payload, take-off mass and L reproduces its range;
+ * except where the step rule's estimate (the program flown with Mission's built-in polar) runs out of fuel
+ * before the coupled aircraft does: there T is scaled from an earlier flight's estimate per metre of range,
+ * and the corner says so (t_est_scaled).
  * Units: kg, m, s.
  */
 #ifndef MST_PAYLOAD_H
@@ -56,6 +59,9 @@ typedef struct mst_payload_corner {
     double landing_fuel; /* kg, fuel0 - trip_fuel */
     double block_time;  /* s */
     int flights;        /* missions flown by the root find */
+    double cruise2_flown; /* m, second cruise of the last successful flight (= cruise2 when converged) */
+    double t_est;       /* s, mission-time estimate that fixed the step h = t_est / n_steps */
+    int t_est_scaled;   /* 1: the built-in-polar estimate failed; t_est scaled from an earlier flight's */
 } mst_payload_corner;
 
 typedef struct mst_payload_result {

@@ -157,16 +157,17 @@ int mst_study_out_close(FILE *f, const char *name, char *err, size_t err_len)
 
 int mst_payload_write_csv(FILE *f, const mst_payload_result *r)
 {
-    fprintf(f, "# OEM %.3f kg, MTOW %.1f kg, tanks %.1f kg, maximum payload %.1f kg, reserve %.3f kg; second cruise "
+    fprintf(f, "# OEM %.6f kg, MTOW %.6f kg, tanks %.6f kg, maximum payload %.6f kg, reserve %.6f kg; second cruise "
                "%s adjusted\n",
             r->m_oem, r->mtow, r->fuel_max, r->payload_max, r->reserve, r->cruise2_id);
     fprintf(f, "corner,payload_kg,fuel_kg,takeoff_kg,cruise2_km,range_km,trip_fuel_kg,landing_fuel_kg,block_time_s,"
-               "flights\n");
-    fprintf(f, "zero_range,%.4f,,,,0,,,,\n", r->payload_max);
+               "flights,t_est_s,t_est_rule\n");
+    fprintf(f, "zero_range,%.6f,,,,0,,,,,,\n", r->payload_max);
     for (int i = 0; i < MST_PAYLOAD_N_CORNERS; ++i) {
         const mst_payload_corner *c = &r->c[i];
-        fprintf(f, "%s,%.4f,%.4f,%.4f,%.6f,%.6f,%.5f,%.5f,%.3f,%d\n", c->name, c->payload, c->fuel0, c->tow,
-                c->cruise2 / 1000.0, c->range / 1000.0, c->trip_fuel, c->landing_fuel, c->block_time, c->flights);
+        fprintf(f, "%s,%.6f,%.6f,%.6f,%.9f,%.9f,%.6f,%.6f,%.3f,%d,%.3f,%s\n", c->name, c->payload, c->fuel0,
+                c->tow, c->cruise2 / 1000.0, c->range / 1000.0, c->trip_fuel, c->landing_fuel, c->block_time,
+                c->flights, c->t_est, c->t_est_scaled ? "scaled" : "estimated");
     }
     return ferror(f) ? -1 : 0;
 }
