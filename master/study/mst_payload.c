@@ -46,12 +46,8 @@ static double now_s(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* One plain coupled mission of program q (the mission command's flight: fresh unit, T estimated with the
- * built-in polar). Where that estimate fails (the polar burns more than the coupled aircraft: near the
- * ferry corner its flight can run dry where the coupled one does not) and t_hint > 0, T = t_hint instead and
- * *scaled = 1: such a corner is flown, but `aerocosim mission` cannot fly it (its estimate fails too). */
-static int fly(mst_system *s, const mst_mission_program *q, const mst_payload_settings *set, double t_hint,
-               int *scaled, mst_mission_result *res, char *err, size_t err_len)
+int mst_payload_fly(mst_system *s, const mst_mission_program *q, const mst_payload_settings *set, double t_hint,
+                    int *scaled, mst_mission_result *res, char *err, size_t err_len)
 {
     mst_mission_coupled mc;
     if (mst_mission_coupled_prepare(s, q, &mc, err, err_len) != 0)
@@ -105,7 +101,7 @@ static int solve_corner(mst_system *s, const mst_mission_program *p, int ci, int
         char e2[4096];
         if (isfinite(last->t_per_m))
             t_hint = last->t_per_m * (last->range + (l - last->cruise2));
-        if (fly(s, &q, set, t_hint, &scaled, &res, e2, sizeof e2) != 0) {
+        if (mst_payload_fly(s, &q, set, t_hint, &scaled, &res, e2, sizeof e2) != 0) {
             snprintf(err, err_len, "payload-range: corner %s (payload %.1f kg, fuel %.1f kg, take-off %.1f kg, second "
                                    "cruise %.3f km): %s",
                      c->name, c->payload, c->fuel0, c->tow, l / 1000.0, e2);

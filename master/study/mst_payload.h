@@ -78,6 +78,14 @@ typedef struct mst_payload_result {
 int mst_payload_range(mst_system *s, const mst_mission_program *p, const mst_payload_settings *set,
                       mst_payload_result *out, char *err, size_t err_len);
 
+/* One plain coupled mission of program q with set's scheme and steps (the mission command's flight: fresh
+ * unit, T estimated with the built-in polar). Where that estimate fails (the polar burns more than the
+ * coupled aircraft: near the ferry corner its flight can run dry where the coupled one does not) and
+ * t_hint > 0, T = t_hint instead and *scaled = 1 (`aerocosim mission` cannot fly such a mission: its
+ * estimate fails too). 0, or -1 with err; res is the caller's (mst_mission_result_free). */
+int mst_payload_fly(mst_system *s, const mst_mission_program *q, const mst_payload_settings *set, double t_hint,
+                    int *scaled, mst_mission_result *res, char *err, size_t err_len);
+
 /* Index of the program's segment whose end value the root find adjusts (the last cruise ended by
  * distance), or -1 if there is none. */
 int mst_payload_cruise2_index(const mst_mission_program *p);

@@ -14,4 +14,9 @@ void mst_cmd_payload_range_help(void);
 int mst_cmd_study(int argc, char **argv);
 void mst_cmd_study_help(void);
 
+/* aerocosim study-design <case dir> --out DIR [--design FILE] [--label L]: one design of a study (the
+ * study's worker: OWE, load-case criteria, 2.5 g span shape, fixed-profile mission). */
+int mst_cmd_study_design(int argc, char **argv);
+void mst_cmd_study_design_help(void);
+
 #endif

@@ -6,24 +6,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mst_cmd_common.h"
 #include "mst_svg.h"
 
-#ifdef MST_HAVE_RESULT_DIR
 #include "mst_result_dir.h"
-#else
-#include <sys/stat.h>
-#endif
 
 struct mst_study_out {
-#ifdef MST_HAVE_RESULT_DIR
     mst_result_dir *rd;
-#else
-    char dir[4096], tmp[4096];
-#endif
 };
 
-#ifdef MST_HAVE_RESULT_DIR
 mst_study_out *mst_study_out_begin(const char *dir, const char *case_dir, const char *command, char *err,
                                    size_t err_len)
 {
@@ -61,80 +51,6 @@ void mst_study_out_abort(mst_study_out **o)
     free(*o);
     *o = NULL;
 }
-#else
-/* Without mst_result_dir: a temporary sibling renamed onto dir (a previous dir moved aside first). */
-mst_study_out *mst_study_out_begin(const char *dir, const char *case_dir, const char *command, char *err,
-                                   size_t err_len)
-{
-    (void)case_dir;
-    mst_study_out *o = calloc(1, sizeof *o);
-    if (!o || strlen(dir) + 16 >= sizeof o->dir) {
-        snprintf(err, err_len, "%s %s: out of memory or name too long", command, dir);
-        free(o);
-        return NULL;
-    }
-    snprintf(o->dir, sizeof o->dir, "%s", dir);
-    char p[4096];
-    snprintf(p, sizeof p, "%s", dir);
-    for (char *s = p + 1; *s; ++s)
-        if (*s == '/') {
-            *s = '\0';
-            mkdir(p, 0777);
-            *s = '/';
-        }
-    snprintf(o->tmp, sizeof o->tmp, "%s.tmp-XXXXXX", dir);
-    if (!mkdtemp(o->tmp)) {
-        snprintf(err, err_len, "%s: cannot create a temporary folder beside %s: %s", command, dir, strerror(errno));
-        free(o);
-        return NULL;
-    }
-    return o;
-}
-
-int mst_study_out_path(const mst_study_out *o, const char *name, char *path, size_t len)
-{
-    return snprintf(path, len, "%s/%s", o->tmp, name) < (int)len ? 0 : -1;
-}
-
-int mst_study_out_commit(mst_study_out **o, char *err, size_t err_len)
-{
-    mst_study_out *s = *o;
-    *o = NULL;
-    char old[4096 + 16];
-    struct stat st;
-    int had_old = 0, rc = 0;
-    if (stat(s->dir, &st) == 0) {
-        snprintf(old, sizeof old, "%s.old-XXXXXX", s->dir);
-        if (!S_ISDIR(st.st_mode) || !mkdtemp(old) || rename(s->dir, old) != 0) {
-            snprintf(err, err_len, "cannot replace %s", s->dir);
-            rc = -1;
-        } else
-            had_old = 1;
-    }
-    if (rc == 0 && rename(s->tmp, s->dir) != 0) {
-        snprintf(err, err_len, "cannot rename %s to %s: %s", s->tmp, s->dir, strerror(errno));
-        if (had_old)
-            rename(old, s->dir);
-        had_old = 0;
-        rc = -1;
-    }
-    if (rc != 0)
-        mst_cmd_rmdir_flat(s->tmp);
-    if (had_old)
-        mst_cmd_rmdir_flat(old);
-    free(s);
-    return rc;
-}
-
-void mst_study_out_abort(mst_study_out **o)
-{
-    if (!*o)
-        return;
-    mst_cmd_rmdir_flat((*o)->tmp);
-    free(*o);
-    *o = NULL;
-}
-#endif
 
 FILE *mst_study_out_open(mst_study_out *o, const char *name, char *err, size_t err_len)
 {
@@ -207,4 +123,37 @@ void mst_payload_print(FILE *f, const mst_payload_result *r)
         fprintf(f, "  %-12s %13.1f %10.1f %14.1f %9.2f %11.2f %18.2f %8d\n", c->name, c->payload, c->fuel0, c->tow,
                 c->cruise2 / 1000.0, c->range / 1000.0, c->landing_fuel, c->flights);
     }
+}
+
+int mst_payload_read_csv(const char *path, mst_payload_result *r, char *err, size_t err_len)
+{
+    static const char *const names[MST_PAYLOAD_N_CORNERS] = {"max_payload", "max_fuel", "ferry"};
+    memset(r, 0, sizeof *r);
+    FILE *f = fopen(path, "r");
+    char line[1024];
+    int ok = f && fgets(line, sizeof line, f) &&
+             sscanf(line, "# OEM %lf kg, MTOW %lf kg, tanks %lf kg, maximum payload %lf kg, reserve %lf kg", &r->m_oem,
+                    &r->mtow, &r->fuel_max, &r->payload_max, &r->reserve) == 5;
+    int found = 0;
+    while (ok && fgets(line, sizeof line, f))
+        for (int i = 0; i < MST_PAYLOAD_N_CORNERS; ++i) {
+            size_t l = strlen(names[i]);
+            mst_payload_corner *c = &r->c[i];
+            if (strncmp(line, names[i], l) == 0 && line[l] == ',' &&
+                sscanf(line + l + 1, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%d,%lf", &c->payload, &c->fuel0, &c->tow,
+                       &c->cruise2, &c->range, &c->trip_fuel, &c->landing_fuel, &c->block_time, &c->flights,
+                       &c->t_est) == 10) {
+                c->name = names[i];
+                c->cruise2 *= 1000.0;
+                c->range *= 1000.0;
+                found |= 1 << i;
+            }
+        }
+    if (f)
+        fclose(f);
+    if (!ok || found != 7) {
+        snprintf(err, err_len, "%s: not a payload-range result (header and three corners)", path);
+        return -1;
+    }
+    return 0;
 }

@@ -1,8 +1,9 @@
 /* mst_study_out.h: the study commands' output folders, written completely or not at all, and the
  * payload-range tables and diagram (CSV, SVG) they share.
  *
- * A folder is written into a temporary sibling and swapped in by mst_result_dir (master/mst_result_dir.h)
- * when that module is present; these wrappers keep the study's writers independent of it.
+ * A folder is written into a temporary sibling and swapped in by mst_result_dir (master/mst_result_dir.h:
+ * refuses the case folder and foreign folders, atomic replace, nothing left behind on signals); these
+ * wrappers add opening and closing named files inside it.
  */
 #ifndef MST_STUDY_OUT_H
 #define MST_STUDY_OUT_H
@@ -38,6 +39,8 @@ int mst_study_out_path(const mst_study_out *o, const char *name, char *path, siz
  * complete or not at all. 0, or -1 with err. */
 int mst_payload_write_folder(const char *dir, const char *case_dir, const mst_payload_result *r, const char *label,
                              char *err, size_t err_len);
+/* Reads payload_range.csv back (the corners and the header's masses). 0, or -1 with err. */
+int mst_payload_read_csv(const char *path, mst_payload_result *r, char *err, size_t err_len);
 /* The table for people. */
 void mst_payload_print(FILE *f, const mst_payload_result *r);
 

@@ -1,0 +1,287 @@
+/* mst_cmd_study.c: `aerocosim study <case>`: every objective optimised (each its own `aerocosim optimise`
+ * process, resumable), every design re-flown on the fixed profile with its load-case criteria and 2.5 g
+ * span shape (`aerocosim study-design`), payload-range of the initial and the fuel design, the mission's
+ * accuracy ladder, then the tables, figures and report.html (mst_study_report.h).
+ *
+ * Folders: DIR.work/ holds every task's own result folder (opt-<objective>/ with the optimiser's DIR.work
+ * checkpoint beside it, design-<label>/, pr-<label>/, accuracy/) and logs; it survives a kill so that
+ * --resume keeps the finished tasks and resumes a running optimisation from its checkpoint. DIR itself is
+ * written only at the end, complete or not at all.
+ * Phase 0: the optimisations, the initial design, its payload-range, the accuracy ladder; phase 1: each
+ * optimised design, the fuel design's payload-range. Under mpirun the ranks share each phase's tasks;
+ * rank 0 writes DIR.
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#ifdef MST_HAVE_MPI
+#include <mpi.h>
+#endif
+
+#include "mst_study_commands.h"
+#include "mst_study_design.h"
+#include "mst_study_opts.h"
+#include "mst_study_report.h"
+#include "mst_study_run.h"
+
+/* SPEC.md's objectives, in the study's order */
+static const char *const mst_study_all_obj[] = {"owe", "drag2", "drag6", "ld2", "ld6", "breguet", "fuel", "range",
+                                                "fuel+profile"};
+
+void mst_cmd_study_help(void)
+{
+    printf("usage: aerocosim study <case dir> [--out DIR] [--jobs N] [--resume] [--objectives LIST] [--max-iter N]\n"
+           "                       [--scheme S] [--steps N] [--no-accuracy] [--fmu-dir DIR] [--verbose]\n"
+           "Optimises every objective (default owe,drag2,drag6,ld2,ld6,breguet,fuel,range,fuel+profile), re-flies\n"
+           "the initial and every optimised design on the fixed reference profile (same program, the initial\n"
+           "design's take-off fuel) with its load-case criteria, draws the payload-range of the initial and the\n"
+           "fuel design and the mission's accuracy ladder, and writes the tables, figures and report.html.\n"
+           "  --out DIR        results (default out/<case>-study), written at the end, complete or not at all;\n"
+           "                   every task's own folder and log in DIR.work/\n"
+           "  --jobs N         N tasks at a time as local processes (default 1); under `mpirun -np R` the R ranks\n"
+           "                   share the tasks, each running N at a time\n"
+           "  --resume         keep the finished tasks of DIR.work/, resume running optimisations from their\n"
+           "                   checkpoints (without it an existing DIR.work/ is refused)\n"
+           "  --max-iter N     Ipopt iterations per optimisation (the optimiser's default otherwise)\n"
+           "  --scheme, --steps  the missions' coupling scheme and steps (default simpson, 100)\n"
+           "  --no-accuracy    skip `aerocosim mission --convergence` (minutes; for reduced studies)\n"
+           "Progress on stderr: each task's start and end, every 10 s the running optimisations' iteration,\n"
+           "elapsed time and an estimate of the rest.\n");
+}
+
+void mst_cmd_study_design_help(void)
+{
+    printf("usage: aerocosim study-design <case dir> --out DIR [--design FILE] [--label L] [--scheme S] [--steps N]\n"
+           "                              [--fmu-dir DIR] [--verbose]\n"
+           "One design of a study: OWE, every per-patch criterion of every load case, deflection and twist under\n"
+           "2.5 g, and the reference mission on the fixed profile (the initial design's take-off fuel).\n"
+           "Writes design.csv, stations.csv, profile.csv into DIR (complete or not at all).\n");
+}
+
+int mst_cmd_study_design(int argc, char **argv)
+{
+    /* --label is this command's own option: take it out before the shared parser */
+    const char *label = "initial";
+    char *av[64];
+    int ac = 0;
+    for (int i = 0; i < argc && ac < 63; ++i) {
+        if (!strcmp(argv[i], "--label") && i + 1 < argc)
+            label = argv[++i];
+        else
+            av[ac++] = argv[i];
+    }
+    mst_study_opts o;
+    int rc = mst_study_opts_parse(ac, av, &o, mst_cmd_study_design_help);
+    if (rc != 0)
+        return rc == 1 ? 0 : 2;
+    if (!o.c.out_dir) {
+        fprintf(stderr, "aerocosim study-design: --out DIR is required\n");
+        return 2;
+    }
+    char err[8192];
+    if (mst_study_design_run(o.c.case_dir, o.c.fmu_dir, o.design, label, o.scheme, o.steps, o.c.verbose, o.c.out_dir,
+                             err, sizeof err) != 0) {
+        fprintf(stderr, "aerocosim study-design: %s\naerocosim study-design: nothing written\n", err);
+        return 1;
+    }
+    return 0;
+}
+
+static int mst_study_mpi_on = 0;
+
+static void mpi_barrier(void)
+{
+#ifdef MST_HAVE_MPI
+    if (mst_study_mpi_on)
+        MPI_Barrier(MPI_COMM_WORLD);
+#endif
+}
+
+static int is_dir(const char *p)
+{
+    struct stat st;
+    return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+/* the plan of the whole study */
+static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj, const char *work, int accuracy,
+                     mst_study_plan *p)
+{
+    char out[4096], steps[32], iters[32], design[4096], ck[4200];
+    const char *scheme = mst_study_scheme_name(o->scheme);
+    snprintf(steps, sizeof steps, "%d", o->steps);
+    snprintf(iters, sizeof iters, "%d", o->max_iter);
+    const char *fl[] = {"--fmu-dir", o->c.fmu_dir, "--scheme", scheme, "--steps", steps};
+    mst_study_task *t;
+    int have_fuel = 0;
+    for (int i = 0; i < n_obj; ++i) {
+        snprintf(out, sizeof out, "%s/opt-%s", work, obj[i]);
+        snprintf(ck, sizeof ck, "%s.work/checkpoint.json", out);
+        const char *a[12] = {"optimise", o->c.case_dir, "--objective", obj[i], "--out", out, "--fmu-dir", o->c.fmu_dir};
+        int n = 8;
+        if (o->max_iter > 0)
+            a[n++] = "--max-iter", a[n++] = iters;
+        struct stat st;
+        if (stat(ck, &st) == 0)
+            a[n++] = "--resume"; /* a running optimisation continues from its checkpoint */
+        char name[64];
+        snprintf(name, sizeof name, "optimise %s", obj[i]);
+        if (!(t = mst_study_plan_add(p, name, 0, out, "design.json", n, a)))
+            return -1;
+        memcpy(t->checkpoint, ck, strlen(ck) < sizeof t->checkpoint ? strlen(ck) + 1 : 1);
+        t->max_iter = o->max_iter > 0 ? o->max_iter : 200; /* the optimiser's default (opt_cmd.c) */
+        have_fuel |= !strcmp(obj[i], "fuel");
+    }
+    snprintf(out, sizeof out, "%s/design-initial", work);
+    const char *di[] = {"study-design", o->c.case_dir, "--out", out, "--label", "initial", fl[0], fl[1], fl[2], fl[3],
+                        fl[4], fl[5]};
+    if (!mst_study_plan_add(p, "design initial", 0, out, "design.csv", 12, di))
+        return -1;
+    snprintf(out, sizeof out, "%s/pr-initial", work);
+    const char *pi[] = {"payload-range", o->c.case_dir, "--out", out, fl[0], fl[1], fl[2], fl[3], fl[4], fl[5]};
+    if (!mst_study_plan_add(p, "payload-range initial", 0, out, "payload_range.csv", 10, pi))
+        return -1;
+    if (accuracy) {
+        snprintf(out, sizeof out, "%s/accuracy", work);
+        const char *ma[] = {"mission", o->c.case_dir, "--convergence", "--out", out, fl[0], fl[1]};
+        if (!mst_study_plan_add(p, "accuracy ladder", 0, out, "convergence.csv", 7, ma))
+            return -1;
+    }
+    for (int i = 0; i < n_obj; ++i) {
+        snprintf(out, sizeof out, "%s/design-%s", work, obj[i]);
+        snprintf(design, sizeof design, "%s/opt-%s/design.json", work, obj[i]);
+        const char *dd[] = {"study-design", o->c.case_dir, "--out", out, "--label", obj[i], "--design", design,
+                            fl[0], fl[1], fl[2], fl[3], fl[4], fl[5]};
+        char name[64];
+        snprintf(name, sizeof name, "design %s", obj[i]);
+        if (!mst_study_plan_add(p, name, 1, out, "design.csv", 14, dd))
+            return -1;
+    }
+    if (have_fuel) {
+        snprintf(out, sizeof out, "%s/pr-fuel", work);
+        snprintf(design, sizeof design, "%s/opt-fuel/design.json", work);
+        const char *pf[] = {"payload-range", o->c.case_dir, "--out", out, "--design", design,
+                            fl[0], fl[1], fl[2], fl[3], fl[4], fl[5]};
+        if (!mst_study_plan_add(p, "payload-range fuel", 1, out, "payload_range.csv", 12, pf))
+            return -1;
+    }
+    return 0;
+}
+
+int mst_cmd_study(int argc, char **argv)
+{
+    int accuracy = 1;
+    char *av[64];
+    int ac = 0;
+    for (int i = 0; i < argc && ac < 63; ++i) {
+        if (!strcmp(argv[i], "--no-accuracy"))
+            accuracy = 0;
+        else
+            av[ac++] = argv[i];
+    }
+    mst_study_opts o;
+    int rc = mst_study_opts_parse_any(ac, av, &o, mst_cmd_study_help, 1);
+    if (rc != 0)
+        return rc == 1 ? 0 : 2;
+    const char *const *obj = o.n_obj ? o.obj : mst_study_all_obj;
+    const int n_obj = o.n_obj ? o.n_obj : (int)(sizeof mst_study_all_obj / sizeof mst_study_all_obj[0]);
+    for (int i = 0; i < n_obj; ++i) {
+        int known = 0;
+        for (size_t k = 0; k < sizeof mst_study_all_obj / sizeof mst_study_all_obj[0]; ++k)
+            known |= !strcmp(obj[i], mst_study_all_obj[k]);
+        if (!known) {
+            fprintf(stderr, "aerocosim study: --objectives: \"%s\" is not an objective of SPEC.md (owe, drag2, drag6, "
+                            "ld2, ld6, breguet, fuel, range, fuel+profile)\n",
+                    obj[i]);
+            return 2;
+        }
+    }
+    int rank = 0, size = 1;
+#ifdef MST_HAVE_MPI
+    /* launched by mpirun (OpenMPI sets OMPI_COMM_WORLD_SIZE): the ranks share the tasks */
+    if (getenv("OMPI_COMM_WORLD_SIZE")) {
+        MPI_Init(&argc, &argv);
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+        MPI_Comm_size(MPI_COMM_WORLD, &size);
+        mst_study_mpi_on = 1;
+    }
+#endif
+    struct timespec t0, t1;
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    char out_buf[2048], work[2100], err[8192];
+    const char *out = o.c.out_dir ? o.c.out_dir : mst_study_default_out(o.c.case_dir, "study", out_buf, sizeof out_buf);
+    if (strlen(out) > 1000) {
+        fprintf(stderr, "aerocosim study: --out: a path of at most 1000 characters\n");
+        return 2;
+    }
+    snprintf(work, sizeof work, "%s.work", out);
+    int existed = is_dir(work);
+    mpi_barrier(); /* every rank looked before rank 0 creates it */
+    rc = MST_STUDY_OK;
+    if (existed && !o.resume) {
+        if (rank == 0)
+            fprintf(stderr, "aerocosim study: %s exists (a previous study's tasks): continue it with --resume, or "
+                            "remove it\n",
+                    work);
+        rc = 2;
+    } else if (rank == 0 && !existed) {
+        char p[2100];
+        snprintf(p, sizeof p, "%s", work);
+        for (char *s = p + 1; *s; ++s)
+            if (*s == '/') {
+                *s = '\0';
+                mkdir(p, 0777);
+                *s = '/';
+            }
+        if (mkdir(work, 0777) != 0 && errno != EEXIST) {
+            fprintf(stderr, "aerocosim study: cannot create %s: %s\n", work, strerror(errno));
+            rc = 1;
+        }
+    }
+    mpi_barrier();
+    static mst_study_plan plan;
+    memset(&plan, 0, sizeof plan);
+    if (rc == MST_STUDY_OK && make_plan(&o, obj, n_obj, work, accuracy, &plan) != 0) {
+        fprintf(stderr, "aerocosim study: too many tasks\n");
+        rc = 1;
+    }
+    if (rc == MST_STUDY_OK) {
+        if (rank == 0)
+            fprintf(stderr, "study: %d tasks, %d objectives, %d rank(s) x %d process(es); work in %s\n", plan.n, n_obj,
+                    size, o.jobs, work);
+        rc = mst_study_run(&plan, o.jobs, rank, size, mpi_barrier);
+    }
+    if (rank == 0 && (rc == MST_STUDY_OK || rc == MST_STUDY_FAILED)) {
+        clock_gettime(CLOCK_MONOTONIC, &t1);
+        char cmdline[4096];
+        size_t l = (size_t)snprintf(cmdline, sizeof cmdline, "aerocosim");
+        for (int i = 0; i < argc && l < sizeof cmdline; ++i)
+            l += (size_t)snprintf(cmdline + l, sizeof cmdline - l, " %s", argv[i]);
+        mst_study_report_in in = {o.c.case_dir, out, work, obj, n_obj, &plan,
+                                  (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec), size,
+                                  o.jobs, cmdline};
+        if (mst_study_report_write(&in, err, sizeof err) != 0) {
+            fprintf(stderr, "aerocosim study: %s\naerocosim study: nothing written to %s\n", err, out);
+            rc = MST_STUDY_FAILED;
+        } else
+            fprintf(stderr, "study: results in %s/ (%s)\n", out,
+                    rc == MST_STUDY_OK ? "every task succeeded" : "SOME TASKS FAILED: see report.html");
+    } else if (rank == 0 && rc == MST_STUDY_INTERRUPTED)
+        fprintf(stderr, "aerocosim study: interrupted; the finished tasks and checkpoints are in %s: continue with "
+                        "--resume\n",
+                work);
+#ifdef MST_HAVE_MPI
+    if (mst_study_mpi_on) {
+        /* every rank reports the worst outcome of all */
+        int worst = rc;
+        MPI_Allreduce(&rc, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+        rc = worst;
+        MPI_Finalize();
+    }
+#endif
+    return rc;
+}
