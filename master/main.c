@@ -5,6 +5,7 @@
 #include "mst_cli.h"
 #include "mst_commands.h"
 #include "mst_study_commands.h"
+#include "opt_commands.h"
 
 typedef struct mst_command {
     const char *name;
@@ -23,6 +24,7 @@ static const mst_command mst_commands[] = {
     {"payload-range", mst_cmd_payload_range, mst_cmd_payload_range_help, "the payload-range envelope of a design (three corners, coupled missions)"},
     {"study", mst_cmd_study, mst_cmd_study_help, "every objective optimised, re-flown, compared: tables, figures, report.html"},
     {"study-design", mst_cmd_study_design, mst_cmd_study_design_help, "one design of a study (the study's worker)"},
+    {"optimise", opt_cmd_optimise, opt_cmd_optimise_help, "Ipopt over the wing-box design for one of the study's objectives"},
 };
 static const size_t mst_n_commands = sizeof mst_commands / sizeof mst_commands[0];
 

@@ -3,7 +3,6 @@
 # report.html. OpenMPI (libopenmpi-dev) is optional: without it `aerocosim study` runs local processes only.
 add_library(acs_study STATIC
   mst_study_opts.c
-  mst_design_file.c
   mst_payload.c
   mst_study_out.c
   mst_cmd_payload.c

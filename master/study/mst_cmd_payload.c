@@ -6,7 +6,6 @@
 #include <string.h>
 
 #include "mst_cmd_common.h"
-#include "mst_design_file.h"
 #include "mst_payload.h"
 #include "mst_study_commands.h"
 #include "mst_study_opts.h"

@@ -9,7 +9,7 @@
 
 #include "mst_case.h"
 #include "mst_cmd_common.h"
-#include "mst_design_file.h"
+#include "mst_design.h"
 #include "mst_md.h"
 #include "mst_mission_coupled.h"
 #include "mst_payload.h"
@@ -156,7 +156,7 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
     if (mst_mission_coupled_prepare(s, &prog, &mc, err, err_len) != 0)
         goto done;
     d.fuel0 = mc.m_fuel0;
-    if (design && mst_design_file_apply(s, design, err, err_len) < 0)
+    if (design && mst_design_apply_file(s, design, err, err_len) != 0)
         goto done;
     if (mst_mission_coupled_prepare(s, &prog, &mc, err, err_len) != 0)
         goto done;

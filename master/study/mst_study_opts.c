@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "mst_design_file.h"
+#include "mst_design.h"
 
 #ifndef MST_DEFAULT_FMU_DIR
 #define MST_DEFAULT_FMU_DIR "fmus"
@@ -141,7 +141,7 @@ int mst_study_open(const mst_study_opts *o, mst_case **c, mst_system **s, mst_mi
     *s = mst_system_open(*c, o->c.fmu_dir, &cb, err, err_len);
     if (!*s)
         return -1;
-    if (o->design && mst_design_file_apply(*s, o->design, err, err_len) < 0)
+    if (o->design && mst_design_apply_file(*s, o->design, err, err_len) != 0)
         return -1;
     return 0;
 }
