@@ -35,7 +35,8 @@ static const char *const mst_study_all_obj[] = {"owe", "drag2", "drag6", "ld2", 
 void mst_cmd_study_help(void)
 {
     printf("usage: aerocosim study <case dir> [--out DIR] [--jobs N] [--resume] [--objectives LIST] [--max-iter N]\n"
-           "                       [--scheme S] [--steps N] [--no-accuracy] [--fmu-dir DIR] [--verbose]\n"
+           "                       [--scheme S] [--steps N] [--load-cases L] [--no-accuracy] [--no-payload-range]\n"
+           "                       [--fmu-dir DIR] [--verbose]\n"
            "Optimises every objective (default owe,drag2,drag6,ld2,ld6,breguet,fuel,range,fuel+profile), re-flies\n"
            "the initial and every optimised design on the fixed reference profile (same program, the initial\n"
            "design's take-off fuel) with its load-case criteria, draws the payload-range of the initial and the\n"
@@ -49,6 +50,8 @@ void mst_cmd_study_help(void)
            "  --max-iter N     Ipopt iterations per optimisation (the optimiser's default otherwise)\n"
            "  --scheme, --steps  the missions' coupling scheme and steps (default simpson, 100)\n"
            "  --no-accuracy    skip `aerocosim mission --convergence` (minutes; for reduced studies)\n"
+           "  --no-payload-range  skip the payload-range envelopes (for reduced studies)\n"
+           "  --load-cases L   optimise and check only these load cases (e.g. LC01,LC02; default all)\n"
            "Progress on stderr: each task's start and end, every 10 s the running optimisations' iteration,\n"
            "elapsed time and an estimate of the rest.\n");
 }
@@ -56,7 +59,7 @@ void mst_cmd_study_help(void)
 void mst_cmd_study_design_help(void)
 {
     printf("usage: aerocosim study-design <case dir> --out DIR [--design FILE] [--label L] [--scheme S] [--steps N]\n"
-           "                              [--fmu-dir DIR] [--verbose]\n"
+           "                              [--load-cases L] [--fmu-dir DIR] [--verbose]\n"
            "One design of a study: OWE, every per-patch criterion of every load case, deflection and twist under\n"
            "2.5 g, and the reference mission on the fixed profile (the initial design's take-off fuel).\n"
            "Writes design.csv, stations.csv, profile.csv into DIR (complete or not at all).\n");
@@ -83,8 +86,8 @@ int mst_cmd_study_design(int argc, char **argv)
         return 2;
     }
     char err[8192];
-    if (mst_study_design_run(o.c.case_dir, o.c.fmu_dir, o.design, label, o.scheme, o.steps, o.c.verbose, o.c.out_dir,
-                             err, sizeof err) != 0) {
+    if (mst_study_design_run(o.c.case_dir, o.c.fmu_dir, o.design, label, o.load_cases, o.scheme, o.steps, o.c.verbose,
+                             o.c.out_dir, err, sizeof err) != 0) {
         fprintf(stderr, "aerocosim study-design: %s\naerocosim study-design: nothing written\n", err);
         return 1;
     }
@@ -109,7 +112,7 @@ static int is_dir(const char *p)
 
 /* the plan of the whole study */
 static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj, const char *work, int accuracy,
-                     mst_study_plan *p)
+                     int payload_range, mst_study_plan *p)
 {
     char out[4096], steps[32], iters[32], design[4096], ck[4200];
     const char *scheme = mst_study_scheme_name(o->scheme);
@@ -121,8 +124,10 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
     for (int i = 0; i < n_obj; ++i) {
         snprintf(out, sizeof out, "%s/opt-%s", work, obj[i]);
         snprintf(ck, sizeof ck, "%s.work/checkpoint.json", out);
-        const char *a[12] = {"optimise", o->c.case_dir, "--objective", obj[i], "--out", out, "--fmu-dir", o->c.fmu_dir};
+        const char *a[14] = {"optimise", o->c.case_dir, "--objective", obj[i], "--out", out, "--fmu-dir", o->c.fmu_dir};
         int n = 8;
+        if (o->load_cases)
+            a[n++] = "--load-cases", a[n++] = o->load_cases;
         if (o->max_iter > 0)
             a[n++] = "--max-iter", a[n++] = iters;
         struct stat st;
@@ -138,12 +143,12 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
     }
     snprintf(out, sizeof out, "%s/design-initial", work);
     const char *di[] = {"study-design", o->c.case_dir, "--out", out, "--label", "initial", fl[0], fl[1], fl[2], fl[3],
-                        fl[4], fl[5]};
-    if (!mst_study_plan_add(p, "design initial", 0, out, "design.csv", 12, di))
+                        fl[4], fl[5], "--load-cases", o->load_cases};
+    if (!mst_study_plan_add(p, "design initial", 0, out, "design.csv", o->load_cases ? 14 : 12, di))
         return -1;
     snprintf(out, sizeof out, "%s/pr-initial", work);
     const char *pi[] = {"payload-range", o->c.case_dir, "--out", out, fl[0], fl[1], fl[2], fl[3], fl[4], fl[5]};
-    if (!mst_study_plan_add(p, "payload-range initial", 0, out, "payload_range.csv", 10, pi))
+    if (payload_range && !mst_study_plan_add(p, "payload-range initial", 0, out, "payload_range.csv", 10, pi))
         return -1;
     if (accuracy) {
         snprintf(out, sizeof out, "%s/accuracy", work);
@@ -155,13 +160,13 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
         snprintf(out, sizeof out, "%s/design-%s", work, obj[i]);
         snprintf(design, sizeof design, "%s/opt-%s/design.json", work, obj[i]);
         const char *dd[] = {"study-design", o->c.case_dir, "--out", out, "--label", obj[i], "--design", design,
-                            fl[0], fl[1], fl[2], fl[3], fl[4], fl[5]};
+                            fl[0], fl[1], fl[2], fl[3], fl[4], fl[5], "--load-cases", o->load_cases};
         char name[64];
         snprintf(name, sizeof name, "design %s", obj[i]);
-        if (!mst_study_plan_add(p, name, 1, out, "design.csv", 14, dd))
+        if (!mst_study_plan_add(p, name, 1, out, "design.csv", o->load_cases ? 16 : 14, dd))
             return -1;
     }
-    if (have_fuel) {
+    if (have_fuel && payload_range) {
         snprintf(out, sizeof out, "%s/pr-fuel", work);
         snprintf(design, sizeof design, "%s/opt-fuel/design.json", work);
         const char *pf[] = {"payload-range", o->c.case_dir, "--out", out, "--design", design,
@@ -174,12 +179,14 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
 
 int mst_cmd_study(int argc, char **argv)
 {
-    int accuracy = 1;
+    int accuracy = 1, payload_range = 1;
     char *av[64];
     int ac = 0;
     for (int i = 0; i < argc && ac < 63; ++i) {
         if (!strcmp(argv[i], "--no-accuracy"))
             accuracy = 0;
+        else if (!strcmp(argv[i], "--no-payload-range"))
+            payload_range = 0;
         else
             av[ac++] = argv[i];
     }
@@ -245,7 +252,7 @@ int mst_cmd_study(int argc, char **argv)
     mpi_barrier();
     static mst_study_plan plan;
     memset(&plan, 0, sizeof plan);
-    if (rc == MST_STUDY_OK && make_plan(&o, obj, n_obj, work, accuracy, &plan) != 0) {
+    if (rc == MST_STUDY_OK && make_plan(&o, obj, n_obj, work, accuracy, payload_range, &plan) != 0) {
         fprintf(stderr, "aerocosim study: too many tasks\n");
         rc = 1;
     }

@@ -17,7 +17,20 @@
 #include "mst_study_out.h"
 
 /* Every per-patch criterion of every load case: the largest, where, and the 2.5 g case's span shape. */
-static int criteria(mst_system *s, const mst_case *c, mst_study_design *d, char *err, size_t err_len)
+/* 1 if id is in the comma-separated list (NULL: every id) */
+static int selected(const char *list, const char *id)
+{
+    if (!list)
+        return 1;
+    size_t n = strlen(id);
+    for (const char *p = list; (p = strstr(p, id)) != NULL; p += n)
+        if ((p == list || p[-1] == ',') && (p[n] == ',' || p[n] == '\0'))
+            return 1;
+    return 0;
+}
+
+static int criteria(mst_system *s, const mst_case *c, const char *load_cases, mst_study_design *d, char *err,
+                    size_t err_len)
 {
     mst_fmu *st = mst_system_unit(s, MST_ROLE_STRUCTURE);
     const mst_md *md = mst_fmu_md(st);
@@ -42,6 +55,8 @@ static int criteria(mst_system *s, const mst_case *c, mst_study_design *d, char 
     d->lc_2g5[0] = '\0';
     for (size_t k = 0; rc == 0 && k < mst_case_n_load_cases(c); ++k) {
         const mst_load_case *l = mst_case_load_case(c, k);
+        if (!selected(load_cases, l->id))
+            continue;
         mst_point_in in;
         mst_point_in_load_case(l, &in);
         mst_point_out out;
@@ -80,8 +95,9 @@ static int criteria(mst_system *s, const mst_case *c, mst_study_design *d, char 
             }
         }
     }
-    if (rc == 0 && n == 0) {
-        snprintf(err, err_len, "Structure has no per-patch criteria (g_*[...] outputs)");
+    if (rc == 0 && (n == 0 || !isfinite(d->max_criterion))) {
+        snprintf(err, err_len, "no per-patch criterion evaluated (Structure's g_*[...] outputs, load cases %s)",
+                 load_cases ? load_cases : "all");
         rc = -1;
     }
     free(vr);
@@ -127,8 +143,8 @@ static int write_result(const char *out, const char *case_dir, const mst_study_d
 }
 
 int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *design, const char *label,
-                         mst_mission_scheme scheme, int steps, int verbose, const char *out, char *err,
-                         size_t err_len)
+                         const char *load_cases, mst_mission_scheme scheme, int steps, int verbose, const char *out,
+                         char *err, size_t err_len)
 {
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
@@ -163,7 +179,7 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
     d.owe = mc.m_oem;
     d.mtow = mst_case_mtow(c);
     char e2[2048];
-    if (criteria(s, c, &d, e2, sizeof e2) != 0) {
+    if (criteria(s, c, load_cases, &d, e2, sizeof e2) != 0) {
         snprintf(err, err_len, "%s: %s", label, e2);
         goto done;
     }

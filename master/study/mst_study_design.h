@@ -36,10 +36,11 @@ typedef struct mst_study_design {
 } mst_study_design;
 
 /* Analyses a design (design file path, NULL = the initial design) of the case and writes the folder out.
- * scheme, steps: the mission's. Returns 0, or -1 with err. */
+ * scheme, steps: the mission's; load_cases: comma-separated ids of the load cases to check (NULL: all).
+ * Returns 0, or -1 with err. */
 int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *design, const char *label,
-                         mst_mission_scheme scheme, int steps, int verbose, const char *out, char *err,
-                         size_t err_len);
+                         const char *load_cases, mst_mission_scheme scheme, int steps, int verbose, const char *out,
+                         char *err, size_t err_len);
 
 /* Reads design.csv and stations.csv of a folder written by mst_study_design_run. 0, or -1 with err. */
 int mst_study_design_read(const char *dir, mst_study_design *d, char *err, size_t err_len);

@@ -76,7 +76,9 @@ int mst_study_opts_parse_any(int argc, char **argv, mst_study_opts *o, void (*he
         } else if (study && !strcmp(a, "--max-iter") && has) {
             if (int_arg(cmd, a, argv[++i], 1, 100000, &o->max_iter) != 0)
                 return 2;
-        } else if (study && !strcmp(a, "--resume"))
+        } else if (!strcmp(a, "--load-cases") && has)
+            o->load_cases = argv[++i];
+        else if (study && !strcmp(a, "--resume"))
             o->resume = 1;
         else if (study && !strcmp(a, "--objectives") && has) {
             snprintf(o->obj_buf, sizeof o->obj_buf, "%s", argv[++i]);

@@ -19,6 +19,7 @@ typedef struct mst_study_opts {
     int jobs;                   /* --jobs N local processes (default 1) */
     int resume;                 /* --resume */
     int max_iter;               /* --max-iter N per optimisation (0: the optimiser's default) */
+    const char *load_cases;     /* --load-cases LC01,LC05: the optimisations' and designs' load cases (all) */
     int n_obj;                  /* --objectives a,b,c (default every objective of SPEC.md) */
     const char *obj[MST_STUDY_MAX_OBJ];
     char obj_buf[512];

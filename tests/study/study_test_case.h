@@ -27,7 +27,7 @@ static const char *study_test_program =
 
 static void study_test_put(const char *dir, const char *name, const char *text)
 {
-    char path[2048];
+    char path[4200];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     FILE *f = fopen(path, "wb");
     if (f) {
@@ -45,7 +45,7 @@ static void study_test_make_case(const char *a320, const char *dir, const char *
     static const char *const names[] = {"load_cases.json", "jig.json", "case.json"};
     mkdir(dir, 0777);
     for (int i = 0; i < 3; ++i) {
-        char path[2048];
+        char path[4200];
         snprintf(path, sizeof path, "%s/%s", a320, names[i]);
         char *t = test_read_file(path);
         CHECK(t != NULL, path);

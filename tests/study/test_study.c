@@ -1,0 +1,294 @@
+/* test_study.c: a reduced `aerocosim study` end to end (study.reduced): the short-program case
+ * (study_test_case.h), objective owe with two Ipopt iterations on load case LC01, Euler at 8 steps.
+ * Invariants (issue 12: never expected rankings):
+ *  - the OWE design has the lowest OWE of the table, and its OWE equals the optimiser's own final OWE
+ *    (history.csv's last row; the study re-derives it from Structure's mass through the mission's OEM:
+ *    1e-6 kg, two evaluations of the same sum);
+ *  - every row's design satisfies its constraints: largest per-patch criterion <= 0 over the checked load
+ *    case, take-off mass = OWE + payload + the initial design's fuel (the fixed-profile rule, 1e-6 kg)
+ *    <= MTOW, landing fuel = take-off fuel - trip fuel (1e-6 kg) >= reserve; the feasible flag agrees;
+ *  - the table is sorted by trip fuel, and its changes are against the initial row (1e-6 kg);
+ *  - report.html is self-contained (inline <svg>, no src= or external href) and names the version;
+ *  - --resume after a finished study reruns nothing and writes the same fixed_profile.csv byte for byte;
+ *    without --resume an existing work folder is refused (exit 2) and the result is untouched;
+ *  - two MPI ranks (mpirun -np 2) give the same fixed_profile.csv byte for byte as one process;
+ *  - kill -9 of the whole study (its process group) once the initial design is done: no result folder
+ *    appears; --resume keeps the finished task (its design.csv not rewritten: same modification time),
+ *    completes, and its initial row equals the first study's; the optimiser's history never repeats an
+ *    iteration.
+ * Usage: test_study <aerocosim> <a320 case dir> <fmu dir> <work dir>
+ */
+#include <signal.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "study_test_case.h"
+
+extern char **environ;
+
+static const char *exe, *fmu;
+static char case_dir[2048];
+
+/* spawns aerocosim study <case> <reduced options> --out out [extra]; pgroup: own process group */
+static pid_t spawn_study(const char *mpirun, const char *out, const char *extra, int pgroup)
+{
+    const char *a[40];
+    int n = 0;
+    if (mpirun) {
+        a[n++] = mpirun;
+        if (getuid() == 0)
+            a[n++] = "--allow-run-as-root";
+        a[n++] = "--oversubscribe";
+        a[n++] = "-np";
+        a[n++] = "2";
+    }
+    const char *b[] = {exe, "study", case_dir, "--objectives", "owe", "--max-iter", "2", "--load-cases", "LC01",
+                       "--no-accuracy", "--no-payload-range", "--scheme", "euler", "--steps", "8", "--fmu-dir", fmu,
+                       "--out", out};
+    for (size_t i = 0; i < sizeof b / sizeof b[0]; ++i)
+        a[n++] = b[i];
+    if (extra)
+        a[n++] = extra;
+    if (!mpirun)
+        a[n++] = "--jobs", a[n++] = "2";
+    a[n] = NULL;
+    posix_spawnattr_t at;
+    posix_spawnattr_init(&at);
+    if (pgroup) {
+        posix_spawnattr_setflags(&at, POSIX_SPAWN_SETPGROUP);
+        posix_spawnattr_setpgroup(&at, 0);
+    }
+    pid_t pid = -1;
+    if (posix_spawnp(&pid, a[0], NULL, &at, (char **)a, environ) != 0)
+        pid = -1;
+    posix_spawnattr_destroy(&at);
+    return pid;
+}
+
+static int wait_status(pid_t pid)
+{
+    int st = 0;
+    if (pid < 0 || waitpid(pid, &st, 0) != pid)
+        return -1;
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+static int study(const char *mpirun, const char *out, const char *extra)
+{
+    return wait_status(spawn_study(mpirun, out, extra, 0));
+}
+
+static int exists(const char *p)
+{
+    struct stat st;
+    return stat(p, &st) == 0;
+}
+
+typedef struct trow {
+    char label[64];
+    double v[10]; /* owe, d_owe, d_owe_pct, trip, d_trip, d_trip_pct, takeoff, landing, max_crit, feasible */
+    int n;
+} trow;
+
+static int read_table(const char *path, trow *r, int max)
+{
+    char *t = test_read_file(path);
+    if (!t)
+        return -1;
+    int n = 0;
+    char *save = NULL;
+    strtok_r(t, "\n", &save); /* header */
+    for (char *l = strtok_r(NULL, "\n", &save); l && n < max; l = strtok_r(NULL, "\n", &save)) {
+        char *c = strchr(l, ',');
+        if (!c)
+            break;
+        snprintf(r[n].label, sizeof r[n].label, "%.*s", (int)(c - l), l);
+        r[n].n = sscanf(c + 1, "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &r[n].v[0], &r[n].v[1], &r[n].v[2], &r[n].v[3],
+                        &r[n].v[4], &r[n].v[5], &r[n].v[6], &r[n].v[7], &r[n].v[8], &r[n].v[9]);
+        ++n;
+    }
+    free(t);
+    return n;
+}
+
+/* design.csv of a design task: reserve (column 8), mtow (6), fuel0 (4) */
+static int read_design(const char *dir, double *fuel0, double *mtow, double *reserve)
+{
+    char path[4200];
+    snprintf(path, sizeof path, "%s/design.csv", dir);
+    char *t = test_read_file(path);
+    char *l = t ? strchr(t, '\n') : NULL;
+    double v[8];
+    char lab[64];
+    int ok = l && sscanf(l + 1, "%63[^,],%lf,%lf,%lf,%lf,%lf,%lf,%lf", lab, &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+                         &v[6]) == 8;
+    free(t);
+    if (!ok)
+        return -1;
+    *fuel0 = v[2];
+    *mtow = v[4];
+    *reserve = v[6];
+    return 0;
+}
+
+/* the optimiser's history: last OWE and whether the iteration numbers strictly increase */
+static int read_history(const char *path, double *owe, int *increasing, int *rows)
+{
+    char *t = test_read_file(path);
+    if (!t)
+        return -1;
+    char *save = NULL;
+    strtok_r(t, "\n", &save);
+    int last = -1;
+    *increasing = 1;
+    *rows = 0;
+    for (char *l = strtok_r(NULL, "\n", &save); l; l = strtok_r(NULL, "\n", &save)) {
+        int it = 0, rest = 0;
+        double f, inf, pr, opt, mu, w;
+        if (sscanf(l, "%d,%d,%lf,%lf,%lf,%lf,%lf,%lf", &it, &rest, &f, &inf, &pr, &opt, &mu, &w) != 8)
+            break;
+        *increasing &= it > last;
+        last = it;
+        *owe = w;
+        ++*rows;
+    }
+    free(t);
+    return 0;
+}
+
+static void check_table(const char *dir, const char *work, trow *r, int *n_out)
+{
+    char path[4000];
+    snprintf(path, sizeof path, "%s/fixed_profile.csv", dir);
+    int n = read_table(path, r, 8);
+    *n_out = n;
+    CHECK(n == 2, "fixed_profile.csv: initial and owe rows");
+    int ini = -1, owe = -1;
+    for (int i = 0; i < n; ++i) {
+        CHECK(r[i].n == 10, r[i].label);
+        if (!strcmp(r[i].label, "initial"))
+            ini = i;
+        if (!strcmp(r[i].label, "owe"))
+            owe = i;
+    }
+    CHECK(ini >= 0 && owe >= 0, "rows named initial and owe");
+    if (ini < 0 || owe < 0 || n != 2)
+        return;
+    double fuel0 = 0, mtow = 0, reserve = 0;
+    snprintf(path, sizeof path, "%s/design-initial", work);
+    CHECK(read_design(path, &fuel0, &mtow, &reserve) == 0, "design-initial/design.csv");
+    for (int i = 0; i < n; ++i) {
+        const double *v = r[i].v;
+        CHECK_ABS(v[1], v[0] - r[ini].v[0], 1e-6, "d_owe against the initial row");
+        CHECK_ABS(v[4], v[3] - r[ini].v[3], 1e-6, "d_trip against the initial row");
+        CHECK_ABS(v[6], v[0] + 20000.0 + fuel0, 1e-6, "take-off = OWE + payload + the initial design's fuel");
+        CHECK_ABS(v[7], fuel0 - v[3], 1e-6, "landing fuel = take-off fuel - trip fuel");
+        CHECK(v[8] <= 0.0, "every per-patch criterion <= 0");
+        CHECK(v[6] <= mtow + 1e-6, "take-off mass <= MTOW");
+        CHECK(v[7] >= reserve, "landing fuel >= reserve");
+        CHECK(v[9] == 1.0, "feasible flag agrees");
+        if (i > 0)
+            CHECK(v[3] >= r[i - 1].v[3], "sorted by trip fuel");
+    }
+    CHECK(r[owe].v[0] <= r[ini].v[0], "the OWE design has the lowest OWE");
+    double hist_owe = 0;
+    int inc = 0, rows = 0;
+    snprintf(path, sizeof path, "%s/history_owe.csv", dir);
+    CHECK(read_history(path, &hist_owe, &inc, &rows) == 0 && rows >= 2, "history_owe.csv");
+    CHECK_ABS(r[owe].v[0], hist_owe, 1e-6, "re-flown OWE design: the optimiser's own OWE");
+    CHECK(inc, "history iterations strictly increase");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 5) {
+        printf("usage: test_study <aerocosim> <a320 case dir> <fmu dir> <work dir>\n");
+        return 2;
+    }
+    exe = argv[1];
+    fmu = argv[3];
+    const char *work = argv[4];
+    char a[2100], aw[2200], path[2400], b[2100], c[2100], cw[2200];
+    mkdir(work, 0777);
+    snprintf(case_dir, sizeof case_dir, "%s/case", work);
+    study_test_make_case(argv[2], case_dir, NULL, NULL, NULL);
+    snprintf(a, sizeof a, "%s/a", work);
+    snprintf(aw, sizeof aw, "%s.work", a);
+    snprintf(b, sizeof b, "%s/b", work);
+    snprintf(c, sizeof c, "%s/c", work);
+    snprintf(cw, sizeof cw, "%s.work", c);
+    const char *rm[] = {a, aw, b, c, cw};
+    for (int i = 0; i < 5; ++i) { /* leftovers of an earlier run of this test */
+        char cmd[2300];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s.work'", rm[i], rm[i]);
+        CHECK(system(cmd) == 0, cmd);
+    }
+
+    CHECK(study(NULL, a, NULL) == 0, "reduced study runs");
+    trow ra[8];
+    int na = 0;
+    check_table(a, aw, ra, &na);
+    snprintf(path, sizeof path, "%s/report.html", a);
+    char *html = test_read_file(path);
+    CHECK(html && strstr(html, "<svg") && !strstr(html, "src=") && !strstr(html, "href=\"http") &&
+              strstr(html, "aerocosim 0."),
+          "report.html self-contained with inline figures and the version");
+    free(html);
+    snprintf(path, sizeof path, "%s/fixed_profile.csv", a);
+    char *ta = test_read_file(path);
+
+    CHECK(study(NULL, a, "--resume") == 0, "--resume of a finished study");
+    char *tr = test_read_file(path);
+    CHECK(ta && tr && !strcmp(ta, tr), "same fixed_profile.csv after --resume");
+    free(tr);
+    CHECK(study(NULL, a, NULL) == 2, "an existing work folder without --resume is refused");
+    tr = test_read_file(path);
+    CHECK(ta && tr && !strcmp(ta, tr), "and the result is untouched");
+    free(tr);
+
+    CHECK(study("mpirun", b, NULL) == 0, "two MPI ranks");
+    snprintf(path, sizeof path, "%s/fixed_profile.csv", b);
+    char *tb = test_read_file(path);
+    CHECK(ta && tb && !strcmp(ta, tb), "two ranks give the same fixed_profile.csv as one process");
+    free(tb);
+
+    /* kill -9 of the whole study once the initial design is done */
+    pid_t pid = spawn_study(NULL, c, NULL, 1);
+    CHECK(pid > 0, "spawn the study to kill");
+    char done[2400];
+    snprintf(done, sizeof done, "%s/design-initial/design.csv", cw);
+    for (int i = 0; i < 6000 && pid > 0 && !exists(done); ++i) {
+        struct timespec ts = {0, 100000000L};
+        nanosleep(&ts, NULL);
+    }
+    CHECK(exists(done), "the initial design finished before the kill");
+    if (pid > 0) {
+        kill(-pid, SIGKILL);
+        wait_status(pid);
+    }
+    CHECK(!exists(c), "killed: no result folder");
+    struct stat s0, s1;
+    memset(&s0, 0, sizeof s0);
+    memset(&s1, 0, sizeof s1);
+    stat(done, &s0);
+    CHECK(study(NULL, c, "--resume") == 0, "resume after kill -9");
+    stat(done, &s1);
+    CHECK(s0.st_mtim.tv_sec == s1.st_mtim.tv_sec && s0.st_mtim.tv_nsec == s1.st_mtim.tv_nsec,
+          "the finished task was kept, not rerun");
+    trow rc_[8];
+    int nc = 0;
+    check_table(c, cw, rc_, &nc);
+    for (int i = 0; i < nc; ++i)
+        for (int j = 0; j < na; ++j)
+            if (!strcmp(rc_[i].label, "initial") && !strcmp(ra[j].label, "initial"))
+                for (int k = 0; k < 10; ++k)
+                    CHECK_ABS(rc_[i].v[k], ra[j].v[k], 0.0, "resumed study: the same initial row");
+    free(ta);
+    return test_summary();
+}
