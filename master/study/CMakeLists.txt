@@ -10,20 +10,23 @@ add_library(acs_study STATIC
   mst_study_run.c
   mst_study_report.c
   mst_cmd_study.c
+  mst_study_mpi.c
 )
 target_include_directories(acs_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(acs_study PUBLIC acs_coupled acs_cjson m)
+target_link_libraries(acs_study PUBLIC acs_coupled acs_cjson m ${CMAKE_DL_LIBS})
 set_property(SOURCE mst_study_opts.c APPEND PROPERTY COMPILE_DEFINITIONS MST_DEFAULT_FMU_DIR="${AEROCOSIM_FMU_DIR}")
 
+# libmpi is loaded at run time (mst_study_mpi.h says why it is not linked): its path from find_package.
 find_package(MPI COMPONENTS C QUIET)
 if(MPI_C_FOUND)
-  target_link_libraries(acs_study PUBLIC MPI::MPI_C)
-  set_property(SOURCE mst_cmd_study.c APPEND PROPERTY COMPILE_DEFINITIONS MST_HAVE_MPI=1)
-  message(STATUS "aerocosim study: MPI ranks share the work (${MPI_C_LIBRARIES})")
+  list(GET MPI_C_LIBRARIES 0 ACS_MPI_LIB)
+  get_filename_component(ACS_MPI_LIB ${ACS_MPI_LIB} REALPATH) # the versioned file the runtime package ships
+  set_property(SOURCE mst_study_mpi.c APPEND PROPERTY COMPILE_DEFINITIONS MST_MPI_LIBRARY="${ACS_MPI_LIB}")
+  message(STATUS "aerocosim study: MPI ranks share the work (${ACS_MPI_LIB}, loaded at run time)")
 else()
   message(STATUS "aerocosim study: no MPI found; local processes only")
 endif()
-set(AEROCOSIM_STUDY_MPI ${MPI_C_FOUND} PARENT_SCOPE)
+set(AEROCOSIM_STUDY_MPI ${MPI_C_FOUND} CACHE INTERNAL "the study was built with MPI")
 
 # The software version in report.html: the project version and the source's git description.
 execute_process(COMMAND git describe --always --dirty WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -18,12 +18,9 @@
 #include <sys/stat.h>
 #include <time.h>
 
-#ifdef MST_HAVE_MPI
-#include <mpi.h>
-#endif
-
 #include "mst_study_commands.h"
 #include "mst_study_design.h"
+#include "mst_study_mpi.h"
 #include "mst_study_opts.h"
 #include "mst_study_report.h"
 #include "mst_study_run.h"
@@ -94,14 +91,9 @@ int mst_cmd_study_design(int argc, char **argv)
     return 0;
 }
 
-static int mst_study_mpi_on = 0;
-
 static void mpi_barrier(void)
 {
-#ifdef MST_HAVE_MPI
-    if (mst_study_mpi_on)
-        MPI_Barrier(MPI_COMM_WORLD);
-#endif
+    mst_study_mpi_barrier();
 }
 
 static int is_dir(const char *p)
@@ -208,15 +200,8 @@ int mst_cmd_study(int argc, char **argv)
         }
     }
     int rank = 0, size = 1;
-#ifdef MST_HAVE_MPI
     /* launched by mpirun (OpenMPI sets OMPI_COMM_WORLD_SIZE): the ranks share the tasks */
-    if (getenv("OMPI_COMM_WORLD_SIZE")) {
-        MPI_Init(&argc, &argv);
-        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-        MPI_Comm_size(MPI_COMM_WORLD, &size);
-        mst_study_mpi_on = 1;
-    }
-#endif
+    mst_study_mpi_init(&argc, &argv, &rank, &size);
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
     char out_buf[2048], work[2100], err[8192];
@@ -281,14 +266,7 @@ int mst_cmd_study(int argc, char **argv)
         fprintf(stderr, "aerocosim study: interrupted; the finished tasks and checkpoints are in %s: continue with "
                         "--resume\n",
                 work);
-#ifdef MST_HAVE_MPI
-    if (mst_study_mpi_on) {
-        /* every rank reports the worst outcome of all */
-        int worst = rc;
-        MPI_Allreduce(&rc, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-        rc = worst;
-        MPI_Finalize();
-    }
-#endif
+    rc = mst_study_mpi_max(rc); /* every rank reports the worst outcome of all */
+    mst_study_mpi_finalize();
     return rc;
 }

@@ -4,9 +4,12 @@
  *  - the OWE design has the lowest OWE of the table, and its OWE equals the optimiser's own final OWE
  *    (history.csv's last row; the study re-derives it from Structure's mass through the mission's OEM:
  *    1e-6 kg, two evaluations of the same sum);
- *  - every row's design satisfies its constraints: largest per-patch criterion <= 0 over the checked load
- *    case, take-off mass = OWE + payload + the initial design's fuel (the fixed-profile rule, 1e-6 kg)
- *    <= MTOW, landing fuel = take-off fuel - trip fuel (1e-6 kg) >= reserve; the feasible flag agrees;
+ *  - every row's constraints: take-off mass = OWE + payload + the initial design's fuel (the fixed-profile
+ *    rule, 1e-6 kg), landing fuel = take-off fuel - trip fuel (1e-6 kg); the feasible flag is exactly
+ *    (largest per-patch criterion <= 0, take-off <= MTOW, landing fuel >= reserve) and the initial design is
+ *    feasible; the OWE design's largest criterion equals the optimiser's own constraint violation (its
+ *    history, 6 digits) or is <= 0 where that is 0. (Two iterations do not make a converged design: the
+ *    invariant "every optimised row is feasible" holds for converged optimisations only);
  *  - the table is sorted by trip fuel, and its changes are against the initial row (1e-6 kg);
  *  - report.html is self-contained (inline <svg>, no src= or external href) and names the version;
  *  - --resume after a finished study reruns nothing and writes the same fixed_profile.csv byte for byte;
@@ -137,8 +140,8 @@ static int read_design(const char *dir, double *fuel0, double *mtow, double *res
     return 0;
 }
 
-/* the optimiser's history: last OWE and whether the iteration numbers strictly increase */
-static int read_history(const char *path, double *owe, int *increasing, int *rows)
+/* the optimiser's history: last OWE and infeasibility, and whether the iteration numbers strictly increase */
+static int read_history(const char *path, double *owe, double *viol, int *increasing, int *rows)
 {
     char *t = test_read_file(path);
     if (!t)
@@ -156,6 +159,7 @@ static int read_history(const char *path, double *owe, int *increasing, int *row
         *increasing &= it > last;
         last = it;
         *owe = w;
+        *viol = inf;
         ++*rows;
     }
     free(t);
@@ -189,19 +193,24 @@ static void check_table(const char *dir, const char *work, trow *r, int *n_out)
         CHECK_ABS(v[4], v[3] - r[ini].v[3], 1e-6, "d_trip against the initial row");
         CHECK_ABS(v[6], v[0] + 20000.0 + fuel0, 1e-6, "take-off = OWE + payload + the initial design's fuel");
         CHECK_ABS(v[7], fuel0 - v[3], 1e-6, "landing fuel = take-off fuel - trip fuel");
-        CHECK(v[8] <= 0.0, "every per-patch criterion <= 0");
-        CHECK(v[6] <= mtow + 1e-6, "take-off mass <= MTOW");
-        CHECK(v[7] >= reserve, "landing fuel >= reserve");
-        CHECK(v[9] == 1.0, "feasible flag agrees");
+        CHECK(v[9] == (v[8] <= 0.0 && v[6] <= mtow + 1e-6 && v[7] >= reserve), "the feasible flag agrees");
+        if (i == ini)
+            CHECK(v[9] == 1.0, "the initial design is feasible");
         if (i > 0)
             CHECK(v[3] >= r[i - 1].v[3], "sorted by trip fuel");
     }
     CHECK(r[owe].v[0] <= r[ini].v[0], "the OWE design has the lowest OWE");
-    double hist_owe = 0;
+    double hist_owe = 0, viol = 0;
     int inc = 0, rows = 0;
     snprintf(path, sizeof path, "%s/history_owe.csv", dir);
-    CHECK(read_history(path, &hist_owe, &inc, &rows) == 0 && rows >= 2, "history_owe.csv");
-    CHECK_ABS(r[owe].v[0], hist_owe, 1e-6, "re-flown OWE design: the optimiser's own OWE");
+    CHECK(read_history(path, &hist_owe, &viol, &inc, &rows) == 0 && rows >= 2, "history_owe.csv");
+    /* history prints 10 significant digits: 1e-5 kg */
+    CHECK_ABS(r[owe].v[0], hist_owe, 2e-5, "re-flown OWE design: the optimiser's own OWE");
+    /* the largest criterion over the same load case, evaluated by the study and by the optimiser (6 digits) */
+    if (viol > 0.0)
+        CHECK_REL(r[owe].v[8], viol, 2e-6, 1e-12, "the OWE design's largest criterion = the optimiser's violation");
+    else
+        CHECK(r[owe].v[8] <= 0.0, "the optimiser's feasible design is feasible in the study");
     CHECK(inc, "history iterations strictly increase");
 }
 
