@@ -247,6 +247,8 @@ static int write_html(mst_study_out *o, const mst_study_report_in *in, int have_
         inline_svg(f, path);
     if (n_pr > 0 && mst_study_out_path(o, "payload_range.svg", path, sizeof path) == 0)
         inline_svg(f, path);
+    else
+        fputs("<p>Payload-range: not run in this study (--no-payload-range, or its tasks failed).</p>\n", f);
     for (int i = 0; i < in->n_obj; ++i) {
         char name[128];
         snprintf(name, sizeof name, "thickness_%s.svg", in->obj[i]);
