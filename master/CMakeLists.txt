@@ -21,3 +21,7 @@ target_link_libraries(acs_coupled PUBLIC acs_deriv)
 # The optimiser (Ipopt driver, `aerocosim optimise`), on top of the derivatives.
 add_subdirectory(optimise)
 target_link_libraries(aerocosim PRIVATE acs_optimise)
+
+# The study (payload-range, study).
+add_subdirectory(study)
+target_link_libraries(aerocosim PRIVATE acs_study)

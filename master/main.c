@@ -4,6 +4,7 @@
 
 #include "mst_cli.h"
 #include "mst_commands.h"
+#include "mst_study_commands.h"
 #include "opt_commands.h"
 
 typedef struct mst_command {
@@ -19,10 +20,13 @@ static const mst_command mst_commands[] = {
     {"loads", mst_cmd_loads, mst_cmd_loads_help, "trim the case's load cases aeroelastically; criteria, deflections, SVG"},
     {"jig", mst_cmd_jig, mst_cmd_jig_help, "set the case's jig twist from the target 1 g cruise twist"},
     {"mission", mst_cmd_mission, mst_cmd_mission_help, "the fully coupled mission: trip fuel, block time, range, sample points"},
-    {"optimise", opt_cmd_optimise, opt_cmd_optimise_help, "Ipopt over the wing-box design for one of the study's objectives"},
-    {"export-ssp", mst_cmd_export_ssp, mst_cmd_export_ssp_help, "the case's coupled system as an SSP 1.0 archive (.ssp)"},
     {"validate", mst_cmd_validate, mst_cmd_validate_help, "the cruise point, Oswald factor and neutral point against public A320 data"},
     {"reserve", mst_cmd_reserve, mst_cmd_reserve_help, "store the mission's fixed initial fuel and default minimum landing fuel"},
+    {"export-ssp", mst_cmd_export_ssp, mst_cmd_export_ssp_help, "the case's coupled system as an SSP 1.0 archive (.ssp)"},
+    {"payload-range", mst_cmd_payload_range, mst_cmd_payload_range_help, "the payload-range envelope of a design (three corners, coupled missions)"},
+    {"study", mst_cmd_study, mst_cmd_study_help, "every objective optimised, re-flown, compared: tables, figures, report.html"},
+    {"study-design", mst_cmd_study_design, mst_cmd_study_design_help, "one design of a study (the study's worker)"},
+    {"optimise", opt_cmd_optimise, opt_cmd_optimise_help, "Ipopt over the wing-box design for one of the study's objectives"},
 };
 static const size_t mst_n_commands = sizeof mst_commands / sizeof mst_commands[0];
 

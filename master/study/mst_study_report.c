@@ -1,0 +1,366 @@
+/* mst_study_report.c: the study's tables, figures and self-contained report.html from its tasks' folders. */
+#include "mst_study_report.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+
+#include "mst_study_design.h"
+#include "mst_study_out.h"
+#include "mst_svg.h"
+
+#include "mst_study_version.h"
+
+#define MAX_ROWS (MST_STUDY_MAX_TASKS + 1)
+
+typedef struct row {
+    mst_study_design d;
+    int ok;                 /* the design's analysis exists */
+    char status[128];       /* why not, when not */
+} row;
+
+static int exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *b = n >= 0 ? malloc((size_t)n + 1) : NULL;
+    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
+        free(b);
+        b = NULL;
+    }
+    if (b)
+        b[n] = '\0';
+    fclose(f);
+    return b;
+}
+
+static int copy_file(mst_study_out *o, const char *from, const char *name, char *err, size_t err_len)
+{
+    char *t = slurp(from);
+    if (!t) {
+        snprintf(err, err_len, "cannot read %s", from);
+        return -1;
+    }
+    FILE *f = mst_study_out_open(o, name, err, err_len);
+    int rc = f ? 0 : -1;
+    if (f) {
+        fputs(t, f);
+        rc = mst_study_out_close(f, name, err, err_len);
+    }
+    free(t);
+    return rc;
+}
+
+static int cmp_trip(const void *a, const void *b)
+{
+    const row *x = a, *y = b;
+    if (x->ok != y->ok)
+        return x->ok ? -1 : 1;
+    return (x->d.trip_fuel > y->d.trip_fuel) - (x->d.trip_fuel < y->d.trip_fuel);
+}
+
+/* fixed_profile.csv and .md; rows sorted, rows[0..n) with the initial design's numbers in ini */
+static int write_tables(mst_study_out *o, const row *rows, int n, const mst_study_design *ini, char *err, size_t err_len)
+{
+    FILE *f = mst_study_out_open(o, "fixed_profile.csv", err, err_len);
+    if (!f)
+        return -1;
+    fprintf(f, "objective,owe_kg,d_owe_kg,d_owe_pct,trip_fuel_kg,d_trip_fuel_kg,d_trip_fuel_pct,takeoff_kg,"
+               "landing_fuel_kg,max_criterion,feasible,status\n");
+    for (int i = 0; i < n; ++i) {
+        const mst_study_design *d = &rows[i].d;
+        if (!rows[i].ok) {
+            fprintf(f, "%s,,,,,,,,,,,%s\n", d->label, rows[i].status);
+            continue;
+        }
+        fprintf(f, "%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6e,%d,ok\n", d->label, d->owe, d->owe - ini->owe,
+                100.0 * (d->owe - ini->owe) / ini->owe, d->trip_fuel, d->trip_fuel - ini->trip_fuel,
+                100.0 * (d->trip_fuel - ini->trip_fuel) / ini->trip_fuel, d->takeoff, d->landing_fuel, d->max_criterion,
+                d->feasible);
+    }
+    if (mst_study_out_close(f, "fixed_profile.csv", err, err_len) != 0)
+        return -1;
+    if (!(f = mst_study_out_open(o, "fixed_profile.md", err, err_len)))
+        return -1;
+    fprintf(f, "Designs re-flown on the fixed reference profile (same program, initial design's take-off fuel "
+               "%.1f kg), sorted by trip fuel.\n\n",
+            ini->fuel0);
+    fprintf(f, "| objective | OWE [kg] | dOWE [kg] | dOWE [%%] | trip fuel [kg] | dtrip [kg] | dtrip [%%] | take-off "
+               "[kg] | landing fuel [kg] | max criterion | feasible |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (int i = 0; i < n; ++i) {
+        const mst_study_design *d = &rows[i].d;
+        if (!rows[i].ok)
+            fprintf(f, "| %s | %s | | | | | | | | | |\n", d->label, rows[i].status);
+        else
+            fprintf(f, "| %s | %.1f | %+.1f | %+.3f | %.1f | %+.1f | %+.3f | %.1f | %.1f | %.4f | %s |\n", d->label,
+                    d->owe, d->owe - ini->owe, 100.0 * (d->owe - ini->owe) / ini->owe, d->trip_fuel,
+                    d->trip_fuel - ini->trip_fuel, 100.0 * (d->trip_fuel - ini->trip_fuel) / ini->trip_fuel, d->takeoff,
+                    d->landing_fuel, d->max_criterion, d->feasible ? "yes" : "NO");
+    }
+    return mst_study_out_close(f, "fixed_profile.md", err, err_len);
+}
+
+static int write_figures(mst_study_out *o, const char *work, const row *rows, int n, char *err, size_t err_len)
+{
+    char path[4200], dir[8192];
+    mst_svg_series alt[MAX_ROWS], uz[MAX_ROWS], tw[MAX_ROWS];
+    double *dist[MAX_ROWS], *h[MAX_ROWS], twd[MAX_ROWS][PF_N_ST], yk[MAX_ROWS][PF_N_ST];
+    int k = 0, rc = 0;
+    for (int i = 0; i < n && rc == 0; ++i) {
+        if (!rows[i].ok)
+            continue;
+        size_t m = 0;
+        snprintf(dir, sizeof dir, "%.4000s/design-%.60s", work, rows[i].d.label);
+        if (mst_study_profile_read(dir, &dist[k], &h[k], &m, err, err_len) != 0) {
+            rc = -1;
+            break;
+        }
+        for (size_t j = 0; j < m; ++j) {
+            dist[k][j] /= 1000.0;
+            h[k][j] /= 0.3048; /* ft */
+        }
+        alt[k] = (mst_svg_series){dist[k], h[k], m, rows[i].d.label};
+        for (int j = 0; j < PF_N_ST; ++j) {
+            twd[k][j] = rows[i].d.ry[j] * 180.0 / M_PI;
+            yk[k][j] = rows[i].d.y[j];
+        }
+        uz[k] = (mst_svg_series){yk[k], rows[i].d.uz, PF_N_ST, rows[i].d.label};
+        tw[k] = (mst_svg_series){yk[k], twd[k], PF_N_ST, rows[i].d.label};
+        ++k;
+    }
+    if (rc == 0 && mst_study_out_path(o, "profiles.svg", path, sizeof path) == 0) {
+        mst_svg_panel p = {"altitude [ft]", alt, (size_t)k};
+        rc = mst_svg_write(path, "Designs flown on the fixed reference profile", "distance [km]", &p, 1, err, err_len);
+    }
+    if (rc == 0 && mst_study_out_path(o, "span_2g5.svg", path, sizeof path) == 0) {
+        mst_svg_panel p[2] = {{"deflection uz [m]", uz, (size_t)k}, {"twist ry [deg]", tw, (size_t)k}};
+        rc = mst_svg_write(path, "Wing deflection and twist along the span under 2.5 g (first 2.5 g load case)",
+                           "span y [m]", p, 2, err, err_len);
+    }
+    for (int i = 0; i < k; ++i) {
+        free(dist[i]);
+        free(h[i]);
+    }
+    return rc;
+}
+
+/* an SVG file inline (its XML declaration dropped) */
+static void inline_svg(FILE *f, const char *path)
+{
+    char *t = slurp(path);
+    if (!t) {
+        fprintf(f, "<p>(figure %s missing)</p>\n", path);
+        return;
+    }
+    const char *s = strstr(t, "<svg");
+    fprintf(f, "<div class=\"fig\">%s</div>\n", s ? s : t);
+    free(t);
+}
+
+static void html_text(FILE *f, const char *s)
+{
+    for (; *s; ++s)
+        if (*s == '<')
+            fputs("&lt;", f);
+        else if (*s == '>')
+            fputs("&gt;", f);
+        else if (*s == '&')
+            fputs("&amp;", f);
+        else
+            fputc(*s, f);
+}
+
+static void md_table_as_html(FILE *f, const char *md_path)
+{
+    char *t = slurp(md_path);
+    if (!t)
+        return;
+    fputs("<table>\n", f);
+    int line_no = 0;
+    for (char *l = strtok(t, "\n"); l; l = strtok(NULL, "\n")) {
+        if (l[0] != '|') {
+            fputs("<p>", f);
+            html_text(f, l);
+            fputs("</p>\n", f);
+            continue;
+        }
+        if (strncmp(l, "|---", 4) == 0)
+            continue;
+        const char *tag = line_no++ == 0 ? "th" : "td";
+        fputs("<tr>", f);
+        for (char *c = l + 1; *c;) {
+            char *e = strchr(c, '|');
+            if (!e)
+                break;
+            *e = '\0';
+            fprintf(f, "<%s>", tag);
+            html_text(f, c);
+            fprintf(f, "</%s>", tag);
+            c = e + 1;
+        }
+        fputs("</tr>\n", f);
+    }
+    fputs("</table>\n", f);
+    free(t);
+}
+
+static int write_html(mst_study_out *o, const mst_study_report_in *in, int have_acc, int n_pr, char *err,
+                      size_t err_len)
+{
+    char path[4200];
+    FILE *f = mst_study_out_open(o, "report.html", err, err_len);
+    if (!f)
+        return -1;
+    time_t now = time(NULL);
+    char when[64];
+    strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S UTC", gmtime(&now));
+    fprintf(f, "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>aerocosim study</title>\n<style>body{font-"
+               "family:sans-serif;max-width:1100px;margin:auto}table{border-collapse:collapse}td,th{border:1px solid "
+               "#999;padding:2px 6px;text-align:right}.fig{margin:1em 0}code{font-size:90%%}</style></head><body>\n");
+    fprintf(f, "<h1>aerocosim study of ");
+    html_text(f, in->case_dir);
+    fprintf(f, "</h1>\n<p>aerocosim %s; written %s; wall time of this run %.1f s; %d MPI rank(s) x %d local "
+               "process(es).</p>\n",
+            MST_STUDY_VERSION, when, in->seconds, in->ranks, in->jobs);
+    fprintf(f, "<h2>Fixed profile</h2>\n");
+    if (mst_study_out_path(o, "fixed_profile.md", path, sizeof path) == 0)
+        md_table_as_html(f, path);
+    fprintf(f, "<h2>Optimised profile</h2>\n<p>Not run: the optimiser offers no profile-only problem (mission "
+               "variables alone with the structure fixed); see docs/study.md.</p>\n");
+    fprintf(f, "<h2>Figures</h2>\n");
+    if (mst_study_out_path(o, "profiles.svg", path, sizeof path) == 0)
+        inline_svg(f, path);
+    if (mst_study_out_path(o, "span_2g5.svg", path, sizeof path) == 0)
+        inline_svg(f, path);
+    if (n_pr > 0 && mst_study_out_path(o, "payload_range.svg", path, sizeof path) == 0)
+        inline_svg(f, path);
+    else
+        fputs("<p>Payload-range: not run in this study (--no-payload-range, or its tasks failed).</p>\n", f);
+    for (int i = 0; i < in->n_obj; ++i) {
+        char name[128];
+        snprintf(name, sizeof name, "thickness_%s.svg", in->obj[i]);
+        if (mst_study_out_path(o, name, path, sizeof path) == 0 && exists(path)) {
+            fprintf(f, "<h3>Thickness map, %s design</h3>\n", in->obj[i]);
+            inline_svg(f, path);
+        }
+    }
+    fprintf(f, "<h2>Accuracy against cost of the mission integration</h2>\n");
+    if (have_acc && mst_study_out_path(o, "accuracy.csv", path, sizeof path) == 0) {
+        char *t = slurp(path);
+        fputs("<pre>", f);
+        if (t)
+            html_text(f, t);
+        fputs("</pre>\n", f);
+        free(t);
+    } else
+        fputs("<p>Not run in this study (--no-accuracy).</p>\n", f);
+    fprintf(f, "<h2>What was run</h2>\n<p><code>");
+    html_text(f, in->command_line);
+    fprintf(f, "</code></p>\n<table><tr><th>task</th><th>command</th><th>status</th><th>time [s]</th></tr>\n");
+    for (int i = 0; i < in->plan->n; ++i) {
+        const mst_study_task *t = &in->plan->t[i];
+        fprintf(f, "<tr><td>");
+        html_text(f, t->name);
+        fprintf(f, "</td><td style=\"text-align:left\"><code>aerocosim");
+        for (int a = 0; a < t->argc; ++a) {
+            fputc(' ', f);
+            html_text(f, t->arg[a]);
+        }
+        const char *st = t->status == 0 ? (t->ran ? "done" : "finished before (kept)") : t->status < 0 ? "other rank or not run" : "FAILED";
+        fprintf(f, "</code></td><td>%s", st);
+        if (t->status > 0)
+            fprintf(f, " (exit %d)", t->status);
+        if (t->ran)
+            fprintf(f, "</td><td>%.1f</td></tr>\n", t->seconds);
+        else
+            fprintf(f, "</td><td>-</td></tr>\n");
+    }
+    fprintf(f, "</table>\n</body></html>\n");
+    return mst_study_out_close(f, "report.html", err, err_len);
+}
+
+int mst_study_report_write(const mst_study_report_in *in, char *err, size_t err_len)
+{
+    char dir[4200], path[4300], name[256];
+    row rows[MAX_ROWS];
+    int n = 0;
+    mst_study_design ini;
+    snprintf(dir, sizeof dir, "%s/design-initial", in->work);
+    if (mst_study_design_read(dir, &ini, err, err_len) != 0)
+        return -1;
+    rows[n].d = ini;
+    rows[n].ok = 1;
+    ++n;
+    for (int i = 0; i < in->n_obj && n < MAX_ROWS; ++i) {
+        memset(&rows[n], 0, sizeof rows[n]);
+        snprintf(dir, sizeof dir, "%s/design-%s", in->work, in->obj[i]);
+        char e2[512];
+        if (mst_study_design_read(dir, &rows[n].d, e2, sizeof e2) == 0)
+            rows[n].ok = 1;
+        else {
+            snprintf(rows[n].d.label, sizeof rows[n].d.label, "%s", in->obj[i]);
+            snprintf(path, sizeof path, "%s/opt-%s/design.json", in->work, in->obj[i]);
+            snprintf(rows[n].status, sizeof rows[n].status, "%s", exists(path) ? "re-flight failed" : "optimisation failed");
+        }
+        ++n;
+    }
+    qsort(rows, (size_t)n, sizeof rows[0], cmp_trip);
+    mst_study_out *o = mst_study_out_begin(in->out, in->case_dir, "study", err, err_len);
+    if (!o)
+        return -1;
+    int rc = write_tables(o, rows, n, &ini, err, err_len);
+    if (rc == 0)
+        rc = write_figures(o, in->work, rows, n, err, err_len);
+    /* the optimisations' own results */
+    static const char *const own[][2] = {{"design.json", "design_%s.json"}, {"history.csv", "history_%s.csv"},
+                                         {"thickness.svg", "thickness_%s.svg"}, {"summary.txt", "optimise_%s.txt"}};
+    for (int i = 0; rc == 0 && i < in->n_obj; ++i)
+        for (int k = 0; rc == 0 && k < 4; ++k) {
+            snprintf(path, sizeof path, "%s/opt-%s/%s", in->work, in->obj[i], own[k][0]);
+            snprintf(name, sizeof name, own[k][1], in->obj[i]);
+            if (exists(path))
+                rc = copy_file(o, path, name, err, err_len);
+        }
+    /* accuracy ladder and payload-range */
+    snprintf(path, sizeof path, "%s/accuracy/convergence.csv", in->work);
+    int have_acc = exists(path);
+    if (rc == 0 && have_acc)
+        rc = copy_file(o, path, "accuracy.csv", err, err_len);
+    static const char *const pr_labels[2] = {"initial", "fuel"};
+    mst_payload_result pr[2];
+    const mst_payload_result *prp[2];
+    const char *lab[2];
+    int n_pr = 0;
+    for (int k = 0; rc == 0 && k < 2; ++k) {
+        snprintf(path, sizeof path, "%s/pr-%s/payload_range.csv", in->work, pr_labels[k]);
+        if (!exists(path))
+            continue;
+        if ((rc = mst_payload_read_csv(path, &pr[n_pr], err, err_len)) != 0)
+            break;
+        snprintf(name, sizeof name, "payload_range_%s.csv", pr_labels[k]);
+        rc = copy_file(o, path, name, err, err_len);
+        prp[n_pr] = &pr[n_pr];
+        lab[n_pr++] = pr_labels[k];
+    }
+    if (rc == 0 && n_pr > 0 && mst_study_out_path(o, "payload_range.svg", path, sizeof path) == 0)
+        rc = mst_payload_write_svg(path, prp, lab, (size_t)n_pr, err, err_len);
+    if (rc == 0)
+        rc = write_html(o, in, have_acc, n_pr, err, err_len);
+    if (rc == 0)
+        return mst_study_out_commit(&o, err, err_len);
+    mst_study_out_abort(&o);
+    return -1;
+}
