@@ -34,7 +34,7 @@ static void usage(FILE *out)
 {
     fprintf(out, "usage: aerocosim <command> [options]\n\ncommands:\n");
     for (size_t i = 0; i < mst_n_commands; ++i)
-        fprintf(out, "  %-10s %s\n", mst_commands[i].name, mst_commands[i].summary);
+        fprintf(out, "  %-14s %s\n", mst_commands[i].name, mst_commands[i].summary);
     fprintf(out, "\n'aerocosim <command> --help' describes a command's options.\n");
 }
 
