@@ -117,7 +117,7 @@ static Bool opt_cb_g(Index n, Number *x, Bool new_x, Index m, Number *g, UserDat
     opt_run *w = u;
     (void)n, (void)new_x;
     if (opt_values(w, x)) return FALSE;
-    memcpy(g, w->g, (size_t)m * sizeof *g);
+    if (m > 0) memcpy(g, w->g, (size_t)m * sizeof *g); /* g may be NULL when m = 0 */
     return TRUE;
 }
 
@@ -136,12 +136,14 @@ static Bool opt_cb_jac(Index n, Number *x, Bool new_x, Index m, Index nele, Inde
     opt_run *w = u;
     (void)n, (void)new_x, (void)m;
     if (!v) {
-        memcpy(row, w->p->jac_row, (size_t)nele * sizeof *row);
-        memcpy(col, w->p->jac_col, (size_t)nele * sizeof *col);
+        if (nele > 0) {
+            memcpy(row, w->p->jac_row, (size_t)nele * sizeof *row);
+            memcpy(col, w->p->jac_col, (size_t)nele * sizeof *col);
+        }
         return TRUE;
     }
     if (opt_derivs(w, x)) return FALSE;
-    memcpy(v, w->jac, (size_t)nele * sizeof *v);
+    if (nele > 0) memcpy(v, w->jac, (size_t)nele * sizeof *v);
     return TRUE;
 }
 
