@@ -188,7 +188,7 @@ int mst_mission_program_load(const char *path, mst_mission_program *p, char *err
         if (parse_segment(path, j, cJSON_GetArrayItem(segs, j), p, err, err_len) != 0)
             goto out;
     const cJSON *st = cJSON_GetObjectItemCaseSensitive(root, "start");
-    static const char *const start_keys[] = {"payload_kg", "tow_kg", NULL}, *const sp_keys[] = {"n", NULL};
+    static const char *const start_keys[] = {"payload_kg", "tow_kg", "fuel_kg", "min_landing_fuel_kg", NULL}, *const sp_keys[] = {"n", NULL};
     if (cJSON_IsObject(st) && mst_json_check_keys(st, start_keys, path, "start", err, err_len))
         goto out;
     if (!cJSON_IsObject(st) || get_num(st, "payload_kg", &p->payload) || get_num(st, "tow_kg", &p->tow)) {
@@ -199,12 +199,6 @@ int mst_mission_program_load(const char *path, mst_mission_program *p, char *err
         snprintf(err, err_len, "%s: start: payload_kg %g must be >= 0 and below tow_kg %g", path, p->payload, p->tow);
         goto out;
     }
-    for (const cJSON *it = st->child; it; it = it->next)
-        if (it->string[0] != '_' && strcmp(it->string, "payload_kg") && strcmp(it->string, "tow_kg") &&
-            strcmp(it->string, "fuel_kg") && strcmp(it->string, "min_landing_fuel_kg")) {
-            snprintf(err, err_len, "%s: start: unknown key \"%s\"", path, it->string);
-            goto out;
-        }
     p->has_fuel0 = cJSON_GetObjectItemCaseSensitive(st, "fuel_kg") != NULL;
     if (p->has_fuel0 && (get_num(st, "fuel_kg", &p->fuel0) || !(p->fuel0 > 0.0) || !(p->fuel0 < p->tow - p->payload))) {
         snprintf(err, err_len, "%s: start: fuel_kg %g must be a number in (0, tow_kg - payload_kg = %g)", path,
