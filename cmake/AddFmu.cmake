@@ -178,7 +178,9 @@ if(CMAKE_SCRIPT_MODE_FILE AND DEFINED ACS_MODE)
     if(ACS_ISOLATED)
       # isolation: nothing bundled, and the loader can bind nothing of the unit outside glibc. The weak
       # crt hooks (__gmon_start__, the _ITM_ transactional-memory pair) are unversioned in every shared
-      # object and harmless when a host defines them; the sanitizer runtime's symbols are unversioned too.
+      # object and harmless when a host defines them. In the sanitizer build the symbol check is left out:
+      # the ASan runtime (NEEDED first) intercepts libc by design, so memcpy, calloc, ... and its own
+      # __asan_* are bound unversioned there; the normal build carries the check.
       foreach(so IN LISTS sos)
         get_filename_component(base ${so} NAME)
         if(NOT base STREQUAL "${ACS_ID}.so")
@@ -195,7 +197,7 @@ if(CMAKE_SCRIPT_MODE_FILE AND DEFINED ACS_MODE)
           if(bind STREQUAL "WEAK" AND sym MATCHES "^(__gmon_start__|_ITM_deregisterTMCloneTable|_ITM_registerTMCloneTable)$")
             continue()
           endif()
-          if(ACS_SANITIZE AND sym MATCHES "^__(asan|ubsan|lsan|sanitizer)_")
+          if(ACS_SANITIZE)
             continue()
           endif()
           list(APPEND bad "${ACS_ID}.so leaves ${sym} to the dynamic loader (not a versioned glibc symbol): a host's "
