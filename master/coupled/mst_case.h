@@ -100,4 +100,5 @@ typedef struct mst_jig_state {
 } mst_jig_state;
 int mst_case_jig_state(const mst_case *c, mst_jig_state *js);
 
+
 #endif

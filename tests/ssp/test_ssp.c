@@ -48,13 +48,16 @@ static int count(const char *text, const char *what)
     return n;
 }
 
-static int n_entries(const char *dir)
+/* Entries of dir other than "." and ".."; with visible_only, also without the hidden ones (the result
+ * folder's marker, .aerocosim-result, names the process that wrote it). */
+static int n_entries(const char *dir, int visible_only)
 {
     DIR *d = opendir(dir);
     if (!d) return -1;
     int n = 0;
     struct dirent *e;
-    while ((e = readdir(d)) != NULL) n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    while ((e = readdir(d)) != NULL)
+        n += visible_only ? e->d_name[0] != '.' : strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
     closedir(d);
     return n;
 }
@@ -131,7 +134,7 @@ static void same_tree(const char *a, const char *b)
         ++files;
     }
     closedir(d);
-    CHECK(files > 3 && files == n_entries(b), "loads: the same set of result files");
+    CHECK(files > 3 && files == n_entries(b, 1), "loads: the same set of result files");
 }
 
 int main(int argc, char **argv)
@@ -310,6 +313,6 @@ int main(int argc, char **argv)
         same_tree(o1, o2);
     }
     mst_case_free(&c);
-    CHECK(n_entries(tmpd) == 0, "no temporary folder left behind");
+    CHECK(n_entries(tmpd, 0) == 0, "no temporary folder left behind");
     return test_summary();
 }
