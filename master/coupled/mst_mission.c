@@ -765,7 +765,9 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
         if ((c->set->split_switches && seg_duration(c, j, &dur0) != 0) || set_drag(c, row->drag) != 0 ||
             do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
             return -1;
-        if (c->set->split_switches && rp.segment != j) {
+        /* not at the landing: the step that ends the mission holds what it has (no flight after the end; Mission's
+         * landing switch carries no switch-time sensitivity, so a split there would not be differentiable) */
+        if (c->set->split_switches && rp.segment != j && !*fin) {
             if (seg_duration(c, j, &dur1) != 0)
                 return -1;
             double h1 = dur1 - dur0; /* time left in segment j at tc along the predictor */

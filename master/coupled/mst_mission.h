@@ -24,7 +24,8 @@
  *          redone to 1 ms before it, a 2 ms explicit step crosses it, and the step's rest starts from a
  *          drag evaluated after it (extra communication points: the grid stays t_n, the rows gain the
  *          switch points), so every trapezoid spans smooth drag and the error stays O(h^2).
- *          The step that ends the mission uses D_n (there is no flight after the end).
+ *          The step that ends the mission uses D_n (there is no flight after the end) and is not split at
+ *          the landing switch (one step: an O(h^2) term at most).
  *   SIMPSON as HEUN (same switch splitting), but the held drag is Simpson's mean (D_n + 4 D_m + D_1) / 6:
  *          D_m at a half-step predictor (drag D_n), D_1 at a full-step predictor with D_m; three analyses
  *          per step. The drag integral over a step is then exact to O(h^5); what remains is the error of
@@ -41,6 +42,12 @@
  * after take-off.
  * The Mission unit must be initialised (fmi2ExitInitializationMode done) and not yet stepped; m_oem and
  * m_fuel0 are set by the caller (mst_mission_coupled.h does that from the structure's mass).
+ * Derivatives (settings.tape, master/deriv/mst_deriv_mission.h): the run records every step (Mission's step
+ * sensitivities, the held drag as a combination of the recorded drags, its start and end time) and every
+ * analysis (the analysis' partials from the derivative callback, the unit's point Jacobian G.* and
+ * directional derivatives); a split step's switch time is taken from a further step from the same start
+ * to just after the switch (its seg_t0 sensitivity). The held drags are checked against the tape at
+ * every step. The grid must be fixed (t_est given).
  * Ownership: results are owned by the caller (mst_mission_result_free); nothing is printed (progress goes
  * through the optional progress callback).
  */
