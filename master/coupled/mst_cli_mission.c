@@ -10,9 +10,9 @@
  * N = 20, 40, ... up to --convergence-max (default 1280), trip fuel, d(trip fuel)/d(initial fuel) and
  * d(trip fuel)/d(x[0]) (Structure's root upper-skin panel thickness, fmus/structure/README.md) by the
  * reverse sweep, their errors against Simpson at the largest N, and the time of the recorded flight and
- * the sweep. Heun and Simpson run with split_switches 0 there (the derivative needs a fixed step layout),
- * the initial fuel held at the case's, the grid fixed by the base T_est. Each point also takes its point
- * adjoint: the full table is hours of work on the project's machine.
+ * the sweep; the schemes as above (switch splitting on), the initial fuel held at the case's, the grid fixed
+ * by the base T_est. Each point also takes its point adjoint: the full table is hours of work on the
+ * project's machine.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -209,7 +209,6 @@ static int convergence_deriv(mst_system *s, const mst_mission_program *prog, dou
             set.scheme = schemes[sc];
             set.n_steps = ns[i];
             set.t_est = t_est;
-            set.split_switches = 0;
             set.cb = cb;
             mst_deriv_mission_coupled d;
             if (mst_deriv_mission_coupled_run(s, prog, &set, NULL, fuel0, 1, &d, err, err_len) != 0)
@@ -224,12 +223,12 @@ static int convergence_deriv(mst_system *s, const mst_mission_program *prog, dou
         }
     const double *ref = v[2][nn - 1];
     size_t lc = 0, lt = 0;
-    sappend(csv, &lc, "# reference: simpson (split_switches 0) at %d steps: trip fuel %.6f kg, d/d(initial fuel) %.9f, "
+    sappend(csv, &lc, "# reference: simpson at %d steps: trip fuel %.6f kg, d/d(initial fuel) %.9f, "
                       "d/d(x[0]) %.6f kg/m\n",
             ns[nn - 1], ref[0], ref[1], ref[2]);
     sappend(csv, &lc, "scheme,steps,trip_fuel_kg,error_kg,dtrip_dfuel0,error_dfuel0,dtrip_dx0_kg_per_m,error_dx0_kg_per_m,"
                       "analyses,flight_seconds,sweep_seconds\n");
-    sappend(text, &lt, "\n  convergence of trip fuel and its derivatives (split_switches 0; reference: simpson at %d steps)\n",
+    sappend(text, &lt, "\n  convergence of trip fuel and its derivatives (reference: simpson at %d steps)\n",
             ns[nn - 1]);
     sappend(text, &lt, "  scheme  steps   trip fuel [kg]   error [kg]  d/d fuel0  error      d/d x[0] [kg/m]  error      "
                        "analyses  flight [s] sweep [s]\n");

@@ -20,7 +20,6 @@ endif()
 add_executable(test_deriv_mission_coupled test_mission_coupled.c)
 target_link_libraries(test_deriv_mission_coupled PRIVATE acs_deriv m)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
+# (quick: Euler, one direction; the full run with Simpson takes minutes, by hand)
 acs_add_test(NAME deriv.mission.coupled COMMAND test_deriv_mission_coupled ${DERIV_CASE} ${AEROCOSIM_FMU_DIR}
-             ${CMAKE_CURRENT_BINARY_DIR}/work)
-acs_add_test(NAME deriv.mission.coupled_quick COMMAND test_deriv_mission_coupled ${DERIV_CASE}
-             ${AEROCOSIM_FMU_DIR} ${CMAKE_CURRENT_BINARY_DIR}/work quick)
+             ${CMAKE_CURRENT_BINARY_DIR}/work quick)

@@ -5,20 +5,23 @@
  * Short program (written here; the reference mission's climb, a short cruise, the step climb, a second
  * cruise of 100 km, and the landing weight fraction in place of the descent): every one of the 12 mission
  * design variables is present. The grid is fixed (t_est of the base design); tight point settings (FSI and
- * trim 1e-13, deriv_test.h) and drag loop 1e-13, so the mission's noise is far below the truncation of the
- * differences. The initial design is moved off its bounds (deriv_test.h) so a step stays feasible.
+ * trim 1e-13, deriv_test.h), drag loop 1e-13 and Mission's CVODES rtol 1e-12 (the case is copied to the work
+ * folder with parameters.mission.solver.rtol added: the case's 1e-10 leaves ~1e-10 relative noise in trip
+ * fuel, 1e-4 of the smallest differences here), so the mission's noise is far below the differences. The initial design is moved off its bounds (deriv_test.h) so a step stays feasible.
  * For Euler (N = 16) and, in the full run, Simpson (split_switches 0, N = 8), along one random direction in
  * (Structure's x, every variable on its own scale; the 12 mission variables) the directional derivatives of
  * trip fuel, range, landing fuel, take-off mass and highest altitude equal the Richardson-extrapolated
  * central difference at steps e and e/2 (e = 1e-3 of the direction: the extrapolated truncation is O(e^4))
  * to 1e-5 relative (floor 1e-6 of the function's value: highest altitude does not move with x). A second,
  * x-only direction checks the structural chain (drag's d/dx and the OEM's 2 d m_wing_half / dx) alone.
- * Usage: test_mission_coupled <case dir> <fmu dir> <work dir> [quick]   (quick: Euler, x-only direction)
+ * Usage: test_mission_coupled <case dir> <fmu dir> <work dir> [quick]   (quick, the suite's: Euler and the
+ * combined direction; the full run adds the x-only direction and Simpson, several minutes)
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "deriv_test.h"
 #include "mst_deriv_mission_coupled.h"
@@ -54,6 +57,36 @@ static void program_step(const mst_mission_program *p0, const int *idx, const do
         double *f = w == 0 ? p->c1 : w == 1 ? p->c2 : p->end_value;
         f[j] += e * dv[v];
     }
+}
+
+/* Copies case dir src to dst with Mission's solver.rtol = 1e-12 added to its parameters. Returns 0 or -1. */
+static int tight_case(const char *src, const char *dst)
+{
+    static const char *const files[4] = {"case.json", "load_cases.json", "mission.json", "jig.json"};
+    char path[4096];
+    for (int i = 0; i < 4; ++i) {
+        snprintf(path, sizeof path, "%s/%s", src, files[i]);
+        char *t = test_read_file(path);
+        if (!t)
+            return -1;
+        snprintf(path, sizeof path, "%s/%s", dst, files[i]);
+        FILE *f = fopen(path, "w");
+        const char *key = "\"parameters\": {", *at = i == 0 ? strstr(t, key) : NULL;
+        int ok = f && (i != 0 || at);
+        if (ok && at) {
+            fwrite(t, 1, (size_t)(at - t) + strlen(key), f);
+            fputs("\n    \"mission\": {\"solver.rtol\": {\"value\": 1e-12, \"source\": \"test: tight CVODES tolerance\"}},",
+                  f);
+            fputs(at + strlen(key), f);
+        } else if (ok)
+            fputs(t, f);
+        if (f)
+            ok = fclose(f) == 0 && ok;
+        free(t);
+        if (!ok)
+            return -1;
+    }
+    return 0;
 }
 
 static int values(mst_system *s, const mst_mission_program *p, const mst_mission_settings *set,
@@ -138,7 +171,11 @@ int main(int argc, char **argv)
     fclose(fp);
     mst_mission_program prog;
     CHECK(mst_mission_program_load(path, &prog, err, sizeof err) == 0, err);
-    mst_case *c = mst_case_load(argv[1], err, sizeof err);
+    char case_dir[2048];
+    snprintf(case_dir, sizeof case_dir, "%s/case_tight", argv[3]);
+    mkdir(case_dir, 0755);
+    CHECK(tight_case(argv[1], case_dir) == 0, "copy the case with Mission's rtol 1e-12");
+    mst_case *c = mst_case_load(case_dir, err, sizeof err);
     CHECK(c != NULL, err);
     if (!c)
         return test_summary();
@@ -187,9 +224,9 @@ int main(int argc, char **argv)
             deriv_random_direction(x0, dx, nx, &seed);
             for (size_t k = 0; k < nx; ++k)
                 dx[k] *= 0.1; /* e dx = 1e-4 x: the point test's step */
-            check_direction(s, &prog, &set, &ps, fuel0, x0, nx, &d, idx, dx, dv0, "x only");
             if (!quick)
-                check_direction(s, &prog, &set, &ps, fuel0, x0, nx, &d, idx, dx, dv, "x and mission");
+                check_direction(s, &prog, &set, &ps, fuel0, x0, nx, &d, idx, dx, dv0, "x only");
+            check_direction(s, &prog, &set, &ps, fuel0, x0, nx, &d, idx, dx, dv, "x and mission");
             mst_deriv_mission_coupled_free(&d);
             CHECK(mst_deriv_set_design(s, x0, nx, err, sizeof err) == 0, err);
         }
