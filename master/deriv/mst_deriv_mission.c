@@ -34,6 +34,25 @@ int mst_dms_design_index(const char (*ids)[16], int n_seg, int idx[MST_DMS_N_DES
     return 0;
 }
 
+/* The row of the highest altitude (the first where several share it). */
+static size_t row_max_altitude(const mst_mission_result *res)
+{
+    size_t i_max = 0;
+    for (size_t i = 1; i < res->n_rows; ++i)
+        if (res->rows[i].altitude > res->rows[i_max].altitude)
+            i_max = i;
+    return i_max;
+}
+
+void mst_deriv_mission_values(const mst_mission_result *res, double f[MST_DMS_N])
+{
+    f[MST_DMS_TRIP_FUEL] = res->trip_fuel;
+    f[MST_DMS_RANGE] = res->range;
+    f[MST_DMS_LANDING_FUEL] = res->n_rows ? res->rows[res->n_rows - 1].fuel : NAN;
+    f[MST_DMS_TOW] = res->mass_start;
+    f[MST_DMS_MAX_ALTITUDE] = res->n_rows ? res->rows[row_max_altitude(res)].altitude : NAN;
+}
+
 void mst_deriv_mission_free(mst_deriv_mission *d)
 {
     if (!d)
@@ -110,15 +129,8 @@ int mst_deriv_mission_reverse(const mst_mission_tape *t, const mst_mission_resul
     /* values and seeds */
     const size_t last = res->n_rows - 1;
     const int z_end = t->row_z[last];
-    size_t i_max = 0;
-    for (size_t i = 1; i < res->n_rows; ++i)
-        if (res->rows[i].altitude > res->rows[i_max].altitude)
-            i_max = i;
-    d->value[MST_DMS_TRIP_FUEL] = res->trip_fuel;
-    d->value[MST_DMS_RANGE] = res->range;
-    d->value[MST_DMS_LANDING_FUEL] = res->rows[last].fuel;
-    d->value[MST_DMS_TOW] = res->mass_start;
-    d->value[MST_DMS_MAX_ALTITUDE] = res->rows[i_max].altitude;
+    const size_t i_max = row_max_altitude(res);
+    mst_deriv_mission_values(res, d->value);
     BZ(z_end, MST_DMS_TRIP_FUEL, 3) = -1.0; /* trip = m_fuel0 - m_f(end) */
     d->d_p[MST_DMS_TRIP_FUEL][MST_MISSION_P_FUEL0] = 1.0;
     BZ(z_end, MST_DMS_RANGE, 0) = 1.0;

@@ -50,6 +50,9 @@ typedef struct mst_deriv_mission {
 extern const char *const mst_dms_design_name[MST_DMS_N_DESIGN];
 int mst_dms_design_index(const char (*ids)[16], int n_seg, int idx[MST_DMS_N_DESIGN], char *err, size_t err_len);
 
+/* The five functions' values from a mission's result (as the derivatives define them). */
+void mst_deriv_mission_values(const mst_mission_result *res, double f[MST_DMS_N]);
+
 /* The reverse sweep over t (recorded by the successful run that produced res). Returns 0, or -1 with err
  * (out of memory, an inconsistent tape). Free d with mst_deriv_mission_free. */
 int mst_deriv_mission_reverse(const mst_mission_tape *t, const mst_mission_result *res, mst_deriv_mission *d,

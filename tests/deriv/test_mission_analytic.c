@@ -162,14 +162,7 @@ static int fly(const char *path, const design *dz, int n_seg, mst_mission_scheme
     if (rc != 0)
         printf("mission failed: %s\n", err);
     if (rc == 0) {
-        double hmax = res.rows[0].altitude;
-        for (size_t i = 1; i < res.n_rows; ++i)
-            hmax = res.rows[i].altitude > hmax ? res.rows[i].altitude : hmax;
-        f_out[MST_DMS_TRIP_FUEL] = res.trip_fuel;
-        f_out[MST_DMS_RANGE] = res.range;
-        f_out[MST_DMS_LANDING_FUEL] = res.rows[res.n_rows - 1].fuel;
-        f_out[MST_DMS_TOW] = res.mass_start;
-        f_out[MST_DMS_MAX_ALTITUDE] = hmax;
+        mst_deriv_mission_values(&res, f_out);
         if (dm && mst_deriv_mission_reverse(tape, &res, dm, err, sizeof err) != 0) {
             printf("reverse sweep failed: %s\n", err);
             rc = -1;

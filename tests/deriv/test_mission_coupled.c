@@ -99,14 +99,7 @@ static int values(mst_system *s, const mst_mission_program *p, const mst_mission
         printf("mission failed: %s\n", err);
         return -1;
     }
-    double hmax = r.rows[0].altitude;
-    for (size_t i = 1; i < r.n_rows; ++i)
-        hmax = r.rows[i].altitude > hmax ? r.rows[i].altitude : hmax;
-    f[MST_DMS_TRIP_FUEL] = r.trip_fuel;
-    f[MST_DMS_RANGE] = r.range;
-    f[MST_DMS_LANDING_FUEL] = r.rows[r.n_rows - 1].fuel;
-    f[MST_DMS_TOW] = r.mass_start;
-    f[MST_DMS_MAX_ALTITUDE] = hmax;
+    mst_deriv_mission_values(&r, f);
     mst_mission_result_free(&r);
     return 0;
 }
