@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{7e95b813-b369-d706-a39f-589ecae0d61f}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Mission" guid="{7bb1bd52-77a3-b2c3-812f-7e740b48df72}" description="Segment-based point-mass flight mechanics of an A320-class aircraft (CVODES, exact segment end events), twin CFM56-5B-class engine model, reference mission of the study as default" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Mission" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -3253,7 +3253,7 @@
     </ScalarVariable>
     <!-- 799 -->
     <ScalarVariable name="use_builtin_polar" valueReference="798" description="0: drag input, 1: built-in parabolic polar, 2: constant L/D" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="0"/>
+      <Integer start="1"/>
     </ScalarVariable>
     <!-- 800 -->
     <ScalarVariable name="polar.cd0" valueReference="799" description="zero-lift drag coefficient of the built-in polar" causality="parameter" variability="fixed" initial="exact">

@@ -5,8 +5,14 @@
  * with new alpha, delta_e, q and station motions at the same Mach (back-substitution, induced velocities,
  * forces, drag, loads); the time per tangent and for the 125 tangents of all inputs (the full Jacobian
  * column by column); and their ratios to one evaluation. Goal: a new flight state well under 1 ms at
- * about 500 panels. Optional argument: repetitions (default 200). The machine may be shared, so the
- * per-state and Jacobian times are the fastest of several batches.
+ * about 500 panels. Optional argument: repetitions (default 200). The machine may be shared, so every
+ * time is process CPU time (the lattice runs on one thread) and the per-state and Jacobian times are the
+ * fastest of several batches.
+ * The assembly is compared first: the direct pairwise horseshoe assembly (the old path) against the column
+ * assembly (vectorised, trailing legs per node; the default), each with its LU, and the LU alone, in
+ * the fastest of 5 (the assembly alone is the difference of two minima, so it is the noisier number), and
+ * likewise the Mach-derivative assembly (complex step of the direct kernel against the column kernel
+ * differentiated by hand; the fastest of 2).
  */
 #include "bench_clock.h"
 #include <stdio.h>
@@ -15,6 +21,69 @@
 #include <time.h>
 
 #include "vlm_model.h"
+
+extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
+
+/* Fastest CPU time of 5 builds of the system at Mach 0.78 with the given assembly (LU included). */
+static double time_build(const vlm_geom *g, int assembly)
+{
+    double best = 1e30;
+    for (int r = 0; r < 5; ++r) {
+        vlm_system s;
+        char err[256];
+        const double t0 = bench_cpu_now();
+        if (vlm_system_build_with(&s, g, 0.78, 1, assembly, err, sizeof err)) {
+            printf("%s\n", err);
+            return -1.0;
+        }
+        const double t = bench_cpu_now() - t0;
+        if (t < best) best = t;
+        vlm_system_free(&s);
+    }
+    return best;
+}
+
+/* Fastest CPU time of 2 Mach-derivative assemblies (dA/dbeta, dB/dbeta) with the given method. */
+static double time_dmach(const vlm_geom *g, int assembly)
+{
+    double best = 1e30;
+    for (int r = 0; r < 2; ++r) {
+        vlm_system s;
+        char err[256];
+        if (vlm_system_build_with(&s, g, 0.78, 1, assembly, err, sizeof err)) return -1.0;
+        const double t0 = bench_cpu_now();
+        const int rc = vlm_system_mach_derivatives(&s, g);
+        const double t = bench_cpu_now() - t0;
+        vlm_system_free(&s);
+        if (rc) return -1.0;
+        if (t < best) best = t;
+    }
+    return best;
+}
+
+/* Fastest CPU time of 5 LU factorisations (dgetrf, the linked LAPACK) of the n x n influence matrix. */
+static double time_lu(const vlm_geom *g)
+{
+    vlm_system s;
+    char err[256];
+    if (vlm_system_build_with(&s, g, 0.78, 1, VLM_ASSEMBLY_COLUMNS, err, sizeof err)) return -1.0;
+    const int n = s.n;
+    double *a = malloc((size_t)n * (size_t)n * sizeof(double));
+    int *ip = malloc((size_t)n * sizeof(int));
+    double best = 1e30;
+    for (int r = 0; a && ip && r < 5; ++r) {
+        memcpy(a, s.lu, (size_t)n * (size_t)n * sizeof(double)); /* an LU factor is as good a test matrix */
+        int info = 0;
+        const double t0 = bench_cpu_now();
+        dgetrf_(&n, &n, a, &n, ip, &info);
+        const double t = bench_cpu_now() - t0;
+        if (t < best) best = t;
+    }
+    free(a);
+    free(ip);
+    vlm_system_free(&s);
+    return best;
+}
 
 
 int main(int argc, char **argv)
@@ -36,7 +105,10 @@ int main(int argc, char **argv)
     in.alt = 10668.0;
     in.alpha = 0.025;
     vlm_out out;
-    double t0 = bench_now();
+    const double t_direct = time_build(&m.g, VLM_ASSEMBLY_DIRECT), t_columns = time_build(&m.g, VLM_ASSEMBLY_COLUMNS);
+    const double t_lu = time_lu(&m.g);
+    const double t_dm_direct = time_dmach(&m.g, VLM_ASSEMBLY_DIRECT), t_dm_columns = time_dmach(&m.g, VLM_ASSEMBLY_COLUMNS);
+    double t0 = bench_cpu_now();
     const int nf = 5;
     for (int k = 0; k < nf; ++k) {
         in.mach = 0.78 + 1e-3 * k; /* a new Mach number: assembly + LU each time */
@@ -45,16 +117,16 @@ int main(int argc, char **argv)
             return 1;
         }
     }
-    const double t_fact = (bench_now() - t0) / nf;
-    t0 = bench_now();
+    const double t_fact = (bench_cpu_now() - t0) / nf;
+    t0 = bench_cpu_now();
     vlm_system_mach_derivatives(&m.sys, &m.g);
-    const double t_dmach = bench_now() - t0;
+    const double t_dmach = bench_cpu_now() - t0;
 
     /* the machine is shared: report the fastest of 10 batches (mean within a batch) */
     unsigned long long s = 12345;
     double t_eval = 1e30;
     for (int b = 0; b < 10; ++b) {
-        t0 = bench_now();
+        t0 = bench_cpu_now();
         const int nb = reps / 10 > 1 ? reps / 10 : 1;
         for (int r = 0; r < nb; ++r) {
             s = s * 6364136223846793005ULL + 1442695040888963407ULL;
@@ -65,7 +137,7 @@ int main(int argc, char **argv)
             for (int i = 0; i < PF_N_ST; ++i) in.disp[i][4] = 1e-3 * u * i;
             vlm_model_eval(&m, &in, &out, err, sizeof err);
         }
-        const double t = (bench_now() - t0) / nb;
+        const double t = (bench_cpu_now() - t0) / nb;
         if (t < t_eval) t_eval = t;
     }
 
@@ -74,18 +146,28 @@ int main(int argc, char **argv)
     vlm_out dout;
     double t_jac = 1e30;
     for (int b = 0; b < 5; ++b) {
-        t0 = bench_now();
+        t0 = bench_cpu_now();
         for (int j = 0; j < nin; ++j) {
             memset(&d, 0, sizeof d);
             ((double *)&d)[j] = 1.0;
             vlm_model_tangent(&m, &d, &dout);
         }
-        const double t = bench_now() - t0;
+        const double t = bench_cpu_now() - t0;
         if (t < t_jac) t_jac = t;
     }
     printf("panels %d (wing %d x %d, HTP %d x %d), strips %d\n", m.g.n_panel,
            mesh.ns_in + mesh.ns_mid + mesh.ns_out, mesh.nc_wing, mesh.ns_htp, mesh.nc_htp, m.g.n_strip);
-    printf("assembly + LU factorisation (new Mach):  %9.3f ms\n", 1e3 * t_fact);
+    printf("CPU time, assembly + LU, direct (old):   %9.3f ms  (assembly %.3f ms)\n", 1e3 * t_direct,
+           1e3 * (t_direct - t_lu));
+    printf("CPU time, assembly + LU, columns (new):  %9.3f ms  (assembly %.3f ms)\n", 1e3 * t_columns,
+           1e3 * (t_columns - t_lu));
+    printf("CPU time, LU alone (dgetrf):             %9.3f ms\n", 1e3 * t_lu);
+    printf("ratio old / new: assembly + LU %.2f, assembly alone %.2f\n", t_direct / t_columns,
+           (t_direct - t_lu) / (t_columns - t_lu));
+    printf("CPU time, Mach derivatives, complex step of the direct assembly (old): %9.3f ms\n", 1e3 * t_dm_direct);
+    printf("CPU time, Mach derivatives, columns by hand (new):                    %9.3f ms  (ratio %.1f)\n",
+           1e3 * t_dm_columns, t_dm_direct / t_dm_columns);
+    printf("assembly + LU factorisation (new Mach):  %9.3f ms  (as the model does it)\n", 1e3 * t_fact);
     printf("Mach-derivative assembly (on demand):    %9.3f ms  (%.1f x factorisation)\n", 1e3 * t_dmach,
            t_dmach / t_fact);
     printf("new flight state (same Mach):            %9.3f ms  (factorisation / state = %.0f)\n", 1e3 * t_eval,
