@@ -497,8 +497,9 @@ static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int p
         /* a predictor's drag needs only the scheme's own O(h^2) accuracy: one analysis from the guess (its
          * error is s |guess - D|, with s ~ 3e-3 and an extrapolated guess) */
         if (predictor || s_est * fabs(y - x) <= c->set->loop_tol * fabs(y) || y == x) {
-            /* the analysis' derivatives at the outputs it saw (drag input x) */
-            if (c->tape && tape_point(c, &p, &a, !predictor, guess, gt) != 0)
+            /* the analysis' derivatives at the outputs it saw (drag input x; the analysis may have moved the
+             * unit's drag input: a case can connect the aerodynamic drag to it) */
+            if (c->tape && (set_drag(c, x) != 0 || tape_point(c, &p, &a, !predictor, guess, gt) != 0))
                 return -1;
             /* hold A's answer; the outputs at it move by at most loop_tol relative */
             if (set_drag(c, y) != 0)
