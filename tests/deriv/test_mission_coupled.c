@@ -9,11 +9,12 @@
  * folder with parameters.mission.solver.rtol added: the case's 1e-10 leaves ~1e-10 relative noise in trip
  * fuel, 1e-4 of the smallest differences here), so the mission's noise is far below the differences. The initial design is moved off its bounds (deriv_test.h) so a step stays feasible.
  * For Euler (N = 16) and, in the full run, Simpson (split_switches 0, N = 8), along one random direction in
- * (Structure's x, every variable on its own scale; the 12 mission variables) the directional derivatives of
+ * (Structure's x, every variable on its own scale, e dx = 1e-4 x; the 12 mission variables) the directional derivatives of
  * trip fuel, range, landing fuel, take-off mass and highest altitude equal the Richardson-extrapolated
  * central difference at steps e and e/2 (e = 1e-3 of the direction: the extrapolated truncation is O(e^4))
  * to 1e-5 relative (floor 1e-6 of the function's value: highest altitude does not move with x). A second,
- * x-only direction checks the structural chain (drag's d/dx and the OEM's 2 d m_wing_half / dx) alone.
+ * x-only direction (e dx = 1e-3 x: x alone moves trip fuel by only ~1e-8 relative at the smaller step, near
+ * the analysis' noise) checks the structural chain (drag's d/dx and the OEM's 2 d m_wing_half / dx) alone.
  * Usage: test_mission_coupled <case dir> <fmu dir> <work dir> [quick]   (quick, the suite's: Euler and the
  * combined direction; the full run adds the x-only direction and Simpson, several minutes)
  */
@@ -217,9 +218,14 @@ int main(int argc, char **argv)
             deriv_random_direction(x0, dx, nx, &seed);
             for (size_t k = 0; k < nx; ++k)
                 dx[k] *= 0.1; /* e dx = 1e-4 x: the point test's step */
-            if (!quick)
-                check_direction(s, &prog, &set, &ps, fuel0, x0, nx, &d, idx, dx, dv0, "x only");
             check_direction(s, &prog, &set, &ps, fuel0, x0, nx, &d, idx, dx, dv, "x and mission");
+            if (!quick) {
+                /* x alone moves trip fuel by ~1e-8 relative at e dx = 1e-4 x, near the analysis' noise (the e / 2
+                 * difference then errs by 1e-5): ten times the step */
+                for (size_t k = 0; k < nx; ++k)
+                    dx[k] *= 10.0;
+                check_direction(s, &prog, &set, &ps, fuel0, x0, nx, &d, idx, dx, dv0, "x only");
+            }
             mst_deriv_mission_coupled_free(&d);
             CHECK(mst_deriv_set_design(s, x0, nx, err, sizeof err) == 0, err);
         }
