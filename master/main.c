@@ -20,6 +20,7 @@ static const mst_command mst_commands[] = {
     {"mission", mst_cmd_mission, mst_cmd_mission_help, "the fully coupled mission: trip fuel, block time, range, sample points"},
     {"validate", mst_cmd_validate, mst_cmd_validate_help, "the cruise point, Oswald factor and neutral point against public A320 data"},
     {"reserve", mst_cmd_reserve, mst_cmd_reserve_help, "store the mission's fixed initial fuel and default minimum landing fuel"},
+    {"export-ssp", mst_cmd_export_ssp, mst_cmd_export_ssp_help, "the case's coupled system as an SSP 1.0 archive (.ssp)"},
 };
 static const size_t mst_n_commands = sizeof mst_commands / sizeof mst_commands[0];
 

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{a665f4f0-588c-0f2b-3f42-9195bd9b0c68}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, empirical fuselage pitching moment (Raymer eq. 16.25), station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Aerodynamics" guid="{6d9821ac-3ae1-a19c-5ed0-35a9f783955f}" description="Vortex lattice on the wing and all-moving HTP of an A320-class half model with Prandtl-Glauert compressibility, Trefftz induced drag, profile drag build-up, Korn wave drag, empirical fuselage pitching moment (Raymer eq. 16.25), station loads from station motions, exact directional derivatives" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Aerodynamics" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -39,8 +39,8 @@
   <DefaultExperiment startTime="0" stopTime="1" stepSize="1"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="mach" valueReference="0" description="flight Mach number (Prandtl-Glauert lattice; trustworthy to about 0.85)" causality="input" variability="continuous">
-      <Real unit="1" min="0.05" max="0.94" start="0.78"/>
+    <ScalarVariable name="mach" valueReference="0" description="flight Mach number (Prandtl-Glauert lattice; trustworthy to about 0.85; 0: the incompressible limit, forces 0, coefficients of the lattice with beta = 1, q must be 0)" causality="input" variability="continuous">
+      <Real unit="1" min="0" max="0.94" start="0.78"/>
     </ScalarVariable>
     <!-- 2 -->
     <ScalarVariable name="altitude" valueReference="1" description="geopotential altitude (ISA)" causality="input" variability="continuous">
@@ -1169,6 +1169,38 @@
     <!-- 283 -->
     <ScalarVariable name="fuselage_cm0" valueReference="282" description="fuselage pitching-moment coefficient at alpha = 0 (S_ref, MAC); 0: axisymmetric body on the x axis" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <!-- 284 -->
+    <ScalarVariable name="camber[0]" valueReference="283" description="NACA 4-digit maximum camber / chord of the centreline (reference trapezoid) wing section (0: flat)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-0.095" max="0.095" start="0.02"/>
+    </ScalarVariable>
+    <!-- 285 -->
+    <ScalarVariable name="camber_pos[0]" valueReference="284" description="chordwise position / chord of the maximum camber of the centreline (reference trapezoid) wing section" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.05" max="0.95" start="0.4"/>
+    </ScalarVariable>
+    <!-- 286 -->
+    <ScalarVariable name="camber[1]" valueReference="285" description="NACA 4-digit maximum camber / chord of the kink wing section (0: flat)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-0.095" max="0.095" start="0.02"/>
+    </ScalarVariable>
+    <!-- 287 -->
+    <ScalarVariable name="camber_pos[1]" valueReference="286" description="chordwise position / chord of the maximum camber of the kink wing section" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.05" max="0.95" start="0.4"/>
+    </ScalarVariable>
+    <!-- 288 -->
+    <ScalarVariable name="camber[2]" valueReference="287" description="NACA 4-digit maximum camber / chord of the tip wing section (0: flat)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="-0.095" max="0.095" start="0.02"/>
+    </ScalarVariable>
+    <!-- 289 -->
+    <ScalarVariable name="camber_pos[2]" valueReference="288" description="chordwise position / chord of the maximum camber of the tip wing section" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0.05" max="0.95" start="0.4"/>
+    </ScalarVariable>
+    <!-- 290 -->
+    <ScalarVariable name="htp" valueReference="289" description="true: the all-moving HTP is in the lattice; false: the wing alone (lift_htp 0, delta_e no effect; the profile-drag build-up keeps its HTP part)" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- 291 -->
+    <ScalarVariable name="fuselage_moment" valueReference="290" description="true: the Gilruth-White fuselage pitching moment (with fuselage_cm0) is added to pitching_moment and Cm; false: the lattice's moment alone" causality="parameter" variability="tunable" initial="exact">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -26,5 +26,8 @@ void mst_cmd_reserve_help(void);
 /* aerocosim validate <case dir> [--fmu-dir DIR]: the cruise point and stability against public A320 data. */
 int mst_cmd_validate(int argc, char **argv);
 void mst_cmd_validate_help(void);
+/* aerocosim export-ssp <case dir> --out FILE.ssp: the coupled system as an SSP 1.0 archive (master/ssp). */
+int mst_cmd_export_ssp(int argc, char **argv);
+void mst_cmd_export_ssp_help(void);
 
 #endif

@@ -1,7 +1,6 @@
 /* mst_mission_program.c: mission.json parsed (units converted once, here) and applied to Mission.fmu. */
 #include "mst_mission_program.h"
 
-#include <cjson/cJSON.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,7 +8,7 @@
 
 #include "atm.h"
 #include "fmi2_types.h"
-#include "mst_case.h"
+#include "mst_json.h"
 
 typedef struct kind_map {
     const char *name;
@@ -166,17 +165,11 @@ static int parse_segment(const char *file, int j, const cJSON *s, mst_mission_pr
 int mst_mission_program_load(const char *path, mst_mission_program *p, char *err, size_t err_len)
 {
     memset(p, 0, sizeof *p);
-    char *buf = mst_case_read_text(path, err, err_len);
-    if (!buf)
-        return -1;
-    cJSON *root = cJSON_Parse(buf);
-    free(buf);
+    /* the one JSON reader: regular files only, bounded, the error's line and column */
+    cJSON *root = mst_json_load(path, err, err_len);
     int rc = -1;
-    if (!cJSON_IsObject(root)) {
-        snprintf(err, err_len, "%s: not a JSON object (syntax error near \"%.40s\")", path,
-                 cJSON_GetErrorPtr() ? cJSON_GetErrorPtr() : "");
-        goto out;
-    }
+    if (!root)
+        return -1;
     for (const cJSON *it = root->child; it; it = it->next)
         if (it->string[0] != '_' && strcmp(it->string, "segments") && strcmp(it->string, "start") &&
             strcmp(it->string, "sample_points")) {
@@ -194,6 +187,10 @@ int mst_mission_program_load(const char *path, mst_mission_program *p, char *err
         if (parse_segment(path, j, cJSON_GetArrayItem(segs, j), p, err, err_len) != 0)
             goto out;
     const cJSON *st = cJSON_GetObjectItemCaseSensitive(root, "start");
+    static const char *const start_keys[] = {"payload_kg", "tow_kg", "fuel_kg", "min_landing_fuel_kg", NULL},
+                             *const sp_keys[] = {"n", NULL};
+    if (cJSON_IsObject(st) && mst_json_check_keys(st, start_keys, path, "start", err, err_len))
+        goto out;
     if (!cJSON_IsObject(st) || get_num(st, "payload_kg", &p->payload) || get_num(st, "tow_kg", &p->tow)) {
         snprintf(err, err_len, "%s: start: needs numbers payload_kg and tow_kg", path);
         goto out;
@@ -202,12 +199,6 @@ int mst_mission_program_load(const char *path, mst_mission_program *p, char *err
         snprintf(err, err_len, "%s: start: payload_kg %g must be >= 0 and below tow_kg %g", path, p->payload, p->tow);
         goto out;
     }
-    for (const cJSON *it = st->child; it; it = it->next)
-        if (it->string[0] != '_' && strcmp(it->string, "payload_kg") && strcmp(it->string, "tow_kg") &&
-            strcmp(it->string, "fuel_kg") && strcmp(it->string, "min_landing_fuel_kg")) {
-            snprintf(err, err_len, "%s: start: unknown key \"%s\"", path, it->string);
-            goto out;
-        }
     p->has_fuel0 = cJSON_GetObjectItemCaseSensitive(st, "fuel_kg") != NULL;
     if (p->has_fuel0 && (get_num(st, "fuel_kg", &p->fuel0) || !(p->fuel0 > 0.0) || !(p->fuel0 < p->tow - p->payload))) {
         snprintf(err, err_len, "%s: start: fuel_kg %g must be a number in (0, tow_kg - payload_kg = %g)", path,
@@ -224,6 +215,11 @@ int mst_mission_program_load(const char *path, mst_mission_program *p, char *err
     }
     const cJSON *sp = cJSON_GetObjectItemCaseSensitive(root, "sample_points");
     if (sp) {
+        if (!cJSON_IsObject(sp) || mst_json_check_keys(sp, sp_keys, path, "sample_points", err, err_len)) {
+            if (!cJSON_IsObject(sp))
+                snprintf(err, err_len, "%s: sample_points: must be an object", path);
+            goto out;
+        }
         const cJSON *ns = cJSON_GetObjectItemCaseSensitive(sp, "n");
         int m = cJSON_IsArray(ns) ? cJSON_GetArraySize(ns) : -1;
         if (m < 0 || m > MST_MISSION_MAX_SAMPLE_SETS) {
@@ -327,7 +323,7 @@ static int find_start_value(const char *t, size_t *b, size_t *e)
 int mst_mission_program_write_start(const char *path, const mst_mission_program *p, const char *doc, char *err,
                                     size_t err_len)
 {
-    char *t = mst_case_read_text(path, err, err_len);
+    char *t = mst_json_read_text(path, NULL, err, err_len);
     if (!t)
         return -1;
     size_t b = 0, e = 0;
