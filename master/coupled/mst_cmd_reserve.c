@@ -8,13 +8,15 @@
  * fuel (the reserve constraint of range and profile optimisations) is the initial design's landing fuel,
  *     min_landing_fuel_kg = fuel_kg - trip fuel,
  * with the mission flown exactly as `aerocosim mission` flies it by default (MST_MISSION_DEFAULT_SCHEME,
- * MST_MISSION_DEFAULT_STEPS), so that the initial design's landing-fuel margin there is zero. The case's
+ * MST_MISSION_DEFAULT_STEPS; --scheme/--steps override both), so that the initial design's landing-fuel
+ * margin there is zero. The case's
  * units must hold the initial design (the defaults; run after `aerocosim jig`). The stored values are
  * ignored while computing (the initial fuel comes from tow_kg, the reserve does not enter the flight).
  * Output: the "start" object of <case>/mission.json rewritten (temporary file, renamed); the rest of the
  * file is kept byte for byte. A user who wants an operational reserve edits min_landing_fuel_kg.
  */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "mst_cmd_common.h"
@@ -24,16 +26,47 @@
 
 void mst_cmd_reserve_help(void)
 {
-    printf("usage: aerocosim reserve <case dir> [--fmu-dir DIR] [--verbose]\n"
-           "  Flies the case's mission with the initial design (as 'aerocosim mission' does by default) from\n"
+    printf("usage: aerocosim reserve <case dir> [--scheme euler|heun|simpson] [--steps N] [--fmu-dir DIR] [--verbose]\n"
+           "  Flies the case's mission with the initial design (as 'aerocosim mission' does by default: simpson,\n"
+           "  100 steps; --scheme and --steps change both, keep them equal to the mission runs compared) from\n"
            "  tow_kg - payload_kg - OEM of fuel and stores that initial fuel (fuel_kg) and the landing fuel\n"
            "  (min_landing_fuel_kg, the default reserve) in the \"start\" object of <case dir>/mission.json.\n");
 }
 
 int mst_cmd_reserve(int argc, char **argv)
 {
+    /* --scheme and --steps here, the common options in mst_cmd_parse */
+    mst_mission_scheme scheme = MST_MISSION_DEFAULT_SCHEME;
+    int steps = MST_MISSION_DEFAULT_STEPS, n = 0;
+    char *rest[64];
+    if (argc > 63) {
+        fprintf(stderr, "aerocosim reserve: too many arguments (%d)\n", argc - 1);
+        return 2;
+    }
+    for (int i = 0; i < argc && n < 63; ++i) {
+        if (i > 0 && !strcmp(argv[i], "--scheme") && i + 1 < argc) {
+            const char *v = argv[++i];
+            if (!strcmp(v, "euler")) scheme = MST_MISSION_EULER;
+            else if (!strcmp(v, "heun")) scheme = MST_MISSION_HEUN;
+            else if (!strcmp(v, "simpson")) scheme = MST_MISSION_SIMPSON;
+            else {
+                fprintf(stderr, "aerocosim reserve: --scheme \"%s\": must be euler, heun or simpson\n", v);
+                return 2;
+            }
+        } else if (i > 0 && !strcmp(argv[i], "--steps") && i + 1 < argc) {
+            char *end = NULL;
+            long v = strtol(argv[++i], &end, 10);
+            if (!end || *end || v < 1 || v > 1000000) {
+                fprintf(stderr, "aerocosim reserve: --steps \"%s\": must be an integer in 1..1000000\n", argv[i]);
+                return 2;
+            }
+            steps = (int)v;
+        } else
+            rest[n++] = argv[i];
+    }
+    rest[n] = NULL;
     mst_cmd_opts o;
-    if (mst_cmd_parse(argc, argv, &o, mst_cmd_reserve_help)) return 2;
+    if (mst_cmd_parse(n, rest, &o, mst_cmd_reserve_help)) return 2;
     mst_case *c = NULL;
     mst_system *s = NULL;
     if (mst_cmd_open(&o, &c, &s)) return 1;
@@ -52,8 +85,7 @@ int mst_cmd_reserve(int argc, char **argv)
     prog.has_min_landing_fuel = 0;
     mst_callbacks cb = {mst_cmd_log, &o.verbose, 0};
     mst_mission_coupled mc;
-    if (mst_mission_coupled_fly(s, &prog, MST_MISSION_DEFAULT_SCHEME, MST_MISSION_DEFAULT_STEPS, 0.0, 1, &cb, &mc,
-                                &res, err, sizeof err) != 0)
+    if (mst_mission_coupled_fly(s, &prog, scheme, steps, 0.0, 1, &cb, &mc, &res, err, sizeof err) != 0)
         goto fail;
     prog.has_fuel0 = 1;
     prog.fuel0 = mc.m_fuel0;
@@ -66,7 +98,7 @@ int mst_cmd_reserve(int argc, char **argv)
              "fuel of every design on this program; min_landing_fuel_kg = the initial design's landing fuel on it "
              "(%s, %d steps: trip fuel %.2f kg), the default reserve (A320.md). Edit min_landing_fuel_kg for an "
              "operational reserve.",
-             mc.m_oem, mst_mission_scheme_name(MST_MISSION_DEFAULT_SCHEME), MST_MISSION_DEFAULT_STEPS, res.trip_fuel);
+             mc.m_oem, mst_mission_scheme_name(scheme), steps, res.trip_fuel);
     if (mst_mission_program_write_start(mfile, &prog, doc, err, sizeof err) != 0) goto fail;
     printf("initial design: OEM %.2f kg, payload %.1f kg, take-off %.1f kg\n"
            "initial fuel %.3f kg, trip fuel %.3f kg, block time %.1f min, range %.1f km\n"

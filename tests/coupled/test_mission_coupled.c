@@ -17,8 +17,9 @@
  *  - fixed reference profile: with start.fuel_kg the heavier design takes off with that fuel and its
  *    take-off mass exceeds the MTOW by the OEM change (1e-9);
  *  - `aerocosim reserve` (not quick): rewrites only mission.json's start; fuel_kg = tow - payload - OEM of
- *    the initial design (1e-12); the mission flown again from the stored values lands with exactly the
- *    stored minimum landing fuel (margin below 1e-6 kg: the same flight, values stored with %.17g).
+ *    the initial design (1e-12); the mission flown again (euler, 6 steps, as the reserve was computed) from
+ *    the stored values lands with exactly the stored minimum landing fuel (margin below 1e-6 kg: the same
+ *    flight, values stored with %.17g).
  * Usage: test_mission_coupled <a320 case dir> <fmu dir> <work dir> [quick]  (quick: no convergence runs)
  */
 #include <stdio.h>
@@ -335,8 +336,9 @@ int main(int argc, char **argv)
         snprintf(rdir, sizeof rdir, "%s/reserve", work);
         make_case(a320, rdir, NULL, NULL);
         snprintf(path, sizeof path, "%s/mission.json", rdir);
-        char *av[] = {"reserve", rdir, "--fmu-dir", (char *)fmu_dir, NULL};
-        rc = mst_cmd_reserve(4, av);
+        /* euler, 6 steps: the same flight is repeated below (a cheap one: the test is about the bookkeeping) */
+        char *av[] = {"reserve", rdir, "--scheme", "euler", "--steps", "6", "--fmu-dir", (char *)fmu_dir, NULL};
+        rc = mst_cmd_reserve(8, av);
         CHECK(rc == 0, "aerocosim reserve on the short program");
         char *after = test_read_file(path);
         const char *s0 = strstr(short_program, "\"start\""), *s1 = strstr(short_program, ",\n \"sample_points\"");
@@ -350,8 +352,7 @@ int main(int argc, char **argv)
         mst_mission_program rp;
         if (sr && mst_mission_program_load(path, &rp, err, sizeof err) == 0) {
             CHECK(rp.has_fuel0 && rp.has_min_landing_fuel, "fuel_kg and min_landing_fuel_kg stored");
-            rc = mst_mission_coupled_fly(sr, &rp, MST_MISSION_DEFAULT_SCHEME, MST_MISSION_DEFAULT_STEPS, 0.0, 0, &cb,
-                                         &mc, &res, err, sizeof err);
+            rc = mst_mission_coupled_fly(sr, &rp, MST_MISSION_EULER, 6, 0.0, 0, &cb, &mc, &res, err, sizeof err);
             CHECK(rc == 0, err);
             if (rc == 0) {
                 CHECK_REL(rp.fuel0, rp.tow - rp.payload - mc.m_oem, 1e-12, 1.0, "fuel_kg = tow - payload - OEM");
