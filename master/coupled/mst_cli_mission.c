@@ -144,13 +144,7 @@ int mst_cmd_mission(int argc, char **argv)
             return 0;
         } else if (!strcmp(argv[i], "--scheme") && i + 1 < argc) {
             ++i;
-            if (!strcmp(argv[i], "euler"))
-                scheme = MST_MISSION_EULER;
-            else if (!strcmp(argv[i], "heun"))
-                scheme = MST_MISSION_HEUN;
-            else if (!strcmp(argv[i], "simpson"))
-                scheme = MST_MISSION_SIMPSON;
-            else {
+            if (mst_mission_scheme_parse(argv[i], &scheme) != 0) {
                 fprintf(stderr, "aerocosim mission: --scheme \"%s\": must be euler, heun or simpson\n", argv[i]);
                 return 2;
             }

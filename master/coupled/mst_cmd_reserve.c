@@ -46,10 +46,7 @@ int mst_cmd_reserve(int argc, char **argv)
     for (int i = 0; i < argc && n < 63; ++i) {
         if (i > 0 && !strcmp(argv[i], "--scheme") && i + 1 < argc) {
             const char *v = argv[++i];
-            if (!strcmp(v, "euler")) scheme = MST_MISSION_EULER;
-            else if (!strcmp(v, "heun")) scheme = MST_MISSION_HEUN;
-            else if (!strcmp(v, "simpson")) scheme = MST_MISSION_SIMPSON;
-            else {
+            if (mst_mission_scheme_parse(v, &scheme) != 0) {
                 fprintf(stderr, "aerocosim reserve: --scheme \"%s\": must be euler, heun or simpson\n", v);
                 return 2;
             }

@@ -119,6 +119,17 @@ const char *mst_mission_scheme_name(mst_mission_scheme s)
     return s == MST_MISSION_HEUN ? "heun" : s == MST_MISSION_SIMPSON ? "simpson" : "euler";
 }
 
+int mst_mission_scheme_parse(const char *name, mst_mission_scheme *s)
+{
+    static const mst_mission_scheme all[3] = {MST_MISSION_EULER, MST_MISSION_HEUN, MST_MISSION_SIMPSON};
+    for (int k = 0; k < 3; ++k)
+        if (strcmp(name, mst_mission_scheme_name(all[k])) == 0) {
+            *s = all[k];
+            return 0;
+        }
+    return -1;
+}
+
 typedef struct progress_state {
     int last; /* last tenth printed */
     const char *what;

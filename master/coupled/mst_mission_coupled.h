@@ -51,6 +51,8 @@ int mst_mission_coupled_aero(void *user, const mst_mission_point *p, mst_mission
 
 /* "euler", "heun" or "simpson". */
 const char *mst_mission_scheme_name(mst_mission_scheme s);
+/* The scheme of such a name: 0, or -1 if the name is none of them. */
+int mst_mission_scheme_parse(const char *name, mst_mission_scheme *s);
 
 /* One coupled mission from a fresh Mission unit: prepare, then mst_mission_run with scheme, n steps, the
  * mission-time estimate t_est (0: estimated) and, with show_progress, tenths of progress on stderr. */
