@@ -131,7 +131,8 @@ void vlm_system_free(vlm_system *s)
     free(s->B);
     free(s->dB);
     free(s->Q);
-    s->lu = s->dA = s->B = s->dB = s->Q = NULL;
+    free(s->work);
+    s->lu = s->dA = s->B = s->dB = s->Q = s->work = NULL;
     s->ipiv = NULL;
     s->n = s->ns = 0;
 }
@@ -149,9 +150,274 @@ static void vort2d(double y, double z, double y0, double z0, double w[2])
     w[1] = dy / (2.0 * M_PI * r2);
 }
 
+/* ---- Column assembly (the default path): one source horseshoe at all 2 n targets (control points, then
+ * force points) in structure-of-arrays form, so that the compiler vectorises the loops over targets.
+ * Same formulas and cut-offs as seg_r / semi_r. Work is shared per lattice node (a bound-vortex end point,
+ * where two trailing legs start): its inverse distance 1 / |P - node| to every target, and its trailing
+ * leg, serve the bound segments and horseshoes of both strips that meet there, and the image node's
+ * likewise. The results differ from horseshoe_r only in rounding (1 / |r| multiplied instead of divided,
+ * the legs summed in another order). The cut-off is a 0/1 factor, not a branch (branches stop the
+ * vectoriser): masked lanes (points on a vortex line) get their denominators raised by 1, so no infinity
+ * or NaN is ever formed, and unmasked lanes are computed as without the mask (x + 0 and 1 x are exact). */
+
+/* Velocity (times 4 pi) of the segment p1 -> p2 at the m targets (X, Y, Z stretched), given the inverse
+ * distances i1, i2 of the targets to p1 and p2; adds to vx, vy, vz. */
+static void seg_col(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                    const double p1[3], const double p2[3], const double *restrict i1, const double *restrict i2,
+                    double *restrict vx, double *restrict vy, double *restrict vz)
+{
+    const double ax = p1[0], ay = p1[1], az = p1[2], bx = p2[0], by = p2[1], bz = p2[2];
+    const double r0x = bx - ax, r0y = by - ay, r0z = bz - az;
+    for (int i = 0; i < m; ++i) {
+        const double r1x = X[i] - ax, r1y = Y[i] - ay, r1z = Z[i] - az;
+        const double r2x = X[i] - bx, r2y = Y[i] - by, r2z = Z[i] - bz;
+        const double cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z, cz = r1x * r2y - r1y * r2x;
+        const double c2 = cx * cx + cy * cy + cz * cz;
+        const double q1 = r1x * r1x + r1y * r1y + r1z * r1z, q2 = r2x * r2x + r2y * r2y + r2z * r2z;
+        const double on = c2 > 1e-20 * q1 * q2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double k = on *
+                         (r0x * (r1x * i1[i] - r2x * i2[i]) + r0y * (r1y * i1[i] - r2y * i2[i]) +
+                          r0z * (r1z * i1[i] - r2z * i2[i])) /
+                         (c2 + off);
+        vx[i] += k * cx;
+        vy[i] += k * cy;
+        vz[i] += k * cz;
+    }
+}
+
+/* Per-node data at the m targets: inverse distances to the node (inv) and, with image, to its mirror
+ * image in y = 0 (invq; a target on a node gets 1, never used: its segments are cut off), and the
+ * trailing legs T = semi(node) - semi(image node) (ty, tz; x component 0), i.e. the leg leaving the node
+ * towards +x and the reversed image leg. A horseshoe (a, b) with its image then has legs T(b) - T(a):
+ * semi(b) - semi(a) + semi(a') - semi(b') as in horseshoe_r. */
+static void node_col(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                     const double node[3], int image, double *restrict inv, double *restrict invq,
+                     double *restrict ty, double *restrict tz)
+{
+    const double ax = node[0], ay = node[1], az = node[2];
+    for (int i = 0; i < m; ++i) {
+        const double rx = X[i] - ax, ry = Y[i] - ay, rz = Z[i] - az;
+        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
+        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        inv[i] = ir;
+        const double k = on * (1.0 + rx * ir) / (d2 + off);
+        ty[i] = -k * rz;
+        tz[i] = k * ry;
+    }
+    if (!image) return;
+    for (int i = 0; i < m; ++i) {
+        const double rx = X[i] - ax, ry = Y[i] + ay, rz = Z[i] - az;
+        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
+        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        invq[i] = ir;
+        const double k = on * (1.0 + rx * ir) / (d2 + off);
+        ty[i] += k * rz;
+        tz[i] -= k * ry;
+    }
+}
+
+/* Mach derivatives of the column kernels (forward mode by hand). In the stretched space every x
+ * coordinate is x / beta, so every relative vector has d r_x / d beta = s r_x with s = -1 / beta and
+ * d r_y = d r_z = 0; the chain rule through the formulas of seg_col and node_col gives their exact
+ * derivatives (the same cut-offs: a cut-off term has derivative 0, as in the complex step). */
+
+/* seg_col and its derivative: adds the velocity to vx, vy, vz and d/dbeta of it to ux, uy, uz, given the
+ * inverse distances i1, i2 and their derivatives j1, j2. */
+static void seg_col_d(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                      const double p1[3], const double p2[3], const double *restrict i1, const double *restrict i2,
+                      const double *restrict j1, const double *restrict j2, double sb, double *restrict vx,
+                      double *restrict vy, double *restrict vz, double *restrict ux, double *restrict uy,
+                      double *restrict uz)
+{
+    const double ax = p1[0], ay = p1[1], az = p1[2], bx = p2[0], by = p2[1], bz = p2[2];
+    const double r0x = bx - ax, r0y = by - ay, r0z = bz - az;
+    for (int i = 0; i < m; ++i) {
+        const double r1x = X[i] - ax, r1y = Y[i] - ay, r1z = Z[i] - az;
+        const double r2x = X[i] - bx, r2y = Y[i] - by, r2z = Z[i] - bz;
+        const double cx = r1y * r2z - r1z * r2y, cy = r1z * r2x - r1x * r2z, cz = r1x * r2y - r1y * r2x;
+        const double c2 = cx * cx + cy * cy + cz * cz;
+        const double q1 = r1x * r1x + r1y * r1y + r1z * r1z, q2 = r2x * r2x + r2y * r2y + r2z * r2z;
+        const double on = c2 > 1e-20 * q1 * q2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double e1x = r1x * i1[i] - r2x * i2[i], e1y = r1y * i1[i] - r2y * i2[i], e1z = r1z * i1[i] - r2z * i2[i];
+        const double num = r0x * e1x + r0y * e1y + r0z * e1z;
+        /* d e1 = (s r1x i1 + r1x j1 - s r2x i2 - r2x j2, r1y j1 - r2y j2, r1z j1 - r2z j2), d r0x = s r0x */
+        const double dnum = sb * r0x * e1x + r0x * (r1x * j1[i] - r2x * j2[i]) + r0y * (r1y * j1[i] - r2y * j2[i]) +
+                            r0z * (r1z * j1[i] - r2z * j2[i]) + sb * r0x * (r1x * i1[i] - r2x * i2[i]);
+        const double den = 1.0 / (c2 + off);
+        const double k = on * num * den, dc2 = 2.0 * sb * (cy * cy + cz * cz); /* d cx = 0, d cy,z = s cy,z */
+        const double dk = on * (dnum - num * den * dc2) * den;
+        vx[i] += k * cx;
+        vy[i] += k * cy;
+        vz[i] += k * cz;
+        ux[i] += dk * cx;
+        uy[i] += dk * cy + k * sb * cy;
+        uz[i] += dk * cz + k * sb * cz;
+    }
+}
+
+/* node_col and its derivative: e holds inv, invq, ty, tz (as node_col) and then their derivatives
+ * (4 more arrays of m). */
+static void node_col_d(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                       const double node[3], int image, double sb, double *restrict e)
+{
+    double *restrict inv = e, *restrict invq = e + m, *restrict ty = e + 2 * m, *restrict tz = e + 3 * m;
+    double *restrict dinv = e + 4 * m, *restrict dinvq = e + 5 * m, *restrict dty = e + 6 * m,
+                     *restrict dtz = e + 7 * m;
+    const double ax = node[0], ay = node[1], az = node[2];
+    for (int pass = 0; pass < 1 + (image != 0); ++pass) {
+        const double sy = pass == 0 ? -1.0 : 1.0, sg = pass == 0 ? 1.0 : -1.0; /* image: y -> -y, leg reversed */
+        double *restrict ir_out = pass == 0 ? inv : invq, *restrict dir_out = pass == 0 ? dinv : dinvq;
+        for (int i = 0; i < m; ++i) {
+            const double rx = X[i] - ax, ry = Y[i] + sy * ay, rz = Z[i] - az;
+            const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
+            const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
+            const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+            const double dir = -sb * rx * rx * ir * ir * ir; /* d r2 = 2 s rx^2 */
+            ir_out[i] = ir;
+            dir_out[i] = dir;
+            const double den = 1.0 / (d2 + off);
+            const double k = sg * on * (1.0 + rx * ir) * den, dk = sg * on * (sb * rx * ir + rx * dir) * den;
+            if (pass == 0) {
+                ty[i] = -k * rz;
+                tz[i] = k * ry;
+                dty[i] = -dk * rz;
+                dtz[i] = dk * ry;
+            } else {
+                ty[i] -= k * rz;
+                tz[i] += k * ry;
+                dty[i] -= dk * rz;
+                dtz[i] += dk * ry;
+            }
+        }
+    }
+}
+
+/* A column's legs: v = (0, tby - tay, tbz - taz). */
+static void col_legs(int m, const double *restrict tby, const double *restrict tay, const double *restrict tbz,
+                     const double *restrict taz, double *restrict vx, double *restrict vy, double *restrict vz)
+{
+    for (int i = 0; i < m; ++i) {
+        vx[i] = 0.0;
+        vy[i] = tby[i] - tay[i];
+        vz[i] = tbz[i] - taz[i];
+    }
+}
+
+/* Scales a column's velocities (x by 1 / (4 pi beta), y and z by 1 / (4 pi), as horseshoe_r) and stores
+ * the normal wash at the n control points (col) and the velocities at the n force points (bx, by, bz). */
+static void col_store(int n, const double *restrict Nx, const double *restrict Ny, const double *restrict Nz,
+                      const double *restrict vx, const double *restrict vy, const double *restrict vz, double fx,
+                      double f, double *restrict col, double *restrict bx, double *restrict by, double *restrict bz)
+{
+    for (int i = 0; i < n; ++i) col[i] = Nx[i] * (vx[i] * fx) + Ny[i] * (vy[i] * f) + Nz[i] * (vz[i] * f);
+    for (int i = 0; i < n; ++i) {
+        bx[i] = vx[n + i] * fx;
+        by[i] = vy[n + i] * f;
+        bz[i] = vz[n + i] * f;
+    }
+}
+
+static int same_point(const double p[3], const double q[3]) { return p[0] == q[0] && p[1] == q[1] && p[2] == q[2]; }
+
+/* Assembles A (column-major into s->lu) and B by columns, strip by strip, or with deriv their Mach
+ * derivatives dA/dbeta (column-major into s->dA) and dB/dbeta (s->dB) instead. The outboard nodes of a
+ * strip are the inboard nodes of the next strip of the same surface when the points agree exactly (they
+ * do for vlm_geom_build, which evaluates both from the same section call), so their node data are reused.
+ * Returns 0 or -1 (no memory). */
+static int assemble_columns(vlm_system *s, const vlm_geom *g, int image, int deriv)
+{
+    const int n = g->n_panel, mt = 2 * n;
+    int cmax = 1;
+    for (int st = 0; st < g->n_strip; ++st)
+        if (g->strip[st].count > cmax) cmax = g->strip[st].count;
+    /* targets X Y Z (3 mt), control-point normals (3 n), one column v and its derivative (6 mt), node data
+     * of the inboard and outboard edges of a strip per chordwise panel (inv, invq, ty, tz: 4 mt; with deriv
+     * their derivatives: 4 mt more) */
+    const size_t per_node = (deriv ? 8 : 4) * (size_t)mt;
+    double *buf = malloc(((size_t)mt * 9 + 3 * (size_t)n + 2 * per_node * (size_t)cmax) * sizeof(double));
+    if (!buf) return -1;
+    double *X = buf, *Y = X + mt, *Z = Y + mt, *vx = Z + mt, *vy = vx + mt, *vz = vy + mt;
+    double *ux = vz + mt, *uy = ux + mt, *uz = uy + mt;
+    double *Nx = uz + mt, *Ny = Nx + n, *Nz = Ny + n, *Ea = Nz + n, *Eb = Ea + per_node * cmax;
+    const double beta = s->beta, f = 1.0 / (4.0 * M_PI), fx = f / beta, sb = -1.0 / beta;
+    for (int i = 0; i < n; ++i) {
+        const vlm_panel *p = &g->panel[i];
+        X[i] = p->c[0] / beta, Y[i] = p->c[1], Z[i] = p->c[2];
+        X[n + i] = p->f[0] / beta, Y[n + i] = p->f[1], Z[n + i] = p->f[2];
+        Nx[i] = p->n[0], Ny[i] = p->n[1], Nz[i] = p->n[2];
+    }
+    for (int st = 0; st < g->n_strip; ++st) {
+        const vlm_strip *sp = &g->strip[st];
+        const vlm_panel *pp = g->panel + sp->first;
+        /* inboard node data: the previous strip's outboard data (in Ea after the swap) if the nodes agree */
+        int shared = st > 0 && g->strip[st - 1].surf == sp->surf && g->strip[st - 1].count == sp->count;
+        for (int k = 0; shared && k < sp->count; ++k) shared = same_point(pp[k].a, g->panel[g->strip[st - 1].first + k].b);
+        for (int k = 0; k < sp->count; ++k) {
+            double *ea = Ea + per_node * k, *eb = Eb + per_node * k; /* inv, invq, ty, tz (, derivatives) */
+            const double a[3] = {pp[k].a[0] / beta, pp[k].a[1], pp[k].a[2]};
+            const double b[3] = {pp[k].b[0] / beta, pp[k].b[1], pp[k].b[2]};
+            const double qa[3] = {a[0], -a[1], a[2]}, qb[3] = {b[0], -b[1], b[2]};
+            const int j = sp->first + k;
+            const size_t nn = (size_t)n * (size_t)n;
+            if (!deriv) {
+                if (!shared) node_col(mt, X, Y, Z, a, image, ea, ea + mt, ea + 2 * mt, ea + 3 * mt);
+                node_col(mt, X, Y, Z, b, image, eb, eb + mt, eb + 2 * mt, eb + 3 * mt);
+                col_legs(mt, eb + 2 * mt, ea + 2 * mt, eb + 3 * mt, ea + 3 * mt, vx, vy, vz);
+                seg_col(mt, X, Y, Z, a, b, ea, eb, vx, vy, vz);
+                if (image) seg_col(mt, X, Y, Z, qb, qa, eb + mt, ea + mt, vx, vy, vz); /* b' -> a' */
+                double *bx = s->B + (size_t)j * n;
+                col_store(n, Nx, Ny, Nz, vx, vy, vz, fx, f, s->lu + (size_t)j * n, bx, bx + nn, bx + 2 * nn);
+                continue;
+            }
+            if (!shared) node_col_d(mt, X, Y, Z, a, image, sb, ea);
+            node_col_d(mt, X, Y, Z, b, image, sb, eb);
+            col_legs(mt, eb + 2 * mt, ea + 2 * mt, eb + 3 * mt, ea + 3 * mt, vx, vy, vz);
+            col_legs(mt, eb + 6 * mt, ea + 6 * mt, eb + 7 * mt, ea + 7 * mt, ux, uy, uz);
+            seg_col_d(mt, X, Y, Z, a, b, ea, eb, ea + 4 * mt, eb + 4 * mt, sb, vx, vy, vz, ux, uy, uz);
+            if (image)
+                seg_col_d(mt, X, Y, Z, qb, qa, eb + mt, ea + mt, eb + 5 * mt, ea + 5 * mt, sb, vx, vy, vz, ux, uy, uz);
+            /* d(vx f / beta) = (dvx - vx / beta) f / beta; y and z scale by the constant f */
+            for (int i = 0; i < mt; ++i) ux[i] += sb * vx[i];
+            double *bx = s->dB + (size_t)j * n;
+            col_store(n, Nx, Ny, Nz, ux, uy, uz, fx, f, s->dA + (size_t)j * n, bx, bx + nn, bx + 2 * nn);
+        }
+        double *t = Ea;
+        Ea = Eb;
+        Eb = t;
+    }
+    free(buf);
+    return 0;
+}
+
+/* The direct assembly: horseshoe_r for every (target, source) pair (the reference the column path is tested
+ * against). */
+static void assemble_direct(vlm_system *s, const vlm_geom *g, int image)
+{
+    const int n = g->n_panel;
+    for (int j = 0; j < n; ++j) {
+        const vlm_panel *pj = &g->panel[j];
+        for (int i = 0; i < n; ++i) {
+            const vlm_panel *pi = &g->panel[i];
+            double v[3];
+            horseshoe_r(pi->c, pj->a, pj->b, s->beta, image, v);
+            s->lu[(size_t)j * n + i] = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
+            horseshoe_r(pi->f, pj->a, pj->b, s->beta, image, v);
+            for (int c = 0; c < 3; ++c) s->B[((size_t)c * n + j) * n + i] = v[c];
+        }
+    }
+}
+
 int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, char *err, size_t err_len)
 {
-    s->lu = s->dA = s->B = s->dB = s->Q = NULL;
+    return vlm_system_build_with(s, g, mach, image, VLM_ASSEMBLY_COLUMNS, err, err_len);
+}
+
+int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
+                          size_t err_len)
+{
+    s->lu = s->dA = s->B = s->dB = s->Q = s->work = NULL;
     s->ipiv = NULL;
     s->n = s->ns = 0;
     if (!(mach >= 0.0 && mach < VLM_MACH_MAX)) {
@@ -164,7 +430,8 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
     s->B = malloc(3 * nn * sizeof(double));
     s->Q = malloc((size_t)ns * (size_t)ns * sizeof(double));
     s->ipiv = malloc((size_t)n * sizeof(int));
-    if (!s->lu || !s->B || !s->Q || !s->ipiv) {
+    s->work = malloc((size_t)n * sizeof(double));
+    if (!s->lu || !s->B || !s->Q || !s->ipiv || !s->work) {
         vlm_system_free(s);
         snprintf(err, err_len, "vlm: out of memory for the %d x %d influence matrices", n, n);
         return -1;
@@ -173,16 +440,13 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
     s->ns = ns;
     s->beta = sqrt(1.0 - mach * mach);
     s->image = image;
-    for (int j = 0; j < n; ++j) {
-        const vlm_panel *pj = &g->panel[j];
-        for (int i = 0; i < n; ++i) {
-            const vlm_panel *pi = &g->panel[i];
-            double v[3];
-            horseshoe_r(pi->c, pj->a, pj->b, s->beta, image, v);
-            s->lu[(size_t)j * n + i] = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
-            horseshoe_r(pi->f, pj->a, pj->b, s->beta, image, v);
-            for (int c = 0; c < 3; ++c) s->B[((size_t)c * n + i) * n + j] = v[c];
-        }
+    s->assembly = assembly;
+    if (assembly == VLM_ASSEMBLY_DIRECT)
+        assemble_direct(s, g, image);
+    else if (assemble_columns(s, g, image, 0)) {
+        vlm_system_free(s);
+        snprintf(err, err_len, "vlm: out of memory for the %d x %d influence matrices", n, n);
+        return -1;
     }
     for (int m = 0; m < ns; ++m) {
         const vlm_strip *sm = &g->strip[m];
@@ -228,6 +492,13 @@ int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g)
         s->dA = s->dB = NULL;
         return -1;
     }
+    if (s->assembly != VLM_ASSEMBLY_DIRECT) {
+        if (assemble_columns(s, g, s->image, 1) == 0) return 0;
+        free(s->dA);
+        free(s->dB);
+        s->dA = s->dB = NULL;
+        return -1;
+    }
     const cplx beta = s->beta + VLM_H_CS * I;
     for (int j = 0; j < n; ++j) {
         const vlm_panel *pj = &g->panel[j];
@@ -236,9 +507,9 @@ int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g)
             cplx v[3];
             horseshoe(pi->c, pj->a, pj->b, beta, s->image, v);
             const cplx aij = pi->n[0] * v[0] + pi->n[1] * v[1] + pi->n[2] * v[2];
-            s->dA[(size_t)i * n + j] = cimag(aij) / VLM_H_CS;
+            s->dA[(size_t)j * n + i] = cimag(aij) / VLM_H_CS;
             horseshoe(pi->f, pj->a, pj->b, beta, s->image, v);
-            for (int c = 0; c < 3; ++c) s->dB[((size_t)c * n + i) * n + j] = cimag(v[c]) / VLM_H_CS;
+            for (int c = 0; c < 3; ++c) s->dB[((size_t)c * n + j) * n + i] = cimag(v[c]) / VLM_H_CS;
         }
     }
     return 0;
@@ -252,34 +523,40 @@ int vlm_system_solve(const vlm_system *s, double *b, int nrhs)
     return info == 0 ? 0 : -1;
 }
 
-/* row . x with four independent partial sums (the compiler may not reassociate one sum, so a single
- * accumulator would serialise on the add latency; the result differs from it only in rounding). */
-static double dot_row(const double *row, const double *x, int n)
+/* y (n) += M x for the column-major n x n M, four columns per pass over y (a quarter of the loads and
+ * stores of y; contiguous, vectorised loops). The sum order differs from a row-wise dot product only in
+ * rounding. */
+static void gemv_cols(const double *restrict M, const double *restrict x, double *restrict y, int n)
 {
-    double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+    const size_t nz = (size_t)n;
     int j = 0;
     for (; j + 4 <= n; j += 4) {
-        a0 += row[j] * x[j];
-        a1 += row[j + 1] * x[j + 1];
-        a2 += row[j + 2] * x[j + 2];
-        a3 += row[j + 3] * x[j + 3];
+        const double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
+        const double *restrict c0 = M + (size_t)j * nz, *restrict c1 = c0 + nz, *restrict c2 = c1 + nz,
+                              *restrict c3 = c2 + nz;
+        for (int i = 0; i < n; ++i) y[i] += (x0 * c0[i] + x1 * c1[i]) + (x2 * c2[i] + x3 * c3[i]);
     }
-    for (; j < n; ++j) a0 += row[j] * x[j];
-    return (a0 + a1) + (a2 + a3);
+    for (; j < n; ++j) {
+        const double xj = x[j], *restrict c = M + (size_t)j * nz;
+        for (int i = 0; i < n; ++i) y[i] += xj * c[i];
+    }
 }
 
 void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB)
 {
     const int n = s->n;
     const double *M = use_dB ? s->dB : s->B;
-    for (int c = 0; c < 3; ++c)
-        for (int i = 0; i < n; ++i) w[3 * i + c] += dot_row(M + ((size_t)c * n + i) * n, gamma, n);
+    double *t = s->work;
+    for (int c = 0; c < 3; ++c) {
+        for (int i = 0; i < n; ++i) t[i] = 0.0;
+        gemv_cols(M + (size_t)c * n * n, gamma, t, n);
+        for (int i = 0; i < n; ++i) w[3 * i + c] += t[i];
+    }
 }
 
 void vlm_dA_times(const vlm_system *s, const double *gamma, double *y)
 {
-    const int n = s->n;
-    for (int i = 0; i < n; ++i) y[i] += dot_row(s->dA + (size_t)i * n, gamma, n);
+    gemv_cols(s->dA, gamma, y, s->n);
 }
 
 double vlm_trefftz(const vlm_system *s, const double *g1, const double *g2)

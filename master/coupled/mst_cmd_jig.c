@@ -37,10 +37,11 @@
 
 void mst_cmd_jig_help(void)
 {
-    printf("usage: aerocosim jig <case dir> [--out DIR] [--fmu-dir DIR] [--verbose]\n"
+    printf("usage: aerocosim jig <case dir> [--out DIR] [--fmu-dir DIR] [--design FILE] [--verbose]\n"
            "  Sets the jig twist so that the trimmed aeroelastic 1 g shape at the case's jig_state equals the\n"
            "  target cruise twist at the side of body, kink and tip; writes <case dir>/jig.json, or with\n"
-           "  --out DIR the result folder DIR/jig.json (the case is then not changed).\n");
+           "  --out DIR the result folder DIR/jig.json (the case is then not changed).\n"
+           "  --design FILE: the wing design (design.json) instead of the FMU's.\n");
 }
 
 /* the target at y, linear between the three defining sections */

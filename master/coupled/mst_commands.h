@@ -18,6 +18,10 @@ void mst_cmd_jig_help(void);
 int mst_cmd_mission(int argc, char **argv);
 void mst_cmd_mission_help(void);
 
+/* aerocosim export-ssp <case dir> --out FILE.ssp: the coupled system as an SSP 1.0 archive (master/ssp). */
+int mst_cmd_export_ssp(int argc, char **argv);
+void mst_cmd_export_ssp_help(void);
+
 /* aerocosim reserve <case dir> [--fmu-dir DIR]: the fixed initial fuel and the default minimum landing
  * fuel of the case's mission (rewrites mission.json's "start"). */
 int mst_cmd_reserve(int argc, char **argv);
@@ -26,8 +30,5 @@ void mst_cmd_reserve_help(void);
 /* aerocosim validate <case dir> [--fmu-dir DIR]: the cruise point and stability against public A320 data. */
 int mst_cmd_validate(int argc, char **argv);
 void mst_cmd_validate_help(void);
-/* aerocosim export-ssp <case dir> --out FILE.ssp: the coupled system as an SSP 1.0 archive (master/ssp). */
-int mst_cmd_export_ssp(int argc, char **argv);
-void mst_cmd_export_ssp_help(void);
 
 #endif
