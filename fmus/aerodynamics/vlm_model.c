@@ -246,6 +246,7 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
     vlm_strip_gamma(&m->g, m->gamma, m->gs);
     const double Di = 0.5 * m->rho * vlm_trefftz(&m->sys, m->gs, m->gs);
     double Dw = 0.0, Dvl = 0.0;
+    /* at Mach 0 (no flow) no profile drag, as drag_friction */
     const double cdp0 = in->mach > 0.0 ? vlm_wing_cdp0(&m->prof, in->mach, in->alt, NULL, NULL) : 0.0;
     for (int s = 0; s < m->g.n_strip; ++s) {
         if (!exposed(m, s)) continue;
@@ -368,8 +369,8 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
             double cvl;
             const double cv = vlm_viscous_lift_cd(cdp0, cl, &cvl);
             Dvl += qinf * cv * st->chord * st->width;
-            /* d(K cdp0 cl^2) = K cl^2 dcdp0 + 2 K cdp0 cl dcl */
-            dDvl += (dqinf * cv + qinf * (cv / cdp0 * dcdp0 + cvl * dcl)) * st->chord * st->width;
+            /* d(K cdp0 cl^2) = K cl^2 dcdp0 + 2 K cdp0 cl dcl (linear in cdp0) */
+            dDvl += (dqinf * cv + qinf * (vlm_viscous_lift_cd(dcdp0, cl, NULL) + cvl * dcl)) * st->chord * st->width;
         }
     }
     double dpM = 0.0, dph = 0.0;
