@@ -658,6 +658,14 @@ static void md_on_entity(void *data, const xmlChar *name, int type, const xmlCha
     md_on_dtd(data, NULL, NULL, NULL);
 }
 
+/* libxml2 reports some errors (encoding conversion) through its generic handler, which prints on stderr
+ * whatever the parser options say; this one drops them (the parse still fails with its own message). */
+static void md_silent(void *ctx, const char *msg, ...)
+{
+    (void)ctx;
+    (void)msg;
+}
+
 mst_md *mst_md_parse(const char *xml_path, char *err, size_t err_len)
 {
     md_parser p = {xml_path, err, err_len, 0};
@@ -678,6 +686,8 @@ mst_md *mst_md_parse(const char *xml_path, char *err, size_t err_len)
             snprintf(err, err_len, "%s: not a regular file", xml_path);
         return NULL;
     }
+    /* the one piece of libxml2 state that is global: set to the same silent handler on every call */
+    xmlSetGenericErrorFunc(NULL, md_silent);
     xmlParserCtxtPtr ctxt = xmlNewParserCtxt();
     if (!ctxt) {
         md_fail(&p, NULL, "cannot create an XML parser (out of memory)");

@@ -344,7 +344,8 @@ static fmi2Status get_values(fmu_instance *in, const char *fname, const fmi2Valu
         return fmi2Error;
     fmu_inst_log(in, fmi2OK, FMU_CAT_CALLS, "%s(nvr=%zu)", fname, n);
     fmi2Status st = fmi2OK;
-    if (in->ls.fsm & (FMU_S_INIT | FMU_S_STEP_COMPLETE | FMU_S_STEP_FAILED)) {
+    /* terminated included: a step before fmi2Terminate leaves the outputs stale until they are read */
+    if (in->ls.fsm & (FMU_S_INIT | FMU_S_STEP_COMPLETE | FMU_S_STEP_FAILED | FMU_S_TERMINATED)) {
         for (size_t i = 0; i < n; ++i)
             if (is_computed(&in->vars->v[vr[i]])) {
                 st = fmu_inst_update(in, fname);
@@ -713,7 +714,14 @@ fmi2Status fmi2GetDirectionalDerivative(fmi2Component c, const fmi2ValueReferenc
     }
     if (nUnknown == 0)
         return fmi2OK;
-    fmi2Status st = (in->ls.fsm & (FMU_S_INIT | FMU_S_STEP_COMPLETE | FMU_S_STEP_FAILED)) ? fmu_inst_update(in, fn) : fmi2OK;
+    for (size_t j = 0; j < nKnown; ++j)
+        if (!isfinite(dvKnown[j])) {
+            fmu_inst_log(in, fmi2Error, FMU_CAT_ERROR, "%s: seed dvKnown[%zu] = %g for '%s' is not finite", fn, j,
+                         dvKnown[j], in->vars->v[vKnown_ref[j]].name);
+            return fmi2Error;
+        }
+    const int live = FMU_S_INIT | FMU_S_STEP_COMPLETE | FMU_S_STEP_FAILED | FMU_S_TERMINATED;
+    fmi2Status st = (in->ls.fsm & live) ? fmu_inst_update(in, fn) : fmi2OK;
     if (st >= fmi2Discard)
         return st;
     /* calculated parameters cannot depend on inputs: their rows are zero; the unit sees outputs only */

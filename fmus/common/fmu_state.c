@@ -12,9 +12,13 @@
  *   62+L    P bytes  payload: the layer fields in declaration order, then the state bytes
  *   62+L+P  u64      FNV-1a 64 of bytes [0, 62+L+P)
  * Deserialisation checks, in order: length, magic, version, GUID and identifier, payload size, total size,
- * checksum, then the state-machine value; any failure is fmi2Error with a message saying which.
+ * checksum, then the payload itself (the checksum only detects accidents; anyone can recompute it): the
+ * state-machine value, flags 0/1, counters >= 0, times finite, every declared variable in its range, and
+ * the unit's own fields (unit->state_check). State blobs are trusted only after this validation; any
+ * failure is fmi2Error with a message saying which field and value.
  * unit->state_restored runs after fmi2SetFMUstate (fmi2DeSerializeFMUstate only builds a state object).
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -245,6 +249,53 @@ static int valid_fsm(int64_t f)
            f == FMU_S_STEP_CANCELED || f == FMU_S_TERMINATED || f == FMU_S_ERROR;
 }
 
+/* The payload's fields, validated before use; NULL if valid, else why (written into buf). */
+static const char *check_payload(const fmu_instance *in, const fmu_layer_state *ls, const unsigned char *bytes,
+                                 char *buf, size_t n)
+{
+    if (!valid_fsm(ls->fsm))
+        return "invalid state-machine value in the payload";
+    if ((ls->dirty != 0 && ls->dirty != 1) || (ls->has_stop != 0 && ls->has_stop != 1) || ls->n_cur < 0) {
+        snprintf(buf, n, "layer flags dirty %lld, has_stop %lld or step count %lld out of range", (long long)ls->dirty,
+                 (long long)ls->has_stop, (long long)ls->n_cur);
+        return buf;
+    }
+    const double t[5] = {ls->t_start, ls->t_base, ls->h_cur, ls->t_last_ok, ls->has_stop ? ls->t_stop : 0.0};
+    static const char *const tn[5] = {"start time", "time base", "step size", "last successful time", "stop time"};
+    for (int i = 0; i < 5; ++i)
+        if (!isfinite(t[i]) || (i == 2 && t[i] < 0.0)) {
+            snprintf(buf, n, "%s %g is not a finite time%s", tn[i], t[i], i == 2 ? " >= 0" : "");
+            return buf;
+        }
+    for (size_t k = 0; k < in->vars->n; ++k) {
+        const fmu_var *x = &in->vars->v[k];
+        double v;
+        if (x->type == FMU_REAL) {
+            if (x->causality != FMU_PARAMETER && x->causality != FMU_INPUT)
+                continue; /* outputs and locals may hold NaN until computed */
+            memcpy(&v, bytes + x->offset, sizeof v);
+            if (!isfinite(v) && !(x->has_start && !isfinite(x->start)))
+                goto bad;
+        } else {
+            int iv;
+            memcpy(&iv, bytes + x->offset, sizeof iv);
+            v = iv;
+            if (x->type == FMU_BOOLEAN && iv != 0 && iv != 1)
+                goto bad;
+        }
+        if ((x->has_min && v < x->min) || (x->has_max && v > x->max))
+            goto bad;
+        continue;
+    bad:
+        snprintf(buf, n, "variable '%s' holds %g, outside its declared range [%g, %g]", x->name, v,
+                 x->has_min ? x->min : -HUGE_VAL, x->has_max ? x->max : HUGE_VAL);
+        return buf;
+    }
+    if (in->unit->state_check && in->unit->state_check(bytes, buf, n) != 0)
+        return buf;
+    return NULL;
+}
+
 fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[], size_t size,
                                    fmi2FMUstate *FMUstate)
 {
@@ -290,8 +341,7 @@ fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedSta
         for (int i = 0; i < FMU_LAYER_STATE_FIELDS; ++i)
             w[i] = get_u64(p + 62 + L + 8 * (size_t)i);
         words_to_layer(w, &ls);
-        if (!valid_fsm(ls.fsm))
-            what = "invalid state-machine value in the payload";
+        what = check_payload(in, &ls, p + 62 + L + 8 * FMU_LAYER_STATE_FIELDS, why, sizeof why);
     }
     if (what) {
         fmu_inst_log(in, fmi2Error, FMU_CAT_ERROR, "%s: %zu bytes rejected: %s", fn, size, what);

@@ -118,6 +118,13 @@ typedef struct fmu_unit {
 
     /* Optional: called after fmi2SetFMUstate / fmi2DeSerializeFMUstate replaced `state`. */
     void (*state_restored)(void *state, void *work);
+
+    /* Optional: state blobs are trusted only after validation. fmi2DeSerializeFMUstate checks the layer's
+     * fields (state machine, times finite, counters) and every declared variable (Integer and Boolean in
+     * range, Real parameters and inputs finite and in range) itself, then calls this for the unit's
+     * internal fields (indices into arrays, counts, flags, times). Returns 0 if `state` may be used, else
+     * -1 with the field and its value in why. Must accept every state the unit itself produces. */
+    int (*state_check)(const void *state, char *why, size_t why_len);
 } fmu_unit;
 
 /* Each FMU shared library defines exactly one descriptor with this name (hidden visibility). */

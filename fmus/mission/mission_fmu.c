@@ -16,6 +16,7 @@
  * CVODES memory lives in `work` (never serialised); it is re-initialised from the plain state at every
  * do_step, so a restored FMU state continues exactly.
  */
+#include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
@@ -503,6 +504,34 @@ static void mission_state_restored(void *state, void *work)
     (void)work;
 }
 
+/* State blobs are trusted only after validation (the layer checked its fields and the declared variables):
+ * every index the flight code uses to address arrays, and every time and state value it integrates from. */
+static int mission_state_check(const void *state, char *why, size_t n)
+{
+    const msn_fmu_state *s = state;
+    const msn_fstate *f = &s->fs;
+    if (s->n_seg < 0 || s->n_seg > MSN_MAX_SEG)
+        return snprintf(why, n, "n_seg %d outside 0..%d", s->n_seg, MSN_MAX_SEG), -1;
+    if (f->seg < 0 || f->seg > s->n_seg)
+        return snprintf(why, n, "current segment index %d outside 0..n_seg = %d", f->seg, s->n_seg), -1;
+    if (s->seg_index < 0 || s->seg_index > s->n_seg)
+        return snprintf(why, n, "seg_index %d outside 0..n_seg = %d", s->seg_index, s->n_seg), -1;
+    const int flags[6] = {f->finished, f->failed, f->pending, s->finished, s->started, s->sens_on};
+    for (int i = 0; i < 6; ++i)
+        if (flags[i] != 0 && flags[i] != 1)
+            return snprintf(why, n, "flag %d holds %d, not 0 or 1", i, flags[i]), -1;
+    if (f->dir != 0.0 && f->dir != 1.0 && f->dir != -1.0)
+        return snprintf(why, n, "event direction %g is not -1, 0 or +1", f->dir), -1;
+    if (f->n_switch < 0 || f->n_switch > 1000000)
+        return snprintf(why, n, "segment switch count %d out of range", f->n_switch), -1;
+    if (!isfinite(f->t) || !isfinite(s->t_origin))
+        return snprintf(why, n, "mission time %g or origin %g is not finite", f->t, s->t_origin), -1;
+    for (int i = 0; i < MSN_NY; ++i)
+        if (!isfinite(f->y[i]))
+            return snprintf(why, n, "flight state y[%d] = %g is not finite", i, f->y[i]), -1;
+    return 0;
+}
+
 const fmu_unit fmu_this_unit = {
     .model_identifier = "Mission",
     .model_name = "aerocosim Mission",
@@ -522,4 +551,5 @@ const fmu_unit fmu_this_unit = {
     .directional_derivative = mission_dirder,
     .depends = mission_depends,
     .state_restored = mission_state_restored,
+    .state_check = mission_state_check,
 };

@@ -39,6 +39,7 @@ struct msn_solver {
     double drag;
     int rhs_failed;
     char rhs_err[256];
+    char cv_err[256]; /* CVODES's last error message: an FMU may log only through its callback, never stderr */
     long n_steps, n_rhs;
     /* step sensitivities (msn_flight.h): S[r][c] = d z_r(end) / d col_c */
     int sens_on, sens_init;
@@ -146,6 +147,15 @@ static int roots(sunrealtype t, N_Vector y, sunrealtype *g, void *ud)
     return 0;
 }
 
+/* CVODES's error handler: keeps the message for the error the caller reports (through the FMU's logger),
+ * instead of SUNDIALS's default of printing on stderr. */
+static void cv_error(int code, const char *module, const char *function, char *msg, void *data)
+{
+    msn_solver *s = data;
+    snprintf(s->cv_err, sizeof s->cv_err, "%s %s (%d): %s", module ? module : "", function ? function : "", code,
+             msg ? msg : "");
+}
+
 int msn_solver_create(msn_solver **out, char *err, size_t n)
 {
     *out = NULL;
@@ -162,7 +172,7 @@ int msn_solver_create(msn_solver **out, char *err, size_t n)
         goto fail;
     N_VConst(1.0, s->y);
     s->cv = CVodeCreate(CV_ADAMS, s->ctx);
-    if (!s->cv || CVodeInit(s->cv, rhs, 0.0, s->y) != CV_SUCCESS)
+    if (!s->cv || CVodeSetErrHandlerFn(s->cv, cv_error, s) != CV_SUCCESS || CVodeInit(s->cv, rhs, 0.0, s->y) != CV_SUCCESS)
         goto fail;
     s->a = SUNDenseMatrix(MSN_NY, MSN_NY, s->ctx);
     s->ls = SUNLinSol_Dense(s->y, s->a, s->ctx);
@@ -585,8 +595,9 @@ int msn_flight_advance(msn_solver *s, const msn_mission *m, msn_fstate *f, doubl
         if (flag < 0) {
             state_str(f, st, sizeof st);
             const msn_segment *sg = &m->seg[f->seg];
-            snprintf(err, n, "segment %g (%s): integration failed (CVODE flag %d%s%s) after %s", sg->id,
-                     msn_kind_name(sg->kind), flag, s->rhs_failed ? ": " : "", s->rhs_failed ? s->rhs_err : "", st);
+            snprintf(err, n, "segment %g (%s): integration failed (CVODE flag %d%s%s%s%s) after %s", sg->id,
+                     msn_kind_name(sg->kind), flag, s->rhs_failed ? ": " : "", s->rhs_failed ? s->rhs_err : "",
+                     s->cv_err[0] ? ": " : "", s->cv_err, st);
             f->failed = 1;
             return -1;
         }
