@@ -16,7 +16,6 @@ int main(void)
 {
     static const unsigned vals[3] = {0xfffffffdu /* -3 */, 100000u, 0x7ff80000u /* NaN high word */};
     long runs = 0;
-    fuzz_state_step = 0; /* outputs are read (the out-of-bounds reads were there); steps cost 1000x more */
     for (int unit = 0; unit < 2; ++unit)     /* Trim, Mission */
         for (int w = 1; w < 2; ++w)          /* the state after one step (segment indices set) */
             for (size_t word = 0; word < fuzz_state_words(unit); ++word)
@@ -24,6 +23,7 @@ int main(void)
                     unsigned char in[7] = {(unsigned char)(unit | w << 2), (unsigned char)word,
                                            (unsigned char)(word >> 8)};
                     memcpy(in + 3, &vals[v], 4);
+                    fuzz_state_step = unit == 1 && v == 0; /* Mission uses its indices in the step (SIGSEGV before) */
                     LLVMFuzzerTestOneInput(in, sizeof in);
                     ++runs;
                 }
