@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Trim" guid="{7fd6492b-122c-b069-3055-0d01e9674ac0}" description="Mass and balance and longitudinal force and moment sums of an A320-class aircraft: total mass, centre of gravity, normal-force and pitching-moment residuals, thrust required" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Trim" guid="{ed6c248d-5a6f-aa88-937f-963fac62e72f}" description="Mass and balance and longitudinal force and moment sums of an A320-class aircraft: total mass, centre of gravity, normal-force and pitching-moment residuals, thrust required" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Trim" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -195,7 +195,7 @@
     </ScalarVariable>
     <!-- 39 -->
     <ScalarVariable name="g" valueReference="38" description="gravitational acceleration (standard gravity)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s2" start="9.80665"/>
+      <Real unit="m/s2" min="9" max="10.5" start="9.80665"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

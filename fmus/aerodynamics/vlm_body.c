@@ -21,6 +21,12 @@ int vlm_body_build(vlm_body *b, const pf_aircraft *ac, double cm0, char *err, si
                  ac->l_fus, ac->d_fus, ac->s_ref, ac->c_ref);
         return -1;
     }
+    /* the fuselage wetted area (vlm_drag.c, Raymer's body formula) has (1 - 2/f)^(2/3): NaN below f = 2 */
+    if (!(ac->l_fus >= 2.0 * ac->d_fus)) {
+        snprintf(err, err_len, "vlm: fuselage fineness length/diameter = %g m / %g m = %g must be >= 2 (the "
+                 "wetted-area formula needs it)", ac->l_fus, ac->d_fus, ac->l_fus / ac->d_fus);
+        return -1;
+    }
     if (!isfinite(cm0)) {
         snprintf(err, err_len, "vlm: fuselage Cm0 %g must be finite", cm0);
         return -1;

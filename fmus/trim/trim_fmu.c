@@ -120,6 +120,10 @@ static int trim_describe(fmu_vars *v)
             fmu_set_range(v, vr, -0.5, 0.5);
             fmu_set_display_unit(v, vr, "deg");
         }
+        /* g: standard gravity 9.80665 (CGPM 1901); the range covers every place on Earth's surface and in
+         * the flight envelope (9.76..9.84 m/s2, WGS-84 normal gravity) with margin; 0 or 1e308 is nonsense */
+        if (p->offset == offsetof(trim_fmu_state, par.g))
+            fmu_set_range(v, vr, 9.0, 10.5);
     }
     return 0;
 }
