@@ -197,3 +197,10 @@ mst_cli_test(NAME master.simulate.check_refused COMMAND ${MST_CLI} expect fail "
              ${MST_WORK}/sim_v3 ${MST_EXE} simulate ${CMAKE_CURRENT_BINARY_DIR}/MstV3.fmu)
 mst_cli_test(NAME master.check.v3 COMMAND ${MST_CLI} expect fail "fmiVersion is \"3.0\", not \"2.0\""
              ${MST_WORK}/check_v3 ${MST_EXE} check ${CMAKE_CURRENT_BINARY_DIR}/MstV3.fmu)
+
+# The units refuse nonsense (Trim's g, Aerodynamics' fineness, NaN seeds) and recompute outputs read after
+# fmi2Terminate (issue 14 item 4 regressions).
+add_executable(test_mst_unit_guards test_unit_guards.c)
+target_link_libraries(test_mst_unit_guards acs_import m)
+add_dependencies(test_mst_unit_guards fmu_Trim fmu_Mission fmu_Aerodynamics fmu_Structure)
+acs_add_test(NAME master.unit_guards COMMAND $<TARGET_FILE:test_mst_unit_guards> ${AEROCOSIM_FMU_DIR} VALGRIND)
