@@ -64,30 +64,36 @@ int mst_cmd_jig(int argc, char **argv)
 {
     mst_cmd_opts o;
     if (mst_cmd_parse(argc, argv, &o, mst_cmd_jig_help)) return 2;
-    mst_case *c = NULL;
-    mst_system *s = NULL;
-    if (mst_cmd_open(&o, &c, &s)) return 1;
-    int rc = 1;
     char err[4096] = "", out_path[4400];
     mst_result_dir *result = NULL;
     mst_result_file *rf = NULL;
-    mst_jig_state js;
-    if (mst_case_jig_state(c, &js) || !mst_case_jig_file(c)) {
-        fprintf(stderr, "aerocosim jig: %s: needs \"jig_state\" and \"jig\" entries\n", mst_case_file(c));
-        goto out;
-    }
-    /* the output is claimed before the work: a refused folder costs nothing */
+    /* --out is claimed before any work (the FMUs are not even opened): a refused folder costs nothing */
     if (o.out_dir) {
         result = mst_result_begin(o.out_dir, o.case_dir, "jig", err, sizeof err);
         if (result && mst_result_file_path(result, "jig.json", out_path, sizeof out_path)) {
             snprintf(err, sizeof err, "jig: output path too long: %s", o.out_dir);
             mst_result_abort(&result);
         }
-        if (result) rf = mst_result_file_begin(out_path, NULL, err, sizeof err);
-    } else {
-        snprintf(out_path, sizeof out_path, "%s", mst_case_jig_file(c));
-        rf = mst_result_file_begin(out_path, NULL, err, sizeof err);
+        if (!result) {
+            fprintf(stderr, "aerocosim %s\n", err);
+            return 1;
+        }
     }
+    mst_case *c = NULL;
+    mst_system *s = NULL;
+    if (mst_cmd_open(&o, &c, &s)) {
+        mst_result_abort(&result);
+        return 1;
+    }
+    int rc = 1;
+    mst_jig_state js;
+    if (mst_case_jig_state(c, &js) || !mst_case_jig_file(c)) {
+        fprintf(stderr, "aerocosim jig: %s: needs \"jig_state\" and \"jig\" entries\n", mst_case_file(c));
+        goto out;
+    }
+    if (!o.out_dir)
+        snprintf(out_path, sizeof out_path, "%s", mst_case_jig_file(c));
+    rf = mst_result_file_begin(out_path, NULL, err, sizeof err);
     if (!rf) {
         fprintf(stderr, "aerocosim jig: %s\n", err);
         goto out;
