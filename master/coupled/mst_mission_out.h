@@ -4,9 +4,9 @@
  * segment, SI with the unit in each column name; drag, L/D, alpha, delta_e empty on the end row),
  * segments.csv (id, time, distance, fuel per segment), samples_n<n>.csv (one per sample set),
  * summary.txt (trip fuel, block time, range, step count, analyses, Breguet per set; the convergence table
- * when given), convergence.csv (when given), profile.svg (altitude and Mach against distance).
- * The folder is an mst_result_dir (mst_result_dir.h): written completely or not at all, never over a folder
- * that is not an aerocosim result.
+ * when given), convergence.csv and convergence_derivatives.csv (when given), profile.svg (altitude and Mach
+ * against distance). The folder is an mst_result_dir (mst_result_dir.h): written completely or not at all,
+ * never over a folder that is not an aerocosim result.
  */
 #ifndef MST_MISSION_OUT_H
 #define MST_MISSION_OUT_H
@@ -28,6 +28,7 @@ typedef struct mst_mission_report {
     mst_mission_breguet breguet[4];
     const char *convergence_csv;         /* the table as CSV text, or NULL */
     const char *convergence_text;        /* the table for people, or NULL */
+    const char *convergence_deriv_csv;   /* the derivatives' convergence table as CSV text, or NULL */
 } mst_mission_report;
 
 /* Writes every file into the result *out (begun by the caller, before the mission flies, so a refused
