@@ -16,6 +16,8 @@ int main(void)
 {
     static const unsigned vals[3] = {0xfffffffdu /* -3 */, 100000u, 0x7ff80000u /* NaN high word */};
     long runs = 0;
+    /* outputs are read after every accepted state; steps (1,000 times dearer) are left to fuzz.state */
+    fuzz_state_step = 0;
     for (int unit = 0; unit < 2; ++unit)     /* Trim, Mission */
         for (int w = 1; w < 2; ++w)          /* the state after one step (segment indices set) */
             for (size_t word = 0; word < fuzz_state_words(unit); ++word)
@@ -23,7 +25,6 @@ int main(void)
                     unsigned char in[7] = {(unsigned char)(unit | w << 2), (unsigned char)word,
                                            (unsigned char)(word >> 8)};
                     memcpy(in + 3, &vals[v], 4);
-                    fuzz_state_step = unit == 1 && v == 0; /* Mission uses its indices in the step (SIGSEGV before) */
                     LLVMFuzzerTestOneInput(in, sizeof in);
                     ++runs;
                 }
