@@ -58,17 +58,10 @@ int mst_cmd_loads(int argc, char **argv)
     mst_cmd_opts o;
     if (mst_cmd_parse(argc, argv, &o, mst_cmd_loads_help)) return 2;
     char out_default[1200], err[4096] = "";
-    if (!o.out_dir) { /* out/<last component of the case folder>-loads */
-        size_t n = strlen(o.case_dir);
-        while (n > 1 && o.case_dir[n - 1] == '/') --n;
-        const char *base = o.case_dir + n;
-        while (base > o.case_dir && base[-1] != '/') --base;
-        snprintf(out_default, sizeof out_default, "out/%.*s-loads", (int)(o.case_dir + n - base), base);
-        o.out_dir = out_default;
-    }
-    /* before any work (the FMUs are not even opened): a refused folder costs nothing */
-    mst_result_dir *result = mst_result_begin(o.out_dir, o.case_dir, "loads", err, sizeof err);
-    if (!result) {
+    /* an explicit --out is claimed before any work (the FMUs are not even opened): a refused folder costs
+     * nothing; the default out/<case name>-loads needs the case's name (an .ssp names its case inside) */
+    mst_result_dir *result = NULL;
+    if (o.out_dir && !(result = mst_result_begin(o.out_dir, o.case_dir, "loads", err, sizeof err))) {
         fprintf(stderr, "aerocosim %s\n", err);
         return 1;
     }
@@ -78,6 +71,13 @@ int mst_cmd_loads(int argc, char **argv)
         mst_result_abort(&result);
         return 1;
     }
+    if (!o.out_dir) {
+        const char *base = strrchr(mst_case_dir(c), '/');
+        base = base ? base + 1 : mst_case_dir(c);
+        snprintf(out_default, sizeof out_default, "out/%s-loads", base);
+        o.out_dir = out_default;
+        result = mst_result_begin(o.out_dir, o.case_dir, "loads", err, sizeof err);
+    }
     int rc = 1;
     const char *tmp = NULL;
     mst_lc_result *res = NULL;
@@ -86,6 +86,10 @@ int mst_cmd_loads(int argc, char **argv)
     char(*crit_name)[32] = NULL;
     const size_t n_lc = mst_case_n_load_cases(c);
     mst_fmu *aero = mst_system_unit(s, MST_ROLE_AERO), *st = mst_system_unit(s, MST_ROLE_STRUCTURE);
+    if (!result) {
+        fprintf(stderr, "aerocosim %s\n", err);
+        goto out;
+    }
     tmp = mst_result_path(result);
     /* the structure's patch criteria, in declaration order */
     const mst_md *md = mst_fmu_md(st);

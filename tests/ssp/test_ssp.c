@@ -54,7 +54,7 @@ static int n_entries(const char *dir)
     if (!d) return -1;
     int n = 0;
     struct dirent *e;
-    while ((e = readdir(d)) != NULL) n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    while ((e = readdir(d)) != NULL) n += e->d_name[0] != '.'; /* not ".", ".." nor the result marker */
     closedir(d);
     return n;
 }
