@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Trim" guid="{ed6c248d-5a6f-aa88-937f-963fac62e72f}" description="Mass and balance and longitudinal force and moment sums of an A320-class aircraft: total mass, centre of gravity, normal-force and pitching-moment residuals, thrust required" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="aerocosim Trim" guid="{72522acf-4486-20ab-a51e-6e0548fa3142}" description="Mass and balance and longitudinal force and moment sums of an A320-class aircraft: total mass, centre of gravity, normal-force and pitching-moment residuals, thrust required" generationTool="aerocosim" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Trim" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true" canNotUseMemoryManagementFunctions="true" canBeInstantiatedOnlyOncePerProcess="false" canInterpolateInputs="false" maxOutputDerivativeOrder="0"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -123,7 +123,7 @@
     </ScalarVariable>
     <!-- 21 -->
     <ScalarVariable name="x_owe" valueReference="20" description="OWE centre of gravity x (25 % MAC, A320.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="16.335"/>
+      <Real unit="m" start="17.208533923352036"/>
     </ScalarVariable>
     <!-- 22 -->
     <ScalarVariable name="z_owe" valueReference="21" description="OWE centre of gravity z (assumed on the fuselage axis)" causality="parameter" variability="fixed" initial="exact">
@@ -131,7 +131,7 @@
     </ScalarVariable>
     <!-- 23 -->
     <ScalarVariable name="x_payload" valueReference="22" description="payload centre of gravity x (27 % MAC, A320.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="16.418599999999998"/>
+      <Real unit="m" start="17.292114269315693"/>
     </ScalarVariable>
     <!-- 24 -->
     <ScalarVariable name="z_payload" valueReference="23" description="payload centre of gravity z (cabin and hold, estimate)" causality="parameter" variability="fixed" initial="exact">
@@ -187,7 +187,7 @@
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="x_ref" valueReference="36" description="aerodynamic moment reference point x (25 % MAC, A320.md)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="16.34"/>
+      <Real unit="m" start="17.208533923352036"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="z_ref" valueReference="37" description="aerodynamic moment reference point z" causality="parameter" variability="fixed" initial="exact">
