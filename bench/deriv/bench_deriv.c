@@ -71,8 +71,10 @@ int main(int argc, char **argv)
             const mst_deriv_counts k0 = nw.counts;
             for (int i = 0; i < 20; ++i) {
                 in.fuel = 14000 - 10000.0 * i / 19.0;
+                set.solver = MST_POINT_SOLVER_GS;
                 const int rc = solver ? mst_deriv_newton_trim(&nw, &in, &set, &o, err, sizeof err)
                                       : mst_point_trim(s, &in, &set, &o, err, sizeof err);
+                set.solver = MST_POINT_SOLVER_CASE;
                 if (rc) return fprintf(stderr, "%s\n", err), 1;
                 iters += o.trim_iterations;
                 fsi += o.fsi_iterations;

@@ -17,7 +17,9 @@ add_library(acs_coupled STATIC
   mst_cli_mission.c
 )
 target_include_directories(acs_coupled PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(acs_coupled PUBLIC acs_import acs_physics acs_cjson m)
+# acs_deriv: the Newton point option (mst_point.c); acs_deriv uses this library too (a cycle of static
+# libraries, which CMake links by repeating them)
+target_link_libraries(acs_coupled PUBLIC acs_import acs_physics acs_cjson acs_deriv m)
 # Commands find the FMUs here unless --fmu-dir or $AEROCOSIM_FMU_DIR says otherwise.
 set_property(SOURCE mst_cmd_common.c APPEND PROPERTY COMPILE_DEFINITIONS MST_DEFAULT_FMU_DIR="${AEROCOSIM_FMU_DIR}")
 set_property(SOURCE mst_cli_mission.c APPEND PROPERTY COMPILE_DEFINITIONS MST_DEFAULT_FMU_DIR="${AEROCOSIM_FMU_DIR}")

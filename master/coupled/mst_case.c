@@ -293,9 +293,10 @@ static int mst_parse_settings(mst_case *c, const cJSON *obj, char *err, size_t e
     s->delta_e_max = 15.0 * MST_DEG;
     s->rotation_max = 10.0 * MST_DEG;
     s->coupled_jacobian = 1;
+    s->point_newton = 1;
     if (!obj) return 0;
     static const char *const keys[] = {"fsi_tol", "fsi_max_iter", "trim_tol", "trim_max_iter", "alpha_max_deg",
-                                       "delta_e_max_deg", "rotation_max_deg", "jacobian", "mission", NULL};
+                                       "delta_e_max_deg", "rotation_max_deg", "jacobian", "point_solver", "mission", NULL};
     if (!cJSON_IsObject(obj)) return mst_errf(err, err_len, "%s: settings: must be an object", c->file), -1;
     if (mst_check_keys(obj, keys, c->file, "settings", err, err_len)) return -1;
     double fi = s->fsi_max_iter, ti = s->trim_max_iter, am = 15, dm = 15, rm = 10;
@@ -321,6 +322,18 @@ static int mst_parse_settings(mst_case *c, const cJSON *obj, char *err, size_t e
         else {
             mst_errf(err, err_len, "%s: settings.jacobian: \"%s\" must be \"coupled\" or \"rigid\"", c->file,
                      cJSON_IsString(jac) ? jac->valuestring : "(not a string)");
+            return -1;
+        }
+    }
+    const cJSON *ps = cJSON_GetObjectItemCaseSensitive(obj, "point_solver");
+    if (ps) {
+        if (cJSON_IsString(ps) && strcmp(ps->valuestring, "newton") == 0)
+            s->point_newton = 1;
+        else if (cJSON_IsString(ps) && strcmp(ps->valuestring, "gauss-seidel") == 0)
+            s->point_newton = 0;
+        else {
+            mst_errf(err, err_len, "%s: settings.point_solver: \"%s\" must be \"newton\" or \"gauss-seidel\"", c->file,
+                     cJSON_IsString(ps) ? ps->valuestring : "(not a string)");
             return -1;
         }
     }

@@ -48,6 +48,8 @@ typedef struct mst_case_settings {
     double delta_e_max;      /* rad: same for the HTP incidence */
     double rotation_max;     /* rad: a station rotation beyond this is outside the small-rotation transfer */
     int coupled_jacobian;    /* 1: trim Jacobian through the converged FSI (tangent sweeps); 0: rigid aero */
+    int point_newton;        /* 1: the point by Newton on the station interface (master/deriv/mst_deriv_newton.h);
+                              * 0: Gauss-Seidel + Aitken inside the trim Newton (mst_point.c) */
 } mst_case_settings;
 
 /* One parameter value of case.json "parameters.<role>.<name>" (value SI; "value_deg" converted). */

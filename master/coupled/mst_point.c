@@ -20,6 +20,9 @@
  * Convergence: |R_n| / (m g) < trim_tol and |R_m| / (m g c_ref) < trim_tol (c_ref = MAC, A320.md).
  * Predictor: after a Newton step (da, dd) the FSI starts from u + du/dalpha da + du/ddelta_e dd (the
  * coupled tangent), with the last Aitken factor.
+ * Solver option (settings.point_solver / mst_point_settings.solver): "newton" hands the whole point to
+ * mst_deriv_newton_trim_system (Newton on motions, alpha and delta_e together with the dense interface
+ * Jacobian, master/deriv), "gauss-seidel" runs the scheme above.
  * Failure (never a silent answer): FSI not converged or diverging (an iterate beyond the rotations the aero
  * unit accepts), Newton not converged, alpha or delta_e outside the lattice's range (case settings), a
  * converged state whose station rotations exceed the small-rotation validity (case rotation_max_deg): each
@@ -33,6 +36,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "mst_deriv_newton.h"
 #include "planform.h"
 
 #define MST_NU (PF_N_ST * 6) /* station motions (and loads) */
@@ -43,6 +47,7 @@ void mst_point_settings_default(mst_point_settings *s)
     s->fsi_max_iter = 50;
     s->trim_tol = 1e-9;
     s->trim_max_iter = 30;
+    s->solver = MST_POINT_SOLVER_CASE;
 }
 
 void mst_point_settings_from_case(const mst_case *c, mst_point_settings *s)
@@ -52,6 +57,7 @@ void mst_point_settings_from_case(const mst_case *c, mst_point_settings *s)
     s->fsi_max_iter = cs->fsi_max_iter;
     s->trim_tol = cs->trim_tol;
     s->trim_max_iter = cs->trim_max_iter;
+    s->solver = MST_POINT_SOLVER_CASE;
 }
 
 void mst_point_in_load_case(const mst_load_case *l, mst_point_in *in)
@@ -424,6 +430,13 @@ int mst_point_trim_ex(mst_system *s, const mst_point_in *in, const mst_point_set
     }
     memset(out, 0, sizeof *out);
     if (stats) memset(stats, 0, sizeof *stats);
+    const mst_point_solver solver = set->solver != MST_POINT_SOLVER_CASE ? set->solver
+                                    : mst_case_get_settings(mst_system_case(s))->point_newton ? MST_POINT_SOLVER_NEWTON
+                                                                                               : MST_POINT_SOLVER_GS;
+    if (solver == MST_POINT_SOLVER_NEWTON) {
+        free(p);
+        return mst_deriv_newton_trim_system(s, in, set, out, err, err_len);
+    }
     int rc = -1;
     double alpha, de, res[2], m_total;
     if (mst_pt_begin(p, s, in, set, err, err_len, &alpha, &de)) goto out;

@@ -24,14 +24,19 @@ typedef struct mst_point_in {
     int thrust_from_trim; /* 1: thrust = Trim's thrust_required (iterated with the trim) */
 } mst_point_in;
 
+typedef enum { MST_POINT_SOLVER_CASE, MST_POINT_SOLVER_GS, MST_POINT_SOLVER_NEWTON } mst_point_solver;
+
 typedef struct mst_point_settings {
     double fsi_tol;       /* m and rad: max change of any station motion between FSI iterations */
     int fsi_max_iter;
     double trim_tol;      /* relative: |R_n| / (m g) and |R_m| / (m g c_ref) */
     int trim_max_iter;
+    mst_point_solver solver; /* CASE: the case's settings.point_solver; GS: Gauss-Seidel + Aitken inside the
+                              * trim Newton (this file); NEWTON: Newton on the whole station interface
+                              * (master/deriv/mst_deriv_newton.h), same convergence test */
 } mst_point_settings;
 
-/* Defaults: fsi_tol 1e-9, fsi_max_iter 50, trim_tol 1e-9, trim_max_iter 30. */
+/* Defaults: fsi_tol 1e-9, fsi_max_iter 50, trim_tol 1e-9, trim_max_iter 30, solver CASE. */
 void mst_point_settings_default(mst_point_settings *s);
 
 typedef struct mst_point_out {
@@ -50,7 +55,8 @@ typedef struct mst_point_out {
     int converged;
 } mst_point_out;
 
-/* Solves one point, starting from the units' current inputs (warm start). Returns 0 on convergence. */
+/* Solves one point, starting from the units' current inputs (warm start), with set->solver. Returns 0 on
+ * convergence. */
 int mst_point_trim(mst_system *s, const mst_point_in *in, const mst_point_settings *set, mst_point_out *out,
                    char *err, size_t err_len);
 

@@ -32,6 +32,8 @@ struct mst_system {
     mst_fmu *u[MST_N_ROLES];
     mst_link_group *groups;
     size_t n_groups;
+    void *cache;                 /* mst_system_set_cache */
+    void (*cache_free)(void *);
 };
 
 static void mst_sys_err(char *err, size_t n, const char *fmt, ...)
@@ -265,6 +267,7 @@ fail:
 void mst_system_close(mst_system **s)
 {
     if (!s || !*s) return;
+    mst_system_set_cache(*s, NULL, NULL);
     for (int r = 0; r < MST_N_ROLES; ++r) mst_fmu_free(&(*s)->u[r]);
     for (size_t i = 0; i < (*s)->n_groups; ++i) {
         free((*s)->groups[i].vr_from);
@@ -283,6 +286,15 @@ mst_fmu *mst_system_unit(mst_system *s, const char *role)
 }
 
 const mst_case *mst_system_case(const mst_system *s) { return s->c; }
+
+void *mst_system_cache(const mst_system *s) { return s->cache; }
+
+void mst_system_set_cache(mst_system *s, void *cache, void (*free_fn)(void *))
+{
+    if (s->cache && s->cache_free) s->cache_free(s->cache);
+    s->cache = cache;
+    s->cache_free = free_fn;
+}
 
 int mst_system_transfer(mst_system *s, const char *from_role)
 {

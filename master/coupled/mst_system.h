@@ -37,4 +37,9 @@ int mst_system_vr(const mst_system *s, const char *role, const char *name, unsig
 /* Like mst_system_transfer, but only the connections from unit `from_role` to unit `to_role`. */
 int mst_system_transfer_to(mst_system *s, const char *from_role, const char *to_role);
 
+/* One cache another layer keeps with the system (the Newton point's factor, master/deriv): NULL until set;
+ * mst_system_close frees it with free_fn. Setting a new one frees the old. */
+void *mst_system_cache(const mst_system *s);
+void mst_system_set_cache(mst_system *s, void *cache, void (*free_fn)(void *));
+
 #endif

@@ -123,8 +123,9 @@ int mst_deriv_newton_trim(mst_deriv_newton *nw, const mst_point_in *in, const ms
                                  "scaled residual history:%s", in->mach, in->altitude, in->nz, max_it, hist);
             return -1;
         }
-        /* a fresh Jacobian when there is none, the Mach number changed or the last step contracted too little */
-        if (!nw->have_lu || nw->mach_lu != in->mach || (it > 0 && sc > 0.25 * sc_prev)) {
+        /* a fresh Jacobian when there is none or the last step contracted too little (a new Mach number or
+         * load factor alone does not force one: the chord steps tell) */
+        if (!nw->have_lu || (it > 0 && sc > 0.25 * sc_prev)) {
             mst_deriv_jac j;
             if (mst_deriv_jac_form(s, in, 0, 0, 0, &j, err, err_len)) return -1;
             memcpy(nw->lu, j.lu, sizeof nw->lu);
@@ -135,7 +136,6 @@ int mst_deriv_newton_trim(mst_deriv_newton *nw, const mst_point_in *in, const ms
             nw->counts.factorisations += j.counts.factorisations;
             mst_deriv_jac_free(&j);
             nw->have_lu = 1;
-            nw->mach_lu = in->mach;
         }
         sc_prev = sc;
         memcpy(du, r, sizeof du);
@@ -193,4 +193,23 @@ int mst_deriv_newton_trim(mst_deriv_newton *nw, const mst_point_in *in, const ms
     out->fsi_iterations = it; /* one aero + structure evaluation per Newton iteration */
     out->converged = 1;
     return 0;
+}
+
+static void nw_cache_free(void *p)
+{
+    mst_deriv_newton_close(p);
+    free(p);
+}
+
+int mst_deriv_newton_trim_system(mst_system *s, const mst_point_in *in, const mst_point_settings *set,
+                                 mst_point_out *out, char *err, size_t err_len)
+{
+    mst_deriv_newton *nw = mst_system_cache(s);
+    if (!nw) {
+        nw = malloc(sizeof *nw);
+        if (!nw) return nw_err(err, err_len, "Newton point: out of memory"), -1;
+        if (mst_deriv_newton_open(s, nw, err, err_len)) return free(nw), -1;
+        mst_system_set_cache(s, nw, nw_cache_free);
+    }
+    return mst_deriv_newton_trim(nw, in, set, out, err, err_len);
 }

@@ -4,9 +4,9 @@
  * Each iteration evaluates r at u (one aerodynamic evaluation at the current Mach number, one structural
  * solve, Trim) and steps u -= J^-1 r with the dense LU of the interface Jacobian J. J is formed
  * (mst_deriv_jac_form: one aero directional derivative per station rotation, alpha and delta_e, one
- * structure one per load, nz, fuel_wing) only when the cache has none, the Mach number changed, or the
- * scaled residual fell by less than a factor 4 in the last step; otherwise the previous point's factor is
- * reused (a chord step: the iteration contracts by ||I - J_old^-1 J||). Convergence: max|r_q| < fsi_tol (m,
+ * structure one per load, nz, fuel_wing) only when the cache has none or the scaled residual fell by less
+ * than a factor 4 in the last step; otherwise the previous point's factor is reused, across points, Mach
+ * numbers and load factors (a chord step: the iteration contracts by ||I - J_old^-1 J||). Convergence: max|r_q| < fsi_tol (m,
  * rad) and the trim residuals below trim_tol relative (mst_point.h), the same test as Gauss-Seidel's.
  * Checks as in mst_point.c: alpha and delta_e within the case's lattice range, the converged rotations
  * within the small-rotation validity; a failure returns -1 with the residual history.
@@ -24,7 +24,6 @@ typedef struct mst_deriv_newton {
     unsigned tr_mtot, tr_xcg, st_tipd, st_tipt; /* value references of the outputs mst_point_out reports */
     double g, c_ref;       /* m/s^2, m */
     int have_lu;
-    double mach_lu;        /* Mach number J was formed at */
     double lu[MST_DJ_NU * MST_DJ_NU];
     int ipiv[MST_DJ_NU];
     mst_deriv_counts counts; /* summed over the solves */
@@ -38,5 +37,10 @@ void mst_deriv_newton_close(mst_deriv_newton *nw);
 /* Solves one point like mst_point_trim (warm start from the units' current inputs), with Newton. */
 int mst_deriv_newton_trim(mst_deriv_newton *nw, const mst_point_in *in, const mst_point_settings *set,
                           mst_point_out *out, char *err, size_t err_len);
+
+/* mst_deriv_newton_trim with the cache kept in the system (mst_system_cache; created on first use): what
+ * mst_point_trim calls when the case's settings.point_solver is "newton". */
+int mst_deriv_newton_trim_system(mst_system *s, const mst_point_in *in, const mst_point_settings *set,
+                                 mst_point_out *out, char *err, size_t err_len);
 
 #endif

@@ -56,6 +56,9 @@ int main(int argc, char **argv)
     }
     mst_point_settings set;
     mst_point_settings_from_case(c, &set);
+    /* this test is of the Gauss-Seidel scheme (its FSI history, its tangent sweeps); the Newton point has
+     * tests/deriv/test_deriv_newton.c */
+    set.solver = MST_POINT_SOLVER_GS;
     /* mid-cruise: Mach 0.78, FL350, max payload, 8 t fuel, steady level flight */
     mst_point_in in = {.mach = 0.78, .altitude = 350 * 100 * 0.3048, .gamma = 0, .accel = 0, .nz = 1.0,
                        .payload = 20000, .fuel = 8000, .thrust = 0, .thrust_from_trim = 1};

@@ -15,3 +15,7 @@ target_link_libraries(test_deriv_samples acs_deriv m)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
 acs_add_test(NAME deriv.samples COMMAND test_deriv_samples ${DERIV_CASE} ${AEROCOSIM_FMU_DIR}
              ${CMAKE_CURRENT_BINARY_DIR}/work/samples)
+
+add_executable(test_deriv_newton test_deriv_newton.c)
+target_link_libraries(test_deriv_newton acs_deriv m)
+acs_add_test(NAME deriv.newton COMMAND test_deriv_newton ${DERIV_CASE} ${AEROCOSIM_FMU_DIR} VALGRIND)
