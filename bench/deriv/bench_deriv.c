@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "mst_cmd_common.h"
 #include "mst_deriv_loads.h"
 #include "mst_deriv_newton.h"
 #include "mst_deriv_point.h"
@@ -29,13 +30,6 @@
 #ifndef BENCH_FMU_DIR
 #define BENCH_FMU_DIR "fmus"
 #endif
-
-static void quiet(void *u, const char *i, int st, const char *c, const char *m)
-{
-    (void)u;
-    (void)c;
-    if (st >= 3) fprintf(stderr, "[%s] %s\n", i, m);
-}
 
 static double cpu(void) { return (double)clock() / CLOCKS_PER_SEC; }
 
@@ -51,7 +45,8 @@ int main(int argc, char **argv)
     char err[8192];
     mst_case *c = mst_case_load(case_dir, err, sizeof err);
     if (!c) return fprintf(stderr, "%s\n", err), 1;
-    mst_callbacks cb = {quiet, NULL, 0};
+    int verbose = 0;
+    mst_callbacks cb = {mst_cmd_log, &verbose, 0};
     mst_system *s = mst_system_open(c, fmu_dir, &cb, err, sizeof err);
     if (!s) return fprintf(stderr, "%s\n", err), mst_case_free(&c), 1;
     mst_point_settings set;

@@ -5,16 +5,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
+
+#include "mst_cmd_common.h"
 
 #define NC MST_DJ_N_CRIT
-
-static double dl_now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 void mst_deriv_lc_result_free(mst_deriv_lc_result *r)
 {
@@ -102,44 +96,66 @@ static void dl_case_err(const mst_load_case *l, char *err, size_t err_len)
     snprintf(err, err_len, "load case %s (%s, nz %g, Mach %g, %.0f m): %s", l->id, l->kind, l->nz, l->mach, l->altitude, e2);
 }
 
-int mst_deriv_loads_nested(mst_system *s, const mst_point_settings *set, const size_t *cases, size_t n_cases,
-                           size_t n_x, int with_derivs, mst_deriv_lc_result *r, char *err, size_t err_len)
+/* Both formulations: study = 0 trims each case (nested, direct method on the whole interface); study = 1
+ * runs the FSI at the given alpha[i], delta_e[i] (direct method on the motions' block). */
+static int dl_run(mst_system *s, const mst_point_settings *set, const size_t *cases, size_t n_cases,
+                  const double *alpha, const double *delta_e, size_t n_x, int with_derivs, int study,
+                  mst_deriv_lc_result *r, char *err, size_t err_len)
 {
-    if (dl_alloc(s, cases, n_cases, n_x, with_derivs, 0, r, err, err_len)) return -1;
+    if (dl_alloc(s, cases, n_cases, n_x, with_derivs, study, r, err, err_len)) return -1;
     const mst_case *c = mst_system_case(s);
     size_t i = 0;
     for (; i < r->n_cases; ++i) {
-        const mst_load_case *l = mst_case_load_case(c, r->cases[i]);
         mst_point_in in;
-        mst_point_in_load_case(l, &in);
-        mst_point_out o;
-        if (mst_point_trim(s, &in, set, &o, err, err_len)) goto fail;
-        r->alpha[i] = o.alpha;
-        r->delta_e[i] = o.delta_e;
-        r->residual[2 * i] = o.residual_normal;
-        r->residual[2 * i + 1] = o.residual_moment;
+        mst_point_in_load_case(mst_case_load_case(c, r->cases[i]), &in);
+        if (study) {
+            double R[2];
+            if (mst_point_residual(s, &in, set, alpha[i], delta_e[i], R, err, err_len)) goto fail;
+            r->alpha[i] = alpha[i];
+            r->delta_e[i] = delta_e[i];
+            r->residual[2 * i] = R[0];
+            r->residual[2 * i + 1] = R[1];
+        } else {
+            mst_point_out o;
+            if (mst_point_trim(s, &in, set, &o, err, err_len)) goto fail;
+            r->alpha[i] = o.alpha;
+            r->delta_e[i] = o.delta_e;
+            r->residual[2 * i] = o.residual_normal;
+            r->residual[2 * i + 1] = o.residual_moment;
+        }
         if (!with_derivs) {
             if (dl_read_criteria(s, r->g + i * NC, err, err_len)) goto fail;
             continue;
         }
-        const double t0 = dl_now();
+        const double t0 = mst_cmd_now();
         mst_deriv_jac j;
         if (mst_deriv_jac_form(s, &in, n_x, 1, 0, &j, err, err_len)) goto fail;
-        double *dy = malloc(j.n_y * j.n_z * sizeof *dy);
-        if (!dy || mst_deriv_jac_direct(&j, dy)) {
+        /* columns of dy: nested z = (8 point inputs, x); study p = (alpha, delta_e, 8 point inputs, x) */
+        const size_t c0 = study ? 2 : 0, np = c0 + j.n_z;
+        double *dy = malloc(j.n_y * np * sizeof *dy);
+        if (!dy || (study ? mst_deriv_jac_study(&j, dy) : mst_deriv_jac_direct(&j, dy))) {
             free(dy);
             mst_deriv_jac_free(&j);
-            snprintf(err, err_len, "the direct solve failed");
+            snprintf(err, err_len, "the %s solve failed", study ? "study-formulation" : "direct");
             goto fail;
         }
         memcpy(r->g + i * NC, j.y + MST_DJ_Y_CRIT0, NC * sizeof *r->g);
-        double *blk = r->dg_dx + i * NC * n_x;
-        for (size_t k = 0; k < n_x; ++k)
-            memcpy(blk + k * NC, dy + (MST_DPT_N_IN + k) * j.n_y + MST_DJ_Y_CRIT0, NC * sizeof *blk);
+        for (size_t p = 0; study && p < 2; ++p) {
+            memcpy(r->dg_dp + i * NC * 2 + p * NC, dy + p * j.n_y + MST_DJ_Y_CRIT0, NC * sizeof(double));
+            r->dr_dp[i * 4 + p * 2] = dy[p * j.n_y + MST_DJ_Y_RN];
+            r->dr_dp[i * 4 + p * 2 + 1] = dy[p * j.n_y + MST_DJ_Y_RM];
+        }
+        for (size_t k = 0; k < n_x; ++k) {
+            const double *col = dy + (c0 + MST_DPT_N_IN + k) * j.n_y;
+            memcpy(r->dg_dx + i * NC * n_x + k * NC, col + MST_DJ_Y_CRIT0, NC * sizeof(double));
+            if (!study) continue;
+            r->dr_dx[i * 2 * n_x + 2 * k] = col[MST_DJ_Y_RN];
+            r->dr_dx[i * 2 * n_x + 2 * k + 1] = col[MST_DJ_Y_RM];
+        }
         dl_add_counts(&r->counts, &j.counts);
         free(dy);
         mst_deriv_jac_free(&j);
-        r->seconds_derivatives += dl_now() - t0;
+        r->seconds_derivatives += mst_cmd_now() - t0;
     }
     return 0;
 fail:
@@ -148,60 +164,17 @@ fail:
     return -1;
 }
 
+int mst_deriv_loads_nested(mst_system *s, const mst_point_settings *set, const size_t *cases, size_t n_cases,
+                           size_t n_x, int with_derivs, mst_deriv_lc_result *r, char *err, size_t err_len)
+{
+    return dl_run(s, set, cases, n_cases, NULL, NULL, n_x, with_derivs, 0, r, err, err_len);
+}
+
 int mst_deriv_loads_study(mst_system *s, const mst_point_settings *set, const size_t *cases, size_t n_cases,
                           const double *alpha, const double *delta_e, size_t n_x, int with_derivs,
                           mst_deriv_lc_result *r, char *err, size_t err_len)
 {
-    if (dl_alloc(s, cases, n_cases, n_x, with_derivs, 1, r, err, err_len)) return -1;
-    const mst_case *c = mst_system_case(s);
-    size_t i = 0;
-    for (; i < r->n_cases; ++i) {
-        const mst_load_case *l = mst_case_load_case(c, r->cases[i]);
-        mst_point_in in;
-        mst_point_in_load_case(l, &in);
-        double R[2];
-        if (mst_point_residual(s, &in, set, alpha[i], delta_e[i], R, err, err_len)) goto fail;
-        r->alpha[i] = alpha[i];
-        r->delta_e[i] = delta_e[i];
-        r->residual[2 * i] = R[0];
-        r->residual[2 * i + 1] = R[1];
-        if (!with_derivs) {
-            if (dl_read_criteria(s, r->g + i * NC, err, err_len)) goto fail;
-            continue;
-        }
-        const double t0 = dl_now();
-        mst_deriv_jac j;
-        if (mst_deriv_jac_form(s, &in, n_x, 1, 0, &j, err, err_len)) goto fail;
-        const size_t np = 2 + j.n_z;
-        double *dy = malloc(j.n_y * np * sizeof *dy);
-        if (!dy || mst_deriv_jac_study(&j, dy)) {
-            free(dy);
-            mst_deriv_jac_free(&j);
-            snprintf(err, err_len, "the study-formulation solve failed");
-            goto fail;
-        }
-        memcpy(r->g + i * NC, j.y + MST_DJ_Y_CRIT0, NC * sizeof *r->g);
-        for (size_t p = 0; p < 2; ++p) {
-            memcpy(r->dg_dp + i * NC * 2 + p * NC, dy + p * j.n_y + MST_DJ_Y_CRIT0, NC * sizeof(double));
-            r->dr_dp[i * 4 + p * 2] = dy[p * j.n_y + MST_DJ_Y_RN];
-            r->dr_dp[i * 4 + p * 2 + 1] = dy[p * j.n_y + MST_DJ_Y_RM];
-        }
-        for (size_t k = 0; k < n_x; ++k) {
-            const double *col = dy + (2 + MST_DPT_N_IN + k) * j.n_y;
-            memcpy(r->dg_dx + i * NC * n_x + k * NC, col + MST_DJ_Y_CRIT0, NC * sizeof(double));
-            r->dr_dx[i * 2 * n_x + 2 * k] = col[MST_DJ_Y_RN];
-            r->dr_dx[i * 2 * n_x + 2 * k + 1] = col[MST_DJ_Y_RM];
-        }
-        dl_add_counts(&r->counts, &j.counts);
-        free(dy);
-        mst_deriv_jac_free(&j);
-        r->seconds_derivatives += dl_now() - t0;
-    }
-    return 0;
-fail:
-    dl_case_err(mst_case_load_case(c, r->cases[i]), err, err_len);
-    mst_deriv_lc_result_free(r);
-    return -1;
+    return dl_run(s, set, cases, n_cases, alpha, delta_e, n_x, with_derivs, 1, r, err, err_len);
 }
 
 int mst_deriv_owe(mst_system *s, size_t n_x, double *owe, double *grad, char *err, size_t err_len)

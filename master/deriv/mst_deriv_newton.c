@@ -50,6 +50,22 @@ int mst_deriv_newton_open(mst_system *s, mst_deriv_newton *nw, char *err, size_t
 
 void mst_deriv_newton_close(mst_deriv_newton *nw) { mst_deriv_vrs_close(&nw->v); }
 
+/* Forms the interface Jacobian at the units' current state and keeps its factor. */
+static int nw_refresh(mst_deriv_newton *nw, const mst_point_in *in, char *err, size_t err_len)
+{
+    mst_deriv_jac j;
+    if (mst_deriv_jac_form(nw->sys, in, 0, 0, 0, &j, err, err_len)) return -1;
+    memcpy(nw->lu, j.lu, sizeof nw->lu);
+    memcpy(nw->ipiv, j.ipiv, sizeof nw->ipiv);
+    nw->counts.aero_dirders += j.counts.aero_dirders;
+    nw->counts.struct_dirders += j.counts.struct_dirders;
+    nw->counts.trim_dirders += j.counts.trim_dirders;
+    nw->counts.factorisations += j.counts.factorisations;
+    mst_deriv_jac_free(&j);
+    nw->have_lu = 1;
+    return 0;
+}
+
 /* r(u) with the units left at u; *scaled = the largest residual over its tolerance. */
 static int nw_residual(mst_deriv_newton *nw, const mst_point_in *in, const mst_point_settings *set, const double *u,
                        double *r, double *m_total, double *scaled)
@@ -125,45 +141,48 @@ int mst_deriv_newton_trim(mst_deriv_newton *nw, const mst_point_in *in, const ms
         }
         /* a fresh Jacobian when there is none or the last step contracted too little (a new Mach number or
          * load factor alone does not force one: the chord steps tell) */
+        int fresh = 0;
         if (!nw->have_lu || (it > 0 && sc > 0.25 * sc_prev)) {
-            mst_deriv_jac j;
-            if (mst_deriv_jac_form(s, in, 0, 0, 0, &j, err, err_len)) return -1;
-            memcpy(nw->lu, j.lu, sizeof nw->lu);
-            memcpy(nw->ipiv, j.ipiv, sizeof nw->ipiv);
-            nw->counts.aero_dirders += j.counts.aero_dirders;
-            nw->counts.struct_dirders += j.counts.struct_dirders;
-            nw->counts.trim_dirders += j.counts.trim_dirders;
-            nw->counts.factorisations += j.counts.factorisations;
-            mst_deriv_jac_free(&j);
-            nw->have_lu = 1;
+            if (nw_refresh(nw, in, err, err_len)) return -1;
+            fresh = 1;
         }
         sc_prev = sc;
-        memcpy(du, r, sizeof du);
-        const int n = NU, one = 1;
-        int info = 0;
-        dgetrs_("N", &n, &one, nw->lu, &n, nw->ipiv, du, &n, &info, 1);
-        ++nw->counts.solves;
-        if (info) {
-            nw_err(err, err_len, "Newton point: the interface solve failed (info %d)", info);
-            return -1;
-        }
-        /* stay inside the rotations the aero unit accepts: shorten the step until the iterate does */
-        double t = 1.0, un[NU];
-        for (int tries = 0;; ++tries) {
-            for (int i = 0; i < NU; ++i) un[i] = u[i] - t * du[i];
-            if (nw_max_rotation(un) <= rot_hard) break;
-            if (tries == 8) {
-                nw_err(err, err_len, "Newton point: even a step of %.3g would rotate a station beyond the %.1f deg the "
-                                     "aero unit accepts; scaled residual history:%s", t, rot_hard * 180 / M_PI, hist);
+        for (;;) {
+            memcpy(du, r, sizeof du);
+            const int n = NU, one = 1;
+            int info = 0;
+            dgetrs_("N", &n, &one, nw->lu, &n, nw->ipiv, du, &n, &info, 1);
+            ++nw->counts.solves;
+            if (info) {
+                nw_err(err, err_len, "Newton point: the interface solve failed (info %d)", info);
                 return -1;
             }
-            t *= 0.5;
-        }
-        memcpy(u, un, sizeof u);
-        if (fabs(u[NQ]) > cs->alpha_max || fabs(u[NQ + 1]) > cs->delta_e_max) {
+            /* stay inside the rotations the aero unit accepts: shorten the step until the iterate does */
+            double t = 1.0, un[NU];
+            for (int tries = 0;; ++tries) {
+                for (int i = 0; i < NU; ++i) un[i] = u[i] - t * du[i];
+                if (nw_max_rotation(un) <= rot_hard) break;
+                if (tries == 8) {
+                    nw_err(err, err_len, "Newton point: even a step of %.3g would rotate a station beyond the %.1f deg "
+                                         "the aero unit accepts; scaled residual history:%s", t, rot_hard * 180 / M_PI, hist);
+                    return -1;
+                }
+                t *= 0.5;
+            }
+            const int in_range = fabs(un[NQ]) <= cs->alpha_max && fabs(un[NQ + 1]) <= cs->delta_e_max;
+            if (in_range && (fresh || t == 1.0)) {
+                memcpy(u, un, sizeof u);
+                break;
+            }
+            /* a reused factor from a distant point can throw the step far: form J here and step again */
+            if (!fresh) {
+                if (nw_refresh(nw, in, err, err_len)) return -1;
+                fresh = 1;
+                continue;
+            }
             nw_err(err, err_len, "Newton point (mach %.3f, altitude %.0f m, nz %.3f, mass %.0f kg): the trim needs alpha "
                                  "%.2f deg, delta_e %.2f deg, beyond the lattice's range; history:%s",
-                   in->mach, in->altitude, in->nz, m_total, u[NQ] * 180 / M_PI, u[NQ + 1] * 180 / M_PI, hist);
+                   in->mach, in->altitude, in->nz, m_total, un[NQ] * 180 / M_PI, un[NQ + 1] * 180 / M_PI, hist);
             return -1;
         }
     }

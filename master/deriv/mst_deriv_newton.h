@@ -6,7 +6,9 @@
  * (mst_deriv_jac_form: one aero directional derivative per station rotation, alpha and delta_e, one
  * structure one per load, nz, fuel_wing) only when the cache has none or the scaled residual fell by less
  * than a factor 4 in the last step; otherwise the previous point's factor is reused, across points, Mach
- * numbers and load factors (a chord step: the iteration contracts by ||I - J_old^-1 J||). Convergence: max|r_q| < fsi_tol (m,
+ * numbers and load factors (a chord step: the iteration contracts by ||I - J_old^-1 J||); a reused
+ * factor whose step leaves the lattice's alpha or delta_e range, or has to be shortened to stay inside the
+ * aero unit's rotations, is replaced by a fresh one at the current iterate and the step is taken again. Convergence: max|r_q| < fsi_tol (m,
  * rad) and the trim residuals below trim_tol relative (mst_point.h), the same test as Gauss-Seidel's.
  * Checks as in mst_point.c: alpha and delta_e within the case's lattice range, the converged rotations
  * within the small-rotation validity; a failure returns -1 with the residual history.

@@ -30,4 +30,11 @@ int mst_deriv_point_adjoint(mst_system *s, const mst_point_in *in, const mst_poi
                             const double w[MST_DPT_N_OUT], double d_in[MST_DPT_N_IN], double *d_x,
                             size_t n_x, char *err, size_t err_len);
 
+/* Notes on the above: d_in may be NULL (then neither the Mach nor the altitude column is formed: the Mach
+ * one assembles the lattice's Mach derivative, 3 assemblies' worth, once per Mach number). Counts: about
+ * 64 aero, 382 structure and 11 trim directional derivatives, one 122 x 122 LU, one transposed solve
+ * (mst_deriv_jac.h). The load cases' criteria (direct method) are in mst_deriv_loads.h, the sampled
+ * objectives and the Breguet range (adjoint) in mst_deriv_samples.h, the Newton point in
+ * mst_deriv_newton.h. */
+
 #endif

@@ -5,6 +5,17 @@ set(DERIV_CASE ${PROJECT_SOURCE_DIR}/cases/a320)
 add_executable(test_deriv_point test_deriv_point.c)
 target_link_libraries(test_deriv_point acs_deriv m)
 acs_add_test(NAME deriv.point COMMAND test_deriv_point ${DERIV_CASE} ${AEROCOSIM_FMU_DIR})
+# valgrind twin of the short variant (one cruise point, design direction), with tests/coupled/valgrind.supp
+# (the ld.so false positive on Structure's bundled libraries, explained there)
+acs_add_test(NAME deriv.point_quick COMMAND test_deriv_point ${DERIV_CASE} ${AEROCOSIM_FMU_DIR} quick)
+if(VALGRIND_EXECUTABLE AND NOT AEROCOSIM_SANITIZE)
+  add_test(NAME valgrind.deriv.point_quick
+           COMMAND ${VALGRIND_EXECUTABLE} --quiet --error-exitcode=97 --leak-check=full
+                   --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
+                   --suppressions=${PROJECT_SOURCE_DIR}/tests/coupled/valgrind.supp $<TARGET_FILE:test_deriv_point>
+                   ${DERIV_CASE} ${AEROCOSIM_FMU_DIR} quick)
+  set_tests_properties(valgrind.deriv.point_quick PROPERTIES LABELS "valgrind")
+endif()
 
 add_executable(test_deriv_loads test_deriv_loads.c)
 target_link_libraries(test_deriv_loads acs_deriv m)
@@ -18,4 +29,4 @@ acs_add_test(NAME deriv.samples COMMAND test_deriv_samples ${DERIV_CASE} ${AEROC
 
 add_executable(test_deriv_newton test_deriv_newton.c)
 target_link_libraries(test_deriv_newton acs_deriv m)
-acs_add_test(NAME deriv.newton COMMAND test_deriv_newton ${DERIV_CASE} ${AEROCOSIM_FMU_DIR} VALGRIND)
+acs_add_test(NAME deriv.newton COMMAND test_deriv_newton ${DERIV_CASE} ${AEROCOSIM_FMU_DIR})

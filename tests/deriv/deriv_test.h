@@ -16,6 +16,22 @@ static inline void deriv_quiet_log(void *user, const char *instance, int status,
     if (status >= 3) fprintf(stderr, "[%s] %s\n", instance, message);
 }
 
+/* Loads the case and opens its system with the quiet logger; 0, or -1 after a failed check (both NULL). */
+static inline int deriv_open(const char *case_dir, const char *fmu_dir, mst_case **c, mst_system **s)
+{
+    char err[4096];
+    static mst_callbacks cb = {deriv_quiet_log, NULL, 0};
+    *s = NULL;
+    *c = mst_case_load(case_dir, err, sizeof err);
+    CHECK(*c != NULL, err);
+    if (!*c) return -1;
+    *s = mst_system_open(*c, fmu_dir, &cb, err, sizeof err);
+    CHECK(*s != NULL, err);
+    if (*s) return 0;
+    mst_case_free(c);
+    return -1;
+}
+
 /* Moves a design off its bounds: x_k at least 1.05 x its lower bound and at most 0.95 x its upper one, so
  * central differences with relative steps up to 1e-2 stay feasible. */
 static inline void deriv_interior_design(mst_system *s, double *x, size_t nx)

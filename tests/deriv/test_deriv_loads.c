@@ -47,16 +47,9 @@ int main(int argc, char **argv)
         return 2;
     }
     char err[8192];
-    mst_case *c = mst_case_load(argv[1], err, sizeof err);
-    CHECK(c != NULL, err);
-    if (!c) return test_summary();
-    mst_callbacks cb = {deriv_quiet_log, NULL, 0};
-    mst_system *s = mst_system_open(c, argv[2], &cb, err, sizeof err);
-    CHECK(s != NULL, err);
-    if (!s) {
-        mst_case_free(&c);
-        return test_summary();
-    }
+    mst_case *c;
+    mst_system *s;
+    if (deriv_open(argv[1], argv[2], &c, &s)) return test_summary();
     mst_point_settings set;
     deriv_tight_settings(&set);
     const size_t nx = mst_deriv_n_design(s);

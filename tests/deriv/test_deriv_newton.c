@@ -79,12 +79,9 @@ int main(int argc, char **argv)
         return 2;
     }
     char err[8192];
-    mst_case *c = mst_case_load(argv[1], err, sizeof err);
-    CHECK(c != NULL, err);
-    if (!c) return test_summary();
-    mst_callbacks cb = {deriv_quiet_log, NULL, 0};
-    mst_system *s = mst_system_open(c, argv[2], &cb, err, sizeof err);
-    CHECK(s != NULL, err);
+    mst_case *c;
+    mst_system *s;
+    if (deriv_open(argv[1], argv[2], &c, &s)) return test_summary();
     mst_deriv_newton nw;
     if (s && mst_deriv_newton_open(s, &nw, err, sizeof err) == 0) {
         mst_point_in in = {.mach = 0.78, .altitude = 350 * 100 * 0.3048, .nz = 1.0, .payload = 20000, .fuel = 12000,

@@ -160,13 +160,9 @@ int main(int argc, char **argv)
         return 2;
     }
     const int quick = argc > 3 && strcmp(argv[3], "quick") == 0;
-    char err[4096];
-    mst_case *c = mst_case_load(argv[1], err, sizeof err);
-    CHECK(c != NULL, err);
-    if (!c) return test_summary();
-    mst_callbacks cb = {deriv_quiet_log, NULL, 0};
-    mst_system *s = mst_system_open(c, argv[2], &cb, err, sizeof err);
-    CHECK(s != NULL, err);
+    mst_case *c;
+    mst_system *s;
+    if (deriv_open(argv[1], argv[2], &c, &s)) return test_summary();
     if (s) {
         unsigned long long seed = 0x9e3779b97f4a7c15ULL;
         const mst_point_in cruise = {.mach = 0.78, .altitude = 350 * 100 * 0.3048, .nz = 1.0, .payload = 20000,

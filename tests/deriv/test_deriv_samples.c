@@ -77,14 +77,11 @@ int main(int argc, char **argv)
     }
     char err[8192], path[4096];
     mkdir(argv[3], 0777);
-    mst_case *c = mst_case_load(argv[1], err, sizeof err);
-    CHECK(c != NULL, err);
-    if (!c) return test_summary();
-    mst_callbacks cb = {deriv_quiet_log, NULL, 0};
-    mst_system *s = mst_system_open(c, argv[2], &cb, err, sizeof err);
-    CHECK(s != NULL, err);
+    mst_case *c;
+    mst_system *s;
+    if (deriv_open(argv[1], argv[2], &c, &s)) return test_summary();
     mst_mission_program prog;
-    int rc = s ? mst_mission_program_load(mst_case_mission_file(c), &prog, err, sizeof err) : -1;
+    int rc = mst_mission_program_load(mst_case_mission_file(c), &prog, err, sizeof err);
     CHECK(rc == 0, err);
     mst_mission_coupled mc;
     mst_mission_result res;
