@@ -42,4 +42,11 @@ int mst_system_transfer_to(mst_system *s, const char *from_role, const char *to_
 void *mst_system_cache(const mst_system *s);
 void mst_system_set_cache(mst_system *s, void *cache, void (*free_fn)(void *));
 
+/* The expanded connections (wildcards resolved), for exporting the system: link i goes from the output
+ * *vr_from of role *from_role to the input *vr_to of role *to_role (role strings are static). Returns 0,
+ * or -1 if i is out of range. */
+size_t mst_system_n_links(const mst_system *s);
+int mst_system_link_at(const mst_system *s, size_t i, const char **from_role, unsigned *vr_from,
+                       const char **to_role, unsigned *vr_to);
+
 #endif
