@@ -9,7 +9,8 @@
  * numbers and load factors (a chord step: the iteration contracts by ||I - J_old^-1 J||); a reused
  * factor whose step leaves the lattice's alpha or delta_e range, or has to be shortened to stay inside the
  * aero unit's rotations, is replaced by a fresh one at the current iterate and the step is taken again. Convergence: max|r_q| < fsi_tol (m,
- * rad) and the trim residuals below trim_tol relative (mst_point.h), the same test as Gauss-Seidel's.
+ * rad) and the trim residuals below trim_tol relative (mst_point.h), the same test as Gauss-Seidel's, held
+ * to 1/100 of those tolerances (the chord steps are cheap; see MST_DN_STOP in the .c file).
  * Checks as in mst_point.c: alpha and delta_e within the case's lattice range, the converged rotations
  * within the small-rotation validity; a failure returns -1 with the residual history.
  */
