@@ -12,9 +12,10 @@
 
 #define NQ MST_DJ_NQ
 #define NU MST_DJ_NU
-/* Stop at 1/100 of the tolerances (scaled residual): a chord step costs one evaluation, and stopping right
+/* Stop at 1/100 of the tolerances (scaled residual), or below them once a step no longer contracts by 4
+ * (round-off: tolerances near machine precision): a chord step costs one evaluation, and stopping right
  * at the tolerance leaves the converged outputs with errors of the tolerance's size that vary from point to
- * point with the iteration count, which central differences of a whole mission pick up. */
+ * point with the iteration count. */
 #define MST_DN_STOP 1e-2
 
 extern void dgetrs_(const char *trans, const int *n, const int *nrhs, const double *a, const int *lda,
@@ -137,7 +138,8 @@ int mst_deriv_newton_trim(mst_deriv_newton *nw, const mst_point_in *in, const ms
             return -1;
         }
         if (hl + 40 < sizeof hist) hl += (size_t)snprintf(hist + hl, sizeof hist - hl, " %d:%.3g", it, sc);
-        if (sc < MST_DN_STOP) break;
+        /* below the tolerances: stop at 1/100 of them, or where the steps stop contracting (round-off) */
+        if (sc < MST_DN_STOP || (sc < 1.0 && it > 0 && sc > 0.25 * sc_prev)) break;
         if (it >= max_it) {
             nw_err(err, err_len, "Newton point (mach %.3f, altitude %.0f m, nz %.3f): not converged in %d iterations; "
                                  "scaled residual history:%s", in->mach, in->altitude, in->nz, max_it, hist);
