@@ -145,7 +145,7 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
     if (accuracy) {
         snprintf(out, sizeof out, "%s/accuracy", work);
         const char *ma[] = {"mission", o->c.case_dir, "--convergence", "--out", out, fl[0], fl[1]};
-        if (!mst_study_plan_add(p, "accuracy ladder", 0, out, "convergence.csv", 7, ma))
+        if (!mst_study_plan_add(p, "accuracy ladder", 0, out, "convergence_derivatives.csv", 7, ma))
             return -1;
     }
     for (int i = 0; i < n_obj; ++i) {

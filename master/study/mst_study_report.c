@@ -335,10 +335,15 @@ int mst_study_report_write(const mst_study_report_in *in, char *err, size_t err_
                 rc = copy_file(o, path, name, err, err_len);
         }
     /* accuracy ladder and payload-range */
-    snprintf(path, sizeof path, "%s/accuracy/convergence.csv", in->work);
+    /* accuracy.csv: the derivatives' ladder (trip fuel and gradient errors, time) of `mission --convergence`;
+     * accuracy_trip_fuel.csv: its trip-fuel table of the three schemes */
+    snprintf(path, sizeof path, "%s/accuracy/convergence_derivatives.csv", in->work);
     int have_acc = exists(path);
     if (rc == 0 && have_acc)
         rc = copy_file(o, path, "accuracy.csv", err, err_len);
+    snprintf(path, sizeof path, "%s/accuracy/convergence.csv", in->work);
+    if (rc == 0 && exists(path))
+        rc = copy_file(o, path, "accuracy_trip_fuel.csv", err, err_len);
     static const char *const pr_labels[2] = {"initial", "fuel"};
     mst_payload_result pr[2];
     const mst_payload_result *prp[2];

@@ -1,6 +1,7 @@
 /* mst_study_report.h: the study's result folder assembled from its tasks' results: fixed_profile.csv/.md
  * (objective, OWE, change of OWE, trip fuel, change of trip fuel, take-off mass, landing fuel, largest
- * criterion, feasible; sorted by trip fuel), accuracy.csv (the mission's convergence ladder), the
+ * criterion, feasible; sorted by trip fuel), accuracy.csv (the mission's convergence ladder of trip fuel and
+ * its gradients, `mission --convergence`'s convergence_derivatives.csv) and accuracy_trip_fuel.csv, the
  * payload-range of the initial and the fuel design (CSV each, one SVG), profiles.svg (the designs'
  * flown profiles), span_2g5.svg (deflection and twist along the span under 2.5 g for every design), the
  * optimisations' own design.json, history.csv and thickness maps, and report.html (self-contained: the

@@ -92,6 +92,11 @@ int main(int argc, char **argv)
     const char *a320 = argv[1], *fmu = argv[2], *work = argv[3];
     char dir[2048], out[2048], path[2300], err[8192];
     mkdir(work, 0777);
+    { /* leftovers of an earlier run (result folders this test writes or expects absent) */
+        char cmd[2300];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s/pr' '%s/refly_out' '%s/bad_out'", work, work, work);
+        CHECK(system(cmd) == 0, cmd);
+    }
     snprintf(dir, sizeof dir, "%s/case", work);
     study_test_make_case(a320, dir, NULL, NULL, NULL);
     snprintf(out, sizeof out, "%s/pr", work);
