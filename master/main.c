@@ -20,6 +20,8 @@ static const mst_command mst_commands[] = {
     {"loads", mst_cmd_loads, mst_cmd_loads_help, "trim the case's load cases aeroelastically; criteria, deflections, SVG"},
     {"jig", mst_cmd_jig, mst_cmd_jig_help, "set the case's jig twist from the target 1 g cruise twist"},
     {"mission", mst_cmd_mission, mst_cmd_mission_help, "the fully coupled mission: trip fuel, block time, range, sample points"},
+    {"validate", mst_cmd_validate, mst_cmd_validate_help, "the cruise point, Oswald factor and neutral point against public A320 data"},
+    {"reserve", mst_cmd_reserve, mst_cmd_reserve_help, "store the mission's fixed initial fuel and default minimum landing fuel"},
     {"export-ssp", mst_cmd_export_ssp, mst_cmd_export_ssp_help, "the case's coupled system as an SSP 1.0 archive (.ssp)"},
     {"payload-range", mst_cmd_payload_range, mst_cmd_payload_range_help, "the payload-range envelope of a design (three corners, coupled missions)"},
     {"study", mst_cmd_study, mst_cmd_study_help, "every objective optimised, re-flown, compared: tables, figures, report.html"},
@@ -32,7 +34,7 @@ static void usage(FILE *out)
 {
     fprintf(out, "usage: aerocosim <command> [options]\n\ncommands:\n");
     for (size_t i = 0; i < mst_n_commands; ++i)
-        fprintf(out, "  %-10s %s\n", mst_commands[i].name, mst_commands[i].summary);
+        fprintf(out, "  %-14s %s\n", mst_commands[i].name, mst_commands[i].summary);
     fprintf(out, "\n'aerocosim <command> --help' describes a command's options.\n");
 }
 

@@ -5,7 +5,6 @@
 #include "mst_ssp.h"
 #include "mst_unzip.h"
 
-#include <dirent.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

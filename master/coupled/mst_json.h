@@ -14,6 +14,10 @@
 
 #define MST_JSON_MAX_BYTES (16L << 20) /* 16 MiB: the largest case file is a few kB */
 
+/* The file at path as NUL-terminated text (regular files only, at most MST_JSON_MAX_BYTES; the caller frees
+ * it), its length in *len (may be NULL); NULL with err naming the file and the problem. */
+char *mst_json_read_text(const char *path, size_t *len, char *err, size_t err_len);
+
 /* Parses the file at path, whose top level must be an object. Returns the tree (the caller frees it with
  * cJSON_Delete) or NULL with err naming the file and the problem. */
 cJSON *mst_json_load(const char *path, char *err, size_t err_len);

@@ -29,6 +29,7 @@ typedef struct mst_mission_report {
     const char *convergence_csv;         /* the table as CSV text, or NULL */
     const char *convergence_text;        /* the table for people, or NULL */
     const char *convergence_deriv_csv;   /* the derivatives' convergence table as CSV text, or NULL */
+    double m_tow_limit;                  /* kg, take-off mass limit (MTOW, start.tow_kg); 0: not reported */
 } mst_mission_report;
 
 /* Writes every file into the result *out (begun by the caller, before the mission flies, so a refused

@@ -6,12 +6,12 @@
  * log of each run (ipopt_from<k>.log). It survives a kill or Ctrl-C so that --resume continues; it is
  * removed once a converged result is in place (kept after an iteration limit, so a resume with a larger
  * --max-iter continues). The result DIR (design.json, history.csv, ipopt.log, convergence.svg,
- * thickness.svg, summary.txt) is written into a temporary sibling and renamed into place.
+ * thickness.svg, summary.txt) is written through mst_result_dir (temporary sibling, atomic swap; refuses
+ * the case folder and folders that are not earlier results).
  * Exit status: 0 converged (or stopped by --max-iter: results written, status says so), 1 failure,
  * 2 usage, 130 interrupted (checkpoint written; rerun with --resume).
  */
 #include <cjson/cJSON.h>
-#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
@@ -20,9 +20,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "mst_cleanup.h"
 #include "mst_cmd_common.h"
+#include "mst_cleanup.h"
 #include "mst_design.h"
+#include "mst_result_dir.h"
 #include "mst_svg.h"
 #include "opt_checkpoint.h"
 #include "opt_commands.h"
@@ -125,69 +126,6 @@ static int opt_cmd_parse(int argc, char **argv, opt_cmd_opts *o)
     return 0;
 }
 
-/* ---- the result folder: temporary sibling + rename (the previous result replaced as a whole) ---- */
-#define OPT_RESULT_MARKER ".aerocosim-result"
-
-static int opt_dir_is_ours_or_empty(const char *dir)
-{
-    DIR *d = opendir(dir);
-    if (!d) return 0;
-    int empty = 1, marker = 0;
-    struct dirent *e;
-    while ((e = readdir(d)) != NULL) {
-        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..")) continue;
-        empty = 0;
-        if (!strcmp(e->d_name, OPT_RESULT_MARKER)) marker = 1;
-    }
-    closedir(d);
-    return empty || marker;
-}
-
-static int opt_out_begin(const char *dir, char *tmp, size_t len, char *err, size_t err_len)
-{
-    struct stat sb;
-    if (lstat(dir, &sb) == 0 && (!S_ISDIR(sb.st_mode) || !opt_dir_is_ours_or_empty(dir))) {
-        snprintf(err, err_len, "--out %s: exists and is not an (empty or earlier) aerocosim result folder", dir);
-        return -1;
-    }
-    snprintf(tmp, len, "%s.tmp-XXXXXX", dir);
-    if (!mkdtemp(tmp)) {
-        snprintf(err, err_len, "--out %s: cannot create a folder beside it: %s", dir, strerror(errno));
-        return -1;
-    }
-    char m[1600];
-    snprintf(m, sizeof m, "%s/%s", tmp, OPT_RESULT_MARKER);
-    FILE *f = fopen(m, "w");
-    if (!f || fprintf(f, "optimise %ld\n", (long)getpid()) < 0 || fclose(f)) {
-        snprintf(err, err_len, "--out %.1200s: cannot write into %.1400s", dir, tmp);
-        mst_rmtree(tmp);
-        return -1;
-    }
-    return 0;
-}
-
-static int opt_out_commit(const char *tmp, const char *dir, char *err, size_t err_len)
-{
-    char old[1600];
-    struct stat sb;
-    int had_old = 0;
-    if (stat(dir, &sb) == 0) {
-        snprintf(old, sizeof old, "%s.old-%ld", dir, (long)getpid());
-        if (rename(dir, old)) {
-            snprintf(err, err_len, "--out %s: cannot move the previous result aside: %s", dir, strerror(errno));
-            return -1;
-        }
-        had_old = 1;
-    }
-    if (rename(tmp, dir)) {
-        snprintf(err, err_len, "--out %.1200s: cannot rename %.1200s to it: %s", dir, tmp, strerror(errno));
-        if (had_old) rename(old, dir);
-        return -1;
-    }
-    if (had_old) mst_rmtree(old);
-    return 0;
-}
-
 /* ---- the work folder's problem.json: what a resume must match ---- */
 static cJSON *opt_problem_json(const opt_cmd_opts *o, const char *case_dir, int n, int m)
 {
@@ -265,7 +203,9 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
                              const char *work)
 {
     char tmp[1400], path[1600];
-    if (opt_out_begin(dir, tmp, sizeof tmp, err, err_len)) return -1;
+    mst_result_dir *rd = mst_result_begin(dir, o->base.case_dir, "optimise", err, err_len);
+    if (!rd) return -1;
+    snprintf(tmp, sizeof tmp, "%s", mst_result_path(rd));
     const opt_problem *p = opt_study_problem(st);
     const int nx = opt_study_n_design(st);
     /* design.json */
@@ -374,12 +314,11 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
         if (opt_write_text(path, s)) goto fail_io;
         fputs(s, stdout);
     }
-    if (opt_out_commit(tmp, dir, err, err_len)) goto fail;
-    return 0;
+    return mst_result_commit(&rd, err, err_len) ? -1 : 0;
 fail_io:
     snprintf(err, err_len, "writing %.1600s failed: %s", path, strerror(errno));
 fail:
-    mst_rmtree(tmp);
+    mst_result_abort(&rd);
     return -1;
 }
 
@@ -413,6 +352,16 @@ int opt_cmd_optimise(int argc, char **argv)
     int rc = 1;
     const double t0 = mst_cmd_now();
     if (mst_cmd_open(&o.base, &c, &s)) return 1;
+    char samples[1500];
+    snprintf(samples, sizeof samples, "%s/samples.json", work);
+    o.study.samples_file = samples;
+    if (!o.resume) { /* a fresh start: the work folder of an earlier run goes */
+        struct stat sb;
+        if ((stat(work, &sb) == 0 && mst_rmtree(work)) || mkdir(work, 0755)) {
+            fprintf(stderr, "aerocosim optimise: cannot make a fresh work folder %s: %s\n", work, strerror(errno));
+            goto out;
+        }
+    }
     fprintf(stderr, "optimise: setting up %s (objective %s, trim %s): trimming the load cases of the start design\n",
             o.base.case_dir, opt_objective_name(o.study.objective), o.study.trim == OPT_TRIM_STUDY ? "study" : "nested");
     st = opt_study_create(s, c, &o.study, err, sizeof err);
@@ -446,13 +395,8 @@ int opt_cmd_optimise(int argc, char **argv)
             goto out;
         }
     } else {
-        struct stat sb;
-        if (stat(work, &sb) == 0 && mst_rmtree(work)) {
-            fprintf(stderr, "aerocosim optimise: cannot clear the old work folder %s: %s\n", work, strerror(errno));
-            goto out;
-        }
         char *text = cJSON_Print(pj);
-        if (mkdir(work, 0755) || !text || opt_write_text(prob, text)) {
+        if (!text || opt_write_text(prob, text)) {
             fprintf(stderr, "aerocosim optimise: cannot create the work folder %s: %s\n", work, strerror(errno));
             free(text);
             goto out;
@@ -478,8 +422,11 @@ int opt_cmd_optimise(int argc, char **argv)
     set.checkpoint = ck;
     set.resume = o.resume;
     set.progress = stderr;
-    set.theta_max_fact = getenv("OPT_THETA") ? atof(getenv("OPT_THETA")) : 0;
-    set.lbfgs_history = getenv("OPT_HIST") ? atoi(getenv("OPT_HIST")) : 0;
+    /* 20 L-BFGS pairs for 266+ variables (Ipopt's default 6 is meant for small memory; 20 is what the measured
+     * runs used, not compared with 6). The filter's ceiling stays Ipopt's: theta_max_fact 1 (a near-feasible
+     * path) was measured on LC02: 41,387 kg after 22 iterations against 39,654 kg after 40 with the default,
+     * whose intermediate iterates violate the criteria by up to 3 but recover. */
+    set.lbfgs_history = 20;
     const double t1 = mst_cmd_now();
     if (opt_solve(p, &set, x, &r)) {
         fprintf(stderr, "aerocosim optimise: %s\n", r.message);

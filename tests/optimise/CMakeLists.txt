@@ -7,3 +7,24 @@ target_link_libraries(test_opt_driver acs_optimise m)
 foreach(t hs71 quadratic evalerror kill sigint badcheckpoint)
   acs_add_test(NAME optimise.driver.${t} COMMAND test_opt_driver ${OPT_WORK} ${t})
 endforeach()
+
+# `aerocosim optimise` on the a320 case, reduced (one load case, a few iterations; the full run is bench_optimise).
+if(TARGET fmu_Structure AND TARGET fmu_Aerodynamics AND TARGET fmu_Trim)
+  add_executable(test_opt_cmd test_opt_cmd.c)
+  target_link_libraries(test_opt_cmd acs_optimise acs_coupled acs_cjson m)
+  foreach(t design owe drag2 resume sigint)
+    acs_add_test(NAME optimise.cmd.${t} COMMAND test_opt_cmd ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR}
+                 ${OPT_WORK}/cmd_${t} ${t})
+  endforeach()
+endif()
+
+# Valgrind twin of the command test that opens the FMUs and applies a design (the optimisation runs take
+# minutes of CPU and are left out under valgrind); the coupled tests' suppression file (one ld.so report).
+if(TARGET test_opt_cmd AND VALGRIND_EXECUTABLE AND NOT AEROCOSIM_SANITIZE)
+  add_test(NAME valgrind.optimise.cmd.design
+           COMMAND ${VALGRIND_EXECUTABLE} --quiet --error-exitcode=97 --leak-check=full
+                   --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
+                   --suppressions=${PROJECT_SOURCE_DIR}/tests/coupled/valgrind.supp $<TARGET_FILE:test_opt_cmd>
+                   ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR} ${OPT_WORK}/vg_cmd_design design)
+  set_tests_properties(valgrind.optimise.cmd.design PROPERTIES LABELS "valgrind")
+endif()
