@@ -34,6 +34,9 @@ void mst_payload_corner_program(const mst_mission_program *p, const mst_payload_
     *q = *p;
     q->payload = c->payload;
     q->tow = c->tow;
+    /* the corner's own take-off fuel, whatever fixed fuel the program carries (start.fuel_kg) */
+    q->has_fuel0 = 1;
+    q->fuel0 = c->fuel0;
     int j = mst_payload_cruise2_index(p);
     if (j >= 0)
         q->end_value[j] = c->cruise2;
