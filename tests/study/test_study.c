@@ -5,7 +5,7 @@
  *    (history.csv's last row; the study re-derives it from Structure's mass through the mission's OEM:
  *    1e-6 kg, two evaluations of the same sum);
  *  - every row's constraints: take-off mass = OWE + payload + the initial design's fuel (the fixed-profile
- *    rule, 1e-6 kg), landing fuel = take-off fuel - trip fuel (1e-6 kg); the feasible flag is exactly
+ *    rule, 2e-6 kg: the CSV's 6-decimal rounding), landing fuel = take-off fuel - trip fuel (2e-6 kg); the feasible flag is exactly
  *    (largest per-patch criterion <= 0, take-off <= MTOW, landing fuel >= reserve) and the initial design is
  *    feasible; the OWE design's largest criterion equals the optimiser's own constraint violation (its
  *    history, 6 digits) or is <= 0 where that is 0. (Two iterations do not make a converged design: the
@@ -189,10 +189,11 @@ static void check_table(const char *dir, const char *work, trow *r, int *n_out)
     CHECK(read_design(path, &fuel0, &mtow, &reserve) == 0, "design-initial/design.csv");
     for (int i = 0; i < n; ++i) {
         const double *v = r[i].v;
-        CHECK_ABS(v[1], v[0] - r[ini].v[0], 1e-6, "d_owe against the initial row");
-        CHECK_ABS(v[4], v[3] - r[ini].v[3], 1e-6, "d_trip against the initial row");
-        CHECK_ABS(v[6], v[0] + 20000.0 + fuel0, 1e-6, "take-off = OWE + payload + the initial design's fuel");
-        CHECK_ABS(v[7], fuel0 - v[3], 1e-6, "landing fuel = take-off fuel - trip fuel");
+        /* the CSV prints 6 decimals: each side carries up to 3 x 5e-7 kg of rounding */
+        CHECK_ABS(v[1], v[0] - r[ini].v[0], 2e-6, "d_owe against the initial row");
+        CHECK_ABS(v[4], v[3] - r[ini].v[3], 2e-6, "d_trip against the initial row");
+        CHECK_ABS(v[6], v[0] + 20000.0 + fuel0, 2e-6, "take-off = OWE + payload + the initial design's fuel");
+        CHECK_ABS(v[7], fuel0 - v[3], 2e-6, "landing fuel = take-off fuel - trip fuel");
         CHECK(v[9] == (v[8] <= 0.0 && v[6] <= mtow + 1e-6 && v[7] >= reserve), "the feasible flag agrees");
         if (i == ini)
             CHECK(v[9] == 1.0, "the initial design is feasible");
