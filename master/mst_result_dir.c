@@ -106,8 +106,8 @@ static int mst_check_existing(const mst_result_dir *r, const struct stat *st, co
     return 0;
 }
 
-/* Removes DIR.tmp-XXXXXX siblings left by a killed run: they carry our marker with the pid of a process
- * that no longer exists. */
+/* Removes DIR.tmp-<pid>-XXXXXX siblings left by a killed run (the owner's pid in the name no longer exists),
+ * and older-style DIR.tmp-XXXXXX ones that carry our marker with the pid of a process that no longer exists. */
 static void mst_remove_stale(const mst_result_dir *r)
 {
     char parent[MST_CLEANUP_PATH_MAX], prefix[MST_CLEANUP_PATH_MAX];
@@ -120,9 +120,20 @@ static void mst_remove_stale(const mst_result_dir *r)
     if (!d) return;
     struct dirent *e;
     while ((e = readdir(d)) != NULL) {
-        if (strncmp(e->d_name, prefix, strlen(prefix)) || strlen(e->d_name) != strlen(prefix) + 6) continue;
+        if (strncmp(e->d_name, prefix, strlen(prefix))) continue;
         char sib[MST_CLEANUP_PATH_MAX + 300], marker[MST_CLEANUP_PATH_MAX + 400];
         snprintf(sib, sizeof sib, "%s/%s", parent, e->d_name);
+        /* DIR.tmp-<pid>-XXXXXX: the name says which process owns it, whatever it holds (after the exchange
+         * of a commit it holds the previous result, whose marker names that result's writer) */
+        char *end = NULL;
+        const long owner = strtol(e->d_name + strlen(prefix), &end, 10);
+        if (owner > 0 && end && *end == '-' && strlen(end + 1) == 6) {
+            struct stat so;
+            if (lstat(sib, &so) == 0 && S_ISDIR(so.st_mode) && kill((pid_t)owner, 0) != 0 && errno == ESRCH)
+                mst_rmtree(sib);
+            continue;
+        }
+        if (strlen(e->d_name) != strlen(prefix) + 6) continue;
         snprintf(marker, sizeof marker, "%s/%s", sib, MST_RESULT_MARKER);
         struct stat st;
         if (lstat(sib, &st) != 0 || !S_ISDIR(st.st_mode)) continue;
@@ -195,7 +206,12 @@ mst_result_dir *mst_result_begin(const char *dir, const char *case_dir, const ch
         return NULL;
     }
     mst_remove_stale(r);
-    snprintf(r->tmp, sizeof r->tmp, "%s.tmp-XXXXXX", r->dir);
+    const int w = snprintf(r->tmp, sizeof r->tmp, "%s.tmp-%ld-XXXXXX", r->dir, (long)getpid());
+    if (w < 0 || (size_t)w >= sizeof r->tmp) {
+        snprintf(err, err_len, "%s: the folder name %s is too long", command, r->dir);
+        free(r);
+        return NULL;
+    }
     /* registered before it exists: an interrupt between mkdtemp and the registration would leave it */
     sigset_t block, old;
     sigemptyset(&block);

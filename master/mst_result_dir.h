@@ -1,7 +1,7 @@
 /* mst_result_dir.h: result folders and result files written completely or not at all, never over data that is
  * not ours.
  *
- * A result folder DIR is written into a temporary sibling DIR.tmp-XXXXXX that carries the marker file
+ * A result folder DIR is written into a temporary sibling DIR.tmp-<pid>-XXXXXX that carries the marker file
  * MST_RESULT_MARKER; the commit swaps it in atomically (renameat2 RENAME_EXCHANGE when DIR exists, rename
  * when it does not) and then removes the previous result. Rules for DIR:
  *   - it may be absent (its parents are created), an empty folder, or a folder holding the marker (a
