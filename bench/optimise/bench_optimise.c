@@ -1,11 +1,12 @@
 /* bench_optimise.c: `aerocosim optimise` timed: setup, time per iteration and to convergence (wall and CPU).
  *
  * Usage: bench_optimise [objective (owe)] [max iterations (300)] [load cases ("all" or "LC02,...")]
- * Runs the command into a scratch folder and reads its history.csv: prints iterations, status (from
- * summary.txt), OWE before and after, wall time per iteration and to the end, and the process CPU time
- * (the machine is shared: CPU time is the comparable number). Goals (issue 11): OWE under 2 minutes,
- * each mission objective under 10 minutes. drag2 and fuel are not available in this build (the command
- * refuses them and the benchmark says so).
+ *                       [mission steps (fuel; the command's default 100)]
+ * Runs the command into a scratch folder and reads its history.csv: prints iterations, OWE and (fuel) trip
+ * fuel before and after, wall time per iteration and to the end, and the process CPU time (the machine is
+ * shared: CPU time is the comparable number). Goals (issue 11): OWE under 2 minutes, each mission objective
+ * under 10 minutes. range and fuel+profile are not available in this build (the command refuses them and
+ * the benchmark says so).
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -25,7 +26,7 @@ static double cpu_now(void)
 int main(int argc, char **argv)
 {
     const char *obj = argc > 1 ? argv[1] : "owe", *iters = argc > 2 ? argv[2] : "300",
-               *lcs = argc > 3 ? argv[3] : "all";
+               *lcs = argc > 3 ? argv[3] : "all", *msteps = argc > 4 ? argv[4] : NULL;
     char out[512];
     snprintf(out, sizeof out, "bench_optimise_%s", obj);
     const char *av[16] = {"optimise", BENCH_CASE, "--objective", obj, "--fmu-dir", BENCH_FMU_DIR, "--out", out,
@@ -34,6 +35,10 @@ int main(int argc, char **argv)
     if (strcmp(lcs, "all")) {
         av[n++] = "--load-cases";
         av[n++] = lcs;
+    }
+    if (msteps) {
+        av[n++] = "--mission-steps";
+        av[n++] = msteps;
     }
     av[n] = NULL;
     const double w0 = bench_now(), c0 = cpu_now();
@@ -47,7 +52,7 @@ int main(int argc, char **argv)
     snprintf(path, sizeof path, "%s/history.csv", out);
     FILE *f = fopen(path, "r");
     int rows = -1;
-    double t_first = 0, t_last = 0, owe_first = 0, owe_last = 0;
+    double t_first = 0, t_last = 0, owe_first = 0, owe_last = 0, trip_first = 0, trip_last = 0;
     while (f && fgets(line, sizeof line, f)) {
         if (rows++ < 0) continue;
         /* iteration,restoration,objective,infeasibility,ipopt_inf_pr,optimality,mu,owe_kg,trip_fuel_kg,time_s */
@@ -59,15 +64,16 @@ int main(int argc, char **argv)
             if (p) *p++ = '\0';
         }
         if (!fld[9]) continue;
-        const double t = atof(fld[9]), owe = atof(fld[7]);
-        if (rows == 1) t_first = t, owe_first = owe;
-        t_last = t, owe_last = owe;
+        const double t = atof(fld[9]), owe = atof(fld[7]), trip = *fld[8] ? atof(fld[8]) : 0.0;
+        if (rows == 1) t_first = t, owe_first = owe, trip_first = trip;
+        t_last = t, owe_last = owe, trip_last = trip;
     }
     if (f) fclose(f);
     const int it = rows - 1;
     printf("bench_optimise %s (load cases %s): %d iterations, wall %.1f s (%.2f s per iteration after a %.1f s "
-           "start), CPU %.1f s (%.2f s per iteration); OWE %.2f -> %.2f kg; goal for owe: 120 s\n",
+           "start), CPU %.1f s (%.2f s per iteration); OWE %.2f -> %.2f kg; trip fuel %.2f -> %.2f kg (0: not "
+           "flown); goal: owe 120 s, mission objectives 600 s\n",
            obj, lcs, it, wall, it > 0 ? (t_last - t_first) / it : 0.0, t_first, cpu, it > 0 ? cpu / (it + 1) : cpu,
-           owe_first, owe_last);
+           owe_first, owe_last, trip_first, trip_last);
     return 0;
 }

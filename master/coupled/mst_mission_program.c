@@ -188,7 +188,8 @@ int mst_mission_program_load(const char *path, mst_mission_program *p, char *err
         if (parse_segment(path, j, cJSON_GetArrayItem(segs, j), p, err, err_len) != 0)
             goto out;
     const cJSON *st = cJSON_GetObjectItemCaseSensitive(root, "start");
-    static const char *const start_keys[] = {"payload_kg", "tow_kg", NULL}, *const sp_keys[] = {"n", NULL};
+    static const char *const start_keys[] = {"payload_kg", "tow_kg", "fuel_kg", "min_landing_fuel_kg", NULL},
+                             *const sp_keys[] = {"n", NULL};
     if (cJSON_IsObject(st) && mst_json_check_keys(st, start_keys, path, "start", err, err_len))
         goto out;
     if (!cJSON_IsObject(st) || get_num(st, "payload_kg", &p->payload) || get_num(st, "tow_kg", &p->tow)) {

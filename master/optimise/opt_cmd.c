@@ -23,6 +23,7 @@
 #include "mst_cmd_common.h"
 #include "mst_cleanup.h"
 #include "mst_design.h"
+#include "mst_mission.h"
 #include "mst_result_dir.h"
 #include "mst_svg.h"
 #include "opt_checkpoint.h"
@@ -46,6 +47,9 @@ void opt_cmd_optimise_help(void)
            "  --max-iter N    total Ipopt iterations, resumes included (default 200)\n"
            "  --tol T         Ipopt's tol on the scaled KKT conditions (default 1e-6)\n"
            "  --load-cases    constrain only these load cases (default: all of load_cases.json)\n"
+           "  --mission-steps N, --mission-scheme euler|heun|simpson\n"
+           "                  fuel: the mission's communication steps (default 100) and coupling scheme\n"
+           "                  (default euler; heun and simpson without split steps), on the initial design's grid\n"
            "  --resume        continue from DIR.work/checkpoint.json (after a kill, Ctrl-C or --max-iter)\n"
            "  Ctrl-C (SIGINT) or SIGTERM: the current iteration's checkpoint is written, exit status 130.\n");
 }
@@ -106,6 +110,25 @@ static int opt_cmd_parse(int argc, char **argv, opt_cmd_opts *o)
                 return 2;
             }
             o->tol = v;
+        } else if (strcmp(a, "--mission-steps") == 0 && has) {
+            char *end = NULL;
+            long v = strtol(argv[++i], &end, 10);
+            if (!end || *end || v < 1 || v > 100000) {
+                fprintf(stderr, "aerocosim optimise: --mission-steps \"%s\": must be an integer in 1..100000\n", argv[i]);
+                free(rest);
+                return 2;
+            }
+            o->study.mission_steps = (int)v;
+        } else if (strcmp(a, "--mission-scheme") == 0 && has) {
+            ++i;
+            if (strcmp(argv[i], "euler") == 0) o->study.mission_scheme = MST_MISSION_EULER;
+            else if (strcmp(argv[i], "heun") == 0) o->study.mission_scheme = MST_MISSION_HEUN;
+            else if (strcmp(argv[i], "simpson") == 0) o->study.mission_scheme = MST_MISSION_SIMPSON;
+            else {
+                fprintf(stderr, "aerocosim optimise: --mission-scheme \"%s\": must be euler, heun or simpson\n", argv[i]);
+                free(rest);
+                return 2;
+            }
         } else if (strcmp(a, "--load-cases") == 0 && has)
             o->study.load_cases = argv[++i];
         else if (strcmp(a, "--resume") == 0)
@@ -136,6 +159,8 @@ static cJSON *opt_problem_json(const opt_cmd_opts *o, const char *case_dir, int 
     cJSON_AddStringToObject(j, "trim", o->study.trim == OPT_TRIM_STUDY ? "study" : "nested");
     cJSON_AddStringToObject(j, "load_cases", o->study.load_cases ? o->study.load_cases : "all");
     cJSON_AddStringToObject(j, "design", o->base.design ? o->base.design : "initial");
+    cJSON_AddNumberToObject(j, "mission_steps", o->study.mission_steps);
+    cJSON_AddNumberToObject(j, "mission_scheme", o->study.mission_scheme);
     cJSON_AddNumberToObject(j, "n", n);
     cJSON_AddNumberToObject(j, "m", m);
     return j;
@@ -222,6 +247,7 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
             cJSON_AddNumberToObject(info, "iterations", r->n_hist ? r->hist[r->n_hist - 1].iter : 0);
             cJSON_AddNumberToObject(info, "owe_kg", r->n_hist ? r->hist[r->n_hist - 1].extra[0] : NAN);
             cJSON_AddNumberToObject(info, "max_violation", r->max_violation);
+            if (p->n_extra > 1) cJSON_AddNumberToObject(info, "trip_fuel_kg", r->n_hist ? r->hist[r->n_hist - 1].extra[1] : NAN);
             if (nx < p->n) { /* the study's trim variables, for information (every analysis re-trims) */
                 cJSON *t = cJSON_CreateObject();
                 for (int k = nx; t && k < p->n; ++k) cJSON_AddItemToObject(t, opt_study_var_name(st, k), mst_json_exact_number(x[k]));
@@ -241,8 +267,10 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
     fprintf(f, "iteration,restoration,objective,infeasibility,ipopt_inf_pr,optimality,mu,owe_kg,trip_fuel_kg,time_s\n");
     for (int k = 0; k < r->n_hist; ++k) {
         const opt_iter *it = &r->hist[k];
-        fprintf(f, "%d,%d,%.12g,%.6e,%.6e,%.6e,%.6e,%.10g,,%.3f\n", it->iter, it->alg_mod, it->f, it->viol, it->inf_pr,
-                it->inf_du, it->mu, it->extra[0], it->time);
+        char trip[40] = ""; /* empty where no mission is flown */
+        if (p->n_extra > 1 && isfinite(it->extra[1])) snprintf(trip, sizeof trip, "%.10g", it->extra[1]);
+        fprintf(f, "%d,%d,%.12g,%.6e,%.6e,%.6e,%.6e,%.10g,%s,%.3f\n", it->iter, it->alg_mod, it->f, it->viol,
+                it->inf_pr, it->inf_du, it->mu, it->extra[0], trip, it->time);
     }
     if (fclose(f)) goto fail_io;
     snprintf(path, sizeof path, "%s/ipopt.log", tmp);
@@ -255,13 +283,14 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
         double *ob = it + nh, *ip = ob + nh, *du = ip + nh;
         for (int k = 0; k < nh; ++k) {
             it[k] = r->hist[k].iter;
-            ob[k] = r->hist[k].extra[0];
+            ob[k] = r->hist[k].extra[p->n_extra > 1 ? 1 : 0]; /* trip fuel where flown, else OWE */
             ip[k] = log10(fmax(r->hist[k].viol, 1e-16));
             du[k] = log10(fmax(r->hist[k].inf_du, 1e-16));
         }
-        mst_svg_series s1 = {it, ob, (size_t)nh, "OWE"}, s2 = {it, ip, (size_t)nh, "max constraint violation"},
+        const int trip = p->n_extra > 1;
+        mst_svg_series s1 = {it, ob, (size_t)nh, trip ? "trip fuel" : "OWE"}, s2 = {it, ip, (size_t)nh, "max constraint violation"},
                        s3 = {it, du, (size_t)nh, "dual infeasibility (scaled)"};
-        mst_svg_panel pn[3] = {{"OWE (kg)", &s1, 1}, {"log10 max violation", &s2, 1}, {"log10 optimality", &s3, 1}};
+        mst_svg_panel pn[3] = {{trip ? "trip fuel (kg)" : "OWE (kg)", &s1, 1}, {"log10 max violation", &s2, 1}, {"log10 optimality", &s3, 1}};
         char title[256];
         snprintf(title, sizeof title, "aerocosim optimise --objective %s: convergence history",
                  opt_objective_name(o->study.objective));
@@ -310,6 +339,11 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
                  opt_status_name(r->status), r->ipopt_status, r->n_hist ? r->hist[r->n_hist - 1].iter : 0,
                  r->start_iter, owe0, owe1, owe1 - owe0, r->max_violation, r->n_eval, r->n_deriv, r->n_eval_errors,
                  seconds);
+        if (p->n_extra > 1 && r->n_hist) {
+            const size_t l = strlen(s);
+            snprintf(s + l, sizeof s - l, "trip fuel %.3f kg -> %.3f kg (%+.3f kg)\n", r->hist[0].extra[1],
+                     r->hist[r->n_hist - 1].extra[1], r->hist[r->n_hist - 1].extra[1] - r->hist[0].extra[1]);
+        }
         snprintf(path, sizeof path, "%s/summary.txt", tmp);
         if (opt_write_text(path, s)) goto fail_io;
         fputs(s, stdout);

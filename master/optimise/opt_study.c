@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "mst_deriv_loads.h"
+#include "mst_deriv_mission_coupled.h"
 #include "mst_deriv_samples.h"
 #include "mst_mission.h"
 #include "mst_mission_program.h"
@@ -63,6 +64,15 @@ struct opt_study {
     double *alpha, *delta_e;  /* n_lc scratch: the study's trim variables (rad) */
     double viol0;             /* largest criterion of the starting design (> 0: infeasible start) */
     int viol0_row;
+    int mission;              /* fuel: the mission objective and its constraints */
+    int m_lc;                 /* rows of the load cases (the mission's follow) */
+    mst_mission_program prog;
+    mst_mission_settings mset;/* the fixed grid: t_est of the initial design */
+    double fuel0, reserve, mtow; /* kg: start.fuel_kg, start.min_landing_fuel_kg, start.tow_kg */
+    double *mx;               /* n_x: the design of the cached mission */
+    int m_valid, m_has_grad;
+    double mval[MST_DMS_N];   /* kg, m, kg, kg, m (mst_dms_fn) */
+    double *mgrad;            /* MST_DMS_N rows of n_x */
     opt_problem p;
     char err[1024];
 };
@@ -105,6 +115,79 @@ static int opt_cases(opt_study *st, const double *x, int with_derivs, mst_deriv_
     return rc;
 }
 
+/* The mission at design x (fuel), values and, if need_grad, gradients over x; cached by x (Ipopt asks for
+ * the derivatives at the x whose values it has). 0, or -1 with st->err. */
+static int opt_mission(opt_study *st, const double *x, int need_grad)
+{
+    const size_t nx = (size_t)st->n_x;
+    if (st->m_valid && (st->m_has_grad || !need_grad) && memcmp(st->mx, x, nx * sizeof *x) == 0) return 0;
+    st->m_valid = 0;
+    if (opt_set_x(st, x)) return -1;
+    char e[2048];
+    int rc;
+    if (need_grad) {
+        mst_deriv_mission_coupled d;
+        rc = mst_deriv_mission_coupled_run(st->s, &st->prog, &st->mset, &st->pset, st->fuel0, nx, &d, e, sizeof e);
+        if (rc == 0) {
+            memcpy(st->mval, d.m.value, sizeof st->mval);
+            memcpy(st->mgrad, d.d_struct, MST_DMS_N * nx * sizeof *st->mgrad);
+            mst_deriv_mission_coupled_free(&d);
+        }
+    } else {
+        mst_mission_result res;
+        rc = mst_deriv_mission_coupled_fly(st->s, &st->prog, &st->mset, &st->pset, st->fuel0, &res, e, sizeof e);
+        if (rc == 0) { /* the values as mst_deriv_mission defines them */
+            size_t i_max = 0;
+            for (size_t i = 1; i < res.n_rows; ++i)
+                if (res.rows[i].altitude > res.rows[i_max].altitude) i_max = i;
+            st->mval[MST_DMS_TRIP_FUEL] = res.trip_fuel;
+            st->mval[MST_DMS_RANGE] = res.range;
+            st->mval[MST_DMS_LANDING_FUEL] = res.rows[res.n_rows - 1].fuel;
+            st->mval[MST_DMS_TOW] = res.mass_start;
+            st->mval[MST_DMS_MAX_ALTITUDE] = res.rows[i_max].altitude;
+            mst_mission_result_free(&res);
+        }
+    }
+    if (rc) {
+        snprintf(st->err, sizeof st->err, "mission: %.1000s", e);
+        return -1;
+    }
+    for (int k = 0; k < MST_DMS_N; ++k)
+        if (!isfinite(st->mval[k])) {
+            snprintf(st->err, sizeof st->err, "mission: %s is not finite", mst_dms_name[k]);
+            return -1;
+        }
+    memcpy(st->mx, x, nx * sizeof *x);
+    st->m_valid = 1;
+    st->m_has_grad = need_grad;
+    return 0;
+}
+
+/* The mission constraints (opt_study.h) from the cached mission: values into g, and, if jac is not NULL,
+ * their n_x-column rows into jac (row-major). */
+static void opt_mission_rows(const opt_study *st, double *g, double *jac)
+{
+    const size_t nx = (size_t)st->n_x;
+    const struct {
+        int fn;
+        double sign, ref;
+    } row[OPT_N_MISSION_CON] = {{MST_DMS_LANDING_FUEL, -1.0, st->reserve}, {MST_DMS_TOW, 1.0, st->mtow},
+                                {MST_DMS_MAX_ALTITUDE, 1.0, OPT_CEILING_M}};
+    for (int q = 0; q < OPT_N_MISSION_CON; ++q) {
+        g[q] = row[q].sign * (st->mval[row[q].fn] - row[q].ref) / row[q].ref;
+        if (jac)
+            for (size_t c = 0; c < nx; ++c)
+                jac[(size_t)q * nx + c] = row[q].sign * st->mgrad[(size_t)row[q].fn * nx + c] / row[q].ref;
+    }
+}
+
+double opt_study_trip_fuel(const opt_study *st, const double *x)
+{
+    return st->mission && st->m_valid && memcmp(st->mx, x, (size_t)st->n_x * sizeof *x) == 0
+               ? st->mval[MST_DMS_TRIP_FUEL]
+               : NAN;
+}
+
 static int opt_eval(void *u, const double *x, double *f, double *g)
 {
     opt_study *st = u;
@@ -118,6 +201,7 @@ static int opt_eval(void *u, const double *x, double *f, double *g)
         }
     }
     mst_deriv_lc_result_free(&r);
+    if (st->mission) opt_mission_rows(st, g + st->m_lc, NULL);
     return 0;
 }
 
@@ -152,6 +236,10 @@ static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
             }
     }
     mst_deriv_lc_result_free(&r);
+    if (st->mission) {
+        double g[OPT_N_MISSION_CON];
+        opt_mission_rows(st, g, v);
+    }
     return 0;
 }
 
@@ -159,6 +247,12 @@ static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
 static int opt_eval_objective(opt_study *st, const double *x, double *f, double *grad)
 {
     char e[2048];
+    if (st->mission) {
+        if (opt_mission(st, x, grad != NULL)) return -1;
+        *f = st->mval[MST_DMS_TRIP_FUEL];
+        if (grad) memcpy(grad, st->mgrad + (size_t)MST_DMS_TRIP_FUEL * (size_t)st->n_x, (size_t)st->n_x * sizeof *grad);
+        return 0;
+    }
     if (st->n_samples == 0) {
         if (!grad) return opt_study_owe(st, x, f) ? -1 : 0;
         if (opt_set_x(st, x) || mst_deriv_owe(st->s, (size_t)st->n_x, f, grad, e, sizeof e)) {
@@ -224,7 +318,51 @@ out:
 
 static int opt_extra(void *u, const double *x, double *v)
 {
-    return opt_study_owe(u, x, &v[0]);
+    opt_study *st = u;
+    if (st->mission) { /* the accepted iterate's mission is cached (its derivatives were just asked for) */
+        if (opt_mission(st, x, 0)) return -1;
+        v[1] = st->mval[MST_DMS_TRIP_FUEL];
+    }
+    return opt_study_owe(st, x, &v[0]);
+}
+
+/* fuel: the program with its fixed initial fuel, reserve and MTOW, and the fixed grid of the design the
+ * system holds (the initial one). 0, or -1 with err. */
+static int opt_mission_setup(opt_study *st, char *err, size_t err_len)
+{
+    const char *mfile = mst_case_mission_file(st->c);
+    if (!mfile) {
+        snprintf(err, err_len, "%s: the case names no mission file (objective fuel needs it)", mst_case_dir(st->c));
+        return -1;
+    }
+    if (mst_mission_program_load(mfile, &st->prog, err, err_len)) return -1;
+    if (!st->prog.has_fuel0 || !st->prog.has_min_landing_fuel) {
+        snprintf(err, err_len, "%s: start.%s missing: objective fuel needs the fixed initial fuel and the reserve "
+                 "(aerocosim reserve writes both)", mfile, st->prog.has_fuel0 ? "min_landing_fuel_kg" : "fuel_kg");
+        return -1;
+    }
+    if (!(st->prog.tow > 0)) {
+        snprintf(err, err_len, "%s: start.tow_kg = %g: must be > 0 (the MTOW constraint)", mfile, st->prog.tow);
+        return -1;
+    }
+    st->fuel0 = st->prog.fuel0;
+    st->reserve = st->prog.min_landing_fuel;
+    st->mtow = st->prog.tow;
+    mst_mission_settings_default(&st->mset);
+    st->mset.scheme = (mst_mission_scheme)st->set.mission_scheme;
+    st->mset.n_steps = st->set.mission_steps > 0 ? st->set.mission_steps : 100;
+    st->mset.split_switches = 0; /* the derivative needs a fixed step layout (mst_deriv_mission.h) */
+    mst_mission_coupled mc;
+    if (mst_mission_coupled_prepare(st->s, &st->prog, &mc, err, err_len) ||
+        mst_mission_estimate_time(mc.mission, NULL, &st->mset.t_est, err, err_len))
+        return -1;
+    st->mx = malloc((size_t)st->n_x * sizeof *st->mx);
+    st->mgrad = malloc((size_t)st->n_x * MST_DMS_N * sizeof *st->mgrad);
+    if (!st->mx || !st->mgrad) {
+        snprintf(err, err_len, "out of memory");
+        return -1;
+    }
+    return 0;
 }
 
 static int opt_select(opt_study *st, const mst_load_case *l)
@@ -244,10 +382,8 @@ static int opt_select(opt_study *st, const mst_load_case *l)
 opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_settings *set, char *err,
                             size_t err_len)
 {
-    if (set->objective == OPT_OBJ_FUEL || set->objective == OPT_OBJ_RANGE || set->objective == OPT_OBJ_FUEL_PROFILE) {
-        snprintf(err, err_len,
-                 "objective %s: not available in this build (the coupled mission's total derivatives are not in "
-                 "acs_deriv yet); available: owe, drag2, drag6, ld2, ld6, breguet",
+    if (set->objective == OPT_OBJ_RANGE || set->objective == OPT_OBJ_FUEL_PROFILE) {
+        snprintf(err, err_len, "objective %s: not implemented yet; available: owe, drag2, drag6, ld2, ld6, breguet, fuel",
                  opt_objective_name(set->objective));
         return NULL;
     }
@@ -260,7 +396,8 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->c = c;
     st->set = *set;
     mst_point_settings_from_case(c, &st->pset);
-    st->n_samples = set->objective == OPT_OBJ_OWE                                  ? 0
+    st->mission = set->objective == OPT_OBJ_FUEL;
+    st->n_samples = set->objective == OPT_OBJ_OWE || st->mission                  ? 0
                     : set->objective == OPT_OBJ_DRAG2 || set->objective == OPT_OBJ_LD2 ? 2
                                                                                    : 6;
     const int study = set->trim == OPT_TRIM_STUDY;
@@ -297,9 +434,10 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->n_x = (int)mst_deriv_n_design(s);
     st->n = st->n_x + (study ? 2 * st->n_lc : 0);
     st->per_lc = OPT_NC + (study ? 2 : 0);
-    st->m = st->per_lc * st->n_lc;
+    st->m_lc = st->per_lc * st->n_lc;
+    st->m = st->m_lc + (st->mission ? OPT_N_MISSION_CON : 0);
     const int row_nnz = st->n_x + (study ? 2 : 0);
-    st->nnz = st->m * row_nnz;
+    st->nnz = st->m_lc * row_nnz + (st->m - st->m_lc) * st->n_x;
     st->x0 = malloc((size_t)st->n * sizeof *st->x0);
     st->lo = malloc((size_t)st->n * sizeof *st->lo);
     st->up = malloc((size_t)st->n * sizeof *st->up);
@@ -378,7 +516,25 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
                 st->jrow[q] = row, st->jcol[q++] = st->n_x + 2 * k + 1;
             }
         }
+    for (int row = st->m_lc; row < st->m; ++row) { /* the mission's rows: dense over the design */
+        st->glo[row] = -2e19;
+        st->gup[row] = 0.0;
+        for (int cidx = 0; cidx < st->n_x; ++cidx) st->jrow[q] = row, st->jcol[q++] = cidx;
+    }
     double f0 = owe0;
+    if (st->mission) {
+        fprintf(stderr, "optimise: flying the mission of the start design (%s, %d steps)\n",
+                mst_mission_scheme_name(st->mset.scheme), st->set.mission_steps > 0 ? st->set.mission_steps : 100);
+        if (opt_mission_setup(st, err, err_len)) goto fail;
+        if (opt_eval_objective(st, st->x0, &f0, NULL)) {
+            snprintf(err, err_len, "initial design: %s", st->err);
+            goto fail;
+        }
+        double gm[OPT_N_MISSION_CON];
+        opt_mission_rows(st, gm, NULL);
+        for (int k = 0; k < OPT_N_MISSION_CON; ++k)
+            if (gm[k] > st->viol0) st->viol0 = gm[k], st->viol0_row = st->m_lc + k;
+    }
     if (st->n_samples) {
         fprintf(stderr, "optimise: %s sample points of the reference mission (%s)\n", st->n_samples == 2 ? "2" : "6",
                 set->samples_file ? set->samples_file : "not saved");
@@ -390,7 +546,7 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->p = (opt_problem){.n = st->n, .m = st->m, .x_lo = st->lo, .x_up = st->up, .g_lo = st->glo, .g_up = st->gup,
                           .nnz = st->nnz, .jac_row = st->jrow, .jac_col = st->jcol, .f_scale = 1.0 / (1e-3 * fabs(f0)),
                           .x_scale = st->xs, .g_scale = NULL, .eval = opt_eval, .eval_deriv = opt_eval_deriv,
-                          .n_extra = 1, .extra_names = {"OWE_kg"}, .extra = opt_extra, .user = st};
+                          .n_extra = st->mission ? 2 : 1, .extra_names = {"OWE_kg", "trip_fuel_kg"}, .extra = opt_extra, .user = st};
     return st;
 oom:
     snprintf(err, err_len, "out of memory");
@@ -416,6 +572,8 @@ void opt_study_free(opt_study **pst)
     free(st->idx);
     free(st->alpha);
     free(st->delta_e);
+    free(st->mx);
+    free(st->mgrad);
     free(st);
     *pst = NULL;
 }
@@ -442,6 +600,13 @@ int opt_study_n_design(const opt_study *st)
 
 void opt_study_constraint_name(const opt_study *st, int j, char *buf, size_t len)
 {
+    if (j >= st->m_lc) {
+        static const char *const mc[OPT_N_MISSION_CON] = {"mission landing fuel >= reserve",
+                                                          "mission take-off mass <= MTOW",
+                                                          "mission highest altitude <= ceiling"};
+        snprintf(buf, len, "%s", mc[j - st->m_lc]);
+        return;
+    }
     const int k = j / st->per_lc, r = j % st->per_lc;
     if (r >= OPT_NC) {
         snprintf(buf, len, "%s trim residual %s", st->lcs[k].lc->id, r == OPT_NC ? "R_n" : "R_m");

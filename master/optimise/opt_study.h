@@ -19,6 +19,14 @@
  * sample points, ld2 / ld6 maximise psi_LD = sum (L/D)_i dt_i, breguet maximises the Breguet range over 6
  * points; the sample states are those of the initial design's reference mission (the study's choice),
  * fixed, every point re-trimmed for each design. Scaled by 1 / (0.1 % of the start value).
+ * Objective fuel: the trip fuel (kg) of the case's mission (mission.json) flown coupled, every design taking
+ * off with the initial design's fuel (start.fuel_kg: a fixed profile compares wings, not missions), on the
+ * fixed grid of the initial design (h = T_est / N: the derivative of a mission whose step count follows the
+ * design would not exist); scaled by 1 / (0.1 % of the start value). Three more constraints, dense over x:
+ * (reserve - landing fuel) / reserve <= 0 (start.min_landing_fuel_kg), (take-off mass - MTOW) / MTOW <= 0
+ * (start.tow_kg), (highest altitude - ceiling) / ceiling <= 0 (A320 maximum operating altitude 39,800 ft,
+ * EASA type-certificate data sheet A.064); relative margins, O(1) like the criteria. Values and gradients
+ * from acs_deriv's mst_deriv_mission_coupled (the reverse sweep with the point adjoints).
  * Analyses and derivatives: acs_deriv's mst_deriv_loads_nested / mst_deriv_loads_study (the dense station
  * interface Jacobian, direct method; checked against central differences by deriv.loads) and
  * mst_deriv_owe.
@@ -47,8 +55,15 @@ typedef struct opt_study_settings {
     const char *load_cases;   /* comma-separated ids to constrain ("LC01,LC05"), NULL for all */
     const char *samples_file; /* sampled objectives: the fixed sample states (JSON); loaded if it exists,
                                  else computed from the reference mission and saved there (NULL: not saved) */
+    int mission_steps;        /* fuel: communication steps of the mission (0: 100) */
+    int mission_scheme;       /* fuel: mst_mission_scheme (heun and simpson without split steps) */
     int verbose;
 } opt_study_settings;
+
+/* Mission constraint rows (fuel), after the load cases' rows. */
+#define OPT_N_MISSION_CON 3
+/* A320 maximum operating altitude (ceiling), 39,800 ft = 12,131.04 m: EASA TCDS A.064, A320 family. */
+#define OPT_CEILING_M (39800.0 * 0.3048)
 
 typedef struct opt_study opt_study;
 
@@ -71,6 +86,8 @@ int opt_study_n_design(const opt_study *st);
 void opt_study_constraint_name(const opt_study *st, int j, char *buf, size_t len);
 /* OWE (kg) of design x (the first n_x variables). 0, or -1 if the structure refused x. */
 int opt_study_owe(opt_study *st, const double *x, double *owe);
+/* Trip fuel (kg) of the last mission flown at x (the first n_x variables) if it was flown there, else NAN. */
+double opt_study_trip_fuel(const opt_study *st, const double *x);
 /* The starting design's largest criterion (> 0: an infeasible start) and the constraint's name. */
 double opt_study_initial_violation(const opt_study *st, char *name, size_t len);
 /* The last evaluation's message (what failed), or "". */

@@ -1,7 +1,7 @@
 /* test_opt_cmd.c: `aerocosim optimise` on the a320 case (reduced: one load case, a few iterations) and
  * design.json, checked against independent computations.
  *
- * Usage: test_opt_cmd <a320 case dir> <fmu dir> <work dir> design|owe|drag2|resume|sigint
+ * Usage: test_opt_cmd <a320 case dir> <fmu dir> <work dir> design|owe|drag2|fuel|resume|sigint
  *   design  a design written by mst_design_write and applied by --design reads back bit for bit (17-digit
  *           numbers); an out-of-range value, an unknown variable and a wrong version are refused with a
  *           message naming the file, the field and the value.
@@ -14,6 +14,13 @@
  *   drag2   --objective drag2 --load-cases LC02 --max-iter 2: the sample states were saved (samples.json in
  *           the work folder, kept after the iteration limit) and the objective psi_D = sum D_i dt_i of the
  *           last iterate is below the start's (history rows 0 and 2).
+ *   fuel    --objective fuel --load-cases LC02 --mission-steps 16 --max-iter 2 (Euler, reduced grid): the
+ *           history's trip-fuel column is filled in every row and the last trip fuel is below the start's;
+ *           `aerocosim mission --design design.json --scheme euler --steps 16` (an independent run of the
+ *           mission) reproduces the history's final trip fuel within 1e-4 relative (1.3 kg): the mission
+ *           command fixes its step from the flown design's estimated time, the optimiser from the initial
+ *           design's (a fixed grid, for exact derivatives), so the grids differ by the relative change of
+ *           T_est and the results by Euler's O(h) error times it (measured 0.085 kg after 2 iterations).
  *   resume  --max-iter 2 (results written, work folder kept), then --resume --max-iter 4: history rows 0..2
  *           equal the first run's byte for byte and the rows continue 3, 4 (no iteration repeated).
  *   sigint  a child runs the command; once its checkpoint exists the parent sends SIGINT: exit code 130,
@@ -42,6 +49,7 @@
 static const char *g_case, *g_fmu, *g_work;
 
 static const char *g_objective = "owe";
+static const char *g_more[2]; /* an option and its value added to every run (fuel: --mission-steps 16) */
 
 static int run_optimise(const char *out, const char *extra1, const char *extra2, const char *extra3)
 {
@@ -51,6 +59,7 @@ static int run_optimise(const char *out, const char *extra1, const char *extra2,
     if (extra1) argv[n++] = extra1;
     if (extra2) argv[n++] = extra2;
     if (extra3) argv[n++] = extra3;
+    if (g_more[0]) argv[n++] = g_more[0], argv[n++] = g_more[1];
     argv[n] = NULL;
     fflush(stdout);
     return opt_cmd_optimise(n, (char **)argv);
@@ -245,6 +254,51 @@ static void test_drag2(void)
     printf("psi_D %.6e -> %.6e N s\n", f0, f2);
 }
 
+/* the trip_fuel_kg column (9th field) of CSV row r */
+static double trip_field(const char *r)
+{
+    const char *q = r;
+    for (int k = 0; k < 8 && q; ++k) {
+        q = strchr(q, ',');
+        if (q) ++q;
+    }
+    return q && *q != ',' ? atof(q) : NAN;
+}
+
+static void test_fuel(void)
+{
+    char out[1024], hist[1200], design[1200], mout[1100], summ[1200];
+    snprintf(out, sizeof out, "%s/fuel", g_work);
+    snprintf(hist, sizeof hist, "%s/history.csv", out);
+    g_objective = "fuel";
+    g_more[0] = "--mission-steps";
+    g_more[1] = "16";
+    CHECK(run_optimise(out, "--max-iter", "2", NULL) == 0, "optimise fuel runs");
+    static char r[10][512];
+    const int n = csv_rows(hist, r, 10);
+    CHECK(n == 3, "history rows 0..2");
+    if (n != 3) return;
+    int filled = 1;
+    for (int k = 0; k < n; ++k) filled &= isfinite(trip_field(r[k]));
+    CHECK(filled, "trip fuel column filled in every row");
+    const double t0 = trip_field(r[0]), t2 = trip_field(r[2]);
+    CHECK(t2 < t0, "trip fuel lower after two iterations");
+    printf("trip fuel %.4f -> %.4f kg\n", t0, t2);
+    snprintf(design, sizeof design, "%s/design.json", out);
+    snprintf(mout, sizeof mout, "%s/fuel_mission", g_work);
+    const char *argv[] = {"mission", g_case, "--fmu-dir", g_fmu, "--out", mout, "--design", design, "--scheme", "euler",
+                          "--steps", "16", NULL};
+    fflush(stdout);
+    CHECK(mst_cmd_mission(12, (char **)argv) == 0, "mission --design runs on the optimised design");
+    snprintf(summ, sizeof summ, "%s/summary.txt", mout);
+    char *t = test_read_file(summ);
+    const char *q = t ? strstr(t, "trip fuel") : NULL;
+    const double tm = q ? atof(q + strlen("trip fuel")) : NAN;
+    free(t);
+    CHECK_REL(tm, t2, 1e-4, 0.0, "independent mission run reproduces the optimiser's final trip fuel (1e-4)");
+    printf("independent mission: trip fuel %.4f kg (optimiser %.4f kg, difference %.4f kg)\n", tm, t2, tm - t2);
+}
+
 static void test_resume(void)
 {
     char out[1024], hist[1200], work[1100];
@@ -307,6 +361,7 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[4], "owe")) test_owe();
     else if (!strcmp(argv[4], "resume")) test_resume();
     else if (!strcmp(argv[4], "drag2")) test_drag2();
+    else if (!strcmp(argv[4], "fuel")) test_fuel();
     else if (!strcmp(argv[4], "sigint")) test_sigint();
     else return 2;
     return test_summary();
