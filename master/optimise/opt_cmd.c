@@ -48,7 +48,7 @@ void opt_cmd_optimise_help(void)
            "  --tol T         Ipopt's tol on the scaled KKT conditions (default 1e-6)\n"
            "  --load-cases    constrain only these load cases (default: all of load_cases.json)\n"
            "  --mission-steps N, --mission-scheme euler|heun|simpson\n"
-           "                  fuel: the mission's communication steps (default 100) and coupling scheme\n"
+           "                  fuel, range: the mission's communication steps (default 100) and coupling scheme\n"
            "                  (default euler; heun and simpson without split steps), on the initial design's grid\n"
            "  --resume        continue from DIR.work/checkpoint.json (after a kill, Ctrl-C or --max-iter)\n"
            "  Ctrl-C (SIGINT) or SIGTERM: the current iteration's checkpoint is written, exit status 130.\n");
@@ -248,10 +248,11 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
             cJSON_AddNumberToObject(info, "owe_kg", r->n_hist ? r->hist[r->n_hist - 1].extra[0] : NAN);
             cJSON_AddNumberToObject(info, "max_violation", r->max_violation);
             if (p->n_extra > 1) cJSON_AddNumberToObject(info, "trip_fuel_kg", r->n_hist ? r->hist[r->n_hist - 1].extra[1] : NAN);
-            if (nx < p->n) { /* the study's trim variables, for information (every analysis re-trims) */
+            if (nx < p->n) { /* the study's trim variables (rad; every analysis re-trims) and range's cruise
+                              * length (m), for information: named by opt_study_var_name */
                 cJSON *t = cJSON_CreateObject();
                 for (int k = nx; t && k < p->n; ++k) cJSON_AddItemToObject(t, opt_study_var_name(st, k), mst_json_exact_number(x[k]));
-                if (t) cJSON_AddItemToObject(info, "trim_variables_rad", t);
+                if (t) cJSON_AddItemToObject(info, "other_variables", t);
             }
             snprintf(path, sizeof path, "%s/design.json", tmp);
             bad = mst_design_write(path, names, x, (size_t)nx, info, err, err_len) != 0;

@@ -64,7 +64,10 @@ struct opt_study {
     double *alpha, *delta_e;  /* n_lc scratch: the study's trim variables (rad) */
     double viol0;             /* largest criterion of the starting design (> 0: infeasible start) */
     int viol0_row;
-    int mission;              /* fuel: the mission objective and its constraints */
+    int mission;              /* fuel, range: a mission objective and its constraints */
+    int k_len;                /* range: index of the variable cruise length (m), else -1 */
+    int j_len;                /* range: the program's segment 3.3 */
+    double m_len;             /* m: the cruise length of the cached mission */
     int m_lc;                 /* rows of the load cases (the mission's follow) */
     mst_mission_program prog;
     mst_mission_settings mset;/* the fixed grid: t_est of the initial design */
@@ -73,6 +76,7 @@ struct opt_study {
     int m_valid, m_has_grad;
     double mval[MST_DMS_N];   /* kg, m, kg, kg, m (mst_dms_fn) */
     double *mgrad;            /* MST_DMS_N rows of n_x */
+    double mlen_grad[MST_DMS_N]; /* range: d / d cruise length (per m) */
     opt_problem p;
     char err[1024];
 };
@@ -120,9 +124,12 @@ static int opt_cases(opt_study *st, const double *x, int with_derivs, mst_deriv_
 static int opt_mission(opt_study *st, const double *x, int need_grad)
 {
     const size_t nx = (size_t)st->n_x;
-    if (st->m_valid && (st->m_has_grad || !need_grad) && memcmp(st->mx, x, nx * sizeof *x) == 0) return 0;
+    const double len = st->k_len >= 0 ? x[st->k_len] : 0.0;
+    if (st->m_valid && (st->m_has_grad || !need_grad) && memcmp(st->mx, x, nx * sizeof *x) == 0 && len == st->m_len)
+        return 0;
     st->m_valid = 0;
     if (opt_set_x(st, x)) return -1;
+    if (st->k_len >= 0) st->prog.end_value[st->j_len] = len;
     char e[2048];
     int rc;
     if (need_grad) {
@@ -131,6 +138,7 @@ static int opt_mission(opt_study *st, const double *x, int need_grad)
         if (rc == 0) {
             memcpy(st->mval, d.m.value, sizeof st->mval);
             memcpy(st->mgrad, d.d_struct, MST_DMS_N * nx * sizeof *st->mgrad);
+            for (int k = 0; k < MST_DMS_N; ++k) st->mlen_grad[k] = d.d_design[k][MST_DMS_N_DESIGN - 1];
             mst_deriv_mission_coupled_free(&d);
         }
     } else {
@@ -158,6 +166,7 @@ static int opt_mission(opt_study *st, const double *x, int need_grad)
             return -1;
         }
     memcpy(st->mx, x, nx * sizeof *x);
+    st->m_len = len;
     st->m_valid = 1;
     st->m_has_grad = need_grad;
     return 0;
@@ -175,15 +184,19 @@ static void opt_mission_rows(const opt_study *st, double *g, double *jac)
                                 {MST_DMS_MAX_ALTITUDE, 1.0, OPT_CEILING_M}};
     for (int q = 0; q < OPT_N_MISSION_CON; ++q) {
         g[q] = row[q].sign * (st->mval[row[q].fn] - row[q].ref) / row[q].ref;
-        if (jac)
+        if (jac) {
+            const size_t w = nx + (st->k_len >= 0 ? 1 : 0); /* the row's declared columns */
             for (size_t c = 0; c < nx; ++c)
-                jac[(size_t)q * nx + c] = row[q].sign * st->mgrad[(size_t)row[q].fn * nx + c] / row[q].ref;
+                jac[(size_t)q * w + c] = row[q].sign * st->mgrad[(size_t)row[q].fn * nx + c] / row[q].ref;
+            if (st->k_len >= 0) jac[(size_t)q * w + nx] = row[q].sign * st->mlen_grad[row[q].fn] / row[q].ref;
+        }
     }
 }
 
 double opt_study_trip_fuel(const opt_study *st, const double *x)
 {
-    return st->mission && st->m_valid && memcmp(st->mx, x, (size_t)st->n_x * sizeof *x) == 0
+    return st->mission && st->m_valid && memcmp(st->mx, x, (size_t)st->n_x * sizeof *x) == 0 &&
+                   (st->k_len < 0 || x[st->k_len] == st->m_len)
                ? st->mval[MST_DMS_TRIP_FUEL]
                : NAN;
 }
@@ -247,10 +260,15 @@ static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
 static int opt_eval_objective(opt_study *st, const double *x, double *f, double *grad)
 {
     char e[2048];
-    if (st->mission) {
+    if (st->mission) { /* fuel: trip fuel; range: minus the range (maximised) */
         if (opt_mission(st, x, grad != NULL)) return -1;
-        *f = st->mval[MST_DMS_TRIP_FUEL];
-        if (grad) memcpy(grad, st->mgrad + (size_t)MST_DMS_TRIP_FUEL * (size_t)st->n_x, (size_t)st->n_x * sizeof *grad);
+        const int fn = st->k_len >= 0 ? MST_DMS_RANGE : MST_DMS_TRIP_FUEL;
+        const double sign = st->k_len >= 0 ? -1.0 : 1.0;
+        *f = sign * st->mval[fn];
+        if (grad) {
+            for (int k = 0; k < st->n_x; ++k) grad[k] = sign * st->mgrad[(size_t)fn * (size_t)st->n_x + (size_t)k];
+            if (st->k_len >= 0) grad[st->k_len] = sign * st->mlen_grad[fn];
+        }
         return 0;
     }
     if (st->n_samples == 0) {
@@ -382,8 +400,9 @@ static int opt_select(opt_study *st, const mst_load_case *l)
 opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_settings *set, char *err,
                             size_t err_len)
 {
-    if (set->objective == OPT_OBJ_RANGE || set->objective == OPT_OBJ_FUEL_PROFILE) {
-        snprintf(err, err_len, "objective %s: not implemented yet; available: owe, drag2, drag6, ld2, ld6, breguet, fuel",
+    if (set->objective == OPT_OBJ_FUEL_PROFILE) {
+        snprintf(err, err_len, "objective %s: not implemented yet; available: owe, drag2, drag6, ld2, ld6, breguet, fuel, "
+                 "range",
                  opt_objective_name(set->objective));
         return NULL;
     }
@@ -396,7 +415,8 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->c = c;
     st->set = *set;
     mst_point_settings_from_case(c, &st->pset);
-    st->mission = set->objective == OPT_OBJ_FUEL;
+    st->mission = set->objective == OPT_OBJ_FUEL || set->objective == OPT_OBJ_RANGE;
+    st->k_len = -1;
     st->n_samples = set->objective == OPT_OBJ_OWE || st->mission                  ? 0
                     : set->objective == OPT_OBJ_DRAG2 || set->objective == OPT_OBJ_LD2 ? 2
                                                                                    : 6;
@@ -433,11 +453,12 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     }
     st->n_x = (int)mst_deriv_n_design(s);
     st->n = st->n_x + (study ? 2 * st->n_lc : 0);
+    if (set->objective == OPT_OBJ_RANGE) st->k_len = st->n++; /* the last variable */
     st->per_lc = OPT_NC + (study ? 2 : 0);
     st->m_lc = st->per_lc * st->n_lc;
     st->m = st->m_lc + (st->mission ? OPT_N_MISSION_CON : 0);
     const int row_nnz = st->n_x + (study ? 2 : 0);
-    st->nnz = st->m_lc * row_nnz + (st->m - st->m_lc) * st->n_x;
+    st->nnz = st->m_lc * row_nnz + (st->m - st->m_lc) * (st->n_x + (st->k_len >= 0 ? 1 : 0));
     st->x0 = malloc((size_t)st->n * sizeof *st->x0);
     st->lo = malloc((size_t)st->n * sizeof *st->lo);
     st->up = malloc((size_t)st->n * sizeof *st->up);
@@ -520,12 +541,36 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
         st->glo[row] = -2e19;
         st->gup[row] = 0.0;
         for (int cidx = 0; cidx < st->n_x; ++cidx) st->jrow[q] = row, st->jcol[q++] = cidx;
+        if (st->k_len >= 0) st->jrow[q] = row, st->jcol[q++] = st->k_len;
     }
     double f0 = owe0;
     if (st->mission) {
         fprintf(stderr, "optimise: flying the mission of the start design (%s, %d steps)\n",
                 mst_mission_scheme_name(st->mset.scheme), st->set.mission_steps > 0 ? st->set.mission_steps : 100);
         if (opt_mission_setup(st, err, err_len)) goto fail;
+        if (st->k_len >= 0) {
+            /* range: segment 3.3's end distance (m) is a variable. Bounds keep the program flyable: >= 100 km,
+             * a cruise longer than the climb and descent segments' steps at the default grid (no segment
+             * shorter than a step); <= 6,000 km, beyond what the fixed initial fuel can fly at all (the
+             * reference mission's 14,900 kg carries ~4,300 km in all, STATUS.md), so the landing-fuel
+             * reserve row, not the bound, ends the cruise. Scaled by 1 / start value. */
+            int idx[MST_DMS_N_DESIGN];
+            if (mst_dms_design_index((const char (*)[16])st->prog.id, st->prog.n_seg, idx, err, err_len)) goto fail;
+            st->j_len = -1;
+            for (int j = 0; j < st->prog.n_seg; ++j)
+                if (strcmp(st->prog.id[j], "3.3") == 0) st->j_len = j;
+            if (st->j_len < 0 || st->prog.event[st->j_len] != 6) {
+                snprintf(err, err_len, "%s: objective range needs segment 3.3 ending at a distance_km",
+                         mst_case_mission_file(c));
+                goto fail;
+            }
+            const int k = st->k_len;
+            st->x0[k] = st->prog.end_value[st->j_len];
+            st->lo[k] = 100e3;
+            st->up[k] = 6000e3;
+            st->xs[k] = 1.0 / st->x0[k];
+            snprintf(st->names[k], sizeof st->names[k], "cruise_length_3.3_m");
+        }
         if (opt_eval_objective(st, st->x0, &f0, NULL)) {
             snprintf(err, err_len, "initial design: %s", st->err);
             goto fail;

@@ -27,6 +27,10 @@
  * (start.tow_kg), (highest altitude - ceiling) / ceiling <= 0 (A320 maximum operating altitude 39,800 ft,
  * EASA type-certificate data sheet A.064); relative margins, O(1) like the criteria. Values and gradients
  * from acs_deriv's mst_deriv_mission_coupled (the reverse sweep with the point adjoints).
+ * Objective range: maximises the mission's range (m; minus it is minimised), with one more variable, the
+ * second cruise's length (segment 3.3's end distance, m, the last variable; bounds 100-6,000 km, opt_study.c
+ * says why; scaled by 1 / start value), the same fixed initial fuel, grid and three constraints (the reserve
+ * row ends the cruise). No range >= reference row: the range is the objective.
  * Analyses and derivatives: acs_deriv's mst_deriv_loads_nested / mst_deriv_loads_study (the dense station
  * interface Jacobian, direct method; checked against central differences by deriv.loads) and
  * mst_deriv_owe.
@@ -55,8 +59,8 @@ typedef struct opt_study_settings {
     const char *load_cases;   /* comma-separated ids to constrain ("LC01,LC05"), NULL for all */
     const char *samples_file; /* sampled objectives: the fixed sample states (JSON); loaded if it exists,
                                  else computed from the reference mission and saved there (NULL: not saved) */
-    int mission_steps;        /* fuel: communication steps of the mission (0: 100) */
-    int mission_scheme;       /* fuel: mst_mission_scheme (heun and simpson without split steps) */
+    int mission_steps;        /* fuel, range: communication steps of the mission (0: 100) */
+    int mission_scheme;       /* fuel, range: mst_mission_scheme (heun and simpson without split steps) */
     int verbose;
 } opt_study_settings;
 

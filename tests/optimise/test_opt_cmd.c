@@ -1,7 +1,7 @@
 /* test_opt_cmd.c: `aerocosim optimise` on the a320 case (reduced: one load case, a few iterations) and
  * design.json, checked against independent computations.
  *
- * Usage: test_opt_cmd <a320 case dir> <fmu dir> <work dir> design|owe|drag2|fuel|resume|sigint
+ * Usage: test_opt_cmd <a320 case dir> <fmu dir> <work dir> design|owe|drag2|fuel|range|resume|sigint
  *   design  a design written by mst_design_write and applied by --design reads back bit for bit (17-digit
  *           numbers); an out-of-range value, an unknown variable and a wrong version are refused with a
  *           message naming the file, the field and the value.
@@ -21,6 +21,12 @@
  *           command fixes its step from the flown design's estimated time, the optimiser from the initial
  *           design's (a fixed grid, for exact derivatives), so the grids differ by the relative change of
  *           T_est and the results by Euler's O(h) error times it (measured 0.085 kg after 2 iterations).
+ *   range   --objective range, the same reduced run: the range (minus the objective) of the last iterate is
+ *           above the start's; the cruise length (design.json's other_variables) is written into a copy of
+ *           the case's mission.json and `aerocosim mission --design` on it reproduces the final range within
+ *           0.5 % relative: the grids differ as for fuel, more here as the longer cruise changes T_est by ~1 %,
+ *           and at 16 Euler steps (steps of ~1,200 s, longer than every climb segment) the climb and descent
+ *           distances move with the grid (measured 8.2 km = 0.19 % after 2 iterations; a coarse check).
  *   resume  --max-iter 2 (results written, work folder kept), then --resume --max-iter 4: history rows 0..2
  *           equal the first run's byte for byte and the rows continue 3, 4 (no iteration repeated).
  *   sigint  a child runs the command; once its checkpoint exists the parent sends SIGINT: exit code 130,
@@ -299,6 +305,70 @@ static void test_fuel(void)
     printf("independent mission: trip fuel %.4f kg (optimiser %.4f kg, difference %.4f kg)\n", tm, t2, tm - t2);
 }
 
+static void test_range(void)
+{
+    char out[1024], hist[1200], design[1200], mout[1100], summ[1200], mcase[1100], mfile[1200];
+    snprintf(out, sizeof out, "%s/range", g_work);
+    snprintf(hist, sizeof hist, "%s/history.csv", out);
+    g_objective = "range";
+    g_more[0] = "--mission-steps";
+    g_more[1] = "16";
+    CHECK(run_optimise(out, "--max-iter", "2", NULL) == 0, "optimise range runs");
+    static char r[10][512];
+    const int n = csv_rows(hist, r, 10);
+    CHECK(n == 3, "history rows 0..2");
+    if (n != 3) return;
+    /* iteration,restoration,objective,...: the objective (minus the range, m) is the third field */
+    const double r0 = -atof(strchr(strchr(r[0], ',') + 1, ',') + 1), r2 = -atof(strchr(strchr(r[2], ',') + 1, ',') + 1);
+    CHECK(r2 > r0, "range longer after two iterations");
+    printf("range %.3f -> %.3f km\n", r0 / 1e3, r2 / 1e3);
+    snprintf(design, sizeof design, "%s/design.json", out);
+    char *t = test_read_file(design);
+    cJSON *dj = t ? cJSON_Parse(t) : NULL;
+    free(t);
+    const cJSON *len = cJSON_GetObjectItemCaseSensitive(
+        cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(dj, "info"), "other_variables"),
+        "cruise_length_3.3_m");
+    CHECK(cJSON_IsNumber(len), "design.json names the cruise length");
+    const double L = cJSON_IsNumber(len) ? len->valuedouble : NAN;
+    cJSON_Delete(dj);
+    printf("cruise 3.3: %.3f km\n", L / 1e3);
+    /* the case with that cruise length */
+    snprintf(mcase, sizeof mcase, "%s/case_range", g_work);
+    CHECK(copy_case_one_lc(mcase, "LC02") == 0, "a copy of the case");
+    snprintf(mfile, sizeof mfile, "%s/mission.json", mcase);
+    t = test_read_file(mfile);
+    cJSON *mj = t ? cJSON_Parse(t) : NULL;
+    free(t);
+    const cJSON *seg;
+    int set = 0;
+    cJSON_ArrayForEach(seg, cJSON_GetObjectItemCaseSensitive(mj, "segments"))
+    {
+        const cJSON *id = cJSON_GetObjectItemCaseSensitive(seg, "id");
+        cJSON *end = cJSON_GetObjectItemCaseSensitive(seg, "end");
+        if (cJSON_IsString(id) && !strcmp(id->valuestring, "3.3") && cJSON_GetObjectItemCaseSensitive(end, "distance_km"))
+            cJSON_ReplaceItemInObjectCaseSensitive(end, "distance_km", cJSON_CreateNumber(L / 1e3)), set = 1;
+    }
+    char *text = set ? cJSON_Print(mj) : NULL;
+    cJSON_Delete(mj);
+    FILE *f = text ? fopen(mfile, "w") : NULL;
+    CHECK(f && fputs(text, f) >= 0, "mission.json with the optimised cruise length written");
+    if (f) fclose(f);
+    free(text);
+    snprintf(mout, sizeof mout, "%s/range_mission", g_work);
+    const char *argv[] = {"mission", mcase, "--fmu-dir", g_fmu, "--out", mout, "--design", design, "--scheme", "euler",
+                          "--steps", "16", NULL};
+    fflush(stdout);
+    CHECK(mst_cmd_mission(12, (char **)argv) == 0, "mission --design runs on the optimised design and length");
+    snprintf(summ, sizeof summ, "%s/summary.txt", mout);
+    t = test_read_file(summ);
+    const char *q = t ? strstr(t, "\n  range ") : NULL; /* "  range      %.3f km" (mst_mission_out.c) */
+    const double rm = q ? 1e3 * atof(q + 8) : NAN;
+    free(t);
+    CHECK_REL(rm, r2, 5e-3, 0.0, "independent mission run reproduces the optimiser's final range (0.5 %)");
+    printf("independent mission: range %.3f km (optimiser %.3f km)\n", rm / 1e3, r2 / 1e3);
+}
+
 static void test_resume(void)
 {
     char out[1024], hist[1200], work[1100];
@@ -362,6 +432,7 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[4], "resume")) test_resume();
     else if (!strcmp(argv[4], "drag2")) test_drag2();
     else if (!strcmp(argv[4], "fuel")) test_fuel();
+    else if (!strcmp(argv[4], "range")) test_range();
     else if (!strcmp(argv[4], "sigint")) test_sigint();
     else return 2;
     return test_summary();
