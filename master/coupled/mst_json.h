@@ -22,6 +22,10 @@ char *mst_json_read_text(const char *path, size_t *len, char *err, size_t err_le
  * cJSON_Delete) or NULL with err naming the file and the problem. */
 cJSON *mst_json_load(const char *path, char *err, size_t err_len);
 
+/* The file's text (regular files only, at most MST_JSON_MAX_BYTES; malloc'ed, NUL-terminated, its length in
+ * *len if len is not NULL), or NULL with err naming the file. */
+char *mst_json_read_text(const char *path, size_t *len, char *err, size_t err_len);
+
 /* Parses text of len bytes (need not be NUL-terminated) as mst_json_load does; path names it in errors. */
 cJSON *mst_json_parse(const char *path, const char *text, size_t len, char *err, size_t err_len);
 

@@ -497,8 +497,9 @@ static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int p
         /* a predictor's drag needs only the scheme's own O(h^2) accuracy: one analysis from the guess (its
          * error is s |guess - D|, with s ~ 3e-3 and an extrapolated guess) */
         if (predictor || s_est * fabs(y - x) <= c->set->loop_tol * fabs(y) || y == x) {
-            /* the analysis' derivatives at the outputs it saw (drag input x) */
-            if (c->tape && tape_point(c, &p, &a, !predictor, guess, gt) != 0)
+            /* the analysis' derivatives at the outputs it saw (drag input x; the analysis may have moved the
+             * unit's drag input: a case can connect the aerodynamic drag to it) */
+            if (c->tape && (set_drag(c, x) != 0 || tape_point(c, &p, &a, !predictor, guess, gt) != 0))
                 return -1;
             /* hold A's answer; the outputs at it move by at most loop_tol relative */
             if (set_drag(c, y) != 0)
@@ -765,7 +766,9 @@ static int heun_interval(mst_mission_ctx *c, double t, double t_end, mst_mission
         if ((c->set->split_switches && seg_duration(c, j, &dur0) != 0) || set_drag(c, row->drag) != 0 ||
             do_step(c, tc, hh) != 0 || read_row(c, &rp, fin) != 0)
             return -1;
-        if (c->set->split_switches && rp.segment != j) {
+        /* not at the landing: the step that ends the mission holds what it has (no flight after the end; Mission's
+         * landing switch carries no switch-time sensitivity, so a split there would not be differentiable) */
+        if (c->set->split_switches && rp.segment != j && !*fin) {
             if (seg_duration(c, j, &dur1) != 0)
                 return -1;
             double h1 = dur1 - dur0; /* time left in segment j at tc along the predictor */
