@@ -5,8 +5,8 @@
  * Runs the command into a scratch folder and reads its history.csv: prints iterations, OWE and (fuel) trip
  * fuel before and after, wall time per iteration and to the end, and the process CPU time (the machine is
  * shared: CPU time is the comparable number). Goals (issue 11): OWE under 2 minutes, each mission objective
- * under 10 minutes. range and fuel+profile are not available in this build (the command refuses them and
- * the benchmark says so).
+ * under 10 minutes. fuel+profile is not available in this build (the command refuses it and the benchmark
+ * says so).
  */
 #include <stdio.h>
 #include <stdlib.h>

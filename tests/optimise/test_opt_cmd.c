@@ -419,7 +419,7 @@ static void test_sigint(void)
 int main(int argc, char **argv)
 {
     if (argc < 5) {
-        fprintf(stderr, "usage: %s <case dir> <fmu dir> <work dir> design|owe|drag2|resume|sigint\n", argv[0]);
+        fprintf(stderr, "usage: %s <case dir> <fmu dir> <work dir> design|owe|drag2|fuel|range|resume|sigint\n", argv[0]);
         return 2;
     }
     g_case = argv[1];
