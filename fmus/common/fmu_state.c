@@ -291,8 +291,17 @@ static const char *check_payload(const fmu_instance *in, const fmu_layer_state *
                  x->has_min ? x->min : -HUGE_VAL, x->has_max ? x->max : HUGE_VAL);
         return buf;
     }
-    if (in->unit->state_check && in->unit->state_check(bytes, buf, n) != 0)
-        return buf;
+    if (in->unit->state_check) {
+        /* the payload sits at any offset of the caller's bytes: the unit's struct gets an aligned copy */
+        void *aligned = malloc(in->unit->state_size ? in->unit->state_size : 1);
+        if (!aligned)
+            return "out of memory while validating the state";
+        memcpy(aligned, bytes, in->unit->state_size);
+        const int bad = in->unit->state_check(aligned, buf, n) != 0;
+        free(aligned);
+        if (bad)
+            return buf;
+    }
     return NULL;
 }
 

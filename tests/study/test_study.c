@@ -262,11 +262,19 @@ int main(int argc, char **argv)
     CHECK(ta && tr && !strcmp(ta, tr), "and the result is untouched");
     free(tr);
 
+#ifdef __SANITIZE_ADDRESS__
+    /* libmpi is loaded with RTLD_DEEPBIND (mst_study_mpi.c: Ipopt's sequential MUMPS carries stub MPI
+     * symbols that would shadow OpenMPI's), which AddressSanitizer's runtime refuses: the two-rank run is
+     * checked in the normal and Release builds only. */
+    (void)b;
+    printf("two MPI ranks: not run under AddressSanitizer (RTLD_DEEPBIND)\n");
+#else
     CHECK(study("mpirun", b, NULL) == 0, "two MPI ranks");
     snprintf(path, sizeof path, "%s/fixed_profile.csv", b);
     char *tb = test_read_file(path);
     CHECK(ta && tb && !strcmp(ta, tb), "two ranks give the same fixed_profile.csv as one process");
     free(tb);
+#endif
 
     /* kill -9 of the whole study once the initial design is done */
     pid_t pid = spawn_study(NULL, c, NULL, 1);
