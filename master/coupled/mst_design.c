@@ -1,6 +1,8 @@
 /* mst_design.c: design.json read (checked against Structure's declared bounds) and written exactly (cJSON). */
 #include "mst_design.h"
 
+#include "mst_json.h"
+
 #include <cjson/cJSON.h>
 #include <errno.h>
 #include <math.h>
@@ -16,33 +18,9 @@ cJSON *mst_json_exact_number(double v)
     return cJSON_CreateRaw(b);
 }
 
-static char *mst_design_slurp(const char *path, char *err, size_t err_len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        snprintf(err, err_len, "design %s: cannot open: %s", path, strerror(errno));
-        return NULL;
-    }
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    if (!b) {
-        snprintf(err, err_len, "design %s: cannot read", path);
-        return NULL;
-    }
-    b[n] = '\0';
-    return b;
-}
-
 int mst_design_apply_file(mst_system *s, const char *path, char *err, size_t err_len)
 {
-    char *text = mst_design_slurp(path, err, err_len);
+    char *text = mst_json_read_text(path, NULL, err, err_len); /* regular files only, bounded */
     if (!text) return -1;
     cJSON *root = cJSON_Parse(text);
     free(text);

@@ -1,6 +1,8 @@
 /* mst_study_report.c: the study's tables, figures and self-contained report.html from its tasks' folders. */
 #include "mst_study_report.h"
 
+#include "mst_json.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,23 +30,11 @@ static int exists(const char *path)
     return stat(path, &st) == 0;
 }
 
+/* The whole file (the shared bounded reader of regular files), or NULL. */
 static char *slurp(const char *path)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = n >= 0 ? malloc((size_t)n + 1) : NULL;
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    if (b)
-        b[n] = '\0';
-    fclose(f);
-    return b;
+    char e[512];
+    return mst_json_read_text(path, NULL, e, sizeof e);
 }
 
 static int copy_file(mst_study_out *o, const char *from, const char *name, char *err, size_t err_len)
