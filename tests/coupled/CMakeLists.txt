@@ -7,13 +7,7 @@ file(MAKE_DIRECTORY ${COUPLED_WORK})
 # coupled_valgrind(<name> <target> args...): the valgrind twin of a test, like acs_add_test's VALGRIND but
 # with valgrind.supp (one ld.so false positive, explained there); skipped in the sanitizer build.
 function(coupled_valgrind name tgt)
-  if(VALGRIND_EXECUTABLE AND NOT AEROCOSIM_SANITIZE)
-    add_test(NAME valgrind.${name}
-             COMMAND ${VALGRIND_EXECUTABLE} --quiet --error-exitcode=97 --leak-check=full
-                     --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
-                     --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp $<TARGET_FILE:${tgt}> ${ARGN})
-    set_tests_properties(valgrind.${name} PROPERTIES LABELS "valgrind")
-  endif()
+  acs_add_valgrind_test(NAME ${name} SUPPRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/valgrind.supp COMMAND ${tgt} ${ARGN})
 endfunction()
 
 add_executable(test_coupled_point test_point.c)

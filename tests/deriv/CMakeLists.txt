@@ -8,14 +8,8 @@ acs_add_test(NAME deriv.point COMMAND test_deriv_point ${DERIV_CASE} ${AEROCOSIM
 # valgrind twin of the short variant (one cruise point, design direction), with tests/coupled/valgrind.supp
 # (the ld.so false positive on Structure's bundled libraries, explained there)
 acs_add_test(NAME deriv.point_quick COMMAND test_deriv_point ${DERIV_CASE} ${AEROCOSIM_FMU_DIR} quick)
-if(VALGRIND_EXECUTABLE AND NOT AEROCOSIM_SANITIZE)
-  add_test(NAME valgrind.deriv.point_quick
-           COMMAND ${VALGRIND_EXECUTABLE} --quiet --error-exitcode=97 --leak-check=full
-                   --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
-                   --suppressions=${PROJECT_SOURCE_DIR}/tests/coupled/valgrind.supp $<TARGET_FILE:test_deriv_point>
-                   ${DERIV_CASE} ${AEROCOSIM_FMU_DIR} quick)
-  set_tests_properties(valgrind.deriv.point_quick PROPERTIES LABELS "valgrind")
-endif()
+acs_add_valgrind_test(NAME deriv.point_quick SUPPRESSIONS ${PROJECT_SOURCE_DIR}/tests/coupled/valgrind.supp
+                      COMMAND test_deriv_point ${DERIV_CASE} ${AEROCOSIM_FMU_DIR} quick)
 
 add_executable(test_deriv_loads test_deriv_loads.c)
 target_link_libraries(test_deriv_loads acs_deriv m)

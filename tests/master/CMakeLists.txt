@@ -83,6 +83,8 @@ function(mst_cli_test)
     add_test(NAME valgrind.${T_NAME} COMMAND ${T_COMMAND})
     set_tests_properties(valgrind.${T_NAME} PROPERTIES LABELS valgrind
                          ENVIRONMENT MST_TEST_VALGRIND=${VALGRIND_EXECUTABLE})
+    # the twin runs the same command on the same work folder (and TMPDIR): never both at once
+    set_tests_properties(${T_NAME} valgrind.${T_NAME} PROPERTIES RESOURCE_LOCK twin.${T_NAME})
   endif()
 endfunction()
 

@@ -20,11 +20,8 @@ endif()
 
 # Valgrind twin of the command test that opens the FMUs and applies a design (the optimisation runs take
 # minutes of CPU and are left out under valgrind); the coupled tests' suppression file (one ld.so report).
-if(TARGET test_opt_cmd AND VALGRIND_EXECUTABLE AND NOT AEROCOSIM_SANITIZE)
-  add_test(NAME valgrind.optimise.cmd.design
-           COMMAND ${VALGRIND_EXECUTABLE} --quiet --error-exitcode=97 --leak-check=full
-                   --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
-                   --suppressions=${PROJECT_SOURCE_DIR}/tests/coupled/valgrind.supp $<TARGET_FILE:test_opt_cmd>
-                   ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR} ${OPT_WORK}/vg_cmd_design design)
-  set_tests_properties(valgrind.optimise.cmd.design PROPERTIES LABELS "valgrind")
+if(TARGET test_opt_cmd)
+  acs_add_valgrind_test(NAME optimise.cmd.design SUPPRESSIONS ${PROJECT_SOURCE_DIR}/tests/coupled/valgrind.supp
+                        COMMAND test_opt_cmd ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR}
+                                ${OPT_WORK}/vg_cmd_design design)
 endif()

@@ -7,11 +7,5 @@ add_executable(test_ssp test_ssp.c)
 target_link_libraries(test_ssp acs_coupled LibXml2::LibXml2)
 acs_add_test(NAME ssp.export COMMAND test_ssp ${SSP_CASE} ${AEROCOSIM_FMU_DIR} ${SSP_XSD} ${SSP_WORK}/export quick)
 acs_add_test(NAME ssp.loads COMMAND test_ssp ${SSP_CASE} ${AEROCOSIM_FMU_DIR} ${SSP_XSD} ${SSP_WORK}/loads full)
-if(VALGRIND_EXECUTABLE AND NOT AEROCOSIM_SANITIZE)
-  add_test(NAME valgrind.ssp.export
-           COMMAND ${VALGRIND_EXECUTABLE} --quiet --error-exitcode=97 --leak-check=full
-                   --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect
-                   --suppressions=${PROJECT_SOURCE_DIR}/tests/coupled/valgrind.supp
-                   $<TARGET_FILE:test_ssp> ${SSP_CASE} ${AEROCOSIM_FMU_DIR} ${SSP_XSD} ${SSP_WORK}/vg_export quick)
-  set_tests_properties(valgrind.ssp.export PROPERTIES LABELS "valgrind")
-endif()
+acs_add_valgrind_test(NAME ssp.export SUPPRESSIONS ${PROJECT_SOURCE_DIR}/tests/coupled/valgrind.supp
+                      COMMAND test_ssp ${SSP_CASE} ${AEROCOSIM_FMU_DIR} ${SSP_XSD} ${SSP_WORK}/vg_export quick)
