@@ -7,6 +7,7 @@
 #include <signal.h>
 #include <string.h>
 #include <sys/syscall.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 /* The registry is written with the signals blocked, so the handler never sees a half-copied path. */
@@ -107,6 +108,28 @@ int mst_cleanup_add(const char *path)
             slot = i;
         }
     sigprocmask(SIG_SETMASK, &old, NULL);
+    return slot;
+}
+
+int mst_cleanup_make(char *templ, int *fd)
+{
+    sigset_t old;
+    mst_cleanup_block(&old);
+    int made = fd ? (*fd = mkstemp(templ)) >= 0 : mkdtemp(templ) != NULL;
+    const int e = errno;
+    int slot = made ? mst_cleanup_add(templ) : -1;
+    if (made && slot < 0) {
+        if (fd) {
+            close(*fd);
+            *fd = -1;
+            unlink(templ);
+        } else {
+            rmdir(templ);
+        }
+        slot = -2;
+    }
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    errno = e;
     return slot;
 }
 

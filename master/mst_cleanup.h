@@ -17,6 +17,12 @@
  * path is too long: the caller should refuse to go on, the removal could not be guaranteed). */
 int mst_cleanup_add(const char *path);
 
+/* Makes a temporary folder (fd NULL: mkdtemp) or file (mkstemp, its descriptor in *fd) from templ, which
+ * ends in XXXXXX and is completed in place, and registers it, with the three signals blocked between the
+ * two so that no interrupt can leave it behind. Returns the slot >= 0; -1 if it could not be made (errno
+ * says why); -2 if it was made but no slot was left (it is removed again). */
+int mst_cleanup_make(char *templ, int *fd);
+
 /* Forgets slot (after the caller removed or kept the path itself); -1 is ignored. */
 void mst_cleanup_forget(int slot);
 

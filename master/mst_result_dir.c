@@ -212,21 +212,11 @@ mst_result_dir *mst_result_begin(const char *dir, const char *case_dir, const ch
         free(r);
         return NULL;
     }
-    /* registered before it exists: an interrupt between mkdtemp and the registration would leave it */
-    sigset_t block, old;
-    sigemptyset(&block);
-    sigaddset(&block, SIGINT);
-    sigaddset(&block, SIGTERM);
-    sigaddset(&block, SIGHUP);
-    sigprocmask(SIG_BLOCK, &block, &old);
-    int ok = mkdtemp(r->tmp) != NULL;
-    int e = errno;
-    if (ok) r->slot = mst_cleanup_add(r->tmp);
-    sigprocmask(SIG_SETMASK, &old, NULL);
-    if (!ok || r->slot < 0) {
+    /* registered with the signals blocked: an interrupt between mkdtemp and the registration would leave it */
+    r->slot = mst_cleanup_make(r->tmp, NULL);
+    if (r->slot < 0) {
         snprintf(err, err_len, "%s: cannot create a temporary folder beside %s: %s", command, r->dir,
-                 ok ? "too many temporary paths" : strerror(e));
-        if (ok) rmdir(r->tmp);
+                 r->slot == -2 ? "too many temporary paths" : strerror(errno));
         free(r);
         return NULL;
     }
@@ -334,17 +324,10 @@ mst_result_file *mst_result_file_begin(const char *path, const char *protect, ch
     }
     snprintf(f->path, sizeof f->path, "%s", path);
     snprintf(f->tmp, sizeof f->tmp, "%s.tmp-XXXXXX", path);
-    sigset_t block, old;
-    sigemptyset(&block);
-    sigaddset(&block, SIGINT);
-    sigaddset(&block, SIGTERM);
-    sigaddset(&block, SIGHUP);
-    sigprocmask(SIG_BLOCK, &block, &old);
-    int fd = mkstemp(f->tmp);
-    int e = errno;
-    f->slot = fd >= 0 ? mst_cleanup_add(f->tmp) : -1;
-    sigprocmask(SIG_SETMASK, &old, NULL);
-    if (fd >= 0 && f->slot >= 0) {
+    int fd = -1;
+    f->slot = mst_cleanup_make(f->tmp, &fd);
+    const int e = errno;
+    if (f->slot >= 0) {
         /* mkstemp makes 0600; the result is an ordinary file, 0666 less the umask like fopen's */
         mode_t um = umask(0);
         umask(um);
@@ -352,7 +335,8 @@ mst_result_file *mst_result_file_begin(const char *path, const char *protect, ch
         f->f = fdopen(fd, "w");
     }
     if (!f->f) {
-        snprintf(err, err_len, "cannot create a temporary file beside %s: %s", path, fd < 0 ? strerror(e) : strerror(errno));
+        snprintf(err, err_len, "cannot create a temporary file beside %s: %s", path,
+                 f->slot == -2 ? "too many temporary paths" : strerror(fd < 0 ? e : errno));
         if (fd >= 0) {
             close(fd);
             unlink(f->tmp);

@@ -3,7 +3,6 @@
 
 #include <errno.h>
 #include <fcntl.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -175,21 +174,11 @@ char *mst_unzip_to_tmp(const char *zip_path, char *err, size_t err_len)
         return NULL;
     }
     snprintf(dir, dn, "%s/aerocosim-XXXXXX", tmp);
-    /* created and registered for removal on SIGINT/SIGTERM with those signals blocked */
-    sigset_t block, old;
-    sigemptyset(&block);
-    sigaddset(&block, SIGINT);
-    sigaddset(&block, SIGTERM);
-    sigaddset(&block, SIGHUP);
-    sigprocmask(SIG_BLOCK, &block, &old);
-    int made = mkdtemp(dir) != NULL, e = errno;
-    int slot = made ? mst_cleanup_add(dir) : -1;
-    sigprocmask(SIG_SETMASK, &old, NULL);
-    if (!made || slot < 0) {
+    /* created and registered for removal on SIGINT/SIGTERM/SIGHUP with those signals blocked */
+    const int slot = mst_cleanup_make(dir, NULL);
+    if (slot < 0) {
         snprintf(err, err_len, "%s: cannot create a temporary directory under %s: %s", zip_path, tmp,
-                 made ? "too many temporary paths" : strerror(e));
-        if (made)
-            rmdir(dir);
+                 slot == -2 ? "too many temporary paths" : strerror(errno));
         free(dir);
         unzClose(uz);
         return NULL;

@@ -3,9 +3,10 @@
 add_library(acs_optimise STATIC
   opt_ipopt.c
   opt_checkpoint.c
+  opt_journal.c
   opt_study.c
   opt_svg_map.c
   opt_cmd.c
 )
 target_include_directories(acs_optimise PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(acs_optimise PUBLIC acs_deriv acs_coupled acs_physics PkgConfig::IPOPT acs_cjson m)
+target_link_libraries(acs_optimise PUBLIC acs_deriv acs_coupled acs_physics PkgConfig::IPOPT acs_cjson acs_hash m)

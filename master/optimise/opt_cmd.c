@@ -2,8 +2,9 @@
  * written completely or not at all.
  *
  * Work folder DIR.work/ (beside the result folder DIR): problem.json (objective, trim formulation, load
- * cases, variable count: a resume must match it), checkpoint.json (after every iteration) and Ipopt's
- * log of each run (ipopt_from<k>.log). It survives a kill or Ctrl-C so that --resume continues; it is
+ * cases, variable count: a resume must match it), checkpoint.json (after every iteration), journal.bin
+ * (every evaluation: a resume retraces the run from it exactly, opt_journal.h) and Ipopt's log of each run
+ * (ipopt_from<k>.log). It survives a kill or Ctrl-C so that --resume continues; it is
  * removed once a converged result is in place (kept after an iteration limit, so a resume with a larger
  * --max-iter continues). The result DIR (design.json, history.csv, ipopt.log, convergence.svg,
  * thickness.svg, summary.txt) is written through mst_result_dir (temporary sibling, atomic swap; refuses
@@ -205,13 +206,15 @@ static int opt_write_text(const char *path, const char *text)
     return (fclose(f) || bad) ? -1 : 0;
 }
 
-/* Appends every ipopt_from*.log of the work folder, in iteration order, into one file. */
-static int opt_join_logs(const char *work, const char *out_path, int last_start)
+/* Appends the ipopt_from*.log of the work folder from first_start to last_start, in iteration order, into
+ * one file (a resume that retraced the run from its journal logged every iteration itself: first_start =
+ * last_start then). */
+static int opt_join_logs(const char *work, const char *out_path, int first_start, int last_start)
 {
     FILE *o = fopen(out_path, "w");
     if (!o) return -1;
     char p[1600], buf[65536];
-    for (int k = 0; k <= last_start; ++k) {
+    for (int k = first_start; k <= last_start; ++k) {
         snprintf(p, sizeof p, "%s/ipopt_from%d.log", work, k);
         FILE *i = fopen(p, "rb");
         if (!i) continue;
@@ -275,7 +278,7 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
     }
     if (fclose(f)) goto fail_io;
     snprintf(path, sizeof path, "%s/ipopt.log", tmp);
-    if (opt_join_logs(work, path, r->start_iter)) goto fail_io;
+    if (opt_join_logs(work, path, r->ipopt_iter0 == 0 ? r->start_iter : 0, r->start_iter)) goto fail_io;
     /* convergence.svg: objective, log10 infeasibility and optimality against the iteration */
     {
         const int nh = r->n_hist;
@@ -362,7 +365,7 @@ int opt_cmd_optimise(int argc, char **argv)
     opt_cmd_opts o;
     int prc = opt_cmd_parse(argc, argv, &o);
     if (prc) return prc;
-    char out_default[1200], work[1300], ck[1400], log[1500], prob[1400], err[8192] = "";
+    char out_default[1200], work[1300], ck[1400], log[1500], prob[1400], journal[1400], err[8192] = "";
     if (!o.base.out_dir) {
         char tmp[1024];
         snprintf(tmp, sizeof tmp, "%s", o.base.case_dir);
@@ -377,6 +380,7 @@ int opt_cmd_optimise(int argc, char **argv)
     snprintf(work, sizeof work, "%s.work", o.base.out_dir);
     snprintf(ck, sizeof ck, "%s/checkpoint.json", work);
     snprintf(prob, sizeof prob, "%s/problem.json", work);
+    snprintf(journal, sizeof journal, "%s/journal.bin", work);
     mst_case *c = NULL;
     mst_system *s = NULL;
     opt_study *st = NULL;
@@ -455,6 +459,7 @@ int opt_cmd_optimise(int argc, char **argv)
     set.tol = o.tol;
     set.log_file = log;
     set.checkpoint = ck;
+    set.journal = journal;
     set.resume = o.resume;
     set.progress = stderr;
     /* 20 L-BFGS pairs for 266+ variables (Ipopt's default 6 is meant for small memory; 20 is what the measured

@@ -8,9 +8,13 @@
  *   tol / acceptable_tol from the settings (scaled problem), max_iter = what remains of the total budget.
  *   mu_strategy adaptive: fewer iterations than the monotone default on the test problems and on the
  *     sizing problem, where many bounds become active (measured: bench_optimise).
- * On resume additionally: warm_start_init_point no (the 3.11 C interface gives no multipliers during the
- * run), mu_init = the checkpoint's mu, bound_mult_init_method mu-based (z = mu / slack: the central-path
- * value), bound_push = bound_frac = 1e-10 (the checkpointed x is already interior: keep it where it was).
+ * Resume: with the evaluation journal (opt_journal.h) Ipopt restarts from the run's start point with the
+ * same options and the journal answers its requests, so it retraces the interrupted run exactly
+ * (multipliers and L-BFGS memory included) without an analysis. Without a readable journal, the fallback:
+ * Ipopt restarts at the checkpoint's x with warm_start_init_point no (the 3.11 C interface gives no
+ * multipliers during the run), mu_init = the checkpoint's mu, bound_mult_init_method mu-based (z = mu /
+ * slack: the central-path value), bound_push = bound_frac = 1e-10 (the checkpointed x is already
+ * interior: keep it where it was).
  */
 #include "opt_ipopt.h"
 
@@ -20,8 +24,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "opt_checkpoint.h"
+#include "opt_journal.h"
 
 static volatile sig_atomic_t opt_signalled = 0;
 
@@ -40,6 +46,9 @@ typedef struct opt_run {
     opt_iter *hist;
     int n_hist, cap_hist;
     int iter0;                /* iteration number of this run's Ipopt iteration 0 */
+    int ck_iter;              /* iterations up to this one are already in the history (-1: none) */
+    int user_at_xv;           /* the problem's own analysis last ran at xv (not answered by the journal) */
+    opt_journal *jn;          /* evaluation journal, or NULL */
     double t0, t_before;      /* clock at start, time of earlier runs */
     opt_result *r;
     char err[512];
@@ -70,19 +79,53 @@ const char *opt_status_name(opt_status s)
     }
 }
 
+/* Appends an evaluation to the journal; a journal that cannot be written is dropped with a warning (the
+ * checkpoint still allows the approximate resume), the optimisation goes on. */
+static void opt_journal_record(opt_run *w, opt_journal_kind kind, const double *x, int status, const double *a,
+                               const double *b)
+{
+    char err[600];
+    if (!w->jn || opt_journal_append(w->jn, kind, x, status, a, b, err, sizeof err) == 0) return;
+    if (w->s->progress) fprintf(w->s->progress, "warning: %s; the journal is dropped (a resume will be approximate)\n", err);
+    opt_journal_close(w->jn);
+    w->jn = NULL;
+}
+
+/* the problem's own analysis at xv into f, g */
+static int opt_user_values(opt_run *w)
+{
+    w->r->n_eval++;
+    w->user_at_xv = 1;
+    int e = w->p->eval(w->p->user, w->xv, &w->f, w->g) != 0;
+    if (!e && !isfinite(w->f)) e = 1;
+    for (int i = 0; !e && i < w->p->m; ++i)
+        if (!isfinite(w->g[i])) e = 1;
+    return e;
+}
+
 static int opt_values(opt_run *w, const double *x)
 {
     const int n = w->p->n;
     if (w->have_v && memcmp(x, w->xv, (size_t)n * sizeof *x) == 0) return w->err_v;
     memcpy(w->xv, x, (size_t)n * sizeof *x);
     w->have_v = 1;
-    w->r->n_eval++;
-    w->err_v = w->p->eval(w->p->user, x, &w->f, w->g) != 0;
-    if (!w->err_v && !isfinite(w->f)) w->err_v = 1;
-    for (int i = 0; !w->err_v && i < w->p->m; ++i)
-        if (!isfinite(w->g[i])) w->err_v = 1;
+    int st = 0;
+    if (opt_journal_replay(w->jn, OPT_JOURNAL_VALUES, x, &st, &w->f, w->g)) {
+        w->r->n_replayed++;
+        w->user_at_xv = 0;
+        w->err_v = st != 0;
+    } else {
+        w->err_v = opt_user_values(w);
+        opt_journal_record(w, OPT_JOURNAL_VALUES, x, w->err_v, &w->f, w->g);
+    }
     if (w->err_v) w->r->n_eval_errors++;
     return w->err_v;
+}
+
+/* the problem's analysis state at xv, for callbacks that rely on it (adjoints, history extras) */
+static int opt_user_state(opt_run *w)
+{
+    return w->user_at_xv ? w->err_v : opt_user_values(w);
 }
 
 static int opt_derivs(opt_run *w, const double *x)
@@ -92,13 +135,22 @@ static int opt_derivs(opt_run *w, const double *x)
     if (w->have_d && memcmp(x, w->xd, (size_t)n * sizeof *x) == 0) return w->err_d;
     memcpy(w->xd, x, (size_t)n * sizeof *x);
     w->have_d = 1;
+    int st = 0;
+    /* the values first, as in the recorded run: the journal's records follow the requests' order */
+    if (!opt_values(w, x) && opt_journal_replay(w->jn, OPT_JOURNAL_DERIVS, x, &st, w->grad, w->jac)) {
+        w->r->n_replayed++;
+        w->err_d = st != 0;
+        if (w->err_d) w->r->n_eval_errors++;
+        return w->err_d;
+    }
     w->r->n_deriv++;
     /* derivative callbacks may rely on the analysis at x having run (adjoints need its state) */
-    w->err_d = opt_values(w, x) || w->p->eval_deriv(w->p->user, x, w->grad, w->jac) != 0;
+    w->err_d = opt_values(w, x) || opt_user_state(w) || w->p->eval_deriv(w->p->user, x, w->grad, w->jac) != 0;
     for (int i = 0; !w->err_d && i < n; ++i)
         if (!isfinite(w->grad[i])) w->err_d = 1;
     for (int i = 0; !w->err_d && i < w->p->nnz; ++i)
         if (!isfinite(w->jac[i])) w->err_d = 1;
+    if (!w->err_v) opt_journal_record(w, OPT_JOURNAL_DERIVS, x, w->err_d, w->grad, w->jac);
     if (w->err_d) w->r->n_eval_errors++;
     return w->err_d;
 }
@@ -182,14 +234,18 @@ static Bool opt_cb_iter(Index alg_mod, Index iter_count, Number obj, Number inf_
 {
     opt_run *w = u;
     (void)d_norm, (void)reg, (void)alpha_du;
-    /* iteration 0 of a resumed run is the checkpointed iterate, already in the history */
-    if (iter_count == 0 && w->iter0 > 0) return opt_signalled ? FALSE : TRUE;
+    /* iterations already in the checkpoint's history: retraced from the journal (or, in the fallback,
+     * Ipopt's iteration 0 at the checkpointed iterate) */
+    if (w->iter0 + iter_count <= w->ck_iter) return opt_signalled ? FALSE : TRUE;
+    if (w->ck_iter >= 0 && w->iter0 + iter_count == w->ck_iter + 1 && w->s->progress)
+        fprintf(w->s->progress, "resumed after iteration %d: %ld evaluations answered by the journal\n", w->ck_iter,
+                opt_journal_replayed(w->jn));
     opt_iter it = {.iter = w->iter0 + iter_count, .alg_mod = alg_mod, .f = obj, .inf_pr = inf_pr, .inf_du = inf_du,
                    .mu = mu, .time = w->t_before + opt_clock() - w->t0};
     const opt_problem *p = w->p;
     /* the iterate's own values are cached: its derivatives (evaluated with them) were the last asked for */
     it.viol = opt_values(w, w->x_last) ? NAN : opt_violation(p, w->x_last, w->g);
-    if (p->n_extra > 0 && p->extra && p->extra(p->user, w->x_last, it.extra))
+    if (p->n_extra > 0 && p->extra && (opt_user_state(w) || p->extra(p->user, w->x_last, it.extra)))
         for (int e = 0; e < p->n_extra; ++e) it.extra[e] = NAN;
     if (opt_push_hist(w, &it)) {
         snprintf(w->err, sizeof w->err, "out of memory for the history");
@@ -214,7 +270,7 @@ static Bool opt_cb_iter(Index alg_mod, Index iter_count, Number obj, Number inf_
 int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result *r)
 {
     memset(r, 0, sizeof *r);
-    opt_run w = {.p = p, .s = s, .r = r, .t0 = opt_clock()};
+    opt_run w = {.p = p, .s = s, .r = r, .t0 = opt_clock(), .ck_iter = -1};
     const size_t n = (size_t)p->n, m = (size_t)p->m;
     int rc = -1;
     IpoptProblem ip = NULL;
@@ -246,14 +302,29 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
                      s->checkpoint, ck.n, ck.n_extra, p->n, p->n_extra);
             goto out;
         }
-        memcpy(x, ck.x, n * sizeof *x);
-        memcpy(w.x_last, x, n * sizeof *x);
         for (int k = 0; k < ck.n_hist; ++k)
             if (opt_push_hist(&w, &ck.hist[k])) goto out;
-        w.iter0 = ck.iter;
+        w.ck_iter = ck.iter;
         w.t_before = ck.n_hist ? ck.hist[ck.n_hist - 1].time : 0;
+        char jerr[600] = "no journal";
+        if (s->journal) w.jn = opt_journal_open(s->journal, p->n, p->m, p->nnz, x, jerr, sizeof jerr);
+        if (!w.jn) {
+            /* the fallback: Ipopt restarts at the checkpointed iterate */
+            memcpy(x, ck.x, n * sizeof *x);
+            w.iter0 = ck.iter;
+            /* a journal this run cannot follow would mislead a later resume */
+            if (s->journal) unlink(s->journal);
+            if (s->progress)
+                fprintf(s->progress, "resume without the journal (%s): Ipopt restarts at iteration %d's iterate, "
+                        "its multipliers re-estimated\n", jerr, ck.iter);
+        }
+        memcpy(w.x_last, x, n * sizeof *x);
+    } else if (s->journal) {
+        w.jn = opt_journal_create(s->journal, p->n, p->m, p->nnz, x, r->message, sizeof r->message);
+        if (!w.jn) goto out;
     }
-    r->start_iter = w.iter0;
+    r->start_iter = s->resume ? ck.iter : 0;
+    r->ipopt_iter0 = w.iter0;
     const int remaining = s->max_iter - w.iter0;
     ip = CreateIpoptProblem(p->n, (Number *)p->x_lo, (Number *)p->x_up, p->m, (Number *)p->g_lo, (Number *)p->g_up,
                             p->nnz, 0, 0, opt_cb_f, opt_cb_g, opt_cb_grad, opt_cb_jac, opt_cb_h);
@@ -275,7 +346,7 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
         snprintf(r->message, sizeof r->message, "cannot open Ipopt's log %s", s->log_file);
         goto out;
     }
-    if (s->resume) {
+    if (s->resume && !w.jn) {
         AddIpoptNumOption(ip, "mu_init", ck.mu);
         AddIpoptStrOption(ip, "bound_mult_init_method", "mu-based");
         AddIpoptNumOption(ip, "bound_push", 1e-10);
@@ -325,6 +396,7 @@ out:
         sigaction(SIGTERM, &old_term, NULL);
     }
     if (ip) FreeIpoptProblem(ip);
+    opt_journal_close(w.jn);
     opt_checkpoint_free(&ck);
     r->hist = w.hist;
     r->n_hist = w.n_hist;

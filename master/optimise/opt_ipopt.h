@@ -10,12 +10,15 @@
  *
  * Checkpoint (JSON, written through a temporary file + rename after every iteration, so a kill -9 leaves
  * the previous or the new one): the iterate x, the barrier parameter mu, the iteration number and the whole
- * history so far. The Debian Ipopt (3.11) C interface does not hand out the multipliers during the run
- * (GetIpoptCurrentIterate appears in 3.14), so a resume restarts Ipopt at the checkpointed x with
- * mu_init = the checkpointed mu and the bound multipliers on the central path (z = mu / slack,
- * bound_mult_init_method mu-based), the constraint multipliers as Ipopt's least-squares estimate at that
- * point; the history continues from the checkpointed iteration (Ipopt's iteration 0 of the resumed run is
- * the checkpointed iterate and is not repeated). The limited-memory Hessian restarts empty.
+ * history so far. Journal (opt_journal.h): every evaluation, appended as it is made. A resume with both
+ * restarts Ipopt from the start point and answers its requests from the journal: Ipopt retraces the
+ * interrupted run exactly (iterates, multipliers, limited-memory Hessian) without running an analysis,
+ * then goes on; the history's finished rows are the checkpoint's. Without a readable journal (none asked
+ * for, or lost), a resume falls back to restarting Ipopt at the checkpointed x: the Debian Ipopt (3.11) C
+ * interface does not hand out the multipliers during the run (GetIpoptCurrentIterate appears in 3.14), so
+ * mu_init = the checkpointed mu, the bound multipliers on the central path (z = mu / slack,
+ * bound_mult_init_method mu-based), the constraint multipliers Ipopt's least-squares estimate at that
+ * point, the limited-memory Hessian empty; the history continues from the checkpointed iteration.
  *
  * Signals: while opt_solve runs, SIGINT and SIGTERM set a flag; the next iteration writes its checkpoint
  * and stops Ipopt cleanly (OPT_INTERRUPTED); the previous handlers are restored on return.
@@ -69,7 +72,8 @@ typedef struct opt_settings {
     int lbfgs_history;        /* Ipopt limited_memory_max_history; 0 = Ipopt's default 6 */
     const char *log_file;     /* Ipopt's own log (output_file), or NULL */
     const char *checkpoint;   /* checkpoint path, or NULL for none */
-    int resume;               /* 1: start from the checkpoint (it must exist and match n) */
+    const char *journal;      /* evaluation journal path (an exact resume), or NULL for none */
+    int resume;               /* 1: start from the checkpoint (it must exist and match n) and the journal */
     FILE *progress;           /* one line per iteration, or NULL */
     /* Called after each iteration's checkpoint; returning non-zero stops like a signal (tests). */
     int (*on_iter)(void *user, const opt_iter *it);
@@ -93,7 +97,10 @@ typedef struct opt_result {
     int n_hist;
     int n_eval_errors;        /* evaluations that failed (step cuts) */
     int n_eval, n_deriv;      /* analyses and derivative evaluations run */
+    long n_replayed;          /* evaluations answered by the journal on resume */
     int start_iter;           /* iteration the run started from (0, or the checkpoint's) */
+    int ipopt_iter0;          /* the iteration Ipopt's iteration 0 was: 0, or start_iter for a resume
+                                 without the journal */
     double max_violation;     /* max over constraints and bounds at x (unscaled) */
     char message[512];
 } opt_result;

@@ -11,9 +11,20 @@
  *              the first L-BFGS step (unit initial Hessian: step -grad = 40) lands in the error region; the
  *              run must record the error, shorten the step and still reach (2, 1) to 1e-6.
  *   kill       chained Rosenbrock (n = 10, x* = 1): a child process is killed with SIGKILL after iteration
- *              6's checkpoint; resuming reaches x* (1e-6) like the uninterrupted run, the history rows 0..6
- *              equal the uninterrupted run's bit for bit (the checkpoint round-trips), and the resumed run
- *              starts at iteration 7 (no iteration repeated, numbers contiguous).
+ *              6's checkpoint (and again after iteration 0's). Resumed three ways from copies of its work
+ *              files:
+ *              - journal intact: Ipopt retraces the run from the journal, so the result is the uninterrupted
+ *                run's bit for bit (x, every history row's f and mu, the iteration count), and no
+ *                evaluation is repeated: analyses + derivative evaluations run + journal answers = the
+ *                uninterrupted run's count, plus at most one analysis (the state a derivative needs at the
+ *                first point past the journal);
+ *              - journal torn (its last 5 bytes cut, as a kill inside a write leaves it): the same bit for
+ *                bit, with one journal answer fewer;
+ *              - journal corrupt (header overwritten): the fallback restarts Ipopt at the checkpoint's
+ *                iterate and still reaches x* (1e-6), and removes the journal it could not follow.
+ *              Each resumed run starts after the killed iteration (no iteration repeated, numbers
+ *              contiguous) and the history rows up to it equal the uninterrupted run's bit for bit (the
+ *              checkpoint round-trips).
  *   sigint     the parent sends SIGINT to a child after its iteration 3: the child checkpoints, stops
  *              cleanly with status "interrupted" and exit code 130; the resume from it reaches x*.
  *   badcheckpoint a corrupted checkpoint is refused with a message naming the file and the field.
@@ -212,10 +223,11 @@ static void rb_start(double *x)
     for (int i = 0; i < RB_N; ++i) x[i] = i % 2 ? 1.0 : -1.2;
 }
 
-static int kill_at_6(void *u, const opt_iter *it)
+static int kill_at = 6;
+static int kill_at_k(void *u, const opt_iter *it)
 {
     (void)u;
-    if (it->iter == 6) raise(SIGKILL);
+    if (it->iter == kill_at) raise(SIGKILL);
     return 0;
 }
 
@@ -233,11 +245,90 @@ static void check_resumed(const opt_result *r, const double *x, int from, const 
     for (int i = 0; i < RB_N; ++i) CHECK_ABS(x[i], 1, 1e-6, "resumed x* = 1");
 }
 
-static void test_kill(const char *dir)
+/* copies the file src to dst (binary); with cut > 0 the last cut bytes are left out; 0 or -1 */
+static int copy_file(const char *src, const char *dst, long cut)
 {
-    char ck[1024];
+    FILE *i = fopen(src, "rb"), *o = i ? fopen(dst, "wb") : NULL;
+    int bad = !i || !o || fseek(i, 0, SEEK_END) != 0;
+    long size = bad ? 0 : ftell(i) - cut;
+    bad = bad || size < 0 || fseek(i, 0, SEEK_SET) != 0;
+    char buf[65536];
+    while (!bad && size > 0) {
+        const size_t want = size < (long)sizeof buf ? (size_t)size : sizeof buf;
+        bad = fread(buf, 1, want, i) != want || fwrite(buf, 1, want, o) != want;
+        size -= (long)want;
+    }
+    if (i) fclose(i);
+    if (o && fclose(o)) bad = 1;
+    return bad ? -1 : 0;
+}
+
+static int same_bits(const double *a, const double *b, int n)
+{
+    return memcmp(a, b, (size_t)n * sizeof *a) == 0;
+}
+
+/* resumes from copies of the killed run's checkpoint and journal (how: 0 intact, 1 torn, 2 corrupt header) */
+static void resume_kill(const char *dir, int how, const opt_result *full, const double *x_full, long *replayed)
+{
+    static const char *names[3] = {"journal intact", "journal torn", "journal corrupt"};
+    char ck0[1024], jn0[1024], ck[1024], jn[1024], m[160];
+    snprintf(ck0, sizeof ck0, "%s/kill_checkpoint.json", dir);
+    snprintf(jn0, sizeof jn0, "%s/kill_journal.bin", dir);
+    snprintf(ck, sizeof ck, "%s/kill_checkpoint_%d.json", dir, how);
+    snprintf(jn, sizeof jn, "%s/kill_journal_%d.bin", dir, how);
+    CHECK(copy_file(ck0, ck, 0) == 0 && copy_file(jn0, jn, how == 1 ? 5 : 0) == 0, "copy the killed run's files");
+    if (how == 2) {
+        FILE *f = fopen(jn, "r+b");
+        CHECK(f && fputc('X', f) != EOF && fclose(f) == 0, "overwrite the journal's header");
+    }
+    opt_problem p = rb_problem();
+    opt_settings s;
+    opt_settings_default(&s);
+    s.tol = 1e-8;
+    s.checkpoint = ck;
+    s.journal = jn;
+    s.resume = 1;
+    double x[RB_N];
+    rb_start(x);
+    opt_result r;
+    snprintf(m, sizeof m, "%s: resume runs", names[how]);
+    CHECK(opt_solve(&p, &s, x, &r) == 0, m);
+    check_resumed(&r, x, kill_at, names[how]);
+    int same = full->n_hist > kill_at && r.n_hist > kill_at;
+    for (int k = 0; same && k <= kill_at; ++k)
+        same = same_bits(&full->hist[k].f, &r.hist[k].f, 1) && full->hist[k].mu == r.hist[k].mu;
+    snprintf(m, sizeof m, "%s: history rows 0..%d equal the uninterrupted run's bit for bit", names[how], kill_at);
+    CHECK(same, m);
+    if (how < 2) {
+        int all = r.n_hist == full->n_hist;
+        for (int k = 0; all && k < r.n_hist; ++k)
+            all = same_bits(&full->hist[k].f, &r.hist[k].f, 1) && same_bits(&full->hist[k].mu, &r.hist[k].mu, 1);
+        snprintf(m, sizeof m, "%s: retraced exactly: x and every history row bit for bit, %d iterations", names[how],
+                 full->n_hist - 1);
+        CHECK(all && same_bits(x, x_full, RB_N), m);
+        const long extra = (long)r.n_eval + r.n_deriv + r.n_replayed - (full->n_eval + full->n_deriv);
+        snprintf(m, sizeof m, "%s: no evaluation repeated (%ld replayed, %d + %d run, %ld beyond the uninterrupted)",
+                 names[how], r.n_replayed, r.n_eval, r.n_deriv, extra);
+        CHECK(r.n_replayed > 0 && extra >= 0 && extra <= 1, m);
+        printf("%s\n", m);
+        replayed[how] = r.n_replayed;
+    } else {
+        for (int i = 0; i < RB_N; ++i) CHECK_ABS(x[i], x_full[i], 1e-6, "fallback: same optimum as uninterrupted");
+        CHECK(r.n_replayed == 0 && access(jn, F_OK) != 0, "fallback: nothing replayed, the unusable journal removed");
+        printf("%s: fallback resumed to iteration %d (uninterrupted %d)\n", names[how], r.n_hist - 1, full->n_hist - 1);
+    }
+    opt_result_free(&r);
+}
+
+static void test_kill_at(const char *dir, int k)
+{
+    kill_at = k;
+    char ck[1024], jn[1024];
     snprintf(ck, sizeof ck, "%s/kill_checkpoint.json", dir);
+    snprintf(jn, sizeof jn, "%s/kill_journal.bin", dir);
     unlink(ck);
+    unlink(jn);
     opt_problem p = rb_problem();
     opt_settings s;
     opt_settings_default(&s);
@@ -246,37 +337,33 @@ static void test_kill(const char *dir)
     rb_start(x_full);
     opt_result full;
     CHECK(opt_solve(&p, &s, x_full, &full) == 0 && full.status == OPT_CONVERGED, "rosenbrock uninterrupted");
-    printf("uninterrupted: %s (%d) %s\n", opt_status_name(full.status), full.ipopt_status, full.message);
+    printf("uninterrupted: %s (%d) %s, %d iterations, %d analyses, %d derivatives\n", opt_status_name(full.status),
+           full.ipopt_status, full.message, full.n_hist - 1, full.n_eval, full.n_deriv);
     s.checkpoint = ck;
-    s.on_iter = kill_at_6;
+    s.journal = jn;
+    s.on_iter = kill_at_k;
     fflush(stdout);
     pid_t pid = fork();
     if (pid == 0) {
         rb_start(x);
         opt_result r;
         opt_solve(&p, &s, x, &r);
-        _exit(3); /* not reached: killed at iteration 6 */
+        _exit(3); /* not reached: killed at iteration kill_at */
     }
     int wst = 0;
     waitpid(pid, &wst, 0);
     CHECK(WIFSIGNALED(wst) && WTERMSIG(wst) == SIGKILL, "child killed by SIGKILL");
-    s.on_iter = NULL;
-    s.resume = 1;
-    rb_start(x);
-    opt_result r;
-    CHECK(opt_solve(&p, &s, x, &r) == 0, "resume runs");
-    check_resumed(&r, x, 6, "after kill -9");
-    int same = full.n_hist > 6 && r.n_hist > 6;
-    for (int k = 0; same && k <= 6; ++k)
-        same = memcmp(&full.hist[k].f, &r.hist[k].f, sizeof(double)) == 0 && full.hist[k].mu == r.hist[k].mu;
-    CHECK(same, "history rows 0..6 equal the uninterrupted run's bit for bit");
-    if (!same)
-        for (int k = 0; k <= 6 && k < full.n_hist && k < r.n_hist; ++k)
-            printf("row %d: f %.17g / %.17g, mu %.17g / %.17g\n", k, full.hist[k].f, r.hist[k].f, full.hist[k].mu, r.hist[k].mu);
-    for (int i = 0; i < RB_N; ++i) CHECK_ABS(x[i], x_full[i], 1e-6, "same optimum as uninterrupted");
-    printf("kill: uninterrupted %d iterations; killed at 6, resumed to %d\n", full.n_hist - 1, r.n_hist - 1);
-    opt_result_free(&r);
+    long replayed[2] = {0, 0};
+    for (int how = 0; how < 3; ++how) resume_kill(dir, how, &full, x_full, replayed);
+    CHECK(replayed[1] == replayed[0] - 1, "the torn record is the only one recomputed");
     opt_result_free(&full);
+}
+
+/* killed after iteration 6, and right after iteration 0 (its checkpoint holds one history row) */
+static void test_kill(const char *dir)
+{
+    test_kill_at(dir, 6);
+    test_kill_at(dir, 0);
 }
 
 static int sig_in = -1, sig_out = -1;

@@ -17,7 +17,8 @@
  *  - two MPI ranks (mpirun -np 2) give the same fixed_profile.csv byte for byte as one process;
  *  - kill -9 of the whole study (its process group) once the initial design is done: no result folder
  *    appears; --resume keeps the finished task (its design.csv not rewritten: same modification time),
- *    completes, and its initial row equals the first study's; the optimiser's history never repeats an
+ *    completes, and its fixed_profile.csv equals the first study's byte for byte (an optimisation killed
+ *    mid-run resumes from its evaluation journal exactly); the optimiser's history never repeats an
  *    iteration.
  * Usage: test_study <aerocosim> <a320 case dir> <fmu dir> <work dir>
  */
@@ -302,11 +303,11 @@ int main(int argc, char **argv)
     trow rc_[8];
     int nc = 0;
     check_table(c, cw, rc_, &nc);
-    for (int i = 0; i < nc; ++i)
-        for (int j = 0; j < na; ++j)
-            if (!strcmp(rc_[i].label, "initial") && !strcmp(ra[j].label, "initial"))
-                for (int k = 0; k < 10; ++k)
-                    CHECK_ABS(rc_[i].v[k], ra[j].v[k], 0.0, "resumed study: the same initial row");
+    /* the killed optimisation resumes from its journal and retraces its run exactly (opt_journal.h) */
+    snprintf(path, sizeof path, "%s/fixed_profile.csv", c);
+    char *tc = test_read_file(path);
+    CHECK(ta && tc && !strcmp(ta, tc), "resumed study: the same fixed_profile.csv byte for byte as the first");
+    free(tc);
     free(ta);
     return test_summary();
 }
