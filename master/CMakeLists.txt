@@ -1,5 +1,10 @@
 # The master: FMU importer (acs_import) and the `aerocosim` command line (simulate, check).
-add_library(acs_import STATIC mst_md.c mst_unzip.c mst_fmu.c mst_check.c mst_cleanup.c mst_result_dir.c)
+# the FMI 2.0 XSD built into the binary (aerocosim check validates against it on any machine)
+include(EmbedFiles)
+file(GLOB ACS_FMI2_XSD_FILES ${AEROCOSIM_SCHEMA_DIR}/*.xsd)
+acs_embed_files(${CMAKE_CURRENT_BINARY_DIR}/mst_fmi2_xsd.c mst_fmi2_xsd ${ACS_FMI2_XSD_FILES})
+add_library(acs_import STATIC mst_md.c mst_unzip.c mst_fmu.c mst_check.c mst_cleanup.c mst_result_dir.c mst_xsd.c
+            ${CMAKE_CURRENT_BINARY_DIR}/mst_fmi2_xsd.c)
 target_include_directories(acs_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/fmus/common)
 target_link_libraries(acs_import PUBLIC LibXml2::LibXml2 PkgConfig::MINIZIP ${CMAKE_DL_LIBS} m)
 

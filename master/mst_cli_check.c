@@ -2,10 +2,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "mst_check.h"
 #include "mst_cli.h"
 #include "mst_unzip.h"
+#include "mst_xsd.h"
 
 /* Problems go to stdout as "<file>: <where>: <rule>". */
 static void print_problem(void *user, const char *where, const char *rule)
@@ -17,7 +19,8 @@ void mst_cli_check_help(void)
 {
     printf("usage: aerocosim check X.fmu\n"
            "       aerocosim check --xml modelDescription.xml\n"
-           "Checks the FMI 2.0 rules the XSD cannot express (causality/variability/initial, start values,\n"
+           "Validates the model description against the FMI 2.0 XSD (built in: no schema path, no network),\n"
+           "then checks the FMI 2.0 rules the XSD cannot express (causality/variability/initial, start values,\n"
            "unique names and value references, units, structured names, ModelStructure, min/start/max); for an\n"
            "FMU also that every fmi2 function is exported, the platform and version strings, and a\n"
            "simulation of the whole DefaultExperiment with default start values (every output finite after every\n"
@@ -66,13 +69,18 @@ int mst_cli_check(int argc, char **argv)
     char err[1024];
     if (xml) {
         mst_md *md = mst_md_parse(file, err, sizeof err);
-        if (!md) {
+        struct stat st;
+        /* the XSD first: a description the parser refuses still gets every schema violation named */
+        size_t n = (md || (stat(file, &st) == 0 && S_ISREG(st.st_mode)))
+                       ? mst_xsd_validate_fmi2(file, NULL, print_problem, (void *)file)
+                       : 0;
+        if (!md && n == 0) { /* not well-formed, unreadable, or refused for what the XSD allows */
             fprintf(stderr, "aerocosim check: %s\n", err);
             return 1;
         }
-        size_t n = mst_check_md(md, print_problem, (void *)file);
+        if (md) n += mst_check_md(md, print_problem, (void *)file);
         if (n == 0)
-            summary(file, md, "");
+            summary(file, md, ", valid against the FMI 2.0 XSD");
         else
             printf("%s: %zu problem%s\n", file, n, n > 1 ? "s" : "");
         mst_md_free(&md);
@@ -89,7 +97,7 @@ int mst_cli_check(int argc, char **argv)
             snprintf(xml, sizeof xml, "%s/modelDescription.xml", dir);
             mst_md *md = mst_md_parse(xml, err2, sizeof err2);
             if (md)
-                n = mst_check_md(md, print_problem, (void *)file);
+                n = mst_xsd_validate_fmi2(xml, NULL, print_problem, (void *)file) + mst_check_md(md, print_problem, (void *)file);
             mst_md_free(&md);
             mst_unzip_remove(&dir);
         }
@@ -99,10 +107,13 @@ int mst_cli_check(int argc, char **argv)
         printf("%s: %zu problem%s\n", file, n + 1, n ? "s" : "");
         return 1;
     }
-    size_t n = mst_check_md(mst_fmu_md(f), print_problem, (void *)file);
+    char md_path[4200];
+    snprintf(md_path, sizeof md_path, "%s/modelDescription.xml", mst_fmu_unzip_dir(f));
+    size_t n = mst_xsd_validate_fmi2(md_path, NULL, print_problem, (void *)file);
+    n += mst_check_md(mst_fmu_md(f), print_problem, (void *)file);
     n += mst_check_binary(f, 0, print_problem, (void *)file); /* 0: the whole DefaultExperiment */
     if (n == 0)
-        summary(file, mst_fmu_md(f), ", all fmi2 functions exported, default experiment simulated");
+        summary(file, mst_fmu_md(f), ", valid against the FMI 2.0 XSD, all fmi2 functions exported, default experiment simulated");
     else
         printf("%s: %zu problem%s\n", file, n, n > 1 ? "s" : "");
     mst_fmu_free(&f);

@@ -162,6 +162,19 @@ file(GLOB MST_XML_FILES ${MST_DATA}/check_ok.xml ${MST_DATA}/defaults.xml ${MST_
 if(EXISTS ${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd)
   add_test(NAME master.data.xsd COMMAND ${XMLLINT_EXECUTABLE} --noout --schema
            ${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd ${MST_XML_FILES})
+  # aerocosim check's built-in XSD validation names the same violations as xmllint: none on these files, and
+  # the same (line, message) pairs on descriptions that break the XSD (data/xsd_invalid/, one rule each)
+  file(GLOB MST_XSD_INVALID ${MST_DATA}/xsd_invalid/*.xml)
+  string(REPLACE ";" "\\;" MST_XML_LIST "${MST_XML_FILES}")
+  string(REPLACE ";" "\\;" MST_XSD_INVALID_LIST "${MST_XSD_INVALID}")
+  add_test(NAME master.check.xsd.valid
+           COMMAND ${CMAKE_COMMAND} -DACS_EXE=${MST_EXE} -DACS_XMLLINT=${XMLLINT_EXECUTABLE}
+                   -DACS_XSD=${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd -DACS_FILES=${MST_XML_LIST}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/xsd_compare.cmake)
+  add_test(NAME master.check.xsd.invalid
+           COMMAND ${CMAKE_COMMAND} -DACS_EXE=${MST_EXE} -DACS_XMLLINT=${XMLLINT_EXECUTABLE}
+                   -DACS_XSD=${AEROCOSIM_SCHEMA_DIR}/fmi2ModelDescription.xsd -DACS_FILES=${MST_XSD_INVALID_LIST}
+                   -DACS_EXPECT_INVALID=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/xsd_compare.cmake)
 endif()
 
 # Result folders and files: refusals, atomic replacement, SIGINT/SIGTERM leave nothing, SIGKILL at random
