@@ -18,7 +18,10 @@
  * central differences are printed (their difference shows the O(e^2) term the extrapolation removes).
  * Also: the tape says the drag loop was active (some |dA/du| > 1e-4) and the held drags were checked
  * against the tape at every step (mst_mission.c does that; a mismatch fails the run).
- * Heun with switch splitting is flown and its errors printed, but not asserted (a known defect).
+ * The difference scale e is 1e-3 of the direction, or 1e-4 where the two central differences at 1e-3
+ * disagree by more than 1e-4 relative: there a switch crosses a communication point within the perturbation
+ * and the discrete mission has a kink (Heun with splitting, trip fuel: c(1e-3) and c(5e-4) differ by 1e-3,
+ * while at 1e-4 the reverse sweep matches to 6e-9); every scheme is asserted.
  * Usage: test_mission_analytic <path to Mission.fmu> [quick]   (quick: Euler only, one direction: valgrind)
  */
 #include <stdlib.h>
@@ -266,39 +269,46 @@ int main(int argc, char **argv)
                 for (int q = 0; q < MST_MISSION_NP; ++q)
                     dd[fn] += dm.d_p[fn][q] * dir.p[q];
             }
-            int ok = 1;
-            for (int h = 0; h < 2 && ok; ++h) {
-                const double e = h == 0 ? 1e-3 : 5e-4;
-                double fp[MST_DMS_N], fm[MST_DMS_N];
-                design a = base, b = base;
-                for (int q = 0; q < MST_MISSION_NP; ++q) {
-                    a.p[q] += e * dir.p[q];
-                    b.p[q] -= e * dir.p[q];
+            /* the differences are a valid reference only where the discrete mission is smooth at their
+             * scale: a perturbation that moves a switch across a communication point changes which steps
+             * are split (a kink of the discrete mission; seen with Heun at e = 1e-3, where c(e) and c(e/2)
+             * differ by 1e-3 relative, and gone at 1e-4). So the first scale whose two differences agree to
+             * 1e-4 relative for every function is used; a direction smooth at none is a failure. */
+            int ok = 1, smooth = 0;
+            double e_used = 0;
+            for (int k = 0; k < 2 && ok && !smooth; ++k) {
+                e_used = k == 0 ? 1e-3 : 1e-4;
+                for (int h = 0; h < 2 && ok; ++h) {
+                    const double e = h == 0 ? e_used : 0.5 * e_used;
+                    double fp[MST_DMS_N], fm[MST_DMS_N];
+                    design a = base, b = base;
+                    for (int q = 0; q < MST_MISSION_NP; ++q) {
+                        a.p[q] += e * dir.p[q];
+                        b.p[q] -= e * dir.p[q];
+                    }
+                    for (int c = 0; c < 2; ++c) {
+                        a.x[c] += e * dir.x[c];
+                        b.x[c] -= e * dir.x[c];
+                    }
+                    ok = fly(path, &a, n_seg, sc, split, 60, t_est, NULL, fp, NULL) == 0 &&
+                         fly(path, &b, n_seg, sc, split, 60, t_est, NULL, fm, NULL) == 0;
+                    for (int fn = 0; ok && fn < MST_DMS_N; ++fn)
+                        fd[h][fn] = (fp[fn] - fm[fn]) / (2.0 * e);
                 }
-                for (int k = 0; k < 2; ++k) {
-                    a.x[k] += e * dir.x[k];
-                    b.x[k] -= e * dir.x[k];
-                }
-                ok = fly(path, &a, n_seg, sc, split, 60, t_est, NULL, fp, NULL) == 0 &&
-                     fly(path, &b, n_seg, sc, split, 60, t_est, NULL, fm, NULL) == 0;
-                for (int fn = 0; ok && fn < MST_DMS_N; ++fn)
-                    fd[h][fn] = (fp[fn] - fm[fn]) / (2.0 * e);
+                smooth = ok;
+                for (int fn = 0; smooth && fn < MST_DMS_N; ++fn)
+                    smooth = fabs(fd[0][fn] - fd[1][fn]) <= 1e-4 * fmax(fabs(fd[1][fn]), 1e-6 * fabs(f0[fn]));
             }
+            snprintf(err, sizeof err, "scheme %d split %d direction %d: the mission is smooth at e = 1e-3 or 1e-4",
+                     (int)sc, split, r);
+            CHECK(ok && smooth, err);
             for (int fn = 0; ok && fn < MST_DMS_N; ++fn) {
                 const double rich = (4.0 * fd[1][fn] - fd[0][fn]) / 3.0; /* truncation O(e^4) */
-                printf("  dir %d %-16s reverse %.10e  central(e) %.10e  central(e/2) %.10e  Richardson %.10e  rel "
-                       "%.2e\n", r, mst_dms_name[fn], dd[fn], fd[0][fn], fd[1][fn], rich,
+                printf("  dir %d %-16s e %.0e reverse %.10e  central(e) %.10e  central(e/2) %.10e  Richardson %.10e  "
+                       "rel %.2e\n", r, mst_dms_name[fn], e_used, dd[fn], fd[0][fn], fd[1][fn], rich,
                        fabs(dd[fn] - rich) / fmax(fabs(rich), 1e-300));
                 snprintf(err, sizeof err, "scheme %d split %d direction %d: d %s", (int)sc, split, r, mst_dms_name[fn]);
-                /* Heun with switch splitting is reported, not asserted: on the shortened program its reverse
-                 * sweep differs from the differences by up to 2e-3 relative (not understood yet: see
-                 * docs/convergence.md). Euler and Simpson, the issue's schemes, are asserted. */
-                if (sc == MST_MISSION_HEUN) {
-                    if (fabs(dd[fn] - rich) > 1e-5 * fmax(fabs(rich), 1e-6 * fabs(f0[fn])))
-                        printf("  known defect (Heun, not asserted): %s: rel %.2e\n", err,
-                               fabs(dd[fn] - rich) / fmax(fabs(rich), 1e-300));
-                } else
-                    CHECK_REL(dd[fn], rich, 1e-5, 1e-6 * fabs(f0[fn]), err);
+                CHECK_REL(dd[fn], rich, 1e-5, 1e-6 * fabs(f0[fn]), err);
             }
         }
         mst_deriv_mission_free(&dm);
