@@ -493,64 +493,69 @@ static void build_dp_table(fem_wing *w)
     w->have_dp_unit = 1;
 }
 
-/* Derivatives of the criteria for a seed (du, dx) from the stored linearisation: no transcendental
- * functions or divisions per point. */
-static void criteria_deriv(const fem_wing *w, const double *du, const double *dx, fem_result *dr)
+/* Derivatives of the criteria of element e into crit (the fem_result layout) for a seed (du, dx) from the
+ * stored linearisation: no transcendental functions or divisions per point. Only du at the element's two
+ * nodes and dx of its own variables enter. */
+static void criteria_deriv_elem(const fem_wing *w, int e, const double *du, const double *dx, double *crit)
 {
     const double E = w->def.mat.e_mod, G = w->def.mat.g_mod;
     const int off[3] = {0, FEM_NC_VM, FEM_NC_VM + FEM_NC_PANEL};
-    for (int e = 0; e < FEM_N_ELEM; ++e) {
-        const fem_elem *el = &w->el[e];
-        const fem_props *p = &w->pr[e];
-        const fem_sgeom *g = &w->sg[e];
-        double dxe[FEM_N_XE];
-        int any = 0;
-        for (int j = 0; j < FEM_N_XE; ++j) {
-            dxe[j] = dx[fem_x_index(e, j)];
-            any |= dxe[j] != 0.0;
-        }
-        fem_props dp;
-        double dqh[2][FEM_N_WALL][2];
-        if (any) table_dprops(w, e, dxe, &dp, dqh);
-        else {
-            memset(&dp, 0, sizeof dp);
-            memset(dqh, 0, sizeof dqh);
-        }
-        double dg[2][4];
-        fem_beam_dstrain_ends(el, p, &dp, w->v_loc[e], du + 6 * e, dg);
-        const double(*gv)[4] = (const double(*)[4])w->g_end[e];
-        const double k2p = (gv[1][2] - gv[0][2]) / el->len, k3p = (gv[1][3] - gv[0][3]) / el->len;
-        const double dk2p = (dg[1][2] - dg[0][2]) / el->len, dk3p = (dg[1][3] - dg[0][3]) / el->len;
-        const double dv3 = E * (dp.i_zz * k2p + p->i_zz * dk2p - dp.i_xz * k3p - p->i_xz * dk3p);
-        const double dv2 = -E * (-dp.i_xz * k2p - p->i_xz * dk2p + dp.i_xx * k3p + p->i_xx * dk3p);
-        const double v2 = w->v23[e][0], v3 = w->v23[e][1];
-        double acc[FEM_N_WALL][3];
-        memset(acc, 0, sizeof acc);
-        for (int end = 0; end < 2; ++end) {
-            const double dqt = G * (dp.j * gv[end][1] + p->j * dg[end][1]) / (2.0 * g->a_enc);
-            for (int wl = 0; wl < FEM_N_WALL; ++wl) {
-                const double t = w->xe[e][wl], dt = dxe[wl], sg = fem_section_wall_ccw(wl);
-                const double da = wl < FEM_N_SKIN ? dxe[FEM_N_WALL + wl] : 0.0;
-                for (int k = 0; k < 2; ++k) {
-                    const double dq = dv2 * w->qhat[e][0][wl][k] + v2 * dqh[0][wl][k] + dv3 * w->qhat[e][1][wl][k] +
-                                      v3 * dqh[1][wl][k] + sg * dqt;
-                    const double dtau = (dq - w->tau_v[e][end][wl][k] * dt) / t;
-                    const double *pt = k ? g->pb[wl] : g->pa[wl];
-                    const double dz = pt[1] - p->zeta_c, dxi = pt[0] - p->xi_c;
-                    const double ds = E * (dg[end][0] + dg[end][2] * dz - dg[end][3] * dxi - gv[end][2] * dp.zeta_c +
-                                           gv[end][3] * dp.xi_c);
-                    const double(*c)[4] = (const double(*)[4])w->coef[e][wl][2 * end + k];
-                    for (int kind = 0; kind < 3; ++kind)
-                        acc[wl][kind] += c[kind][0] * ds + c[kind][1] * dtau + c[kind][2] * dt + c[kind][3] * da;
-                }
-            }
-        }
-        for (int wl = 0; wl < FEM_N_WALL; ++wl)
-            for (int kind = 0; kind < 3; ++kind) {
-                if (kind > 0 && wl >= FEM_N_SKIN) continue;
-                dr->crit[off[kind] + e * (kind ? FEM_N_SKIN : FEM_N_WALL) + wl] = acc[wl][kind];
-            }
+    const fem_elem *el = &w->el[e];
+    const fem_props *p = &w->pr[e];
+    const fem_sgeom *g = &w->sg[e];
+    double dxe[FEM_N_XE];
+    int any = 0;
+    for (int j = 0; j < FEM_N_XE; ++j) {
+        dxe[j] = dx[fem_x_index(e, j)];
+        any |= dxe[j] != 0.0;
     }
+    fem_props dp;
+    double dqh[2][FEM_N_WALL][2];
+    if (any) table_dprops(w, e, dxe, &dp, dqh);
+    else {
+        memset(&dp, 0, sizeof dp);
+        memset(dqh, 0, sizeof dqh);
+    }
+    double dg[2][4];
+    fem_beam_dstrain_ends(el, p, &dp, w->v_loc[e], du + 6 * e, dg);
+    const double(*gv)[4] = (const double(*)[4])w->g_end[e];
+    const double k2p = (gv[1][2] - gv[0][2]) / el->len, k3p = (gv[1][3] - gv[0][3]) / el->len;
+    const double dk2p = (dg[1][2] - dg[0][2]) / el->len, dk3p = (dg[1][3] - dg[0][3]) / el->len;
+    const double dv3 = E * (dp.i_zz * k2p + p->i_zz * dk2p - dp.i_xz * k3p - p->i_xz * dk3p);
+    const double dv2 = -E * (-dp.i_xz * k2p - p->i_xz * dk2p + dp.i_xx * k3p + p->i_xx * dk3p);
+    const double v2 = w->v23[e][0], v3 = w->v23[e][1];
+    double acc[FEM_N_WALL][3];
+    memset(acc, 0, sizeof acc);
+    for (int end = 0; end < 2; ++end) {
+        const double dqt = G * (dp.j * gv[end][1] + p->j * dg[end][1]) / (2.0 * g->a_enc);
+        for (int wl = 0; wl < FEM_N_WALL; ++wl) {
+            const double t = w->xe[e][wl], dt = dxe[wl], sg = fem_section_wall_ccw(wl);
+            const double da = wl < FEM_N_SKIN ? dxe[FEM_N_WALL + wl] : 0.0;
+            for (int k = 0; k < 2; ++k) {
+                const double dq = dv2 * w->qhat[e][0][wl][k] + v2 * dqh[0][wl][k] + dv3 * w->qhat[e][1][wl][k] +
+                                  v3 * dqh[1][wl][k] + sg * dqt;
+                const double dtau = (dq - w->tau_v[e][end][wl][k] * dt) / t;
+                const double *pt = k ? g->pb[wl] : g->pa[wl];
+                const double dz = pt[1] - p->zeta_c, dxi = pt[0] - p->xi_c;
+                const double ds = E * (dg[end][0] + dg[end][2] * dz - dg[end][3] * dxi - gv[end][2] * dp.zeta_c +
+                                       gv[end][3] * dp.xi_c);
+                const double(*c)[4] = (const double(*)[4])w->coef[e][wl][2 * end + k];
+                for (int kind = 0; kind < 3; ++kind)
+                    acc[wl][kind] += c[kind][0] * ds + c[kind][1] * dtau + c[kind][2] * dt + c[kind][3] * da;
+            }
+        }
+    }
+    for (int wl = 0; wl < FEM_N_WALL; ++wl)
+        for (int kind = 0; kind < 3; ++kind) {
+            if (kind > 0 && wl >= FEM_N_SKIN) continue;
+            crit[off[kind] + e * (kind ? FEM_N_SKIN : FEM_N_WALL) + wl] = acc[wl][kind];
+        }
+}
+
+/* KS aggregates' derivatives from the criteria derivatives in dr (the aggregation is linear in them). */
+static void ks_deriv(const fem_wing *w, fem_result *dr)
+{
+    const int off[3] = {0, FEM_NC_VM, FEM_NC_VM + FEM_NC_PANEL};
     static const int n_kind[3] = {FEM_NC_VM, FEM_NC_PANEL, FEM_NC_STR};
     for (int kind = 0; kind < 3; ++kind) {
         double d = 0.0;
@@ -587,19 +592,60 @@ int fem_wing_analyse(fem_wing *w, const double *load, double nz, double fuel, fe
     return 0;
 }
 
-int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
-                        const fem_seed *seeds, fem_result *dr, char *err, size_t err_len)
+/* Checks that the derivatives may use the stored linearisation of r, and builds the per-variable tables. */
+static int deriv_ready(fem_wing *w, const fem_result *r, const char *who, char *err, size_t err_len)
 {
     if (!w->have_design) {
-        set_err(err, err_len, "fem_wing_derivative: no valid design set");
+        set_err(err, err_len, "%s: no valid design set", who);
         return -1;
     }
     if (!w->have_ks || memcmp(w->last_u, r->u, sizeof w->last_u) != 0) {
-        set_err(err, err_len, "fem_wing_derivative: r is not the result of the last fem_wing_analyse on this model");
+        set_err(err, err_len, "%s: r is not the result of the last fem_wing_analyse on this model", who);
         return -1;
     }
-    if (n <= 0) return 0;
     if (!w->have_dp_unit) build_dp_table(w);
+    return 0;
+}
+
+/* Right-hand side df - (dK . dx) u of the direct method for one seed, on all DOFs. */
+static void seed_rhs(const fem_wing *w, const double *load, double nz, double fuel, const double *u,
+                     const fem_seed *seed, double *b)
+{
+    const fem_material *m = &w->def.mat;
+    dload_vector(w, load, nz, fuel, seed, b);
+    /* - dK u, element by element, only where the seed touches the element's variables. */
+    for (int e = 0; e < FEM_N_ELEM; ++e) {
+        double dxe[FEM_N_XE];
+        int any = 0;
+        for (int j = 0; j < FEM_N_XE; ++j) {
+            dxe[j] = seed->dx[fem_x_index(e, j)];
+            any |= dxe[j] != 0.0;
+        }
+        if (!any) continue;
+        fem_props dp;
+        double out[12];
+        table_dprops(w, e, dxe, &dp, NULL);
+        fem_beam_dk_mul(&w->el[e], &w->pr[e], &dp, m->e_mod, m->g_mod, u + 6 * e, out);
+        for (int k = 0; k < 12; ++k) b[6 * e + k] -= out[k];
+    }
+}
+
+/* The results other than the criteria and KS for seed s with displacement derivative du. */
+static void deriv_fill(const fem_wing *w, const fem_seed *s, const double *du, fem_result *d)
+{
+    memcpy(d->u, du, sizeof d->u);
+    d->mass = 0.0;
+    for (int k = 0; k < FEM_NX; ++k) d->mass += w->dm_dx[k] * s->dx[k];
+    d->tip_defl = du[6 * (FEM_N_NODE - 1) + 2];
+    d->tip_twist = du[6 * (FEM_N_NODE - 1) + 4];
+    memset(d->reaction, 0, sizeof d->reaction);
+}
+
+int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
+                        const fem_seed *seeds, fem_result *dr, char *err, size_t err_len)
+{
+    if (deriv_ready(w, r, "fem_wing_derivative", err, err_len) != 0) return -1;
+    if (n <= 0) return 0;
     double *rhs = malloc(sizeof(double) * FEM_N_DOF * (size_t)n);
     double *du = malloc(sizeof(double) * FEM_N_DOF * (size_t)n);
     if (!rhs || !du) {
@@ -608,40 +654,106 @@ int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel,
         set_err(err, err_len, "fem_wing_derivative: out of memory for %d seeds", n);
         return -1;
     }
-    const fem_material *m = &w->def.mat;
-    for (int c = 0; c < n; ++c) {
-        double *b = rhs + (size_t)c * FEM_N_DOF;
-        dload_vector(w, load, nz, fuel, &seeds[c], b);
-        /* - dK u, element by element, only where the seed touches the element's variables. */
-        for (int e = 0; e < FEM_N_ELEM; ++e) {
-            double dxe[FEM_N_XE];
-            int any = 0;
-            for (int j = 0; j < FEM_N_XE; ++j) {
-                dxe[j] = seeds[c].dx[fem_x_index(e, j)];
-                any |= dxe[j] != 0.0;
-            }
-            if (!any) continue;
-            fem_props dp;
-            double out[12];
-            table_dprops(w, e, dxe, &dp, NULL);
-            fem_beam_dk_mul(&w->el[e], &w->pr[e], &dp, m->e_mod, m->g_mod, r->u + 6 * e, out);
-            for (int k = 0; k < 12; ++k) b[6 * e + k] -= out[k];
-        }
-    }
+    for (int c = 0; c < n; ++c) seed_rhs(w, load, nz, fuel, r->u, &seeds[c], rhs + (size_t)c * FEM_N_DOF);
     int rc = solve(w, n, rhs, du, err, err_len);
     if (rc == 0)
         for (int c = 0; c < n; ++c) {
-            fem_result *d = &dr[c];
             const double *duc = du + (size_t)c * FEM_N_DOF;
-            memcpy(d->u, duc, sizeof d->u);
-            d->mass = 0.0;
-            for (int k = 0; k < FEM_NX; ++k) d->mass += w->dm_dx[k] * seeds[c].dx[k];
-            d->tip_defl = duc[6 * (FEM_N_NODE - 1) + 2];
-            d->tip_twist = duc[6 * (FEM_N_NODE - 1) + 4];
-            memset(d->reaction, 0, sizeof d->reaction);
-            criteria_deriv(w, duc, seeds[c].dx, d);
+            deriv_fill(w, &seeds[c], duc, &dr[c]);
+            for (int e = 0; e < FEM_N_ELEM; ++e) criteria_deriv_elem(w, e, duc, seeds[c].dx, dr[c].crit);
+            ks_deriv(w, &dr[c]);
         }
     free(rhs);
     free(du);
+    return rc;
+}
+
+int fem_wing_tank_last(const fem_wing *w)
+{
+    int last = -1;
+    for (int e = 0; e < FEM_N_ELEM; ++e)
+        if (w->def.tank_vol[e] > 0.0) last = e;
+    return last;
+}
+
+/* Level of the seed components (fem_wing.h): the design of element l and the loads at node l + 1 are level
+ * l; nz the outermost level; fuel_wing the last tank element's; the loads at node 0 no level (they act on
+ * the clamp and move nothing). Copies the components of level l of s into part (zeroed first); returns
+ * whether any is nonzero. */
+static int seed_level(const fem_wing *w, const fem_seed *s, int l, fem_seed *part)
+{
+    memset(part, 0, sizeof *part);
+    int any = 0;
+    for (int j = 0; j < FEM_N_XE; ++j) {
+        const int k = fem_x_index(l, j);
+        part->dx[k] = s->dx[k];
+        any |= s->dx[k] != 0.0;
+    }
+    for (int d = 0; d < 6; ++d) {
+        part->dload[6 * (l + 1) + d] = s->dload[6 * (l + 1) + d];
+        any |= s->dload[6 * (l + 1) + d] != 0.0;
+    }
+    if (l == FEM_N_ELEM - 1) {
+        part->dnz = s->dnz;
+        any |= s->dnz != 0.0;
+    }
+    if (l == fem_wing_tank_last(w)) {
+        part->dfuel = s->dfuel;
+        any |= s->dfuel != 0.0;
+    }
+    return any;
+}
+
+int fem_wing_derivative_split(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
+                              const fem_seed *seeds, fem_result *dr, char *err, size_t err_len)
+{
+    if (deriv_ready(w, r, "fem_wing_derivative_split", err, err_len) != 0) return -1;
+    if (n <= 0) return 0;
+    /* level[c * N_ELEM + l]: column of seed c's level-l part in rhs / du, or -1 when that part is empty */
+    const size_t n_lev = (size_t)n * FEM_N_ELEM;
+    int *col = malloc(sizeof(int) * n_lev);
+    double *rhs = malloc(sizeof(double) * FEM_N_DOF * n_lev);
+    double *du = malloc(sizeof(double) * FEM_N_DOF * n_lev);
+    fem_seed *part = malloc(sizeof *part);
+    if (!col || !rhs || !du || !part) {
+        free(col);
+        free(rhs);
+        free(du);
+        free(part);
+        set_err(err, err_len, "fem_wing_derivative_split: out of memory for %d seeds", n);
+        return -1;
+    }
+    int n_col = 0;
+    for (int c = 0; c < n; ++c)
+        for (int l = 0; l < FEM_N_ELEM; ++l) {
+            col[(size_t)c * FEM_N_ELEM + l] = -1;
+            if (!seed_level(w, &seeds[c], l, part)) continue;
+            seed_rhs(w, load, nz, fuel, r->u, part, rhs + (size_t)n_col * FEM_N_DOF);
+            col[(size_t)c * FEM_N_ELEM + l] = n_col++;
+        }
+    int rc = n_col > 0 ? solve(w, n_col, rhs, du, err, err_len) : 0;
+    for (int c = 0; c < n && rc == 0; ++c) {
+        /* Suffix sums from the tip inwards: at element e, acc = the response to the levels >= e, all that
+         * element e's criteria depend on; element e's criteria are exactly zero while no level >= e is set. */
+        double acc[FEM_N_DOF];
+        int started = 0;
+        memset(acc, 0, sizeof acc);
+        memset(dr[c].crit, 0, sizeof dr[c].crit);
+        for (int e = FEM_N_ELEM - 1; e >= 0; --e) {
+            const int q = col[(size_t)c * FEM_N_ELEM + e];
+            if (q >= 0) {
+                const double *d = du + (size_t)q * FEM_N_DOF;
+                for (int i = 0; i < FEM_N_DOF; ++i) acc[i] += d[i];
+                started = 1;
+            }
+            if (started) criteria_deriv_elem(w, e, acc, seeds[c].dx, dr[c].crit);
+        }
+        deriv_fill(w, &seeds[c], acc, &dr[c]);
+        ks_deriv(w, &dr[c]);
+    }
+    free(col);
+    free(rhs);
+    free(du);
+    free(part);
     return rc;
 }

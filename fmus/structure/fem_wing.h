@@ -129,6 +129,21 @@ int fem_wing_analyse(fem_wing *w, const double *load, double nz, double fuel, fe
 int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
                         const fem_seed *seeds, fem_result *dr, char *err, size_t err_len);
 
+/* As fem_wing_derivative, with the criteria of element e computed from the part of each seed they depend on:
+ * the design of elements >= e, the loads at nodes > e, nz, and fuel_wing when the tank reaches element e or
+ * beyond (fem_wing_tank_last). The cantilever is statically determinate, so the rest of the seed moves
+ * element e rigidly and changes none of its criteria: the values equal fem_wing_derivative's up to rounding,
+ * and the pairs outside that pattern come out exactly zero (what Structure.fmu declares). Cost: one
+ * multi-right-hand-side solve over the seeds' non-empty levels (level l = the design of element l and the
+ * loads at node l + 1; nz joins the outermost level, fuel_wing the last tank element's level) and the
+ * criteria of the elements at or inboard of a seed's outermost level; u, mass, tip and ks are the whole
+ * seed's. */
+int fem_wing_derivative_split(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
+                              const fem_seed *seeds, fem_result *dr, char *err, size_t err_len);
+
+/* Last element holding fuel (tank_vol > 0), -1 if none. */
+int fem_wing_tank_last(const fem_wing *w);
+
 /* Node masses (kg) of structure (with allowances) and fuel, before the engine. */
 void fem_wing_node_mass(const fem_wing *w, double fuel, double m_struct[FEM_N_NODE], double m_fuel[FEM_N_NODE]);
 

@@ -11,7 +11,8 @@
  * depend only on the design of elements >= e (own stiffness; masses outboard), the loads at stations > e,
  * nz, and fuel_wing when the tank reaches element e or beyond; no output depends on load[0] (it acts on
  * the clamp); disp[0] depends on nothing; mass only on x. The directional derivatives honour the same
- * pattern exactly: criteria of element e are differentiated with the independent seeds removed.
+ * pattern exactly: fem_wing_derivative_split differentiates the criteria of element e with the independent
+ * seeds removed, in one multi-right-hand-side solve per call.
  */
 #include <stddef.h>
 #include <stdio.h>
@@ -200,6 +201,13 @@ static int st_work_create(void **work, void *state, const fmu_env *env)
         free(k);
         return -1;
     }
+    if (fem_wing_tank_last(k->w) != tank_last_elem()) { /* the declared pattern must be the core's */
+        fmu_log(env, FMU_ERROR, "logStatusError", "Structure: tank reaches element %d in the model, %d in the "
+                "declared dependencies", fem_wing_tank_last(k->w), tank_last_elem());
+        fem_wing_free(&k->w);
+        free(k);
+        return -1;
+    }
     *work = k;
     return 0;
 }
@@ -341,31 +349,17 @@ static fmu_status st_directional_derivative(void *state, void *work, const size_
         fmu_log(env, FMU_ERROR, "logStatusError", "Structure: out of memory in directional derivative");
         return FMU_ERROR;
     }
-    const int tank_last = tank_last_elem();
+    /* One call: the core differentiates the criteria of element e with the seed restricted to the inputs
+     * they depend on (the same pattern as st_dep, checked at instantiation), the other outputs with the
+     * whole seed. */
+    memset(seed, 0, sizeof *seed);
+    for (size_t j = 0; j < n_known; ++j) seed_add(seed, known[j], dv_known[j]);
     char err[256];
-    /* Pass -1: every output that is not a per-patch criterion, with the full seed; pass e: the criteria of
-     * element e with the seed restricted to the inputs they depend on. */
-    for (int pass = -1; pass < FEM_N_ELEM && rc == FMU_OK; ++pass) {
-        int needed = 0;
-        for (size_t i = 0; i < n_unknown && !needed; ++i) needed = crit_elem(unknown[i]) == pass;
-        if (!needed) continue;
-        memset(seed, 0, sizeof *seed);
-        for (size_t j = 0; j < n_known; ++j) {
-            const size_t probe = pass < 0 ? ST_VR_KS : (size_t)ST_VR_CRIT + (size_t)pass * FEM_N_WALL;
-            if (pass < 0 || st_dep(probe, known[j], tank_last)) seed_add(seed, known[j], dv_known[j]);
-        }
-        if (fem_wing_derivative(k->w, s->load, s->nz, s->fuel_wing, &k->r, 1, seed, d, err, sizeof err) != 0) {
-            fmu_log(env, FMU_ERROR, "logStatusError", "Structure: %s", err);
-            rc = FMU_ERROR;
-            break;
-        }
-        for (size_t i = 0; i < n_unknown; ++i) {
-            if (crit_elem(unknown[i]) != pass) continue;
-            const size_t u = unknown[i];
-            /* disp[0] and, for loads-only seeds, mass are exactly zero already (node 0 is clamped). */
-            dv_unknown[i] = result_at(d, u);
-        }
-    }
+    if (fem_wing_derivative_split(k->w, s->load, s->nz, s->fuel_wing, &k->r, 1, seed, d, err, sizeof err) != 0) {
+        fmu_log(env, FMU_ERROR, "logStatusError", "Structure: %s", err);
+        rc = FMU_ERROR;
+    } else
+        for (size_t i = 0; i < n_unknown; ++i) dv_unknown[i] = result_at(d, unknown[i]);
     free(seed);
     free(d);
     return rc;
