@@ -10,13 +10,14 @@
  *      the study's formulation (alpha_i, delta_e_i variables): the derivative time (forming + solves)
  *      apart from the analyses.
  * CPU time (clock(): the process's, both cores' contention aside) and wall time. Prints; asserts nothing.
- * Usage: bench_deriv [case dir] [fmu dir]
+ * Usage: bench_deriv [case dir] [fmu dir] [parts, e.g. "c" or "ab"; default all]
  */
 #include "bench_clock.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "mst_cmd_common.h"
@@ -42,6 +43,7 @@ static void print_counts(const mst_deriv_counts *k)
 int main(int argc, char **argv)
 {
     const char *case_dir = argc > 1 ? argv[1] : BENCH_CASE, *fmu_dir = argc > 2 ? argv[2] : BENCH_FMU_DIR;
+    const char *parts = argc > 3 ? argv[3] : "abc";
     char err[8192];
     mst_case *c = mst_case_load(case_dir, err, sizeof err);
     if (!c) return fprintf(stderr, "%s\n", err), 1;
@@ -58,7 +60,7 @@ int main(int argc, char **argv)
     /* (a) */
     mst_deriv_newton nw;
     if (mst_deriv_newton_open(s, &nw, err, sizeof err)) return fprintf(stderr, "%s\n", err), 1;
-    for (int solver = 0; solver < 2; ++solver) {
+    for (int solver = 0; solver < 2 && strchr(parts, 'a'); ++solver) {
         for (int rep = 0; rep < 2; ++rep) { /* rep 0 warms the lattice (Mach) and Newton's factor */
             double t0 = bench_now(), c0 = cpu(), alpha_last = 0, drag_last = 0;
             int iters = 0, fsi = 0;
@@ -97,7 +99,7 @@ int main(int argc, char **argv)
     /* (b) */
     in.fuel = 8000;
     if (mst_point_trim(s, &in, &set, &o, err, sizeof err)) return fprintf(stderr, "%s\n", err), 1;
-    {
+    if (strchr(parts, 'b')) {
         const size_t nx = mst_deriv_n_design(s);
         double w[MST_DPT_N_OUT] = {1, 0, 0, 0, 0}, d_in[MST_DPT_N_IN], *d_x = malloc(nx * sizeof *d_x);
         for (int rep = 0; rep < 2; ++rep) {
@@ -116,20 +118,21 @@ int main(int argc, char **argv)
         free(d_x);
     }
     /* (c) */
-    {
+    if (strchr(parts, 'c')) {
         const size_t nx = mst_deriv_n_design(s);
         mst_deriv_lc_result r, st;
         double t0 = bench_now(), c0 = cpu();
         if (mst_deriv_loads_nested(s, &set, NULL, 0, nx, 1, &r, err, sizeof err)) return fprintf(stderr, "%s\n", err), 1;
-        printf("  (c) ten load cases, nested: criteria gradients (383 x %zu each) %.2f s wall of %.2f s total (%.2f s "
-               "CPU total)\n", nx, r.seconds_derivatives, bench_now() - t0, cpu() - c0);
+        printf("  (c) ten load cases, nested: criteria gradients (383 x %zu each) %.2f s wall, %.2f s CPU, of %.2f s "
+               "wall, %.2f s CPU total\n", nx, r.seconds_derivatives, r.cpu_seconds_derivatives, bench_now() - t0,
+               cpu() - c0);
         print_counts(&r.counts);
         t0 = bench_now();
         c0 = cpu();
         if (mst_deriv_loads_study(s, &set, NULL, 0, r.alpha, r.delta_e, nx, 1, &st, err, sizeof err))
             return fprintf(stderr, "%s\n", err), 1;
-        printf("      study formulation: %.2f s wall of %.2f s total (%.2f s CPU total)\n", st.seconds_derivatives,
-               bench_now() - t0, cpu() - c0);
+        printf("      study formulation: %.2f s wall, %.2f s CPU, of %.2f s wall, %.2f s CPU total\n",
+               st.seconds_derivatives, st.cpu_seconds_derivatives, bench_now() - t0, cpu() - c0);
         print_counts(&st.counts);
         mst_deriv_lc_result_free(&r);
         mst_deriv_lc_result_free(&st);

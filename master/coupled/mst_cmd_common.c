@@ -129,9 +129,13 @@ int mst_cmd_open(const mst_cmd_opts *o, mst_case **c, mst_system **s)
     return 0;
 }
 
-double mst_cmd_now(void)
+static double cmd_clock(clockid_t id)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(id, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
+
+double mst_cmd_now(void) { return cmd_clock(CLOCK_MONOTONIC); }
+
+double mst_cmd_cpu_now(void) { return cmd_clock(CLOCK_PROCESS_CPUTIME_ID); }

@@ -36,4 +36,7 @@ const char *mst_cmd_fmu_dir(const mst_cmd_opts *o);
 /* Seconds of a monotonic clock. */
 double mst_cmd_now(void);
 
+/* CPU seconds this process has used (CLOCK_PROCESS_CPUTIME_ID): timings on a shared machine. */
+double mst_cmd_cpu_now(void);
+
 #endif

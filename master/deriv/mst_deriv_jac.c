@@ -21,6 +21,9 @@
 #include <string.h>
 
 extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
+extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha,
+                   const double *a, const int *lda, const double *b, const int *ldb, const double *beta, double *c,
+                   const int *ldc, size_t lta, size_t ltb);
 extern void dgetrs_(const char *trans, const int *n, const int *nrhs, const double *a, const int *lda,
                     const int *ipiv, double *b, const int *ldb, int *info, size_t trans_len);
 
@@ -496,6 +499,15 @@ static int dj_solve(const double *lu, const int *ipiv, int n, int trans, double 
     return info == 0 ? 0 : -1;
 }
 
+/* C (m x n) += A (m x k, leading dimension m) B (k x n, leading dimension ldb), column-major (BLAS dgemm). */
+static void dj_gemm_acc(const double *A, size_t m, size_t k, const double *B, size_t ldb, size_t n, double *C)
+{
+    if (m == 0 || n == 0 || k == 0) return;
+    const int im = (int)m, in = (int)n, ik = (int)k, ib = (int)ldb;
+    const double one = 1.0;
+    dgemm_("N", "N", &im, &in, &ik, &one, A, &im, B, &ib, &one, C, &im, 1, 1);
+}
+
 int mst_deriv_jac_direct(mst_deriv_jac *j, double *dydz)
 {
     const size_t nz = j->n_z, ny = j->n_y;
@@ -504,12 +516,8 @@ int mst_deriv_jac_direct(mst_deriv_jac *j, double *dydz)
     for (size_t i = 0; i < NU * nz; ++i) du[i] = -j->r_z[i];
     if (dj_solve(j->lu, j->ipiv, NU, 0, du, (int)nz)) return free(du), -1;
     j->counts.solves += (int)nz;
-    for (size_t c = 0; c < nz; ++c)
-        for (size_t i = 0; i < ny; ++i) {
-            double a = j->y_z[c * ny + i];
-            for (size_t k = 0; k < NU; ++k) a += j->y_u[k * ny + i] * du[c * NU + k];
-            dydz[c * ny + i] = a;
-        }
+    memcpy(dydz, j->y_z, sizeof(double) * ny * nz);
+    dj_gemm_acc(j->y_u, ny, NU, du, NU, nz, dydz);
     free(du);
     return 0;
 }
@@ -552,13 +560,10 @@ int mst_deriv_jac_study(mst_deriv_jac *j, double *dydp)
     }
     if (dj_solve(lu, ipiv, NQ, 0, dq, (int)np)) goto out;
     j->counts.solves += (int)np;
-    for (size_t c = 0; c < np; ++c)
-        for (size_t i = 0; i < ny; ++i) {
-            /* the explicit part: y's own column of p */
-            double a = c < 2 ? j->y_u[(NQ + c) * ny + i] : j->y_z[(c - 2) * ny + i];
-            for (int k = 0; k < NQ; ++k) a += j->y_u[(size_t)k * ny + i] * dq[c * NQ + k];
-            dydp[c * ny + i] = a;
-        }
+    /* the explicit part: y's own column of p, then + dy/dq dq */
+    memcpy(dydp, j->y_u + (size_t)NQ * ny, sizeof(double) * ny * 2);
+    memcpy(dydp + 2 * ny, j->y_z, sizeof(double) * ny * j->n_z);
+    dj_gemm_acc(j->y_u, ny, NQ, dq, NQ, np, dydp);
     rc = 0;
 out:
     free(lu);

@@ -127,7 +127,7 @@ static int dl_run(mst_system *s, const mst_point_settings *set, const size_t *ca
             if (dl_read_criteria(s, r->g + i * NC, err, err_len)) goto fail;
             continue;
         }
-        const double t0 = mst_cmd_now();
+        const double t0 = mst_cmd_now(), cpu0 = mst_cmd_cpu_now();
         mst_deriv_jac j;
         if (mst_deriv_jac_form(s, &in, n_x, 1, 0, &j, err, err_len)) goto fail;
         /* columns of dy: nested z = (8 point inputs, x); study p = (alpha, delta_e, 8 point inputs, x) */
@@ -156,6 +156,7 @@ static int dl_run(mst_system *s, const mst_point_settings *set, const size_t *ca
         free(dy);
         mst_deriv_jac_free(&j);
         r->seconds_derivatives += mst_cmd_now() - t0;
+        r->cpu_seconds_derivatives += mst_cmd_cpu_now() - cpu0;
     }
     return 0;
 fail:

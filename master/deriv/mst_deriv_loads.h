@@ -39,6 +39,7 @@ typedef struct mst_deriv_lc_result {
     double *dr_dp;          /* n_cases blocks of 2 x 2, column-major: d(R_n, R_m)/d(alpha, delta_e) */
     mst_deriv_counts counts; /* summed over the cases */
     double seconds_derivatives; /* wall time of forming and solving (not the analyses) */
+    double cpu_seconds_derivatives; /* the same in CPU time of the process */
 } mst_deriv_lc_result;
 
 void mst_deriv_lc_result_free(mst_deriv_lc_result *r);
