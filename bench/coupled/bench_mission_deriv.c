@@ -5,7 +5,8 @@
  * adjoints (each one interface Jacobian formed from the units' directional derivatives, one dense LU, one
  * transposed solve: mst_deriv_jac.h), Mission directional derivatives (4 per point), Mission steps with
  * step sensitivities. Also the split of the gradient's time: the flight with its recording, of which the
- * point adjoints, and the reverse sweep. No assertions (tests/deriv/test_mission_*.c check the numbers).
+ * point adjoints, and the reverse sweep (wall). Wall and CPU time of the process (the machine is shared).
+ * No assertions (tests/deriv/test_mission_*.c check the numbers).
  * Usage: bench_mission_deriv [case dir] [fmu dir] [N] [n_x]   (n_x: design variables, default all)
  */
 #include "bench_clock.h"
@@ -68,26 +69,28 @@ int main(int argc, char **argv)
     set.n_steps = n;
     set.t_est = t_est;
     mst_mission_result res;
-    double t0 = bench_now();
+    double t0 = bench_now(), c0 = bench_cpu_now();
     if (mst_deriv_mission_coupled_fly(s, &prog, &set, NULL, mc.m_fuel0, &res, err, sizeof err) != 0) {
         fprintf(stderr, "%s\n", err);
         goto done;
     }
-    const double t_an = bench_now() - t0;
+    const double t_an = bench_now() - t0, c_an = bench_cpu_now() - c0;
     const long an = res.n_aero_evals;
     mst_mission_result_free(&res);
     mst_deriv_mission_coupled d;
     t0 = bench_now();
+    c0 = bench_cpu_now();
     if (mst_deriv_mission_coupled_run(s, &prog, &set, NULL, mc.m_fuel0, n_x, &d, err, sizeof err) != 0) {
         fprintf(stderr, "%s\n", err);
         goto done;
     }
-    const double t_gr = bench_now() - t0;
+    const double t_gr = bench_now() - t0, c_gr = bench_cpu_now() - c0;
     printf("coupled mission gradient benchmark: case %s, euler, %d steps, %zu structural + %d mission variables\n",
            case_dir, n, n_x, MST_DMS_N_DESIGN);
-    printf("  one analysis:           %8.3f s  (%ld trimmed analyses, trip fuel %.4f kg)\n", t_an, an,
-           d.m.value[MST_DMS_TRIP_FUEL]);
-    printf("  analysis + gradient:    %8.3f s  (ratio %.2f; goal <= 3)\n", t_gr, t_gr / t_an);
+    printf("  one analysis:           %8.3f s wall, %8.3f s CPU  (%ld trimmed analyses, trip fuel %.4f kg)\n", t_an,
+           c_an, an, d.m.value[MST_DMS_TRIP_FUEL]);
+    printf("  analysis + gradient:    %8.3f s wall, %8.3f s CPU  (ratio %.2f wall, %.2f CPU; goal <= 3)\n", t_gr, c_gr,
+           t_gr / t_an, c_gr / c_an);
     printf("    recorded flight        %8.3f s, of which point adjoints %.3f s (%.1f ms each)\n", d.t_analysis,
            d.t_adjoint, 1e3 * d.t_adjoint / (double)(d.m.n_points ? d.m.n_points : 1));
     printf("    reverse sweep + chain  %8.3f s\n", d.t_derivative);

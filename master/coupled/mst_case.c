@@ -283,7 +283,7 @@ static int mst_parse_settings(mst_case *c, const cJSON *obj, char *err, size_t e
     const cJSON *ps = cJSON_GetObjectItemCaseSensitive(obj, "point_solver");
     if (ps) {
         if (cJSON_IsString(ps) && strcmp(ps->valuestring, "newton") == 0)
-            s->point_newton = 0;
+            s->point_newton = 1;
         else if (cJSON_IsString(ps) && strcmp(ps->valuestring, "gauss-seidel") == 0)
             s->point_newton = 0;
         else {

@@ -25,7 +25,7 @@ static char *replace(const char *text, const char *from, const char *to)
 
 static void write_file(const char *dir, const char *name, const char *text)
 {
-    char path[1024];
+    char path[2048]; /* dir (< 1024) + name */
     snprintf(path, sizeof path, "%s/%s", dir, name);
     FILE *f = fopen(path, "wb");
     if (f) {
@@ -37,9 +37,9 @@ static void write_file(const char *dir, const char *name, const char *text)
 static const char *g_case_dir, *g_fmu_dir, *g_work;
 static char *g_case_json, *g_lc_json, *g_mission_json;
 
-/* Writes a broken case (one replacement in case.json or load_cases.json), loads it (and opens the system
- * when `open` is set) and checks that it fails with an error containing every string of `want`. */
-static void expect_error(const char *name, int in_lc, const char *from, const char *to, int open, const char *const *want)
+/* Writes the a320 case with one replacement in case.json or load_cases.json into work/name and loads it
+ * (NULL with err on failure, or when the replacement's text is absent). */
+static mst_case *load_edited(const char *name, int in_lc, const char *from, const char *to, char *err, size_t err_len)
 {
     char dir[1024];
     snprintf(dir, sizeof dir, "%s/%s", g_work, name);
@@ -47,16 +47,24 @@ static void expect_error(const char *name, int in_lc, const char *from, const ch
     char *cj = in_lc ? strdup(g_case_json) : replace(g_case_json, from, to);
     char *lj = in_lc ? replace(g_lc_json, from, to) : strdup(g_lc_json);
     CHECK(cj && lj, name);
-    if (!cj || !lj) {
-        free(cj);
-        free(lj);
-        return;
+    mst_case *c = NULL;
+    if (cj && lj) {
+        write_file(dir, "case.json", cj);
+        write_file(dir, "load_cases.json", lj);
+        write_file(dir, "mission.json", g_mission_json);
+        c = mst_case_load(dir, err, err_len);
     }
-    write_file(dir, "case.json", cj);
-    write_file(dir, "load_cases.json", lj);
-    write_file(dir, "mission.json", g_mission_json);
+    free(cj);
+    free(lj);
+    return c;
+}
+
+/* Writes a broken case (one replacement in case.json or load_cases.json), loads it (and opens the system
+ * when `open` is set) and checks that it fails with an error containing every string of `want`. */
+static void expect_error(const char *name, int in_lc, const char *from, const char *to, int open, const char *const *want)
+{
     char err[2048] = "";
-    mst_case *c = mst_case_load(dir, err, sizeof err);
+    mst_case *c = load_edited(name, in_lc, from, to, err, sizeof err);
     mst_system *s = NULL;
     if (c && open) {
         mst_callbacks cb = {NULL, NULL, 0};
@@ -72,8 +80,6 @@ static void expect_error(const char *name, int in_lc, const char *from, const ch
     }
     mst_system_close(&s);
     mst_case_free(&c);
-    free(cj);
-    free(lj);
 }
 
 int main(int argc, char **argv)
@@ -112,6 +118,23 @@ int main(int argc, char **argv)
         mst_case_free(&c);
         CHECK(c == NULL, "free sets NULL");
     }
+
+    /* settings.point_solver selects the solver: "newton" sets it, "gauss-seidel" and the default clear it */
+    static const char *const solver_name[2] = {"gauss-seidel", "newton"};
+    for (int nw = 0; nw < 2; ++nw) {
+        char to[96], name[64];
+        snprintf(to, sizeof to, "\"jacobian\": \"coupled\", \"point_solver\": \"%s\"", solver_name[nw]);
+        snprintf(name, sizeof name, "point_solver_%s", solver_name[nw]);
+        mst_case *cs = load_edited(name, 0, "\"jacobian\": \"coupled\"", to, err, sizeof err);
+        CHECK(cs != NULL, err);
+        if (cs) CHECK(mst_case_get_settings(cs)->point_newton == nw, name);
+        mst_case_free(&cs);
+    }
+    c = mst_case_load(g_case_dir, err, sizeof err);
+    CHECK(c && mst_case_get_settings(c)->point_newton == 0, "point_solver default: Gauss-Seidel");
+    mst_case_free(&c);
+    expect_error("point_solver_bad", 0, "\"jacobian\": \"coupled\"", "\"jacobian\": \"coupled\", \"point_solver\": \"jacobi\"",
+                 0, (const char *const[]){"case.json", "settings.point_solver", "jacobi", NULL});
 
     expect_error("unknown_key", 0, "\"fmus\": {", "\"fmuz\": 1, \"fmus\": {", 0,
                  (const char *const[]){"case.json", "unknown key \"fmuz\"", NULL});
