@@ -248,7 +248,7 @@ static int mst_parse_settings(mst_case *c, const cJSON *obj, char *err, size_t e
     s->delta_e_max = 15.0 * MST_DEG;
     s->rotation_max = 10.0 * MST_DEG;
     s->coupled_jacobian = 1;
-    s->point_newton = 0;
+    s->point_newton = 1;
     if (!obj) return 0;
     static const char *const keys[] = {"fsi_tol", "fsi_max_iter", "trim_tol", "trim_max_iter", "alpha_max_deg",
                                        "delta_e_max_deg", "rotation_max_deg", "jacobian", "point_solver", "mission", NULL};

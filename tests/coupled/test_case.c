@@ -119,7 +119,7 @@ int main(int argc, char **argv)
         CHECK(c == NULL, "free sets NULL");
     }
 
-    /* settings.point_solver selects the solver: "newton" sets it, "gauss-seidel" and the default clear it */
+    /* settings.point_solver selects the solver: "newton" (the default) sets it, "gauss-seidel" clears it */
     static const char *const solver_name[2] = {"gauss-seidel", "newton"};
     for (int nw = 0; nw < 2; ++nw) {
         char to[96], name[64];
@@ -131,7 +131,7 @@ int main(int argc, char **argv)
         mst_case_free(&cs);
     }
     c = mst_case_load(g_case_dir, err, sizeof err);
-    CHECK(c && mst_case_get_settings(c)->point_newton == 0, "point_solver default: Gauss-Seidel");
+    CHECK(c && mst_case_get_settings(c)->point_newton == 1, "point_solver default: Newton");
     mst_case_free(&c);
     expect_error("point_solver_bad", 0, "\"jacobian\": \"coupled\"", "\"jacobian\": \"coupled\", \"point_solver\": \"jacobi\"",
                  0, (const char *const[]){"case.json", "settings.point_solver", "jacobi", NULL});
