@@ -13,6 +13,7 @@ add_library(acs_coupled STATIC
   # part 2: the coupled mission
   mst_mission.c
   mst_mission_program.c
+  mst_mission_design.c
   mst_mission_coupled.c
   mst_mission_samples.c
   mst_mission_out.c

@@ -52,7 +52,8 @@ void mst_cmd_mission_help(void)
            "  --out DIR      results folder (default out/<case name>-mission), written completely or not at all\n"
            "  --fmu-dir DIR  where the FMUs are (default $AEROCOSIM_FMU_DIR, else the build's fmus/)\n"
            "  --design FILE  the wing design (design.json, e.g. from `aerocosim optimise`) instead of the FMU's\n"
-           "                 initial design\n"
+           "                 initial design; its \"mission\" section (a profile optimisation's) replaces the\n"
+           "                 program's initial fuel, thrust settings, climb and cruise ends\n"
            "  --convergence  also trip fuel against N for the three schemes against simpson at 1280 steps, and\n"
            "                 trip fuel, d(trip fuel)/d(initial fuel), d(trip fuel)/d(x[0]) against N (20 .. the max)\n"
            "                 against simpson at the max (convergence_derivatives.csv)\n"
@@ -318,6 +319,12 @@ int mst_cmd_mission(int argc, char **argv)
     s = mst_system_open(c, fmu_dir, &cb, err, sizeof err);
     if (!s || (design && mst_design_apply_file(s, design, err, sizeof err)))
         goto fail;
+    int n_mission = 0; /* a profile optimisation's design: its mission variables replace the program's */
+    if (design && mst_design_apply_mission_file(design, &prog, &n_mission, err, sizeof err))
+        goto fail;
+    if (n_mission)
+        fprintf(stderr, "mission: %d mission design variable(s) from %s (initial fuel %.2f kg)\n", n_mission, design,
+                prog.fuel0);
     mst_mission_coupled mc;
     double t0 = now_s();
     if (mst_mission_coupled_fly(s, &prog, scheme, steps, 0.0, 1, &cb, &mc, &res, err, sizeof err) != 0)

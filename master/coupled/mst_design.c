@@ -2,6 +2,7 @@
 #include "mst_design.h"
 
 #include "mst_json.h"
+#include "mst_mission_design.h"
 
 #include <cjson/cJSON.h>
 #include <errno.h>
@@ -43,9 +44,10 @@ int mst_design_apply_file(mst_system *s, const char *path, char *err, size_t err
     }
     cJSON_ArrayForEach(e, root)
     {
-        if (strcmp(e->string, "aerocosim_design") && strcmp(e->string, "structure") && strcmp(e->string, "info")) {
-            snprintf(err, err_len, "design %s: unknown field \"%s\" (expected aerocosim_design, structure, info)", path,
-                     e->string);
+        if (strcmp(e->string, "aerocosim_design") && strcmp(e->string, "structure") && strcmp(e->string, "mission") &&
+            strcmp(e->string, "info")) {
+            snprintf(err, err_len, "design %s: unknown field \"%s\" (expected aerocosim_design, structure, mission, info)",
+                     path, e->string);
             goto out;
         }
     }
@@ -86,8 +88,62 @@ out:
     return rc;
 }
 
+int mst_design_apply_mission_file(const char *path, mst_mission_program *prog, int *n_set, char *err, size_t err_len)
+{
+    *n_set = 0;
+    char *text = mst_json_read_text(path, NULL, err, err_len);
+    if (!text) return -1;
+    cJSON *root = cJSON_Parse(text);
+    free(text);
+    if (!root) {
+        snprintf(err, err_len, "design %s: not valid JSON", path);
+        return -1;
+    }
+    const cJSON *sec = cJSON_GetObjectItemCaseSensitive(root, "mission"), *e;
+    int rc = -1;
+    double v[MST_DMS_N_DESIGN], lo[MST_DMS_N_DESIGN], up[MST_DMS_N_DESIGN];
+    if (!sec) {
+        rc = 0; /* a structure-only design: the program stays as the case has it */
+        goto out;
+    }
+    if (!cJSON_IsObject(sec)) {
+        snprintf(err, err_len, "design %s: field \"mission\" must be an object of mission design variables", path);
+        goto out;
+    }
+    if (mst_mission_design_get(prog, v, err, err_len)) goto out;
+    mst_mission_design_bounds(prog, lo, up); /* of the case's program, before any value of the file */
+    cJSON_ArrayForEach(e, sec)
+    {
+        int k = 0;
+        while (k < MST_DMS_N_DESIGN && strcmp(mst_dms_design_name[k], e->string)) ++k;
+        if (k == MST_DMS_N_DESIGN) {
+            snprintf(err, err_len, "design %s: mission.%s: not a mission design variable (initial_fuel, "
+                     "thrust_setting_2.4, ..., cruise_length_3.3)", path, e->string);
+            goto out;
+        }
+        if (!cJSON_IsNumber(e) || !isfinite(e->valuedouble) || e->valuedouble < lo[k] || e->valuedouble > up[k]) {
+            snprintf(err, err_len, "design %s: mission.%s: value %.9g must be a number in [%.9g, %.9g] (%s)", path,
+                     e->string, cJSON_IsNumber(e) ? e->valuedouble : NAN, lo[k], up[k],
+                     mst_mission_design_bound_reason(k));
+            goto out;
+        }
+        v[k] = e->valuedouble;
+        ++*n_set;
+    }
+    rc = mst_mission_design_set(prog, v, err, err_len);
+out:
+    cJSON_Delete(root);
+    return rc;
+}
+
 int mst_design_write(const char *path, const char *const *names, const double *x, size_t n, const cJSON *info,
                      char *err, size_t err_len)
+{
+    return mst_design_write_mission(path, names, x, n, NULL, info, err, err_len);
+}
+
+int mst_design_write_mission(const char *path, const char *const *names, const double *x, size_t n,
+                             const double *mission, const cJSON *info, char *err, size_t err_len)
 {
     cJSON *root = cJSON_CreateObject(), *sec = cJSON_CreateObject();
     int bad = !root || !sec || !cJSON_AddNumberToObject(root, "aerocosim_design", 1);
@@ -97,6 +153,13 @@ int mst_design_write(const char *path, const char *const *names, const double *x
         cJSON *v = mst_json_exact_number(x[k]);
         if (!v) bad = 1;
         else cJSON_AddItemToObject(sec, names[k], v);
+    }
+    cJSON *ms = !bad && mission ? cJSON_AddObjectToObject(root, "mission") : NULL;
+    if (mission && !ms) bad = 1;
+    for (int k = 0; !bad && ms && k < MST_DMS_N_DESIGN; ++k) {
+        cJSON *v = mst_json_exact_number(mission[k]);
+        if (!v) bad = 1;
+        else cJSON_AddItemToObject(ms, mst_dms_design_name[k], v);
     }
     if (!bad && info) {
         cJSON *dup = cJSON_Duplicate(info, 1);

@@ -40,6 +40,11 @@ int opt_checkpoint_write(const char *path, const opt_checkpoint *c, char *err, s
         bad |= !x || !h;
         if (x) cJSON_AddItemToObject(root, "x", x);
         if (h) cJSON_AddItemToObject(root, "history", h);
+        if (c->best_x && c->best_iter >= 0) {
+            cJSON *b = opt_ck_array(c->best_x, c->n);
+            bad |= !b || !cJSON_AddNumberToObject(root, "best_iter", c->best_iter);
+            if (b) cJSON_AddItemToObject(root, "best_x", b);
+        }
         for (int k = 0; !bad && k < c->n_hist; ++k) {
             const opt_iter *it = &c->hist[k];
             double row[8 + OPT_MAX_EXTRA] = {it->iter, it->alg_mod, it->f, it->inf_pr, it->inf_du, it->mu, it->time, it->viol};
@@ -94,6 +99,7 @@ static int opt_ck_numbers(const cJSON *a, double *v, int n, int allow_null)
 int opt_checkpoint_read(const char *path, opt_checkpoint *c, char *err, size_t err_len)
 {
     memset(c, 0, sizeof *c);
+    c->best_iter = -1;
     FILE *f = fopen(path, "rb");
     if (!f) {
         snprintf(err, err_len, "checkpoint %s: cannot open: %s", path, strerror(errno));
@@ -156,6 +162,15 @@ int opt_checkpoint_read(const char *path, opt_checkpoint *c, char *err, size_t e
         o->viol = row[7];
         for (int e = 0; e < c->n_extra; ++e) o->extra[e] = row[8 + e];
     }
+    const cJSON *bi = cJSON_GetObjectItemCaseSensitive(root, "best_iter"), *bx = cJSON_GetObjectItemCaseSensitive(root, "best_x");
+    if (bi || bx) { /* optional: both or neither */
+        field = "best_iter";
+        if (!cJSON_IsNumber(bi) || bi->valueint < 0 || bi->valueint > c->iter) goto bad;
+        field = "best_x";
+        c->best_x = malloc((size_t)c->n * sizeof *c->best_x);
+        if (!c->best_x || opt_ck_numbers(bx, c->best_x, c->n, 0)) goto bad;
+        c->best_iter = bi->valueint;
+    }
     cJSON_Delete(root);
     return 0;
 bad:
@@ -170,7 +185,10 @@ void opt_checkpoint_free(opt_checkpoint *c)
 {
     free(c->x);
     free(c->hist);
+    free(c->best_x);
     c->x = NULL;
     c->hist = NULL;
+    c->best_x = NULL;
+    c->best_iter = -1;
     c->n = c->n_hist = 0;
 }

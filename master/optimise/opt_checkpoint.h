@@ -18,6 +18,8 @@ typedef struct opt_checkpoint {
     int n_extra;           /* extra history columns */
     opt_iter *hist;        /* n_hist rows, iterations 0..iter */
     int n_hist;
+    int best_iter;         /* opt_settings.keep_best: the best feasible iterate so far, -1 none (optional) */
+    double *best_x;        /* n, its x (NULL when best_iter < 0) */
 } opt_checkpoint;
 
 /* Writes the checkpoint atomically. 0, or -1 with a message naming the file. */

@@ -35,7 +35,7 @@
 
 void opt_cmd_optimise_help(void)
 {
-    printf("usage: aerocosim optimise <case dir> --objective owe|drag2|drag6|ld2|ld6|breguet|fuel|range|fuel+profile\n"
+    printf("usage: aerocosim optimise <case dir> --objective owe|drag2|drag6|ld2|ld6|breguet|fuel|range|fuel+profile|profile\n"
            "                          [--trim nested|study] [--design FILE] [--out DIR] [--max-iter N] [--tol T]\n"
            "                          [--load-cases LC01,LC02,...] [--resume] [--fmu-dir DIR] [--verbose]\n"
            "  Minimises the objective over Structure's design variables (and, with --trim study, every load\n"
@@ -47,8 +47,11 @@ void opt_cmd_optimise_help(void)
            "  --max-iter N    total Ipopt iterations, resumes included (default 200)\n"
            "  --tol T         Ipopt's tol on the scaled KKT conditions (default 1e-6)\n"
            "  --load-cases    constrain only these load cases (default: all of load_cases.json)\n"
+           "  profile: the mission variables only (initial fuel, thrust settings, climb and cruise ends), the\n"
+           "  structure fixed at --design, no load case; fuel+profile: the structure and the mission variables.\n"
+           "  Both write design.json's \"mission\" section: `aerocosim mission --design` flies that profile.\n"
            "  --mission-steps N, --mission-scheme euler|heun|simpson\n"
-           "                  fuel, range: the mission's communication steps (default 100) and coupling scheme\n"
+           "                  fuel, range, fuel+profile, profile: the mission's communication steps (default 100) and coupling scheme\n"
            "                  (default euler; heun and simpson without split steps), on the initial design's grid\n"
            "  --resume        continue from DIR.work/checkpoint.json (after a kill, Ctrl-C or --max-iter)\n"
            "  Ctrl-C (SIGINT) or SIGTERM: the current iteration's checkpoint is written, exit status 130.\n");
@@ -227,37 +230,50 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
                              const opt_result *r, double owe0, double seconds, char *err, size_t err_len,
                              const char *work)
 {
-    char tmp[1400], path[1600];
+    char tmp[1400], path[1600] = "";
     mst_result_dir *rd = mst_result_begin(dir, o->base.case_dir, "optimise", err, err_len);
     if (!rd) return -1;
     snprintf(tmp, sizeof tmp, "%s", mst_result_path(rd));
     const opt_problem *p = opt_study_problem(st);
-    const int nx = opt_study_n_design(st);
+    const int nx = opt_study_n_design(st), ns = opt_study_n_structure(st);
+    double mission[MST_DMS_N_DESIGN];
+    const int has_mission = opt_study_mission_design(st, x, mission);
+    double *xst = malloc(((size_t)ns + 1) * sizeof *xst); /* the whole structure (profile: the fixed one) */
+    if (!xst) goto fail_io;
+    opt_study_structure(st, x, xst);
     /* design.json */
     {
-        const char **names = malloc((size_t)nx * sizeof *names);
+        const char **names = malloc(((size_t)ns + 1) * sizeof *names);
+        char (*nbuf)[16] = malloc(((size_t)ns + 1) * sizeof *nbuf);
         cJSON *info = cJSON_CreateObject();
-        int bad = !names || !info;
-        for (int k = 0; !bad && k < nx; ++k) names[k] = opt_study_var_name(st, k);
+        int bad = !names || !nbuf || !info;
+        for (int k = 0; !bad && k < ns; ++k) {
+            snprintf(nbuf[k], sizeof nbuf[k], "x[%d]", k); /* Structure's input names */
+            names[k] = nbuf[k];
+        }
         if (!bad) {
             cJSON_AddStringToObject(info, "command", "aerocosim optimise");
             cJSON_AddStringToObject(info, "objective", opt_objective_name(o->study.objective));
             cJSON_AddStringToObject(info, "trim", o->study.trim == OPT_TRIM_STUDY ? "study" : "nested");
             cJSON_AddStringToObject(info, "status", opt_status_name(r->status));
             cJSON_AddNumberToObject(info, "iterations", r->n_hist ? r->hist[r->n_hist - 1].iter : 0);
-            cJSON_AddNumberToObject(info, "owe_kg", r->n_hist ? r->hist[r->n_hist - 1].extra[0] : NAN);
+            cJSON_AddNumberToObject(info, "iterate", r->iter_x); /* whose x this is (the last or the best) */
+            cJSON_AddNumberToObject(info, "owe_kg", r->n_hist ? r->hist[r->iter_x].extra[0] : NAN);
             cJSON_AddNumberToObject(info, "max_violation", r->max_violation);
-            if (p->n_extra > 1) cJSON_AddNumberToObject(info, "trip_fuel_kg", r->n_hist ? r->hist[r->n_hist - 1].extra[1] : NAN);
-            if (nx < p->n) { /* the study's trim variables (rad; every analysis re-trims) and range's cruise
-                              * length (m), for information: named by opt_study_var_name */
+            if (p->n_extra > 1) cJSON_AddNumberToObject(info, "trip_fuel_kg", r->n_hist ? r->hist[r->iter_x].extra[1] : NAN);
+            const int n_other = p->n - (has_mission ? opt_study_n_mission(st) : 0); /* mission ones: own section */
+            if (nx < n_other) { /* the study's trim variables (rad; every analysis re-trims) and range's cruise
+                                 * length (m), for information: named by opt_study_var_name */
                 cJSON *t = cJSON_CreateObject();
-                for (int k = nx; t && k < p->n; ++k) cJSON_AddItemToObject(t, opt_study_var_name(st, k), mst_json_exact_number(x[k]));
+                for (int k = nx; t && k < n_other; ++k) cJSON_AddItemToObject(t, opt_study_var_name(st, k), mst_json_exact_number(x[k]));
                 if (t) cJSON_AddItemToObject(info, "other_variables", t);
             }
             snprintf(path, sizeof path, "%s/design.json", tmp);
-            bad = mst_design_write(path, names, x, (size_t)nx, info, err, err_len) != 0;
+            bad = mst_design_write_mission(path, names, xst, (size_t)ns, has_mission ? mission : NULL, info, err,
+                                           err_len) != 0;
         }
         free(names);
+        free(nbuf);
         cJSON_Delete(info);
         if (bad) goto fail;
     }
@@ -306,13 +322,13 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
         double up[NE * 3], lo[NE * 3], sp[NE * 2], sup[NE * 3], slo[NE * 3];
         for (int e = 0; e < NE; ++e) {
             for (int q = 0; q < 3; ++q) {
-                up[e * 3 + q] = 1e3 * x[e * 6 + q];
-                lo[e * 3 + q] = 1e3 * x[e * 6 + 3 + q];
-                sup[e * 3 + q] = 1e6 * x[152 + e * 6 + q];
-                slo[e * 3 + q] = 1e6 * x[152 + e * 6 + 3 + q];
+                up[e * 3 + q] = 1e3 * xst[e * 6 + q];
+                lo[e * 3 + q] = 1e3 * xst[e * 6 + 3 + q];
+                sup[e * 3 + q] = 1e6 * xst[152 + e * 6 + q];
+                slo[e * 3 + q] = 1e6 * xst[152 + e * 6 + 3 + q];
             }
-            sp[e * 2] = 1e3 * x[114 + 2 * e];
-            sp[e * 2 + 1] = 1e3 * x[114 + 2 * e + 1];
+            sp[e * 2] = 1e3 * xst[114 + 2 * e];
+            sp[e * 2 + 1] = 1e3 * xst[114 + 2 * e + 1];
         }
         const opt_map maps[5] = {{"upper skin thickness (mm)", OPT_MAP_UPPER, up},
                                  {"lower skin thickness (mm)", OPT_MAP_LOWER, lo},
@@ -320,8 +336,8 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
                                  {"upper stringer area (mm^2)", OPT_MAP_UPPER, sup},
                                  {"lower stringer area (mm^2)", OPT_MAP_LOWER, slo}};
         snprintf(path, sizeof path, "%s/thickness.svg", tmp);
-        if (nx != 266) {
-            snprintf(err, err_len, "thickness maps need Structure's 266-variable layout (have %d)", nx);
+        if (ns != 266) {
+            snprintf(err, err_len, "thickness maps need Structure's 266-variable layout (have %d)", ns);
             goto fail;
         }
         if (opt_svg_map_write(path, "Design by patch on the planform (starboard box, plan view)", maps, 5, err,
@@ -331,7 +347,7 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
     /* summary.txt */
     {
         char s[2048];
-        const double owe1 = r->n_hist ? r->hist[r->n_hist - 1].extra[0] : NAN;
+        const double owe1 = r->n_hist ? r->hist[r->iter_x].extra[0] : NAN;
         snprintf(s, sizeof s,
                  "objective %s, trim %s\nstatus %s (Ipopt %d)\niterations %d (this run from %d)\n"
                  "OWE %.3f kg -> %.3f kg (%+.3f kg)\nmax constraint violation %.3e\n"
@@ -342,17 +358,20 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
                  seconds);
         if (p->n_extra > 1 && r->n_hist) {
             const size_t l = strlen(s);
-            snprintf(s + l, sizeof s - l, "trip fuel %.3f kg -> %.3f kg (%+.3f kg)\n", r->hist[0].extra[1],
-                     r->hist[r->n_hist - 1].extra[1], r->hist[r->n_hist - 1].extra[1] - r->hist[0].extra[1]);
+            snprintf(s + l, sizeof s - l, "trip fuel %.3f kg -> %.3f kg (%+.3f kg)%s\n", r->hist[0].extra[1],
+                     r->hist[r->iter_x].extra[1], r->hist[r->iter_x].extra[1] - r->hist[0].extra[1],
+                     r->iter_x != r->hist[r->n_hist - 1].iter ? " at the best feasible iterate" : "");
         }
         snprintf(path, sizeof path, "%s/summary.txt", tmp);
         if (opt_write_text(path, s)) goto fail_io;
         fputs(s, stdout);
     }
+    free(xst);
     return mst_result_commit(&rd, err, err_len) ? -1 : 0;
 fail_io:
     snprintf(err, err_len, "writing %.1600s failed: %s", path, strerror(errno));
 fail:
+    free(xst);
     mst_result_abort(&rd);
     return -1;
 }
@@ -462,6 +481,10 @@ int opt_cmd_optimise(int argc, char **argv)
      * path) was measured on LC02: 41,387 kg after 22 iterations against 39,654 kg after 40 with the default,
      * whose intermediate iterates violate the criteria by up to 3 but recover. */
     set.lbfgs_history = 20;
+    /* profile objectives: the discrete mission is only piecewise smooth in the program (a segment switch
+     * crossing a grid point moves the held drag; opt_study.h) and the iterates wander in and out of the
+     * mission rows, so the result is the best feasible iterate (the reference program is one) */
+    if (o.study.objective == OPT_OBJ_PROFILE || o.study.objective == OPT_OBJ_FUEL_PROFILE) set.keep_best = 1e-6;
     const double t1 = mst_cmd_now();
     if (opt_solve(p, &set, x, &r)) {
         fprintf(stderr, "aerocosim optimise: %s\n", r.message);
@@ -472,6 +495,8 @@ int opt_cmd_optimise(int argc, char **argv)
                     "errors)\n",
             opt_status_name(r.status), r.n_hist ? r.hist[r.n_hist - 1].iter : 0, secs, r.n_eval, r.n_deriv,
             r.n_eval_errors);
+    if (r.n_hist && r.iter_x != r.hist[r.n_hist - 1].iter)
+        fprintf(stderr, "optimise: the result is iteration %d's iterate (the best feasible one)\n", r.iter_x);
     if (r.status == OPT_INTERRUPTED) {
         fprintf(stderr, "optimise: interrupted; the checkpoint of iteration %d is in %s: continue with --resume\n",
                 r.n_hist ? r.hist[r.n_hist - 1].iter : 0, ck);

@@ -37,6 +37,8 @@ typedef struct opt_run {
     double *xv, *xd, f, *g, *grad, *jac;
     int have_v, have_d, err_v, err_d;
     double *x_last;           /* the last x whose derivatives Ipopt asked for: the current iterate */
+    double *best_x, best_f;   /* keep_best: the best feasible iterate so far */
+    int best_iter;            /* its iteration, -1 none */
     opt_iter *hist;
     int n_hist, cap_hist;
     int iter0;                /* iteration number of this run's Ipopt iteration 0 */
@@ -195,9 +197,15 @@ static Bool opt_cb_iter(Index alg_mod, Index iter_count, Number obj, Number inf_
         snprintf(w->err, sizeof w->err, "out of memory for the history");
         return FALSE;
     }
+    if (w->s->keep_best > 0 && it.viol <= w->s->keep_best && (w->best_iter < 0 || it.f < w->best_f)) {
+        memcpy(w->best_x, w->x_last, (size_t)p->n * sizeof *w->best_x);
+        w->best_f = it.f;
+        w->best_iter = it.iter;
+    }
     if (w->s->checkpoint) {
         opt_checkpoint c = {.n = p->n, .x = w->x_last, .mu = mu, .iter = it.iter, .n_extra = p->n_extra,
-                            .hist = w->hist, .n_hist = w->n_hist};
+                            .hist = w->hist, .n_hist = w->n_hist, .best_iter = w->best_iter,
+                            .best_x = w->best_iter >= 0 ? w->best_x : NULL};
         if (opt_checkpoint_write(w->s->checkpoint, &c, w->err, sizeof w->err)) return FALSE;
     }
     if (w->s->progress) {
@@ -214,7 +222,7 @@ static Bool opt_cb_iter(Index alg_mod, Index iter_count, Number obj, Number inf_
 int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result *r)
 {
     memset(r, 0, sizeof *r);
-    opt_run w = {.p = p, .s = s, .r = r, .t0 = opt_clock()};
+    opt_run w = {.p = p, .s = s, .r = r, .t0 = opt_clock(), .best_iter = -1};
     const size_t n = (size_t)p->n, m = (size_t)p->m;
     int rc = -1;
     IpoptProblem ip = NULL;
@@ -224,12 +232,13 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
     w.xv = malloc(n * sizeof *w.xv);
     w.xd = malloc(n * sizeof *w.xd);
     w.x_last = malloc(n * sizeof *w.x_last);
+    w.best_x = malloc(n * sizeof *w.best_x);
     w.grad = malloc(n * sizeof *w.grad);
     w.g = malloc((m ? m : 1) * sizeof *w.g);
     w.jac = malloc((p->nnz ? (size_t)p->nnz : 1) * sizeof *w.jac);
     r->lambda = calloc(m ? m : 1, sizeof *r->lambda);
     double *zl = calloc(n, sizeof *zl), *zu = calloc(n, sizeof *zu);
-    if (!w.xv || !w.xd || !w.x_last || !w.grad || !w.g || !w.jac || !r->lambda || !zl || !zu) {
+    if (!w.xv || !w.xd || !w.x_last || !w.best_x || !w.grad || !w.g || !w.jac || !r->lambda || !zl || !zu) {
         snprintf(r->message, sizeof r->message, "out of memory");
         goto out;
     }
@@ -251,6 +260,11 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
         for (int k = 0; k < ck.n_hist; ++k)
             if (opt_push_hist(&w, &ck.hist[k])) goto out;
         w.iter0 = ck.iter;
+        if (ck.best_iter >= 0) {
+            memcpy(w.best_x, ck.best_x, n * sizeof *x);
+            w.best_iter = ck.best_iter;
+            w.best_f = ck.hist[ck.best_iter].f;
+        }
         w.t_before = ck.n_hist ? ck.hist[ck.n_hist - 1].time : 0;
     }
     r->start_iter = w.iter0;
@@ -315,6 +329,11 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
         r->status = OPT_FAILED;
         memcpy(r->message, w.err, sizeof r->message);
     }
+    r->iter_x = w.n_hist ? w.hist[w.n_hist - 1].iter : 0;
+    if (s->keep_best > 0 && w.best_iter >= 0 && r->status != OPT_INTERRUPTED && r->status != OPT_FAILED) {
+        memcpy(x, w.best_x, n * sizeof *x); /* the best feasible iterate instead of the last */
+        r->iter_x = w.best_iter;
+    }
     /* Ipopt hands back its last iterate; report the violation there from a fresh (cached) evaluation */
     r->max_violation = opt_values(&w, x) ? INFINITY : opt_violation(p, x, w.g);
     if (!opt_values(&w, x)) r->f = w.f;
@@ -331,6 +350,7 @@ out:
     free(w.xv);
     free(w.xd);
     free(w.x_last);
+    free(w.best_x);
     free(w.grad);
     free(w.g);
     free(w.jac);

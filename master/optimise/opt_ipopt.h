@@ -71,6 +71,11 @@ typedef struct opt_settings {
     const char *checkpoint;   /* checkpoint path, or NULL for none */
     int resume;               /* 1: start from the checkpoint (it must exist and match n) */
     FILE *progress;           /* one line per iteration, or NULL */
+    /* > 0: return the feasible iterate (max violation <= keep_best) with the lowest objective instead of
+     * Ipopt's last one (kept across resumes in the checkpoint); the last one when none is feasible. For
+     * problems whose iterates wander (the profile: opt_study.h), so that an iteration limit never returns
+     * a point worse than the feasible start. 0: Ipopt's last iterate. */
+    double keep_best;
     /* Called after each iteration's checkpoint; returning non-zero stops like a signal (tests). */
     int (*on_iter)(void *user, const opt_iter *it);
     void *on_iter_user;
@@ -94,6 +99,7 @@ typedef struct opt_result {
     int n_eval_errors;        /* evaluations that failed (step cuts) */
     int n_eval, n_deriv;      /* analyses and derivative evaluations run */
     int start_iter;           /* iteration the run started from (0, or the checkpoint's) */
+    int iter_x;               /* the iteration whose iterate x is (the last, or the best with keep_best) */
     double max_violation;     /* max over constraints and bounds at x (unscaled) */
     char message[512];
 } opt_result;

@@ -13,6 +13,7 @@
 #include "mst_deriv_mission_coupled.h"
 #include "mst_deriv_samples.h"
 #include "mst_mission.h"
+#include "mst_mission_design.h"
 #include "mst_mission_program.h"
 #include "mst_point.h"
 #include "planform.h"
@@ -20,7 +21,7 @@
 #define OPT_NC 380 /* per-patch criteria of one load case: 152 von Mises + 114 panel + 114 stringer */
 
 static const char *const opt_obj_names[OPT_OBJ_N] = {"owe", "drag2", "drag6", "ld2", "ld6", "breguet",
-                                                     "fuel", "range", "fuel+profile"};
+                                                     "fuel", "range", "fuel+profile", "profile"};
 
 const char *opt_objective_name(opt_objective o)
 {
@@ -64,25 +65,31 @@ struct opt_study {
     double *alpha, *delta_e;  /* n_lc scratch: the study's trim variables (rad) */
     double viol0;             /* largest criterion of the starting design (> 0: infeasible start) */
     int viol0_row;
-    int mission;              /* fuel, range: a mission objective and its constraints */
-    int k_len;                /* range: index of the variable cruise length (m), else -1 */
-    int j_len;                /* range: the program's segment 3.3 */
-    double m_len;             /* m: the cruise length of the cached mission */
+    int mission;              /* fuel, range, fuel+profile, profile: a mission objective and its constraints */
+    int n_mv, k_mv;           /* mission variables x[k_mv .. k_mv + n_mv - 1] (the last ones; range: 1, the
+                               * cruise length; fuel+profile, profile: the 12 of mst_mission_design.h) */
+    int mv[MST_DMS_N_DESIGN]; /* their mission design indices (mst_dms_design_name) */
+    double mv_ref[MST_DMS_N_DESIGN]; /* the program's values of all 12 (those not in x stay) */
+    int n_mrow;               /* mission rows: 3, and range >= reference where the initial fuel moves */
+    double range_ref;         /* m: the start's range on the reference program (fuel+profile, profile) */
+    int n_struct;             /* Structure's design variables (n_x, or 0 in x for profile: held at xfix) */
+    double *xfix;             /* n_struct: the structure of the start design */
     int m_lc;                 /* rows of the load cases (the mission's follow) */
     mst_mission_program prog;
     mst_mission_settings mset;/* the fixed grid: t_est of the initial design */
     double fuel0, reserve, mtow; /* kg: start.fuel_kg, start.min_landing_fuel_kg, start.tow_kg */
-    double *mx;               /* n_x: the design of the cached mission */
+    double *mx;               /* n: the variables of the cached mission */
     int m_valid, m_has_grad;
     double mval[MST_DMS_N];   /* kg, m, kg, kg, m (mst_dms_fn) */
     double *mgrad;            /* MST_DMS_N rows of n_x */
-    double mlen_grad[MST_DMS_N]; /* range: d / d cruise length (per m) */
+    double mv_grad[MST_DMS_N][MST_DMS_N_DESIGN]; /* d / d mission variable i (SI units) */
     opt_problem p;
     char err[1024];
 };
 
 static int opt_set_x(opt_study *st, const double *x)
 {
+    if (st->n_x == 0) return 0; /* profile: the structure stays as applied */
     return mst_deriv_set_design(st->s, x, (size_t)st->n_x, st->err, sizeof st->err);
 }
 
@@ -124,21 +131,25 @@ static int opt_cases(opt_study *st, const double *x, int with_derivs, mst_deriv_
 static int opt_mission(opt_study *st, const double *x, int need_grad)
 {
     const size_t nx = (size_t)st->n_x;
-    const double len = st->k_len >= 0 ? x[st->k_len] : 0.0;
-    if (st->m_valid && (st->m_has_grad || !need_grad) && memcmp(st->mx, x, nx * sizeof *x) == 0 && len == st->m_len)
+    if (st->m_valid && (st->m_has_grad || !need_grad) && memcmp(st->mx, x, (size_t)st->n * sizeof *x) == 0)
         return 0;
     st->m_valid = 0;
     if (opt_set_x(st, x)) return -1;
-    if (st->k_len >= 0) st->prog.end_value[st->j_len] = len;
     char e[2048];
+    double v[MST_DMS_N_DESIGN];
+    memcpy(v, st->mv_ref, sizeof v);
+    for (int i = 0; i < st->n_mv; ++i) v[st->mv[i]] = x[st->k_mv + i];
+    if (mst_mission_design_set(&st->prog, v, st->err, sizeof st->err)) return -1;
+    st->fuel0 = v[0];
     int rc;
     if (need_grad) {
         mst_deriv_mission_coupled d;
         rc = mst_deriv_mission_coupled_run(st->s, &st->prog, &st->mset, &st->pset, st->fuel0, nx, &d, e, sizeof e);
         if (rc == 0) {
             memcpy(st->mval, d.m.value, sizeof st->mval);
-            memcpy(st->mgrad, d.d_struct, MST_DMS_N * nx * sizeof *st->mgrad);
-            for (int k = 0; k < MST_DMS_N; ++k) st->mlen_grad[k] = d.d_design[k][MST_DMS_N_DESIGN - 1];
+            if (nx) memcpy(st->mgrad, d.d_struct, MST_DMS_N * nx * sizeof *st->mgrad);
+            for (int k = 0; k < MST_DMS_N; ++k)
+                for (int i = 0; i < st->n_mv; ++i) st->mv_grad[k][i] = d.d_design[k][st->mv[i]];
             mst_deriv_mission_coupled_free(&d);
         }
     } else {
@@ -165,8 +176,7 @@ static int opt_mission(opt_study *st, const double *x, int need_grad)
             snprintf(st->err, sizeof st->err, "mission: %s is not finite", mst_dms_name[k]);
             return -1;
         }
-    memcpy(st->mx, x, nx * sizeof *x);
-    st->m_len = len;
+    memcpy(st->mx, x, (size_t)st->n * sizeof *x);
     st->m_valid = 1;
     st->m_has_grad = need_grad;
     return 0;
@@ -180,32 +190,32 @@ static void opt_mission_rows(const opt_study *st, double *g, double *jac)
     const struct {
         int fn;
         double sign, ref;
-    } row[OPT_N_MISSION_CON] = {{MST_DMS_LANDING_FUEL, -1.0, st->reserve}, {MST_DMS_TOW, 1.0, st->mtow},
-                                {MST_DMS_MAX_ALTITUDE, 1.0, OPT_CEILING_M}};
-    for (int q = 0; q < OPT_N_MISSION_CON; ++q) {
+    } row[OPT_N_MISSION_CON_MAX] = {{MST_DMS_LANDING_FUEL, -1.0, st->reserve}, {MST_DMS_TOW, 1.0, st->mtow},
+                                    {MST_DMS_MAX_ALTITUDE, 1.0, OPT_CEILING_M}, {MST_DMS_RANGE, -1.0, st->range_ref}};
+    for (int q = 0; q < st->n_mrow; ++q) {
         g[q] = row[q].sign * (st->mval[row[q].fn] - row[q].ref) / row[q].ref;
         if (jac) {
-            const size_t w = nx + (st->k_len >= 0 ? 1 : 0); /* the row's declared columns */
+            const size_t w = nx + (size_t)st->n_mv; /* the row's declared columns */
             for (size_t c = 0; c < nx; ++c)
                 jac[(size_t)q * w + c] = row[q].sign * st->mgrad[(size_t)row[q].fn * nx + c] / row[q].ref;
-            if (st->k_len >= 0) jac[(size_t)q * w + nx] = row[q].sign * st->mlen_grad[row[q].fn] / row[q].ref;
+            for (int i = 0; i < st->n_mv; ++i)
+                jac[(size_t)q * w + nx + (size_t)i] = row[q].sign * st->mv_grad[row[q].fn][i] / row[q].ref;
         }
     }
 }
 
 double opt_study_trip_fuel(const opt_study *st, const double *x)
 {
-    return st->mission && st->m_valid && memcmp(st->mx, x, (size_t)st->n_x * sizeof *x) == 0 &&
-                   (st->k_len < 0 || x[st->k_len] == st->m_len)
-               ? st->mval[MST_DMS_TRIP_FUEL]
-               : NAN;
+    return st->mission && st->m_valid && memcmp(st->mx, x, (size_t)st->n * sizeof *x) == 0 ? st->mval[MST_DMS_TRIP_FUEL]
+                                                                                          : NAN;
 }
 
 static int opt_eval(void *u, const double *x, double *f, double *g)
 {
     opt_study *st = u;
     mst_deriv_lc_result r;
-    if (opt_eval_objective(st, x, f, NULL) || opt_cases(st, x, 0, &r)) return 1;
+    memset(&r, 0, sizeof r);
+    if (opt_eval_objective(st, x, f, NULL) || (st->n_lc && opt_cases(st, x, 0, &r))) return 1;
     for (int k = 0; k < st->n_lc; ++k) {
         memcpy(g + k * st->per_lc, r.g + (size_t)k * MST_DJ_N_CRIT, OPT_NC * sizeof *g);
         if (st->set.trim == OPT_TRIM_STUDY) {
@@ -229,7 +239,8 @@ static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
     memset(grad, 0, (size_t)st->n * sizeof *grad);
     if (opt_eval_objective(st, x, &f, grad)) return 1;
     mst_deriv_lc_result r;
-    if (opt_cases(st, x, 1, &r)) return 1;
+    memset(&r, 0, sizeof r);
+    if (st->n_lc && opt_cases(st, x, 1, &r)) return 1;
     double *v = jac;
     for (size_t k = 0; k < (size_t)st->n_lc; ++k) {
         const double *dg = r.dg_dx + k * nc * nx; /* 383 x n_x, column-major */
@@ -250,7 +261,7 @@ static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
     }
     mst_deriv_lc_result_free(&r);
     if (st->mission) {
-        double g[OPT_N_MISSION_CON];
+        double g[OPT_N_MISSION_CON_MAX];
         opt_mission_rows(st, g, v);
     }
     return 0;
@@ -260,14 +271,15 @@ static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
 static int opt_eval_objective(opt_study *st, const double *x, double *f, double *grad)
 {
     char e[2048];
-    if (st->mission) { /* fuel: trip fuel; range: minus the range (maximised) */
+    if (st->mission) { /* trip fuel; range: minus the range (maximised) */
         if (opt_mission(st, x, grad != NULL)) return -1;
-        const int fn = st->k_len >= 0 ? MST_DMS_RANGE : MST_DMS_TRIP_FUEL;
-        const double sign = st->k_len >= 0 ? -1.0 : 1.0;
+        const int range = st->set.objective == OPT_OBJ_RANGE;
+        const int fn = range ? MST_DMS_RANGE : MST_DMS_TRIP_FUEL;
+        const double sign = range ? -1.0 : 1.0;
         *f = sign * st->mval[fn];
         if (grad) {
             for (int k = 0; k < st->n_x; ++k) grad[k] = sign * st->mgrad[(size_t)fn * (size_t)st->n_x + (size_t)k];
-            if (st->k_len >= 0) grad[st->k_len] = sign * st->mlen_grad[fn];
+            for (int i = 0; i < st->n_mv; ++i) grad[st->k_mv + i] = sign * st->mv_grad[fn][i];
         }
         return 0;
     }
@@ -374,8 +386,8 @@ static int opt_mission_setup(opt_study *st, char *err, size_t err_len)
     if (mst_mission_coupled_prepare(st->s, &st->prog, &mc, err, err_len) ||
         mst_mission_estimate_time(mc.mission, NULL, &st->mset.t_est, err, err_len))
         return -1;
-    st->mx = malloc((size_t)st->n_x * sizeof *st->mx);
-    st->mgrad = malloc((size_t)st->n_x * MST_DMS_N * sizeof *st->mgrad);
+    st->mx = malloc((size_t)st->n * sizeof *st->mx);
+    st->mgrad = malloc(((size_t)st->n_x + 1) * MST_DMS_N * sizeof *st->mgrad);
     if (!st->mx || !st->mgrad) {
         snprintf(err, err_len, "out of memory");
         return -1;
@@ -400,12 +412,6 @@ static int opt_select(opt_study *st, const mst_load_case *l)
 opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_settings *set, char *err,
                             size_t err_len)
 {
-    if (set->objective == OPT_OBJ_FUEL_PROFILE) {
-        snprintf(err, err_len, "objective %s: not implemented yet; available: owe, drag2, drag6, ld2, ld6, breguet, fuel, "
-                 "range",
-                 opt_objective_name(set->objective));
-        return NULL;
-    }
     opt_study *st = calloc(1, sizeof *st);
     if (!st) {
         snprintf(err, err_len, "out of memory");
@@ -415,8 +421,12 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->c = c;
     st->set = *set;
     mst_point_settings_from_case(c, &st->pset);
-    st->mission = set->objective == OPT_OBJ_FUEL || set->objective == OPT_OBJ_RANGE;
-    st->k_len = -1;
+    const int profile = set->objective == OPT_OBJ_PROFILE; /* mission variables only, no load case */
+    st->mission = set->objective == OPT_OBJ_FUEL || set->objective == OPT_OBJ_RANGE ||
+                  set->objective == OPT_OBJ_FUEL_PROFILE || profile;
+    st->n_mv = set->objective == OPT_OBJ_RANGE ? 1 : set->objective == OPT_OBJ_FUEL_PROFILE || profile ? MST_DMS_N_DESIGN : 0;
+    for (int i = 0; i < st->n_mv; ++i) st->mv[i] = st->n_mv == 1 ? MST_DMS_N_DESIGN - 1 : i; /* range: cruise 3.3 */
+    st->n_mrow = st->n_mv == MST_DMS_N_DESIGN ? OPT_N_MISSION_CON_MAX : OPT_N_MISSION_CON;
     st->n_samples = set->objective == OPT_OBJ_OWE || st->mission                  ? 0
                     : set->objective == OPT_OBJ_DRAG2 || set->objective == OPT_OBJ_LD2 ? 2
                                                                                    : 6;
@@ -434,11 +444,11 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     if (!st->lcs || !st->idx || !st->alpha || !st->delta_e) goto oom;
     for (size_t k = 0; k < n_all; ++k) {
         const mst_load_case *l = mst_case_load_case(c, k);
-        if (!opt_select(st, l)) continue;
+        if (profile || !opt_select(st, l)) continue; /* profile: the criteria do not move with the profile */
         st->idx[st->n_lc] = k;
         st->lcs[st->n_lc++].lc = l;
     }
-    if (st->n_lc == 0) {
+    if (st->n_lc == 0 && !profile) {
         snprintf(err, err_len, "--load-cases \"%s\": names none of the case's load cases", set->load_cases);
         goto fail;
     }
@@ -451,14 +461,16 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
         snprintf(err, err_len, "Trim has no m_owe_ref / m_wing_half_ref");
         goto fail;
     }
-    st->n_x = (int)mst_deriv_n_design(s);
+    st->n_struct = (int)mst_deriv_n_design(s);
+    st->n_x = profile ? 0 : st->n_struct;
     st->n = st->n_x + (study ? 2 * st->n_lc : 0);
-    if (set->objective == OPT_OBJ_RANGE) st->k_len = st->n++; /* the last variable */
+    st->k_mv = st->n; /* the mission variables are the last ones */
+    st->n += st->n_mv;
     st->per_lc = OPT_NC + (study ? 2 : 0);
     st->m_lc = st->per_lc * st->n_lc;
-    st->m = st->m_lc + (st->mission ? OPT_N_MISSION_CON : 0);
+    st->m = st->m_lc + (st->mission ? st->n_mrow : 0);
     const int row_nnz = st->n_x + (study ? 2 : 0);
-    st->nnz = st->m_lc * row_nnz + (st->m - st->m_lc) * (st->n_x + (st->k_len >= 0 ? 1 : 0));
+    st->nnz = st->m_lc * row_nnz + (st->m - st->m_lc) * (st->n_x + st->n_mv);
     st->x0 = malloc((size_t)st->n * sizeof *st->x0);
     st->lo = malloc((size_t)st->n * sizeof *st->lo);
     st->up = malloc((size_t)st->n * sizeof *st->up);
@@ -468,9 +480,11 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->gup = malloc((size_t)st->m * sizeof *st->gup);
     st->jrow = malloc((size_t)st->nnz * sizeof *st->jrow);
     st->jcol = malloc((size_t)st->nnz * sizeof *st->jcol);
-    if (!st->x0 || !st->lo || !st->up || !st->xs || !st->names || !st->glo || !st->gup || !st->jrow || !st->jcol)
+    st->xfix = malloc(((size_t)st->n_struct + 1) * sizeof *st->xfix);
+    if (!st->xfix || !st->x0 || !st->lo || !st->up || !st->xs || !st->names || !st->glo || !st->gup || !st->jrow || !st->jcol)
         goto oom;
-    if (mst_deriv_get_design(s, st->x0, (size_t)st->n_x, err, err_len)) goto fail;
+    if (mst_deriv_get_design(s, st->xfix, (size_t)st->n_struct, err, err_len)) goto fail;
+    memcpy(st->x0, st->xfix, (size_t)st->n_x * sizeof *st->x0);
     const mst_md *md = mst_fmu_md(str);
     for (int k = 0; k < st->n_x; ++k) {
         snprintf(st->names[k], sizeof st->names[k], "x[%d]", k);
@@ -491,7 +505,8 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
         snprintf(err, err_len, "%s", st->err);
         goto fail;
     }
-    {
+    st->viol0 = -INFINITY;
+    if (st->n_lc) {
         const mst_case_settings *cs = mst_case_get_settings(c);
         pf_aircraft ac;
         pf_a320(&ac); /* c_ref of the shared planform: the moment residual's length scale */
@@ -501,7 +516,6 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
             snprintf(err, err_len, "initial design: %.3000s", e);
             goto fail;
         }
-        st->viol0 = -INFINITY;
         for (int k = 0; k < st->n_lc; ++k) {
             for (int q = 0; q < OPT_NC; ++q)
                 if (r.g[(size_t)k * MST_DJ_N_CRIT + (size_t)q] > st->viol0)
@@ -541,43 +555,43 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
         st->glo[row] = -2e19;
         st->gup[row] = 0.0;
         for (int cidx = 0; cidx < st->n_x; ++cidx) st->jrow[q] = row, st->jcol[q++] = cidx;
-        if (st->k_len >= 0) st->jrow[q] = row, st->jcol[q++] = st->k_len;
+        for (int i = 0; i < st->n_mv; ++i) st->jrow[q] = row, st->jcol[q++] = st->k_mv + i;
     }
     double f0 = owe0;
     if (st->mission) {
         fprintf(stderr, "optimise: flying the mission of the start design (%s, %d steps)\n",
                 mst_mission_scheme_name(st->mset.scheme), st->set.mission_steps > 0 ? st->set.mission_steps : 100);
         if (opt_mission_setup(st, err, err_len)) goto fail;
-        if (st->k_len >= 0) {
-            /* range: segment 3.3's end distance (m) is a variable. Bounds keep the program flyable: >= 100 km,
-             * a cruise longer than the climb and descent segments' steps at the default grid (no segment
-             * shorter than a step); <= 6,000 km, beyond what the fixed initial fuel can fly at all (the
-             * reference mission's 14,900 kg carries ~4,300 km in all, STATUS.md), so the landing-fuel
-             * reserve row, not the bound, ends the cruise. Scaled by 1 / start value. */
-            int idx[MST_DMS_N_DESIGN];
-            if (mst_dms_design_index((const char (*)[16])st->prog.id, st->prog.n_seg, idx, err, err_len)) goto fail;
-            st->j_len = -1;
-            for (int j = 0; j < st->prog.n_seg; ++j)
-                if (strcmp(st->prog.id[j], "3.3") == 0) st->j_len = j;
-            if (st->j_len < 0 || st->prog.event[st->j_len] != 6) {
-                snprintf(err, err_len, "%s: objective range needs segment 3.3 ending at a distance_km",
-                         mst_case_mission_file(c));
-                goto fail;
+        if (st->n_mv) {
+            /* the mission variables: bounds that keep the program flyable (mst_mission_design.c gives each
+             * bound's reason), scaled by 1 / start value like the structure */
+            double lo[MST_DMS_N_DESIGN], up[MST_DMS_N_DESIGN];
+            if (mst_mission_design_get(&st->prog, st->mv_ref, err, err_len)) goto fail;
+            mst_mission_design_bounds(&st->prog, lo, up);
+            for (int i = 0; i < st->n_mv; ++i) {
+                const int k = st->k_mv + i, v = st->mv[i];
+                st->x0[k] = st->mv_ref[v];
+                st->lo[k] = lo[v];
+                st->up[k] = up[v];
+                st->xs[k] = 1.0 / fabs(st->x0[k]);
+                snprintf(st->names[k], sizeof st->names[k], "%s%s", mst_dms_design_name[v], st->n_mv == 1 ? "_m" : "");
+                if (!(st->x0[k] >= lo[v] && st->x0[k] <= up[v])) {
+                    snprintf(err, err_len, "%s: the program's %s = %.9g is outside the bounds [%.9g, %.9g] (%s)",
+                             mst_case_mission_file(c), mst_dms_design_name[v], st->x0[k], lo[v], up[v],
+                             mst_mission_design_bound_reason(v));
+                    goto fail;
+                }
             }
-            const int k = st->k_len;
-            st->x0[k] = st->prog.end_value[st->j_len];
-            st->lo[k] = 100e3;
-            st->up[k] = 6000e3;
-            st->xs[k] = 1.0 / st->x0[k];
-            snprintf(st->names[k], sizeof st->names[k], "cruise_length_3.3_m");
         }
+        st->range_ref = 1.0; /* replaced by the start's range below, before any row is evaluated */
         if (opt_eval_objective(st, st->x0, &f0, NULL)) {
             snprintf(err, err_len, "initial design: %s", st->err);
             goto fail;
         }
-        double gm[OPT_N_MISSION_CON];
+        st->range_ref = st->mval[MST_DMS_RANGE]; /* range >= the start's range (opt_study.h) */
+        double gm[OPT_N_MISSION_CON_MAX];
         opt_mission_rows(st, gm, NULL);
-        for (int k = 0; k < OPT_N_MISSION_CON; ++k)
+        for (int k = 0; k < st->n_mrow; ++k)
             if (gm[k] > st->viol0) st->viol0 = gm[k], st->viol0_row = st->m_lc + k;
     }
     if (st->n_samples) {
@@ -588,8 +602,14 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
             goto fail;
         }
     }
+    /* objective scale: 0.1 % of the start value = 1 (opt_study.h); 1 % with the 12 mission variables: at
+     * 0.1 % the profile run's first iterations jumped (scaled dual infeasibility 439 at the start; trip fuel
+     * 13,458 -> 13,521 -> 13,061 kg at max violation 1.8e-2 -> 13,322 kg at 6.2e-2, profile, 16 Euler
+     * steps), at 1 % (dual infeasibility 43) the third iterate was feasible at 13,293 kg (measured,
+     * master/optimise/README.md) */
+    const double f_rel = st->n_mv == MST_DMS_N_DESIGN ? 1e-2 : 1e-3;
     st->p = (opt_problem){.n = st->n, .m = st->m, .x_lo = st->lo, .x_up = st->up, .g_lo = st->glo, .g_up = st->gup,
-                          .nnz = st->nnz, .jac_row = st->jrow, .jac_col = st->jcol, .f_scale = 1.0 / (1e-3 * fabs(f0)),
+                          .nnz = st->nnz, .jac_row = st->jrow, .jac_col = st->jcol, .f_scale = 1.0 / (f_rel * fabs(f0)),
                           .x_scale = st->xs, .g_scale = NULL, .eval = opt_eval, .eval_deriv = opt_eval_deriv,
                           .n_extra = st->mission ? 2 : 1, .extra_names = {"OWE_kg", "trip_fuel_kg"}, .extra = opt_extra, .user = st};
     return st;
@@ -619,6 +639,7 @@ void opt_study_free(opt_study **pst)
     free(st->delta_e);
     free(st->mx);
     free(st->mgrad);
+    free(st->xfix);
     free(st);
     *pst = NULL;
 }
@@ -646,9 +667,10 @@ int opt_study_n_design(const opt_study *st)
 void opt_study_constraint_name(const opt_study *st, int j, char *buf, size_t len)
 {
     if (j >= st->m_lc) {
-        static const char *const mc[OPT_N_MISSION_CON] = {"mission landing fuel >= reserve",
-                                                          "mission take-off mass <= MTOW",
-                                                          "mission highest altitude <= ceiling"};
+        static const char *const mc[OPT_N_MISSION_CON_MAX] = {"mission landing fuel >= reserve",
+                                                              "mission take-off mass <= MTOW",
+                                                              "mission highest altitude <= ceiling",
+                                                              "mission range >= reference range"};
         snprintf(buf, len, "%s", mc[j - st->m_lc]);
         return;
     }
@@ -672,4 +694,28 @@ double opt_study_initial_violation(const opt_study *st, char *name, size_t len)
 const char *opt_study_error(const opt_study *st)
 {
     return st->err;
+}
+
+int opt_study_n_structure(const opt_study *st)
+{
+    return st->n_struct;
+}
+
+void opt_study_structure(const opt_study *st, const double *x, double *xs)
+{
+    memcpy(xs, st->xfix, (size_t)st->n_struct * sizeof *xs);
+    memcpy(xs, x, (size_t)st->n_x * sizeof *xs);
+}
+
+int opt_study_n_mission(const opt_study *st)
+{
+    return st->n_mv;
+}
+
+int opt_study_mission_design(const opt_study *st, const double *x, double v[MST_DMS_N_DESIGN])
+{
+    if (st->n_mv != MST_DMS_N_DESIGN) return 0;
+    memcpy(v, st->mv_ref, MST_DMS_N_DESIGN * sizeof *v);
+    for (int i = 0; i < st->n_mv; ++i) v[st->mv[i]] = x[st->k_mv + i];
+    return 1;
 }

@@ -31,6 +31,15 @@
  * second cruise's length (segment 3.3's end distance, m, the last variable; bounds 100-6,000 km, opt_study.c
  * says why; scaled by 1 / start value), the same fixed initial fuel, grid and three constraints (the reserve
  * row ends the cruise). No range >= reference row: the range is the objective.
+ * Objective fuel+profile: the trip fuel over the structure and the 12 mission variables (initial fuel, six
+ * thrust settings, step-climb rate, end-of-climb level, fuel ratio of cruise 3.1, step-climb height, cruise
+ * 3.3 length; mst_mission_design.h: bounds that keep the program flyable, each with its reason), each
+ * scaled by 1 / start value; the three mission rows plus (reference range - range) / reference range <= 0,
+ * the reference range being the start's (the initial design on the reference program: without the row the
+ * optimiser would carry less fuel and fly less far). Objective profile: the same mission variables and four
+ * rows only, the structure held at the start design (--design), no load case (their criteria do not move
+ * with the profile); the reference range is that design's own on the reference program, so the reference
+ * program is a feasible start and the optimised profile never flies a shorter mission than it.
  * Analyses and derivatives: acs_deriv's mst_deriv_loads_nested / mst_deriv_loads_study (the dense station
  * interface Jacobian, direct method; checked against central differences by deriv.loads) and
  * mst_deriv_owe.
@@ -42,11 +51,12 @@
 #include <stddef.h>
 
 #include "mst_case.h"
+#include "mst_deriv_mission.h"
 #include "mst_system.h"
 #include "opt_ipopt.h"
 
 typedef enum { OPT_OBJ_OWE, OPT_OBJ_DRAG2, OPT_OBJ_DRAG6, OPT_OBJ_LD2, OPT_OBJ_LD6, OPT_OBJ_BREGUET, OPT_OBJ_FUEL,
-               OPT_OBJ_RANGE, OPT_OBJ_FUEL_PROFILE, OPT_OBJ_N } opt_objective;
+               OPT_OBJ_RANGE, OPT_OBJ_FUEL_PROFILE, OPT_OBJ_PROFILE, OPT_OBJ_N } opt_objective;
 typedef enum { OPT_TRIM_NESTED, OPT_TRIM_STUDY } opt_trim;
 
 /* "owe", "drag2", ...: the objective's command-line name; parse returns -1 for an unknown name. */
@@ -64,8 +74,10 @@ typedef struct opt_study_settings {
     int verbose;
 } opt_study_settings;
 
-/* Mission constraint rows (fuel), after the load cases' rows. */
+/* Mission constraint rows (fuel, range), after the load cases' rows; fuel+profile and profile add range >=
+ * the reference range (the initial fuel moves). */
 #define OPT_N_MISSION_CON 3
+#define OPT_N_MISSION_CON_MAX 4
 /* A320 maximum operating altitude (ceiling), 39,800 ft = 12,131.04 m: EASA TCDS A.064, A320 family. */
 #define OPT_CEILING_M (39800.0 * 0.3048)
 
@@ -84,8 +96,17 @@ const double *opt_study_x0(const opt_study *st);
 
 /* Name of variable k ("x[12]", or "LC03.alpha" / "LC03.delta_e" in the study's formulation). */
 const char *opt_study_var_name(const opt_study *st, int k);
-/* Number of Structure design variables (the first n_x variables). */
+/* Number of Structure design variables (the first n_x variables; 0 for profile). */
 int opt_study_n_design(const opt_study *st);
+/* Structure's design variables in all (266) and their values at x (for profile the start design's, fixed),
+ * into xs (n_structure values). */
+int opt_study_n_structure(const opt_study *st);
+void opt_study_structure(const opt_study *st, const double *x, double *xs);
+/* Mission variables (the last ones of x): 0, 1 (range: the cruise length), 12 (fuel+profile, profile). */
+int opt_study_n_mission(const opt_study *st);
+/* fuel+profile, profile: the 12 mission design variables at x (mst_dms_design_name order, SI), returns 1;
+ * 0 for the other objectives (v untouched). */
+int opt_study_mission_design(const opt_study *st, const double *x, double v[MST_DMS_N_DESIGN]);
 /* Description of constraint j ("LC02 g_panel[3,1]"), into buf. */
 void opt_study_constraint_name(const opt_study *st, int j, char *buf, size_t len);
 /* OWE (kg) of design x (the first n_x variables). 0, or -1 if the structure refused x. */

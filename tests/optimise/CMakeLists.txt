@@ -25,3 +25,14 @@ if(TARGET test_opt_cmd)
                         COMMAND test_opt_cmd ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR}
                                 ${OPT_WORK}/vg_cmd_design design)
 endif()
+
+# The profile optimisations (fuel+profile, profile), reduced: the mission rows' Jacobian against central
+# differences, a few iterations of each, the optimised profile re-flown by `aerocosim mission --design`.
+if(TARGET test_opt_cmd)
+  add_executable(test_opt_profile test_opt_profile.c)
+  target_link_libraries(test_opt_profile acs_optimise acs_coupled acs_cjson m)
+  foreach(t jacobian profile fuelprofile)
+    acs_add_test(NAME optimise.profile.${t} COMMAND test_opt_profile ${PROJECT_SOURCE_DIR}/cases/a320
+                 ${AEROCOSIM_FMU_DIR} ${OPT_WORK}/profile_${t} ${t})
+  endforeach()
+endif()

@@ -1,0 +1,236 @@
+/* test_opt_profile.c: the profile optimisations (`--objective fuel+profile`, `--objective profile`) on the
+ * a320 case, reduced (LC02 only, Euler, 16 mission steps), against independent computations.
+ *
+ * Usage: test_opt_profile <a320 case dir> <fmu dir> <work dir> jacobian|profile|fuelprofile
+ *   jacobian     the fuel+profile problem (266 structural and 12 mission variables, LC02's 380 rows and the
+ *                four mission rows) as the optimiser builds it (opt_study): the mission rows' Jacobian
+ *                and the trip-fuel gradient, as assembled for Ipopt (signs, relative scales, the columns of
+ *                every variable), against central differences of the whole analysis (p->eval: a mission
+ *                flown at each point) along two random directions: one over the 12 mission variables
+ *                (each moved by e r_k |v_k|, e = 1e-3, r_k in [-1, 1)), one over the 266 structural
+ *                variables (e r_k x_k with e = 3e-4; variables on a bound are not moved). Agreement to 2e-3
+ *                relative of the directional derivative (floor 1e-6 for the rows, 1e-3 kg for the trip
+ *                fuel): the central difference's O(e^2) truncation (~1e-6 relative) and the analysis' noise
+ *                (FSI and trim to the case's 1e-9, divided by 2e) are far below it, while a wrong sign,
+ *                scale or column is an O(1) error.
+ *   profile      `optimise --objective profile --mission-steps 16 --max-iter 6` (structure fixed at the
+ *                initial design): the history's last trip fuel is below the start's, the last iterate's
+ *                max violation (every mission row, unscaled relative margins) is <= 1e-6, design.json
+ *                holds the 266 structural values and the 12 mission variables inside their bounds, and
+ *                `aerocosim mission --design design.json --scheme euler --steps 16` (an independent flight
+ *                of that profile) reproduces the optimiser's trip fuel within 2e-3 relative (27 kg): the
+ *                mission command fixes its step from the flown program's estimated time, the optimiser from
+ *                the reference program's (a fixed grid, for exact derivatives), and at 16 Euler steps of
+ *                ~1,200 s the moved climb and cruise ends change the estimate, so the grids differ; the
+ *                measured difference is printed.
+ *   fuelprofile  `optimise --objective fuel+profile --load-cases LC02 --mission-steps 16 --max-iter 2`:
+ *                trip fuel below the start's, design.json with both sections (266 + 12) and its OWE = the
+ *                history's; `aerocosim mission --design` reproduces the trip fuel within 2e-3 (as above).
+ */
+#include <cjson/cJSON.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "mst_case.h"
+#include "mst_cleanup.h"
+#include "mst_commands.h"
+#include "mst_deriv_mission.h"
+#include "mst_mission_design.h"
+#include "mst_mission_program.h"
+#include "mst_system.h"
+#include "opt_commands.h"
+#include "opt_study.h"
+#include "test_util.h"
+
+static const char *g_case, *g_fmu, *g_work;
+
+static void test_jacobian(void)
+{
+    char err[4096];
+    mst_case *c = mst_case_load(g_case, err, sizeof err);
+    CHECK(c != NULL, "case loads");
+    if (!c) return;
+    mst_callbacks cb = {NULL, NULL, 0};
+    mst_system *s = mst_system_open(c, g_fmu, &cb, err, sizeof err);
+    CHECK(s != NULL, "system opens");
+    opt_study_settings set = {.objective = OPT_OBJ_FUEL_PROFILE, .trim = OPT_TRIM_NESTED, .load_cases = "LC02",
+                              .mission_steps = 16, .mission_scheme = MST_MISSION_EULER};
+    opt_study *st = s ? opt_study_create(s, c, &set, err, sizeof err) : NULL;
+    CHECK(st != NULL, err);
+    if (!st) goto out;
+    const opt_problem *p = opt_study_problem(st);
+    const int n = p->n, m = p->m, nx = opt_study_n_design(st), nm = opt_study_n_mission(st);
+    CHECK(n == 266 + 12 && nx == 266 && nm == 12 && m == 380 + 4, "278 variables, 384 constraints");
+    const double *x0 = opt_study_x0(st);
+    double *grad = calloc((size_t)n, sizeof *grad), *jac = calloc((size_t)p->nnz, sizeof *jac);
+    double *xp = malloc((size_t)n * sizeof *xp), *xm = malloc((size_t)n * sizeof *xm), *d = calloc((size_t)n, sizeof *d);
+    double *gp = malloc((size_t)m * sizeof *gp), *gm = malloc((size_t)m * sizeof *gm);
+    if (!grad || !jac || !xp || !xm || !d || !gp || !gm) {
+        CHECK(0, "memory");
+        goto free_out;
+    }
+    CHECK(p->eval_deriv(p->user, x0, grad, jac) == 0, "derivatives at the start");
+    unsigned long long seed = 20261217;
+    for (int dir = 0; dir < 2; ++dir) {
+        /* dir 0: the mission variables; dir 1: the structure (relative moves, nothing pushed past a bound) */
+        const double e = dir == 0 ? 1e-3 : 3e-4;
+        for (int k = 0; k < n; ++k) {
+            const int mission = k >= n - nm;
+            d[k] = (mission == (dir == 0)) ? test_rand(&seed) * fabs(x0[k]) : 0.0;
+            if (x0[k] - e * fabs(d[k]) < p->x_lo[k] || x0[k] + e * fabs(d[k]) > p->x_up[k]) d[k] = 0.0;
+            xp[k] = x0[k] + e * d[k];
+            xm[k] = x0[k] - e * d[k];
+        }
+        double fp, fm;
+        const int okp = p->eval(p->user, xp, &fp, gp) == 0, okm = p->eval(p->user, xm, &fm, gm) == 0;
+        CHECK(okp && okm, "the analysis at x +- e d");
+        if (!okp || !okm) break;
+        double an_f = 0.0;
+        for (int k = 0; k < n; ++k) an_f += grad[k] * d[k];
+        const double fd_f = (fp - fm) / (2 * e);
+        printf("direction %d (%s): trip fuel  analytic %.9e  central %.9e kg\n", dir, dir ? "structure" : "mission",
+               an_f, fd_f);
+        CHECK_REL(an_f, fd_f, 2e-3, 1e-3, "trip-fuel gradient along the direction");
+        /* the mission rows are the last four, dense over all n columns in the declared order */
+        for (int q = m - 4; q < m; ++q) {
+            double an = 0.0;
+            for (int z = 0; z < p->nnz; ++z)
+                if (p->jac_row[z] == q) an += jac[z] * d[p->jac_col[z]];
+            const double fd = (gp[q] - gm[q]) / (2 * e);
+            char name[128], what[200];
+            opt_study_constraint_name(st, q, name, sizeof name);
+            printf("direction %d: %-40s analytic %.9e  central %.9e\n", dir, name, an, fd);
+            snprintf(what, sizeof what, "Jacobian row \"%s\" along direction %d", name, dir);
+            CHECK_REL(an, fd, 2e-3, 1e-6, what);
+        }
+    }
+free_out:
+    free(grad);
+    free(jac);
+    free(xp);
+    free(xm);
+    free(d);
+    free(gp);
+    free(gm);
+out:
+    opt_study_free(&st);
+    mst_system_close(&s);
+    mst_case_free(&c);
+}
+
+/* Rows of a CSV file (header excluded); returns the count. */
+static int csv_rows(const char *path, char rows[][512], int max)
+{
+    FILE *f = fopen(path, "r");
+    if (!f) return -1;
+    char line[512];
+    int n = -1;
+    while (fgets(line, sizeof line, f)) {
+        if (n >= 0 && n < max) snprintf(rows[n], 512, "%s", line);
+        ++n;
+    }
+    fclose(f);
+    return n;
+}
+
+/* field k (0-based) of a CSV row, NAN when empty */
+static double field(const char *r, int k)
+{
+    const char *q = r;
+    for (int i = 0; i < k && q; ++i) {
+        q = strchr(q, ',');
+        if (q) ++q;
+    }
+    return q && *q != ',' && *q != '\n' ? atof(q) : NAN;
+}
+
+/* `aerocosim mission --design` on design; its summary's trip fuel (kg). */
+static double fly_design(const char *design, const char *out)
+{
+    const char *argv[] = {"mission", g_case, "--fmu-dir", g_fmu, "--out", out, "--design", design, "--scheme", "euler",
+                          "--steps", "16", NULL};
+    fflush(stdout);
+    if (mst_cmd_mission(12, (char **)argv) != 0) return NAN;
+    char summ[1200];
+    snprintf(summ, sizeof summ, "%s/summary.txt", out);
+    char *t = test_read_file(summ);
+    const char *q = t ? strstr(t, "trip fuel") : NULL;
+    const double tm = q ? atof(q + strlen("trip fuel")) : NAN;
+    free(t);
+    return tm;
+}
+
+/* The optimisation run of objective obj and its checks (profile, fuelprofile: the file's header). */
+static void test_run(const char *obj, const char *max_iter, int with_lc)
+{
+    char out[1024], hist[1200], design[1200], mout[1100];
+    snprintf(out, sizeof out, "%s/%s", g_work, with_lc ? "fuelprofile" : "profile");
+    snprintf(hist, sizeof hist, "%s/history.csv", out);
+    snprintf(design, sizeof design, "%s/design.json", out);
+    snprintf(mout, sizeof mout, "%s_mission", out);
+    const char *argv[16] = {"optimise", g_case, "--objective", obj, "--fmu-dir", g_fmu, "--out", out,
+                            "--mission-steps", "16", "--max-iter", max_iter};
+    int argc = 12;
+    if (with_lc) argv[argc++] = "--load-cases", argv[argc++] = "LC02";
+    argv[argc] = NULL;
+    fflush(stdout);
+    CHECK(opt_cmd_optimise(argc, (char **)argv) == 0, "optimise runs");
+    static char r[64][512];
+    const int nr = csv_rows(hist, r, 64);
+    CHECK(nr == atoi(max_iter) + 1, "history rows 0..max-iter");
+    if (nr < 2) return;
+    /* iteration,restoration,objective,infeasibility,ipopt_inf_pr,optimality,mu,owe_kg,trip_fuel_kg,time_s */
+    const double t0 = field(r[0], 8), t1 = field(r[nr - 1], 8), viol = field(r[nr - 1], 3), owe = field(r[nr - 1], 7);
+    printf("%s: trip fuel %.4f -> %.4f kg, max violation at the last iterate %.3e\n", obj, t0, t1, viol);
+    CHECK(t1 < t0, "trip fuel lower than the start's");
+    CHECK(viol <= 1e-6, "every constraint satisfied at the last iterate (max violation <= 1e-6)");
+    /* design.json: both sections */
+    char *t = test_read_file(design);
+    cJSON *dj = t ? cJSON_Parse(t) : NULL;
+    free(t);
+    const cJSON *ms = cJSON_GetObjectItemCaseSensitive(dj, "mission"), *ss = cJSON_GetObjectItemCaseSensitive(dj, "structure");
+    CHECK(cJSON_GetArraySize(ss) == 266, "design.json: 266 structural values");
+    CHECK(cJSON_GetArraySize(ms) == MST_DMS_N_DESIGN, "design.json: the 12 mission variables");
+    const cJSON *oj = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(dj, "info"), "owe_kg");
+    CHECK(cJSON_IsNumber(oj) && oj->valuedouble == owe, "design.json's OWE = the history's last");
+    mst_mission_program prog;
+    char err[2048];
+    char mfile[1200];
+    snprintf(mfile, sizeof mfile, "%s/mission.json", g_case);
+    if (mst_mission_program_load(mfile, &prog, err, sizeof err) == 0) {
+        double lo[MST_DMS_N_DESIGN], up[MST_DMS_N_DESIGN];
+        mst_mission_design_bounds(&prog, lo, up);
+        int inside = 1;
+        for (int k = 0; k < MST_DMS_N_DESIGN; ++k) {
+            const cJSON *v = cJSON_GetObjectItemCaseSensitive(ms, mst_dms_design_name[k]);
+            inside &= cJSON_IsNumber(v) && v->valuedouble >= lo[k] && v->valuedouble <= up[k];
+            if (cJSON_IsNumber(v)) printf("  %-24s %.6g\n", mst_dms_design_name[k], v->valuedouble);
+        }
+        CHECK(inside, "every mission variable inside its bounds");
+    }
+    cJSON_Delete(dj);
+    const double tm = fly_design(design, mout);
+    CHECK_REL(tm, t1, 2e-3, 0.0, "independent mission --design reproduces the optimiser's trip fuel (2e-3)");
+    printf("independent mission: trip fuel %.4f kg (optimiser %.4f kg, difference %.4f kg)\n", tm, t1, tm - t1);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 5) {
+        fprintf(stderr, "usage: %s <case dir> <fmu dir> <work dir> jacobian|profile|fuelprofile\n", argv[0]);
+        return 2;
+    }
+    g_case = argv[1];
+    g_fmu = argv[2];
+    g_work = argv[3];
+    mst_rmtree(g_work); /* every run starts from nothing */
+    mkdir(g_work, 0755);
+    if (!strcmp(argv[4], "jacobian")) test_jacobian();
+    else if (!strcmp(argv[4], "profile")) test_run("profile", "6", 0);
+    else if (!strcmp(argv[4], "fuelprofile")) test_run("fuel+profile", "2", 1);
+    else return 2;
+    return test_summary();
+}
