@@ -7,6 +7,7 @@ add_library(acs_study STATIC
   mst_study_out.c
   mst_cmd_payload.c
   mst_study_design.c
+  mst_study_profile.c
   mst_study_run.c
   mst_study_report.c
   mst_cmd_study.c

@@ -22,6 +22,7 @@
 #include "mst_study_design.h"
 #include "mst_study_mpi.h"
 #include "mst_study_opts.h"
+#include "mst_study_profile.h"
 #include "mst_study_report.h"
 #include "mst_study_run.h"
 
@@ -56,9 +57,10 @@ void mst_cmd_study_help(void)
 void mst_cmd_study_design_help(void)
 {
     printf("usage: aerocosim study-design <case dir> --out DIR [--design FILE] [--label L] [--scheme S] [--steps N]\n"
-           "                              [--load-cases L] [--fmu-dir DIR] [--verbose]\n"
+           "                              [--load-cases L] [--own-profile] [--fmu-dir DIR] [--verbose]\n"
            "One design of a study: OWE, every per-patch criterion of every load case, deflection and twist under\n"
-           "2.5 g, and the reference mission on the fixed profile (the initial design's take-off fuel).\n"
+           "2.5 g, and the reference mission on the fixed profile (the initial design's take-off fuel); with\n"
+           "--own-profile on the design file's own mission variables (a profile optimisation's design.json).\n"
            "Writes design.csv, stations.csv, profile.csv into DIR (complete or not at all).\n");
 }
 
@@ -66,11 +68,14 @@ int mst_cmd_study_design(int argc, char **argv)
 {
     /* --label is this command's own option: take it out before the shared parser */
     const char *label = "initial";
+    int own_profile = 0;
     char *av[64];
     int ac = 0;
     for (int i = 0; i < argc && ac < 63; ++i) {
         if (!strcmp(argv[i], "--label") && i + 1 < argc)
             label = argv[++i];
+        else if (!strcmp(argv[i], "--own-profile"))
+            own_profile = 1;
         else
             av[ac++] = argv[i];
     }
@@ -83,7 +88,8 @@ int mst_cmd_study_design(int argc, char **argv)
         return 2;
     }
     char err[8192];
-    if (mst_study_design_run(o.c.case_dir, o.c.fmu_dir, o.design, label, o.load_cases, o.scheme, o.steps, o.c.verbose,
+    if (mst_study_design_run(o.c.case_dir, o.c.fmu_dir, o.design, label, o.load_cases, o.scheme, o.steps, own_profile,
+                             o.c.verbose,
                              o.c.out_dir, err, sizeof err) != 0) {
         fprintf(stderr, "aerocosim study-design: %s\naerocosim study-design: nothing written\n", err);
         return 1;
@@ -166,7 +172,7 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
         if (!mst_study_plan_add(p, "payload-range fuel", 1, out, "payload_range.csv", 12, pf))
             return -1;
     }
-    return 0;
+    return mst_study_plan_profiles(p, o, obj, n_obj, work);
 }
 
 int mst_cmd_study(int argc, char **argv)

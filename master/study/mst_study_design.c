@@ -9,6 +9,7 @@
 
 #include "mst_case.h"
 #include "mst_cmd_common.h"
+#include "mst_deriv_mission.h"
 #include "mst_design.h"
 #include "mst_md.h"
 #include "mst_mission_coupled.h"
@@ -143,8 +144,8 @@ static int write_result(const char *out, const char *case_dir, const mst_study_d
 }
 
 int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *design, const char *label,
-                         const char *load_cases, mst_mission_scheme scheme, int steps, int verbose, const char *out,
-                         char *err, size_t err_len)
+                         const char *load_cases, mst_mission_scheme scheme, int steps, int own_profile, int verbose,
+                         const char *out, char *err, size_t err_len)
 {
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
@@ -174,6 +175,18 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
     d.fuel0 = mc.m_fuel0;
     if (design && mst_design_apply_file(s, design, err, err_len) != 0)
         goto done;
+    if (own_profile) { /* the design's own profile: its 12 mission variables, its take-off fuel */
+        int n_set = 0;
+        if (!design || mst_design_apply_mission_file(design, &prog, &n_set, err, err_len) != 0 ||
+            n_set != MST_DMS_N_DESIGN) {
+            if (design && n_set != MST_DMS_N_DESIGN)
+                snprintf(err, err_len, "design %s: --own-profile needs the 12 mission variables (has %d)", design, n_set);
+            else if (!design)
+                snprintf(err, err_len, "--own-profile needs --design FILE with a \"mission\" section");
+            goto done;
+        }
+        d.fuel0 = prog.fuel0;
+    }
     if (mst_mission_coupled_prepare(s, &prog, &mc, err, err_len) != 0)
         goto done;
     d.owe = mc.m_oem;

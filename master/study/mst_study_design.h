@@ -7,6 +7,9 @@
  * payload), so the take-off mass of a design is OEM + payload + F0, which must be <= MTOW (a constraint of
  * the row, checked and reported, the mission flown either way). The landing fuel must be >= the reserve
  * (Mission's m_reserve). OWE = the design's OEM (mst_mission_coupled.h).
+ * Own profile (own_profile = 1, the study's optimised profiles): the design file's "mission" section (a
+ * profile optimisation's: all 12 mission variables, mst_mission_design.h) replaces the program's values and
+ * its initial fuel is the take-off fuel; everything else as above.
  * Results (one folder, complete or not at all): design.csv (one row: the numbers below), stations.csv
  * (y, uz, ry of the 2.5 g case), profile.csv (distance, altitude, Mach of the flight).
  * Units: kg, m, s, rad in memory; the files name theirs.
@@ -22,8 +25,8 @@
 typedef struct mst_study_design {
     char label[64];         /* "initial" or the objective that produced the design */
     double owe;             /* kg */
-    double trip_fuel;       /* kg, fixed profile */
-    double fuel0;           /* kg, take-off fuel (the initial design's) */
+    double trip_fuel;       /* kg, fixed profile (own profile: the design's) */
+    double fuel0;           /* kg, take-off fuel (the initial design's; own profile: the design's) */
     double takeoff, mtow;   /* kg */
     double landing_fuel, reserve; /* kg */
     double range, block_time;     /* m, s */
@@ -39,8 +42,8 @@ typedef struct mst_study_design {
  * scheme, steps: the mission's; load_cases: comma-separated ids of the load cases to check (NULL: all).
  * Returns 0, or -1 with err. */
 int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *design, const char *label,
-                         const char *load_cases, mst_mission_scheme scheme, int steps, int verbose, const char *out,
-                         char *err, size_t err_len);
+                         const char *load_cases, mst_mission_scheme scheme, int steps, int own_profile, int verbose,
+                         const char *out, char *err, size_t err_len);
 
 /* Reads design.csv and stations.csv of a folder written by mst_study_design_run. 0, or -1 with err. */
 int mst_study_design_read(const char *dir, mst_study_design *d, char *err, size_t err_len);

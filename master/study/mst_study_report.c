@@ -62,10 +62,15 @@ static int cmp_trip(const void *a, const void *b)
     return (x->d.trip_fuel > y->d.trip_fuel) - (x->d.trip_fuel < y->d.trip_fuel);
 }
 
-/* fixed_profile.csv and .md; rows sorted, rows[0..n) with the initial design's numbers in ini */
-static int write_tables(mst_study_out *o, const row *rows, int n, const mst_study_design *ini, char *err, size_t err_len)
+/* base.csv and base.md (fixed_profile, optimised_profile); rows sorted, rows[0..n), the changes against the
+ * initial design on the fixed profile (ini); intro: the .md table's first sentence */
+static int write_tables(mst_study_out *o, const char *base, const char *intro, const row *rows, int n,
+                        const mst_study_design *ini, char *err, size_t err_len)
 {
-    FILE *f = mst_study_out_open(o, "fixed_profile.csv", err, err_len);
+    char csv[128], md[128];
+    snprintf(csv, sizeof csv, "%s.csv", base);
+    snprintf(md, sizeof md, "%s.md", base);
+    FILE *f = mst_study_out_open(o, csv, err, err_len);
     if (!f)
         return -1;
     fprintf(f, "objective,owe_kg,d_owe_kg,d_owe_pct,trip_fuel_kg,d_trip_fuel_kg,d_trip_fuel_pct,takeoff_kg,"
@@ -81,13 +86,13 @@ static int write_tables(mst_study_out *o, const row *rows, int n, const mst_stud
                 100.0 * (d->trip_fuel - ini->trip_fuel) / ini->trip_fuel, d->takeoff, d->landing_fuel, d->max_criterion,
                 d->feasible);
     }
-    if (mst_study_out_close(f, "fixed_profile.csv", err, err_len) != 0)
+    if (mst_study_out_close(f, csv, err, err_len) != 0)
         return -1;
-    if (!(f = mst_study_out_open(o, "fixed_profile.md", err, err_len)))
+    if (!(f = mst_study_out_open(o, md, err, err_len)))
         return -1;
-    fprintf(f, "Designs re-flown on the fixed reference profile (same program, initial design's take-off fuel "
-               "%.1f kg), sorted by trip fuel.\n\n",
-            ini->fuel0);
+    fprintf(f, "%s, sorted by trip fuel; changes against the initial design on the fixed profile (OWE %.1f kg, "
+               "trip fuel %.1f kg, take-off fuel %.1f kg).\n\n",
+            intro, ini->owe, ini->trip_fuel, ini->fuel0);
     fprintf(f, "| objective | OWE [kg] | dOWE [kg] | dOWE [%%] | trip fuel [kg] | dtrip [kg] | dtrip [%%] | take-off "
                "[kg] | landing fuel [kg] | max criterion | feasible |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < n; ++i) {
@@ -100,11 +105,40 @@ static int write_tables(mst_study_out *o, const row *rows, int n, const mst_stud
                     d->trip_fuel - ini->trip_fuel, 100.0 * (d->trip_fuel - ini->trip_fuel) / ini->trip_fuel, d->takeoff,
                     d->landing_fuel, d->max_criterion, d->feasible ? "yes" : "NO");
     }
-    return mst_study_out_close(f, "fixed_profile.md", err, err_len);
+    return mst_study_out_close(f, md, err, err_len);
 }
 
-static int write_figures(mst_study_out *o, const char *work, const row *rows, int n, char *err, size_t err_len)
+/* The rows of the designs' analyses in work/<prefix><label> (design-: fixed profile, oprof-: optimised
+ * profile), the initial design first; status says why a row is missing (what of its tasks failed). */
+static int read_rows(const mst_study_report_in *in, const char *prefix, row *rows)
 {
+    char dir[4200], path[4300], e2[512];
+    int n = 0;
+    for (int i = -1; i < in->n_obj && n < MAX_ROWS; ++i, ++n) {
+        const char *label = i < 0 ? "initial" : in->obj[i];
+        memset(&rows[n], 0, sizeof rows[n]);
+        snprintf(dir, sizeof dir, "%s/%s%s", in->work, prefix, label);
+        if (mst_study_design_read(dir, &rows[n].d, e2, sizeof e2) == 0) {
+            rows[n].ok = 1;
+            continue;
+        }
+        snprintf(rows[n].d.label, sizeof rows[n].d.label, "%s", label);
+        snprintf(path, sizeof path, "%s/opt-%s/design.json", in->work, label);
+        const int have_design = i < 0 || exists(path);
+        snprintf(path, sizeof path, "%s/prof-%s/design.json", in->work, label);
+        snprintf(rows[n].status, sizeof rows[n].status, "%s",
+                 !have_design ? "optimisation failed" : strcmp(prefix, "oprof-") == 0 && !exists(path)
+                                                            ? "profile optimisation failed" : "re-flight failed");
+    }
+    return n;
+}
+
+/* profiles.svg (the fixed profile) or optimised_profiles.svg (prefix oprof-): altitude against distance of
+ * every design's flight; span_2g5.svg with the fixed profile's rows */
+static int write_figures(mst_study_out *o, const char *work, const char *prefix, const row *rows, int n, char *err,
+                         size_t err_len)
+{
+    const int fixed = strcmp(prefix, "design-") == 0;
     char path[4200], dir[8192];
     mst_svg_series alt[MAX_ROWS], uz[MAX_ROWS], tw[MAX_ROWS];
     double *dist[MAX_ROWS], *h[MAX_ROWS], twd[MAX_ROWS][PF_N_ST], yk[MAX_ROWS][PF_N_ST];
@@ -113,7 +147,7 @@ static int write_figures(mst_study_out *o, const char *work, const row *rows, in
         if (!rows[i].ok)
             continue;
         size_t m = 0;
-        snprintf(dir, sizeof dir, "%.4000s/design-%.60s", work, rows[i].d.label);
+        snprintf(dir, sizeof dir, "%.4000s/%s%.60s", work, prefix, rows[i].d.label);
         if (mst_study_profile_read(dir, &dist[k], &h[k], &m, err, err_len) != 0) {
             rc = -1;
             break;
@@ -131,11 +165,13 @@ static int write_figures(mst_study_out *o, const char *work, const row *rows, in
         tw[k] = (mst_svg_series){yk[k], twd[k], PF_N_ST, rows[i].d.label};
         ++k;
     }
-    if (rc == 0 && mst_study_out_path(o, "profiles.svg", path, sizeof path) == 0) {
+    if (rc == 0 && mst_study_out_path(o, fixed ? "profiles.svg" : "optimised_profiles.svg", path, sizeof path) == 0) {
         mst_svg_panel p = {"altitude [ft]", alt, (size_t)k};
-        rc = mst_svg_write(path, "Designs flown on the fixed reference profile", "distance [km]", &p, 1, err, err_len);
+        rc = mst_svg_write(path, fixed ? "Designs flown on the fixed reference profile"
+                                       : "Designs flown on their optimised mission profiles",
+                           "distance [km]", &p, 1, err, err_len);
     }
-    if (rc == 0 && mst_study_out_path(o, "span_2g5.svg", path, sizeof path) == 0) {
+    if (rc == 0 && fixed && mst_study_out_path(o, "span_2g5.svg", path, sizeof path) == 0) {
         mst_svg_panel p[2] = {{"deflection uz [m]", uz, (size_t)k}, {"twist ry [deg]", tw, (size_t)k}};
         rc = mst_svg_write(path, "Wing deflection and twist along the span under 2.5 g (first 2.5 g load case)",
                            "span y [m]", p, 2, err, err_len);
@@ -228,10 +264,15 @@ static int write_html(mst_study_out *o, const mst_study_report_in *in, int have_
     fprintf(f, "<h2>Fixed profile</h2>\n");
     if (mst_study_out_path(o, "fixed_profile.md", path, sizeof path) == 0)
         md_table_as_html(f, path);
-    fprintf(f, "<h2>Optimised profile</h2>\n<p>Not run: the optimiser offers no profile-only problem (mission "
-               "variables alone with the structure fixed); see docs/study.md.</p>\n");
+    fprintf(f, "<h2>Optimised profile</h2>\n<p>Each design's profile optimised alone (<code>optimise --objective "
+               "profile</code>: the 12 mission variables, the structure fixed, trip fuel objective, landing fuel, MTOW, "
+               "ceiling and range rows) and flown.</p>\n");
+    if (mst_study_out_path(o, "optimised_profile.md", path, sizeof path) == 0)
+        md_table_as_html(f, path);
     fprintf(f, "<h2>Figures</h2>\n");
     if (mst_study_out_path(o, "profiles.svg", path, sizeof path) == 0)
+        inline_svg(f, path);
+    if (mst_study_out_path(o, "optimised_profiles.svg", path, sizeof path) == 0)
         inline_svg(f, path);
     if (mst_study_out_path(o, "span_2g5.svg", path, sizeof path) == 0)
         inline_svg(f, path);
@@ -285,35 +326,29 @@ static int write_html(mst_study_out *o, const mst_study_report_in *in, int have_
 int mst_study_report_write(const mst_study_report_in *in, char *err, size_t err_len)
 {
     char dir[4200], path[4300], name[256];
-    row rows[MAX_ROWS];
-    int n = 0;
+    static row rows[MAX_ROWS], orows[MAX_ROWS];
     mst_study_design ini;
     snprintf(dir, sizeof dir, "%s/design-initial", in->work);
     if (mst_study_design_read(dir, &ini, err, err_len) != 0)
         return -1;
-    rows[n].d = ini;
-    rows[n].ok = 1;
-    ++n;
-    for (int i = 0; i < in->n_obj && n < MAX_ROWS; ++i) {
-        memset(&rows[n], 0, sizeof rows[n]);
-        snprintf(dir, sizeof dir, "%s/design-%s", in->work, in->obj[i]);
-        char e2[512];
-        if (mst_study_design_read(dir, &rows[n].d, e2, sizeof e2) == 0)
-            rows[n].ok = 1;
-        else {
-            snprintf(rows[n].d.label, sizeof rows[n].d.label, "%s", in->obj[i]);
-            snprintf(path, sizeof path, "%s/opt-%s/design.json", in->work, in->obj[i]);
-            snprintf(rows[n].status, sizeof rows[n].status, "%s", exists(path) ? "re-flight failed" : "optimisation failed");
-        }
-        ++n;
-    }
+    const int n = read_rows(in, "design-", rows), no = read_rows(in, "oprof-", orows);
     qsort(rows, (size_t)n, sizeof rows[0], cmp_trip);
+    qsort(orows, (size_t)no, sizeof orows[0], cmp_trip);
     mst_study_out *o = mst_study_out_begin(in->out, in->case_dir, "study", err, err_len);
     if (!o)
         return -1;
-    int rc = write_tables(o, rows, n, &ini, err, err_len);
+    char intro[256];
+    snprintf(intro, sizeof intro, "Designs re-flown on the fixed reference profile (same program, initial design's "
+                                  "take-off fuel %.1f kg)", ini.fuel0);
+    int rc = write_tables(o, "fixed_profile", intro, rows, n, &ini, err, err_len);
     if (rc == 0)
-        rc = write_figures(o, in->work, rows, n, err, err_len);
+        rc = write_tables(o, "optimised_profile",
+                          "Designs flown on their own optimised profiles (`optimise --objective profile`: the 12 "
+                          "mission variables, take-off fuel included)", orows, no, &ini, err, err_len);
+    if (rc == 0)
+        rc = write_figures(o, in->work, "design-", rows, n, err, err_len);
+    if (rc == 0)
+        rc = write_figures(o, in->work, "oprof-", orows, no, err, err_len);
     /* the optimisations' own results */
     static const char *const own[][2] = {{"design.json", "design_%s.json"}, {"history.csv", "history_%s.csv"},
                                          {"thickness.svg", "thickness_%s.svg"}, {"summary.txt", "optimise_%s.txt"}};

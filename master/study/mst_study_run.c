@@ -244,7 +244,7 @@ int mst_study_run(mst_study_plan *p, int jobs, int rank, int size, void (*barrie
     sigaction(SIGTERM, &sa, &old_term);
     mst_study_stop = 0;
     int rc = MST_STUDY_OK;
-    for (int phase = 0; phase <= 1 && rc != MST_STUDY_INTERRUPTED; ++phase) {
+    for (int phase = 0; phase < MST_STUDY_N_PHASES && rc != MST_STUDY_INTERRUPTED; ++phase) {
         int r = run_phase(p, phase, jobs, rank, size, self);
         if (r != MST_STUDY_OK)
             rc = r;

@@ -3,8 +3,8 @@
  *
  * A task is a command line of `aerocosim` (optimise, payload-range, mission, the internal study-design)
  * writing one result folder complete or not at all (mst_result_dir): a task whose folder holds its key
- * file is finished and is not run again (resume). Tasks of phase 1 start when every rank has finished
- * phase 0 (an MPI barrier; locally, when the phase's processes have all ended). Each task's stdout and
+ * file is finished and is not run again (resume). Tasks of phase k + 1 start when every rank has finished
+ * phase k (an MPI barrier; locally, when the phase's processes have all ended); phases 0 .. 2. Each task's stdout and
  * stderr go to its log file. Progress (stderr, every few seconds and at every start and end): the task,
  * for an optimisation its iteration (read from the checkpoint the optimiser writes after every
  * iteration), elapsed time, and an estimate of the rest (the running task's time per iteration times the
@@ -19,10 +19,11 @@
 
 #define MST_STUDY_MAX_TASKS 48
 #define MST_STUDY_MAX_ARGS 24
+#define MST_STUDY_N_PHASES 3 /* optimisations; designs analysed, profiles optimised; optimised profiles flown */
 
 typedef struct mst_study_task {
     char name[64];            /* "optimise owe", "design fuel", ... */
-    int phase;                /* 0 or 1 */
+    int phase;                /* 0 .. MST_STUDY_N_PHASES - 1 */
     char out[2048];           /* its result folder */
     char key[64];             /* file in out that marks it finished */
     char log[2100];           /* stdout + stderr */

@@ -13,19 +13,20 @@
  *                fuel): the central difference's O(e^2) truncation (~1e-6 relative) and the analysis' noise
  *                (FSI and trim to the case's 1e-9, divided by 2e) are far below it, while a wrong sign,
  *                scale or column is an O(1) error.
- *   profile      `optimise --objective profile --mission-steps 16 --max-iter 6` (structure fixed at the
- *                initial design): the history's last trip fuel is below the start's, the last iterate's
- *                max violation (every mission row, unscaled relative margins) is <= 1e-6, design.json
- *                holds the 266 structural values and the 12 mission variables inside their bounds, and
- *                `aerocosim mission --design design.json --scheme euler --steps 16` (an independent flight
- *                of that profile) reproduces the optimiser's trip fuel within 2e-3 relative (27 kg): the
+ *   profile      `optimise --objective profile --mission-steps 16 --max-iter 4` (structure fixed at the
+ *                initial design): design.json is the best feasible iterate (info.iterate: of the history's
+ *                rows with max violation <= 1e-6 the one with the lowest trip fuel; the start is one), its
+ *                trip fuel is below the start's, its max violation (every mission row, unscaled relative
+ *                margins) <= 1e-6; design.json holds the 266 structural values and the 12 mission
+ *                variables inside their bounds, and `aerocosim mission --design design.json --scheme euler
+ *                --steps 16` (an independent flight of that profile) reproduces the optimiser's trip fuel
+ *                within 2e-3 relative (27 kg) and lands with the reserve to the same 27 kg: the
  *                mission command fixes its step from the flown program's estimated time, the optimiser from
  *                the reference program's (a fixed grid, for exact derivatives), and at 16 Euler steps of
  *                ~1,200 s the moved climb and cruise ends change the estimate, so the grids differ; the
  *                measured difference is printed.
- *   fuelprofile  `optimise --objective fuel+profile --load-cases LC02 --mission-steps 16 --max-iter 2`:
- *                trip fuel below the start's, design.json with both sections (266 + 12) and its OWE = the
- *                history's; `aerocosim mission --design` reproduces the trip fuel within 2e-3 (as above).
+ *   fuelprofile  `optimise --objective fuel+profile --load-cases LC02 --mission-steps 16 --max-iter 3`:
+ *                the same checks (the best feasible iterate's OWE in design.json = its history row's).
  */
 #include <cjson/cJSON.h>
 #include <math.h>
@@ -147,8 +148,8 @@ static double field(const char *r, int k)
     return q && *q != ',' && *q != '\n' ? atof(q) : NAN;
 }
 
-/* `aerocosim mission --design` on design; its summary's trip fuel (kg). */
-static double fly_design(const char *design, const char *out)
+/* `aerocosim mission --design` on design; its summary's trip fuel (kg) and landing-fuel margin (kg). */
+static double fly_design(const char *design, const char *out, double *margin)
 {
     const char *argv[] = {"mission", g_case, "--fmu-dir", g_fmu, "--out", out, "--design", design, "--scheme", "euler",
                           "--steps", "16", NULL};
@@ -159,6 +160,8 @@ static double fly_design(const char *design, const char *out)
     char *t = test_read_file(summ);
     const char *q = t ? strstr(t, "trip fuel") : NULL;
     const double tm = q ? atof(q + strlen("trip fuel")) : NAN;
+    q = t ? strstr(t, "landing-fuel margin") : NULL;
+    *margin = q ? atof(q + strlen("landing-fuel margin")) : NAN;
     free(t);
     return tm;
 }
@@ -182,20 +185,33 @@ static void test_run(const char *obj, const char *max_iter, int with_lc)
     const int nr = csv_rows(hist, r, 64);
     CHECK(nr == atoi(max_iter) + 1, "history rows 0..max-iter");
     if (nr < 2) return;
-    /* iteration,restoration,objective,infeasibility,ipopt_inf_pr,optimality,mu,owe_kg,trip_fuel_kg,time_s */
-    const double t0 = field(r[0], 8), t1 = field(r[nr - 1], 8), viol = field(r[nr - 1], 3), owe = field(r[nr - 1], 7);
-    printf("%s: trip fuel %.4f -> %.4f kg, max violation at the last iterate %.3e\n", obj, t0, t1, viol);
-    CHECK(t1 < t0, "trip fuel lower than the start's");
-    CHECK(viol <= 1e-6, "every constraint satisfied at the last iterate (max violation <= 1e-6)");
-    /* design.json: both sections */
+    /* design.json: both sections, and which iterate it is */
     char *t = test_read_file(design);
     cJSON *dj = t ? cJSON_Parse(t) : NULL;
     free(t);
-    const cJSON *ms = cJSON_GetObjectItemCaseSensitive(dj, "mission"), *ss = cJSON_GetObjectItemCaseSensitive(dj, "structure");
+    const cJSON *ms = cJSON_GetObjectItemCaseSensitive(dj, "mission"), *ss = cJSON_GetObjectItemCaseSensitive(dj, "structure"),
+                *info = cJSON_GetObjectItemCaseSensitive(dj, "info");
+    const cJSON *oj = cJSON_GetObjectItemCaseSensitive(info, "owe_kg"), *ij = cJSON_GetObjectItemCaseSensitive(info, "iterate"),
+                *vj = cJSON_GetObjectItemCaseSensitive(info, "max_violation");
     CHECK(cJSON_GetArraySize(ss) == 266, "design.json: 266 structural values");
     CHECK(cJSON_GetArraySize(ms) == MST_DMS_N_DESIGN, "design.json: the 12 mission variables");
-    const cJSON *oj = cJSON_GetObjectItemCaseSensitive(cJSON_GetObjectItemCaseSensitive(dj, "info"), "owe_kg");
-    CHECK(cJSON_IsNumber(oj) && oj->valuedouble == owe, "design.json's OWE = the history's last");
+    const int it = cJSON_IsNumber(ij) ? ij->valueint : -1;
+    CHECK(it >= 0 && it < nr, "design.json names its iterate");
+    if (it < 0 || it >= nr) {
+        cJSON_Delete(dj);
+        return;
+    }
+    /* iteration,restoration,objective,infeasibility,ipopt_inf_pr,optimality,mu,owe_kg,trip_fuel_kg,time_s */
+    const double t0 = field(r[0], 8), t1 = field(r[it], 8), viol = field(r[it], 3), owe = field(r[it], 7);
+    printf("%s: trip fuel %.4f -> %.4f kg at iteration %d (of %d), max violation there %.3e\n", obj, t0, t1, it, nr - 1,
+           viol);
+    int best = 1;
+    for (int k = 0; k < nr; ++k) best &= !(field(r[k], 3) <= 1e-6 && field(r[k], 8) < t1);
+    CHECK(best, "design.json is the feasible iterate with the lowest trip fuel");
+    CHECK(t1 < t0, "trip fuel lower than the start's");
+    CHECK(viol <= 1e-6 && cJSON_IsNumber(vj) && vj->valuedouble <= 1e-6,
+          "every constraint satisfied at the written iterate (max violation <= 1e-6)");
+    CHECK(cJSON_IsNumber(oj) && oj->valuedouble == owe, "design.json's OWE = its iterate's history row");
     mst_mission_program prog;
     char err[2048];
     char mfile[1200];
@@ -212,9 +228,12 @@ static void test_run(const char *obj, const char *max_iter, int with_lc)
         CHECK(inside, "every mission variable inside its bounds");
     }
     cJSON_Delete(dj);
-    const double tm = fly_design(design, mout);
+    double margin = NAN;
+    const double tm = fly_design(design, mout, &margin);
     CHECK_REL(tm, t1, 2e-3, 0.0, "independent mission --design reproduces the optimiser's trip fuel (2e-3)");
-    printf("independent mission: trip fuel %.4f kg (optimiser %.4f kg, difference %.4f kg)\n", tm, t1, tm - t1);
+    CHECK(margin >= -2e-3 * t1, "independent mission lands with the reserve (to the same 2e-3 of the trip fuel)");
+    printf("independent mission: trip fuel %.4f kg (optimiser %.4f kg, difference %.4f kg), landing-fuel margin %.2f "
+           "kg\n", tm, t1, tm - t1, margin);
 }
 
 int main(int argc, char **argv)
@@ -229,8 +248,8 @@ int main(int argc, char **argv)
     mst_rmtree(g_work); /* every run starts from nothing */
     mkdir(g_work, 0755);
     if (!strcmp(argv[4], "jacobian")) test_jacobian();
-    else if (!strcmp(argv[4], "profile")) test_run("profile", "6", 0);
-    else if (!strcmp(argv[4], "fuelprofile")) test_run("fuel+profile", "2", 1);
+    else if (!strcmp(argv[4], "profile")) test_run("profile", "4", 0);
+    else if (!strcmp(argv[4], "fuelprofile")) test_run("fuel+profile", "3", 1);
     else return 2;
     return test_summary();
 }
