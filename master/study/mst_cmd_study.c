@@ -7,8 +7,10 @@
  * checkpoint beside it, design-<label>/, pr-<label>/, accuracy/) and logs; it survives a kill so that
  * --resume keeps the finished tasks and resumes a running optimisation from its checkpoint. DIR itself is
  * written only at the end, complete or not at all.
- * Phase 0: the optimisations, the initial design, its payload-range, the accuracy ladder; phase 1: each
- * optimised design, the fuel design's payload-range. Under mpirun the ranks share each phase's tasks;
+ * Phase 0: the optimisations, the initial design, its payload-range, the accuracy ladder, the initial
+ * design's profile optimisation; phase 1: each optimised design, the fuel design's payload-range, each
+ * optimised design's profile optimisation and the initial design's optimised-profile flight; phase 2: the
+ * optimised designs' optimised-profile flights (mst_study_profile.h). Under mpirun the ranks share each phase's tasks;
  * rank 0 writes DIR.
  */
 #include <errno.h>
@@ -34,11 +36,12 @@ void mst_cmd_study_help(void)
 {
     printf("usage: aerocosim study <case dir> [--out DIR] [--jobs N] [--resume] [--objectives LIST] [--max-iter N]\n"
            "                       [--scheme S] [--steps N] [--load-cases L] [--no-accuracy] [--no-payload-range]\n"
-           "                       [--fmu-dir DIR] [--verbose]\n"
+           "                       [--no-profiles] [--fmu-dir DIR] [--verbose]\n"
            "Optimises every objective (default owe,drag2,drag6,ld2,ld6,breguet,fuel,range,fuel+profile), re-flies\n"
            "the initial and every optimised design on the fixed reference profile (same program, the initial\n"
            "design's take-off fuel) with its load-case criteria, draws the payload-range of the initial and the\n"
-           "fuel design and the mission's accuracy ladder, and writes the tables, figures and report.html.\n"
+           "fuel design and the mission's accuracy ladder, optimises the profile alone for every design and flies\n"
+           "it, and writes the tables, figures and report.html.\n"
            "  --out DIR        results (default out/<case>-study), written at the end, complete or not at all;\n"
            "                   every task's own folder and log in DIR.work/\n"
            "  --jobs N         N tasks at a time as local processes (default 1); under `mpirun -np R` the R ranks\n"
@@ -49,6 +52,7 @@ void mst_cmd_study_help(void)
            "  --scheme, --steps  the missions' coupling scheme and steps (default simpson, 100)\n"
            "  --no-accuracy    skip `aerocosim mission --convergence` (minutes; for reduced studies)\n"
            "  --no-payload-range  skip the payload-range envelopes (for reduced studies)\n"
+           "  --no-profiles    skip the profile optimisations and optimised_profile.* (for reduced studies)\n"
            "  --load-cases L   optimise and check only these load cases (e.g. LC01,LC02; default all)\n"
            "Progress on stderr: each task's start and end, every 10 s the running optimisations' iteration,\n"
            "elapsed time and an estimate of the rest.\n");
@@ -110,7 +114,7 @@ static int is_dir(const char *p)
 
 /* the plan of the whole study */
 static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj, const char *work, int accuracy,
-                     int payload_range, mst_study_plan *p)
+                     int payload_range, int profiles, mst_study_plan *p)
 {
     char out[4096], steps[32], iters[32], design[4096], ck[4200];
     const char *scheme = mst_study_scheme_name(o->scheme);
@@ -172,12 +176,12 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
         if (!mst_study_plan_add(p, "payload-range fuel", 1, out, "payload_range.csv", 12, pf))
             return -1;
     }
-    return mst_study_plan_profiles(p, o, obj, n_obj, work);
+    return profiles ? mst_study_plan_profiles(p, o, obj, n_obj, work) : 0;
 }
 
 int mst_cmd_study(int argc, char **argv)
 {
-    int accuracy = 1, payload_range = 1;
+    int accuracy = 1, payload_range = 1, profiles = 1;
     char *av[64];
     int ac = 0;
     for (int i = 0; i < argc && ac < 63; ++i) {
@@ -185,6 +189,8 @@ int mst_cmd_study(int argc, char **argv)
             accuracy = 0;
         else if (!strcmp(argv[i], "--no-payload-range"))
             payload_range = 0;
+        else if (!strcmp(argv[i], "--no-profiles"))
+            profiles = 0;
         else
             av[ac++] = argv[i];
     }
@@ -243,7 +249,7 @@ int mst_cmd_study(int argc, char **argv)
     mpi_barrier();
     static mst_study_plan plan;
     memset(&plan, 0, sizeof plan);
-    if (rc == MST_STUDY_OK && make_plan(&o, obj, n_obj, work, accuracy, payload_range, &plan) != 0) {
+    if (rc == MST_STUDY_OK && make_plan(&o, obj, n_obj, work, accuracy, payload_range, profiles, &plan) != 0) {
         fprintf(stderr, "aerocosim study: too many tasks\n");
         rc = 1;
     }
@@ -261,7 +267,7 @@ int mst_cmd_study(int argc, char **argv)
             l += (size_t)snprintf(cmdline + l, sizeof cmdline - l, " %s", argv[i]);
         mst_study_report_in in = {o.c.case_dir, out, work, obj, n_obj, &plan,
                                   (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec), size,
-                                  o.jobs, cmdline};
+                                  o.jobs, cmdline, profiles};
         if (mst_study_report_write(&in, err, sizeof err) != 0) {
             fprintf(stderr, "aerocosim study: %s\naerocosim study: nothing written to %s\n", err, out);
             rc = MST_STUDY_FAILED;

@@ -267,12 +267,14 @@ static int write_html(mst_study_out *o, const mst_study_report_in *in, int have_
     fprintf(f, "<h2>Optimised profile</h2>\n<p>Each design's profile optimised alone (<code>optimise --objective "
                "profile</code>: the 12 mission variables, the structure fixed, trip fuel objective, landing fuel, MTOW, "
                "ceiling and range rows) and flown.</p>\n");
-    if (mst_study_out_path(o, "optimised_profile.md", path, sizeof path) == 0)
+    if (!in->profiles)
+        fputs("<p>Not run in this study (--no-profiles).</p>\n", f);
+    else if (mst_study_out_path(o, "optimised_profile.md", path, sizeof path) == 0)
         md_table_as_html(f, path);
     fprintf(f, "<h2>Figures</h2>\n");
     if (mst_study_out_path(o, "profiles.svg", path, sizeof path) == 0)
         inline_svg(f, path);
-    if (mst_study_out_path(o, "optimised_profiles.svg", path, sizeof path) == 0)
+    if (in->profiles && mst_study_out_path(o, "optimised_profiles.svg", path, sizeof path) == 0)
         inline_svg(f, path);
     if (mst_study_out_path(o, "span_2g5.svg", path, sizeof path) == 0)
         inline_svg(f, path);
@@ -331,7 +333,7 @@ int mst_study_report_write(const mst_study_report_in *in, char *err, size_t err_
     snprintf(dir, sizeof dir, "%s/design-initial", in->work);
     if (mst_study_design_read(dir, &ini, err, err_len) != 0)
         return -1;
-    const int n = read_rows(in, "design-", rows), no = read_rows(in, "oprof-", orows);
+    const int n = read_rows(in, "design-", rows), no = in->profiles ? read_rows(in, "oprof-", orows) : 0;
     qsort(rows, (size_t)n, sizeof rows[0], cmp_trip);
     qsort(orows, (size_t)no, sizeof orows[0], cmp_trip);
     mst_study_out *o = mst_study_out_begin(in->out, in->case_dir, "study", err, err_len);
@@ -341,13 +343,13 @@ int mst_study_report_write(const mst_study_report_in *in, char *err, size_t err_
     snprintf(intro, sizeof intro, "Designs re-flown on the fixed reference profile (same program, initial design's "
                                   "take-off fuel %.1f kg)", ini.fuel0);
     int rc = write_tables(o, "fixed_profile", intro, rows, n, &ini, err, err_len);
-    if (rc == 0)
+    if (rc == 0 && in->profiles)
         rc = write_tables(o, "optimised_profile",
                           "Designs flown on their own optimised profiles (`optimise --objective profile`: the 12 "
                           "mission variables, take-off fuel included)", orows, no, &ini, err, err_len);
     if (rc == 0)
         rc = write_figures(o, in->work, "design-", rows, n, err, err_len);
-    if (rc == 0)
+    if (rc == 0 && in->profiles)
         rc = write_figures(o, in->work, "oprof-", orows, no, err, err_len);
     /* the optimisations' own results */
     static const char *const own[][2] = {{"design.json", "design_%s.json"}, {"history.csv", "history_%s.csv"},
@@ -356,6 +358,17 @@ int mst_study_report_write(const mst_study_report_in *in, char *err, size_t err_
         for (int k = 0; rc == 0 && k < 4; ++k) {
             snprintf(path, sizeof path, "%s/opt-%s/%s", in->work, in->obj[i], own[k][0]);
             snprintf(name, sizeof name, own[k][1], in->obj[i]);
+            if (exists(path))
+                rc = copy_file(o, path, name, err, err_len);
+        }
+    /* the profile optimisations' designs (flyable with `aerocosim mission --design`) and histories */
+    static const char *const prof[][2] = {{"design.json", "profile_design_%s.json"},
+                                          {"history.csv", "profile_history_%s.csv"}};
+    for (int i = -1; rc == 0 && in->profiles && i < in->n_obj; ++i)
+        for (int k = 0; rc == 0 && k < 2; ++k) {
+            const char *label = i < 0 ? "initial" : in->obj[i];
+            snprintf(path, sizeof path, "%s/prof-%s/%s", in->work, label, prof[k][0]);
+            snprintf(name, sizeof name, prof[k][1], label);
             if (exists(path))
                 rc = copy_file(o, path, name, err, err_len);
         }

@@ -1,5 +1,6 @@
 /* test_study.c: a reduced `aerocosim study` end to end (study.reduced): the short-program case
- * (study_test_case.h), objective owe with two Ipopt iterations on load case LC01, Euler at 8 steps.
+ * (study_test_case.h: STUDY_TEST_PROFILE_PROGRAM, with the segments of the 12 mission variables), objective
+ * owe with two Ipopt iterations on load case LC01, Euler at 8 steps.
  * Invariants (issue 12: never expected rankings):
  *  - the OWE design has the lowest OWE of the table, and its OWE equals the optimiser's own final OWE
  *    (history.csv's last row; the study re-derives it from Structure's mass through the mission's OEM:
@@ -11,10 +12,17 @@
  *    history, 6 digits) or is <= 0 where that is 0. (Two iterations do not make a converged design: the
  *    invariant "every optimised row is feasible" holds for converged optimisations only);
  *  - the table is sorted by trip fuel, and its changes are against the initial row (1e-6 kg);
+ *  - optimised profile (every design's profile optimised alone, `optimise --objective profile`, and flown):
+ *    a row for every design; profile optimisation never raises a design's trip fuel (the table's re-flight
+ *    against the fixed-profile row, 5e-3 relative: the re-flight's own grid; the optimiser's own history
+ *    exactly: its written iterate against its iteration 0); same OWE as the fixed row; take-off <= MTOW;
+ *    landing fuel >= reserve (1 %); the feasible flag; sorted; in report.html;
  *  - report.html is self-contained (inline <svg>, no src= or external href) and names the version;
  *  - --resume after a finished study reruns nothing and writes the same fixed_profile.csv byte for byte;
  *    without --resume an existing work folder is refused (exit 2) and the result is untouched;
- *  - two MPI ranks (mpirun -np 2) give the same fixed_profile.csv byte for byte as one process;
+ *  - two MPI ranks (mpirun -np 2) give the same fixed_profile.csv byte for byte as one process (this run
+ *    and the kill -9 one below with --no-profiles: the profile tasks cost more than the rest of the
+ *    reduced study and those checks concern the orchestration);
  *  - kill -9 of the whole study (its process group) once the initial design is done: no result folder
  *    appears; --resume keeps the finished task (its design.csv not rewritten: same modification time),
  *    completes, and its fixed_profile.csv equals the first study's byte for byte (an optimisation killed
@@ -40,7 +48,7 @@ static const char *exe, *fmu;
 static char case_dir[2048];
 
 /* spawns aerocosim study <case> <reduced options> --out out [extra]; pgroup: own process group */
-static pid_t spawn_study(const char *mpirun, const char *out, const char *extra, int pgroup)
+static pid_t spawn_study(const char *mpirun, const char *out, const char *extra, const char *extra2, int pgroup)
 {
     const char *a[40];
     int n = 0;
@@ -59,6 +67,8 @@ static pid_t spawn_study(const char *mpirun, const char *out, const char *extra,
         a[n++] = b[i];
     if (extra)
         a[n++] = extra;
+    if (extra2)
+        a[n++] = extra2;
     if (!mpirun)
         a[n++] = "--jobs", a[n++] = "2";
     a[n] = NULL;
@@ -83,9 +93,9 @@ static int wait_status(pid_t pid)
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
 }
 
-static int study(const char *mpirun, const char *out, const char *extra)
+static int study(const char *mpirun, const char *out, const char *extra, const char *extra2)
 {
-    return wait_status(spawn_study(mpirun, out, extra, 0));
+    return wait_status(spawn_study(mpirun, out, extra, extra2, 0));
 }
 
 static int exists(const char *p)
@@ -216,6 +226,81 @@ static void check_table(const char *dir, const char *work, trow *r, int *n_out)
     CHECK(inc, "history iterations strictly increase");
 }
 
+/* field k (0-based) of a CSV line, NAN when empty */
+static double csv_field(const char *l, int k)
+{
+    for (int i = 0; i < k && l; ++i) {
+        l = strchr(l, ',');
+        if (l)
+            ++l;
+    }
+    return l && *l && *l != ',' && *l != '\n' ? atof(l) : NAN;
+}
+
+/* The optimised-profile table against the fixed-profile one (fixed[0..nf)) and the profile optimisations'
+ * own histories: the file header's invariants. */
+static void check_profiles(const char *dir, const char *work, const trow *fixed, int nf)
+{
+    char path[4200];
+    trow r[8];
+    snprintf(path, sizeof path, "%s/optimised_profile.csv", dir);
+    const int n = read_table(path, r, 8);
+    CHECK(n == nf, "optimised_profile.csv: a row for every design");
+    double fuel0 = 0, mtow = 0, reserve = 0;
+    snprintf(path, sizeof path, "%s/design-initial", work);
+    read_design(path, &fuel0, &mtow, &reserve);
+    int ini = -1;
+    for (int j = 0; j < nf; ++j)
+        if (!strcmp(fixed[j].label, "initial"))
+            ini = j;
+    for (int i = 0; i < n && ini >= 0; ++i) {
+        CHECK(r[i].n == 10, r[i].label);
+        const trow *f = NULL;
+        for (int j = 0; j < nf; ++j)
+            if (!strcmp(fixed[j].label, r[i].label))
+                f = &fixed[j];
+        CHECK(f != NULL, "the optimised row's design has a fixed-profile row");
+        if (!f || r[i].n != 10)
+            continue;
+        const double *v = r[i].v;
+        printf("%s: trip fuel fixed profile %.3f kg, optimised profile %.3f kg (%+.3f kg)\n", r[i].label, f->v[3], v[3],
+               v[3] - f->v[3]);
+        /* the optimiser keeps its best feasible iterate (the fixed profile is one, on its own grid): on that
+         * grid it never raises the trip fuel (exact); the re-flight fixes its step from the optimised program's
+         * estimated time, so the table's number differs by Euler's O(h) error times the change of that
+         * estimate (8 steps here): 5e-3 relative */
+        CHECK(v[3] <= f->v[3] * (1.0 + 5e-3), "profile optimisation never raises a design's trip fuel (5e-3)");
+        CHECK_ABS(v[0], f->v[0], 2e-6, "same structure: the optimised row's OWE = the fixed row's");
+        CHECK_ABS(v[4], v[3] - fixed[ini].v[3], 2e-6, "d_trip against the initial design's fixed-profile row");
+        CHECK(v[6] <= mtow + 1e-6, "optimised profile: take-off mass <= MTOW");
+        CHECK(v[7] >= reserve * (1.0 - 1e-2), "optimised profile: lands with the reserve (1 %: the re-flight's grid)");
+        CHECK(v[9] == (v[8] <= 0.0 && v[6] <= mtow + 1e-6 && v[7] >= reserve), "the optimised row's feasible flag agrees");
+        if (i > 0)
+            CHECK(v[3] >= r[i - 1].v[3], "optimised_profile.csv sorted by trip fuel");
+        /* the optimiser's own numbers: design.json's iterate against iteration 0 (the fixed profile) */
+        snprintf(path, sizeof path, "%s/prof-%s/design.json", work, r[i].label);
+        char *dj = test_read_file(path);
+        const char *q = dj ? strstr(dj, "\"iterate\":") : NULL;
+        const int it = q ? atoi(q + strlen("\"iterate\":")) : -1;
+        free(dj);
+        snprintf(path, sizeof path, "%s/prof-%s/history.csv", work, r[i].label);
+        char *h = test_read_file(path);
+        const char *l0 = h ? strchr(h, '\n') : NULL, *li = l0;
+        for (int k = 0; li && k < it; ++k)
+            li = strchr(li + 1, '\n');
+        const double t0 = l0 ? csv_field(l0 + 1, 8) : NAN, ti = li && it >= 0 ? csv_field(li + 1, 8) : NAN;
+        free(h);
+        printf("%s: the optimiser's trip fuel %.3f kg at iteration 0, %.3f kg at the written iterate %d\n", r[i].label, t0,
+               ti, it);
+        CHECK(ti <= t0, "the profile optimiser's written iterate: trip fuel <= the start's (its own grid, exact)");
+    }
+    snprintf(path, sizeof path, "%s/report.html", dir);
+    char *html = test_read_file(path);
+    CHECK(html && strstr(html, "Designs flown on their optimised mission profiles") && strstr(html, "optimised profiles"),
+          "report.html: the optimised-profile table and figure");
+    free(html);
+}
+
 int main(int argc, char **argv)
 {
     if (argc < 5) {
@@ -228,7 +313,7 @@ int main(int argc, char **argv)
     char a[2100], aw[2200], path[2400], b[2100], c[2100], cw[2200];
     mkdir(work, 0777);
     snprintf(case_dir, sizeof case_dir, "%s/case", work);
-    study_test_make_case(argv[2], case_dir, NULL, NULL, NULL);
+    study_test_make_case(argv[2], case_dir, STUDY_TEST_PROFILE_PROGRAM, NULL, NULL);
     snprintf(a, sizeof a, "%s/a", work);
     snprintf(aw, sizeof aw, "%s.work", a);
     snprintf(b, sizeof b, "%s/b", work);
@@ -241,10 +326,11 @@ int main(int argc, char **argv)
         CHECK(system(cmd) == 0, cmd);
     }
 
-    CHECK(study(NULL, a, NULL) == 0, "reduced study runs");
+    CHECK(study(NULL, a, NULL, NULL) == 0, "reduced study runs");
     trow ra[8];
     int na = 0;
     check_table(a, aw, ra, &na);
+    check_profiles(a, aw, ra, na);
     snprintf(path, sizeof path, "%s/report.html", a);
     char *html = test_read_file(path);
     CHECK(html && strstr(html, "<svg") && !strstr(html, "src=") && !strstr(html, "href=\"http") &&
@@ -254,11 +340,11 @@ int main(int argc, char **argv)
     snprintf(path, sizeof path, "%s/fixed_profile.csv", a);
     char *ta = test_read_file(path);
 
-    CHECK(study(NULL, a, "--resume") == 0, "--resume of a finished study");
+    CHECK(study(NULL, a, "--resume", NULL) == 0, "--resume of a finished study");
     char *tr = test_read_file(path);
     CHECK(ta && tr && !strcmp(ta, tr), "same fixed_profile.csv after --resume");
     free(tr);
-    CHECK(study(NULL, a, NULL) == 2, "an existing work folder without --resume is refused");
+    CHECK(study(NULL, a, NULL, NULL) == 2, "an existing work folder without --resume is refused");
     tr = test_read_file(path);
     CHECK(ta && tr && !strcmp(ta, tr), "and the result is untouched");
     free(tr);
@@ -270,7 +356,7 @@ int main(int argc, char **argv)
     (void)b;
     printf("two MPI ranks: not run under AddressSanitizer (RTLD_DEEPBIND)\n");
 #else
-    CHECK(study("mpirun", b, NULL) == 0, "two MPI ranks");
+    CHECK(study("mpirun", b, "--no-profiles", NULL) == 0, "two MPI ranks");
     snprintf(path, sizeof path, "%s/fixed_profile.csv", b);
     char *tb = test_read_file(path);
     CHECK(ta && tb && !strcmp(ta, tb), "two ranks give the same fixed_profile.csv as one process");
@@ -278,7 +364,7 @@ int main(int argc, char **argv)
 #endif
 
     /* kill -9 of the whole study once the initial design is done */
-    pid_t pid = spawn_study(NULL, c, NULL, 1);
+    pid_t pid = spawn_study(NULL, c, "--no-profiles", NULL, 1);
     CHECK(pid > 0, "spawn the study to kill");
     char done[2400];
     snprintf(done, sizeof done, "%s/design-initial/design.csv", cw);
@@ -296,7 +382,7 @@ int main(int argc, char **argv)
     memset(&s0, 0, sizeof s0);
     memset(&s1, 0, sizeof s1);
     stat(done, &s0);
-    CHECK(study(NULL, c, "--resume") == 0, "resume after kill -9");
+    CHECK(study(NULL, c, "--resume", "--no-profiles") == 0, "resume after kill -9");
     stat(done, &s1);
     CHECK(s0.st_mtim.tv_sec == s1.st_mtim.tv_sec && s0.st_mtim.tv_nsec == s1.st_mtim.tv_nsec,
           "the finished task was kept, not rerun");
