@@ -122,9 +122,10 @@ int mst_design_apply_mission_file(const char *path, mst_mission_program *prog, i
             goto out;
         }
         if (!cJSON_IsNumber(e) || !isfinite(e->valuedouble) || e->valuedouble < lo[k] || e->valuedouble > up[k]) {
-            snprintf(err, err_len, "design %s: mission.%s: value %.9g must be a number in [%.9g, %.9g] (%s)", path,
-                     e->string, cJSON_IsNumber(e) ? e->valuedouble : NAN, lo[k], up[k],
-                     mst_mission_design_bound_reason(k));
+            char *given = cJSON_PrintUnformatted(e); /* the value as written (a string, an object, ...) */
+            snprintf(err, err_len, "design %s: mission.%s: value %.40s must be a number in [%.9g, %.9g] (%s)", path,
+                     e->string, given ? given : "?", lo[k], up[k], mst_mission_design_bound_reason(k));
+            free(given);
             goto out;
         }
         v[k] = e->valuedouble;

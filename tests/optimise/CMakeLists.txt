@@ -31,6 +31,10 @@ endif()
 if(TARGET test_opt_cmd)
   add_executable(test_opt_profile test_opt_profile.c)
   target_link_libraries(test_opt_profile acs_optimise acs_coupled acs_cjson m)
+  # the design file's mission section (no FMU) with its valgrind twin; the optimisation runs take a minute
+  # of CPU each and are left out under valgrind, as optimise.cmd.*
+  acs_add_test(NAME optimise.profile.designfile VALGRIND COMMAND test_opt_profile ${PROJECT_SOURCE_DIR}/cases/a320
+               ${AEROCOSIM_FMU_DIR} ${OPT_WORK}/profile_designfile designfile)
   foreach(t jacobian profile fuelprofile)
     acs_add_test(NAME optimise.profile.${t} COMMAND test_opt_profile ${PROJECT_SOURCE_DIR}/cases/a320
                  ${AEROCOSIM_FMU_DIR} ${OPT_WORK}/profile_${t} ${t})

@@ -1,7 +1,12 @@
 /* test_opt_profile.c: the profile optimisations (`--objective fuel+profile`, `--objective profile`) on the
  * a320 case, reduced (LC02 only, Euler, 16 mission steps), against independent computations.
  *
- * Usage: test_opt_profile <a320 case dir> <fmu dir> <work dir> jacobian|profile|fuelprofile
+ * Usage: test_opt_profile <a320 case dir> <fmu dir> <work dir> designfile|jacobian|profile|fuelprofile
+ *   designfile   design.json's "mission" section on the case's program (no FMU): written by
+ *                mst_design_write_mission and read back by mst_design_apply_mission_file bit for bit (17
+ *                digits) into the program's fields (initial fuel with has_fuel0, c1/c2/end values); a value
+ *                outside its bound, an unknown name and a non-number are refused with the file, the field
+ *                and the value in the message; a structure-only design leaves the program as it was.
  *   jacobian     the fuel+profile problem (266 structural and 12 mission variables, LC02's 380 rows and the
  *                four mission rows) as the optimiser builds it (opt_study): the mission rows' Jacobian
  *                and the trip-fuel gradient, as assembled for Ipopt (signs, relative scales, the columns of
@@ -43,6 +48,7 @@
 #include "mst_cleanup.h"
 #include "mst_commands.h"
 #include "mst_deriv_mission.h"
+#include "mst_design.h"
 #include "mst_mission_design.h"
 #include "mst_mission_program.h"
 #include "mst_system.h"
@@ -51,6 +57,67 @@
 #include "test_util.h"
 
 static const char *g_case, *g_fmu, *g_work;
+
+static void test_designfile(void)
+{
+    char err[4096], mfile[1200], path[1200];
+    snprintf(mfile, sizeof mfile, "%s/mission.json", g_case);
+    mst_mission_program p0, p;
+    CHECK(mst_mission_program_load(mfile, &p0, err, sizeof err) == 0, err);
+    double v0[MST_DMS_N_DESIGN], v[MST_DMS_N_DESIGN], back[MST_DMS_N_DESIGN], lo[MST_DMS_N_DESIGN], up[MST_DMS_N_DESIGN];
+    CHECK(mst_mission_design_get(&p0, v0, err, sizeof err) == 0, err);
+    mst_mission_design_bounds(&p0, lo, up);
+    unsigned long long seed = 7;
+    int inside = 1;
+    for (int k = 0; k < MST_DMS_N_DESIGN; ++k) {
+        inside &= v0[k] >= lo[k] && v0[k] <= up[k];
+        v[k] = lo[k] + (up[k] - lo[k]) * (0.5 + 0.4 * test_rand(&seed)); /* inside, 17 significant digits */
+    }
+    CHECK(inside, "the reference program lies inside the bounds");
+    snprintf(path, sizeof path, "%s/design_mission.json", g_work);
+    CHECK(mst_design_write_mission(path, NULL, NULL, 0, v, NULL, err, sizeof err) == 0, err);
+    p = p0;
+    int n_set = 0;
+    CHECK(mst_design_apply_mission_file(path, &p, &n_set, err, sizeof err) == 0 && n_set == MST_DMS_N_DESIGN, err);
+    CHECK(mst_mission_design_get(&p, back, err, sizeof err) == 0, err);
+    int same = p.has_fuel0 && p.fuel0 == v[0];
+    for (int k = 0; k < MST_DMS_N_DESIGN; ++k) same &= back[k] == v[k];
+    CHECK(same, "the mission section reads back bit for bit into the program");
+    static const struct {
+        const char *text, *want[3];
+    } bad[] = {
+        {"{\"aerocosim_design\": 1, \"structure\": {}, \"mission\": {\"thrust_setting_2.4\": 1.2}}",
+         {"mission.thrust_setting_2.4", "1.2", "fraction of T_max"}},
+        {"{\"aerocosim_design\": 1, \"structure\": {}, \"mission\": {\"initial_fuel\": 500}}",
+         {"mission.initial_fuel", "500", "reserve"}},
+        {"{\"aerocosim_design\": 1, \"structure\": {}, \"mission\": {\"cruise_speed\": 0.8}}",
+         {"mission.cruise_speed", "not a mission design variable", ""}},
+        {"{\"aerocosim_design\": 1, \"structure\": {}, \"mission\": {\"fuel_ratio_3.1\": \"high\"}}",
+         {"mission.fuel_ratio_3.1", "must be a number", ""}},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; ++i) {
+        FILE *f = fopen(path, "w");
+        if (f) {
+            fputs(bad[i].text, f);
+            fclose(f);
+        }
+        p = p0;
+        const int rc = mst_design_apply_mission_file(path, &p, &n_set, err, sizeof err);
+        CHECK(rc != 0 && strstr(err, path) && strstr(err, bad[i].want[0]) && strstr(err, bad[i].want[1]) &&
+                  strstr(err, bad[i].want[2]),
+              bad[i].want[0]);
+        printf("refused: %s\n", err);
+    }
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fputs("{\"aerocosim_design\": 1, \"structure\": {}}", f);
+        fclose(f);
+    }
+    p = p0;
+    CHECK(mst_design_apply_mission_file(path, &p, &n_set, err, sizeof err) == 0 && n_set == 0 &&
+              memcmp(&p, &p0, sizeof p) == 0,
+          "a structure-only design leaves the program unchanged");
+}
 
 static void test_jacobian(void)
 {
@@ -256,7 +323,8 @@ int main(int argc, char **argv)
     g_work = argv[3];
     mst_rmtree(g_work); /* every run starts from nothing */
     mkdir(g_work, 0755);
-    if (!strcmp(argv[4], "jacobian")) test_jacobian();
+    if (!strcmp(argv[4], "designfile")) test_designfile();
+    else if (!strcmp(argv[4], "jacobian")) test_jacobian();
     else if (!strcmp(argv[4], "profile")) test_run("profile", "4", 0, 1);
     else if (!strcmp(argv[4], "fuelprofile")) test_run("fuel+profile", "2", 1, 0);
     else return 2;
