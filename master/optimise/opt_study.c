@@ -136,11 +136,13 @@ static int opt_mission(opt_study *st, const double *x, int need_grad)
     st->m_valid = 0;
     if (opt_set_x(st, x)) return -1;
     char e[2048];
-    double v[MST_DMS_N_DESIGN];
-    memcpy(v, st->mv_ref, sizeof v);
-    for (int i = 0; i < st->n_mv; ++i) v[st->mv[i]] = x[st->k_mv + i];
-    if (mst_mission_design_set(&st->prog, v, st->err, sizeof st->err)) return -1;
-    st->fuel0 = v[0];
+    if (st->n_mv) { /* the program at x's mission variables (the others at the program's values) */
+        double v[MST_DMS_N_DESIGN];
+        memcpy(v, st->mv_ref, sizeof v);
+        for (int i = 0; i < st->n_mv; ++i) v[st->mv[i]] = x[st->k_mv + i];
+        if (mst_mission_design_set(&st->prog, v, st->err, sizeof st->err)) return -1;
+        st->fuel0 = v[0];
+    }
     int rc;
     if (need_grad) {
         mst_deriv_mission_coupled d;
