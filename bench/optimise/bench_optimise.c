@@ -1,12 +1,13 @@
 /* bench_optimise.c: `aerocosim optimise` timed: setup, time per iteration and to convergence (wall and CPU).
  *
  * Usage: bench_optimise [objective (owe)] [max iterations (300)] [load cases ("all" or "LC02,...")]
- *                       [mission steps (fuel; the command's default 100)]
+ *                       [mission steps (fuel, range, fuel+profile, profile; the command's default 100)]
  * Runs the command into a scratch folder and reads its history.csv: prints iterations, OWE and (fuel) trip
  * fuel before and after, wall time per iteration and to the end, and the process CPU time (the machine is
  * shared: CPU time is the comparable number). Goals (issue 11): OWE under 2 minutes, each mission objective
- * under 10 minutes. fuel+profile is not available in this build (the command refuses it and the benchmark
- * says so).
+ * under 10 minutes. For profile the load cases are not used (`bench_optimise profile 4 all 16`); fuel+profile
+ * and profile report the last iterate's trip fuel (the command's result is the best feasible one, in its
+ * summary).
  */
 #include <stdio.h>
 #include <stdlib.h>
