@@ -7,8 +7,10 @@
  * checkpoint beside it, design-<label>/, pr-<label>/, accuracy/) and logs; it survives a kill so that
  * --resume keeps the finished tasks and resumes a running optimisation from its checkpoint. DIR itself is
  * written only at the end, complete or not at all.
- * Phase 0: the optimisations, the initial design, its payload-range, the accuracy ladder; phase 1: each
- * optimised design, the fuel design's payload-range. Under mpirun the ranks share each phase's tasks;
+ * Phase 0: the optimisations, the initial design, its payload-range, the accuracy ladder, the initial
+ * design's profile optimisation; phase 1: each optimised design, the fuel design's payload-range, each
+ * optimised design's profile optimisation and the initial design's optimised-profile flight; phase 2: the
+ * optimised designs' optimised-profile flights (mst_study_profile.h). Under mpirun the ranks share each phase's tasks;
  * rank 0 writes DIR.
  */
 #include <errno.h>
@@ -22,6 +24,7 @@
 #include "mst_study_design.h"
 #include "mst_study_mpi.h"
 #include "mst_study_opts.h"
+#include "mst_study_profile.h"
 #include "mst_study_report.h"
 #include "mst_study_run.h"
 
@@ -33,11 +36,12 @@ void mst_cmd_study_help(void)
 {
     printf("usage: aerocosim study <case dir> [--out DIR] [--jobs N] [--resume] [--objectives LIST] [--max-iter N]\n"
            "                       [--scheme S] [--steps N] [--load-cases L] [--no-accuracy] [--no-payload-range]\n"
-           "                       [--fmu-dir DIR] [--verbose]\n"
+           "                       [--no-profiles] [--fmu-dir DIR] [--verbose]\n"
            "Optimises every objective (default owe,drag2,drag6,ld2,ld6,breguet,fuel,range,fuel+profile), re-flies\n"
            "the initial and every optimised design on the fixed reference profile (same program, the initial\n"
            "design's take-off fuel) with its load-case criteria, draws the payload-range of the initial and the\n"
-           "fuel design and the mission's accuracy ladder, and writes the tables, figures and report.html.\n"
+           "fuel design and the mission's accuracy ladder, optimises the profile alone for every design and flies\n"
+           "it, and writes the tables, figures and report.html.\n"
            "  --out DIR        results (default out/<case>-study), written at the end, complete or not at all;\n"
            "                   every task's own folder and log in DIR.work/\n"
            "  --jobs N         N tasks at a time as local processes (default 1); under `mpirun -np R` the R ranks\n"
@@ -48,6 +52,7 @@ void mst_cmd_study_help(void)
            "  --scheme, --steps  the missions' coupling scheme and steps (default simpson, 100)\n"
            "  --no-accuracy    skip `aerocosim mission --convergence` (minutes; for reduced studies)\n"
            "  --no-payload-range  skip the payload-range envelopes (for reduced studies)\n"
+           "  --no-profiles    skip the profile optimisations and optimised_profile.* (for reduced studies)\n"
            "  --load-cases L   optimise and check only these load cases (e.g. LC01,LC02; default all)\n"
            "Progress on stderr: each task's start and end, every 10 s the running optimisations' iteration,\n"
            "elapsed time and an estimate of the rest.\n");
@@ -56,9 +61,10 @@ void mst_cmd_study_help(void)
 void mst_cmd_study_design_help(void)
 {
     printf("usage: aerocosim study-design <case dir> --out DIR [--design FILE] [--label L] [--scheme S] [--steps N]\n"
-           "                              [--load-cases L] [--fmu-dir DIR] [--verbose]\n"
+           "                              [--load-cases L] [--own-profile] [--fmu-dir DIR] [--verbose]\n"
            "One design of a study: OWE, every per-patch criterion of every load case, deflection and twist under\n"
-           "2.5 g, and the reference mission on the fixed profile (the initial design's take-off fuel).\n"
+           "2.5 g, and the reference mission on the fixed profile (the initial design's take-off fuel); with\n"
+           "--own-profile on the design file's own mission variables (a profile optimisation's design.json).\n"
            "Writes design.csv, stations.csv, profile.csv into DIR (complete or not at all).\n");
 }
 
@@ -66,11 +72,14 @@ int mst_cmd_study_design(int argc, char **argv)
 {
     /* --label is this command's own option: take it out before the shared parser */
     const char *label = "initial";
+    int own_profile = 0;
     char *av[64];
     int ac = 0;
     for (int i = 0; i < argc && ac < 63; ++i) {
         if (!strcmp(argv[i], "--label") && i + 1 < argc)
             label = argv[++i];
+        else if (!strcmp(argv[i], "--own-profile"))
+            own_profile = 1;
         else
             av[ac++] = argv[i];
     }
@@ -83,7 +92,8 @@ int mst_cmd_study_design(int argc, char **argv)
         return 2;
     }
     char err[8192];
-    if (mst_study_design_run(o.c.case_dir, o.c.fmu_dir, o.design, label, o.load_cases, o.scheme, o.steps, o.c.verbose,
+    if (mst_study_design_run(o.c.case_dir, o.c.fmu_dir, o.design, label, o.load_cases, o.scheme, o.steps, own_profile,
+                             o.c.verbose,
                              o.c.out_dir, err, sizeof err) != 0) {
         fprintf(stderr, "aerocosim study-design: %s\naerocosim study-design: nothing written\n", err);
         return 1;
@@ -104,7 +114,7 @@ static int is_dir(const char *p)
 
 /* the plan of the whole study */
 static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj, const char *work, int accuracy,
-                     int payload_range, mst_study_plan *p)
+                     int payload_range, int profiles, mst_study_plan *p)
 {
     char out[4096], steps[32], iters[32], design[4096], ck[4200];
     const char *scheme = mst_study_scheme_name(o->scheme);
@@ -166,12 +176,12 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
         if (!mst_study_plan_add(p, "payload-range fuel", 1, out, "payload_range.csv", 12, pf))
             return -1;
     }
-    return 0;
+    return profiles ? mst_study_plan_profiles(p, o, obj, n_obj, work) : 0;
 }
 
 int mst_cmd_study(int argc, char **argv)
 {
-    int accuracy = 1, payload_range = 1;
+    int accuracy = 1, payload_range = 1, profiles = 1;
     char *av[64];
     int ac = 0;
     for (int i = 0; i < argc && ac < 63; ++i) {
@@ -179,6 +189,8 @@ int mst_cmd_study(int argc, char **argv)
             accuracy = 0;
         else if (!strcmp(argv[i], "--no-payload-range"))
             payload_range = 0;
+        else if (!strcmp(argv[i], "--no-profiles"))
+            profiles = 0;
         else
             av[ac++] = argv[i];
     }
@@ -237,7 +249,7 @@ int mst_cmd_study(int argc, char **argv)
     mpi_barrier();
     static mst_study_plan plan;
     memset(&plan, 0, sizeof plan);
-    if (rc == MST_STUDY_OK && make_plan(&o, obj, n_obj, work, accuracy, payload_range, &plan) != 0) {
+    if (rc == MST_STUDY_OK && make_plan(&o, obj, n_obj, work, accuracy, payload_range, profiles, &plan) != 0) {
         fprintf(stderr, "aerocosim study: too many tasks\n");
         rc = 1;
     }
@@ -255,7 +267,7 @@ int mst_cmd_study(int argc, char **argv)
             l += (size_t)snprintf(cmdline + l, sizeof cmdline - l, " %s", argv[i]);
         mst_study_report_in in = {o.c.case_dir, out, work, obj, n_obj, &plan,
                                   (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec), size,
-                                  o.jobs, cmdline};
+                                  o.jobs, cmdline, profiles};
         if (mst_study_report_write(&in, err, sizeof err) != 0) {
             fprintf(stderr, "aerocosim study: %s\naerocosim study: nothing written to %s\n", err, out);
             rc = MST_STUDY_FAILED;
