@@ -1,7 +1,8 @@
 /* bench_optimise.c: `aerocosim optimise` timed: setup, time per iteration and to convergence (wall and CPU).
  *
  * Usage: bench_optimise [objective (owe)] [max iterations (300)] [load cases ("all" or "LC02,...")]
- *                       [mission steps (fuel; the command's default 100)]
+ *                       [mission steps (fuel; the command's default 100; "-" for it)]
+ *                       [constraints (patches|patch-ks|type-ks; the command's default)]
  * Runs the command into a scratch folder and reads its history.csv: prints iterations, OWE and (fuel) trip
  * fuel before and after, wall time per iteration and to the end, and the process CPU time (the machine is
  * shared: CPU time is the comparable number). Goals (issue 11): OWE under 2 minutes, each mission objective
@@ -26,7 +27,8 @@ static double cpu_now(void)
 int main(int argc, char **argv)
 {
     const char *obj = argc > 1 ? argv[1] : "owe", *iters = argc > 2 ? argv[2] : "300",
-               *lcs = argc > 3 ? argv[3] : "all", *msteps = argc > 4 ? argv[4] : NULL;
+               *lcs = argc > 3 ? argv[3] : "all", *msteps = argc > 4 && strcmp(argv[4], "-") ? argv[4] : NULL,
+               *cons = argc > 5 ? argv[5] : NULL;
     char out[512];
     snprintf(out, sizeof out, "bench_optimise_%s", obj);
     const char *av[16] = {"optimise", BENCH_CASE, "--objective", obj, "--fmu-dir", BENCH_FMU_DIR, "--out", out,
@@ -39,6 +41,10 @@ int main(int argc, char **argv)
     if (msteps) {
         av[n++] = "--mission-steps";
         av[n++] = msteps;
+    }
+    if (cons) {
+        av[n++] = "--constraints";
+        av[n++] = cons;
     }
     av[n] = NULL;
     const double w0 = bench_now(), c0 = cpu_now();
@@ -70,10 +76,10 @@ int main(int argc, char **argv)
     }
     if (f) fclose(f);
     const int it = rows - 1;
-    printf("bench_optimise %s (load cases %s): %d iterations, wall %.1f s (%.2f s per iteration after a %.1f s "
+    printf("bench_optimise %s (load cases %s, constraints %s): %d iterations, wall %.1f s (%.2f s per iteration after a %.1f s "
            "start), CPU %.1f s (%.2f s per iteration); OWE %.2f -> %.2f kg; trip fuel %.2f -> %.2f kg (0: not "
            "flown); goal: owe 120 s, mission objectives 600 s\n",
-           obj, lcs, it, wall, it > 0 ? (t_last - t_first) / it : 0.0, t_first, cpu, it > 0 ? cpu / (it + 1) : cpu,
+           obj, lcs, cons ? cons : "default", it, wall, it > 0 ? (t_last - t_first) / it : 0.0, t_first, cpu, it > 0 ? cpu / (it + 1) : cpu,
            owe_first, owe_last, trip_first, trip_last);
     return 0;
 }

@@ -498,6 +498,11 @@ static int dj_solve(const double *lu, const int *ipiv, int n, int trans, double 
 
 int mst_deriv_jac_direct(mst_deriv_jac *j, double *dydz)
 {
+    return mst_deriv_jac_direct_state(j, dydz, NULL);
+}
+
+int mst_deriv_jac_direct_state(mst_deriv_jac *j, double *dydz, double *dudz)
+{
     const size_t nz = j->n_z, ny = j->n_y;
     double *du = malloc(sizeof(double) * NU * (nz ? nz : 1));
     if (!du) return -1;
@@ -510,6 +515,7 @@ int mst_deriv_jac_direct(mst_deriv_jac *j, double *dydz)
             for (size_t k = 0; k < NU; ++k) a += j->y_u[k * ny + i] * du[c * NU + k];
             dydz[c * ny + i] = a;
         }
+    if (dudz) memcpy(dudz, du, sizeof(double) * NU * nz);
     free(du);
     return 0;
 }
@@ -536,6 +542,11 @@ int mst_deriv_jac_adjoint(mst_deriv_jac *j, const double *w, double *dfdz)
 
 int mst_deriv_jac_study(mst_deriv_jac *j, double *dydp)
 {
+    return mst_deriv_jac_study_state(j, dydp, NULL);
+}
+
+int mst_deriv_jac_study_state(mst_deriv_jac *j, double *dydp, double *dqdp)
+{
     const size_t np = 2 + j->n_z, ny = j->n_y;
     double *lu = malloc(sizeof(double) * NQ * NQ), *dq = malloc(sizeof(double) * NQ * np);
     int *ipiv = malloc(sizeof(int) * NQ), rc = -1, info = 0;
@@ -559,6 +570,7 @@ int mst_deriv_jac_study(mst_deriv_jac *j, double *dydp)
             for (int k = 0; k < NQ; ++k) a += j->y_u[(size_t)k * ny + i] * dq[c * NQ + k];
             dydp[c * ny + i] = a;
         }
+    if (dqdp) memcpy(dqdp, dq, sizeof(double) * NQ * np);
     rc = 0;
 out:
     free(lu);

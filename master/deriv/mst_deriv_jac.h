@@ -66,6 +66,9 @@ void mst_deriv_jac_free(mst_deriv_jac *j);
 /* Nested trim (u implicit): total dy/dz (n_y x n_z, column-major, into dydz) by the direct method,
  * n_z solves. */
 int mst_deriv_jac_direct(mst_deriv_jac *j, double *dydz);
+/* The same, and (dudz not NULL) the state's total derivative du/dz (MST_DJ_NU x n_z, column-major): the
+ * station motions' (the validity constraint's rotations) and the trim's. */
+int mst_deriv_jac_direct_state(mst_deriv_jac *j, double *dydz, double *dudz);
 /* Nested trim: the gradient of w^T y (w of length n_y) w.r.t. z by one adjoint solve. */
 int mst_deriv_jac_adjoint(mst_deriv_jac *j, const double *w, double *dfdz);
 
@@ -73,6 +76,8 @@ int mst_deriv_jac_adjoint(mst_deriv_jac *j, const double *w, double *dfdz);
  * y (rows n_y) and of (R_n, R_m) w.r.t. p = (alpha, delta_e, z) (2 + n_z columns, column-major) with the
  * motions' 120 x 120 block factorised separately (counted). dydp holds n_y x (2 + n_z). */
 int mst_deriv_jac_study(mst_deriv_jac *j, double *dydp);
+/* The same, and (dqdp not NULL) the motions' total derivative dq/dp (MST_DJ_NQ x (2 + n_z), column-major). */
+int mst_deriv_jac_study_state(mst_deriv_jac *j, double *dydp, double *dqdp);
 
 /* Value references the interface equations use. */
 typedef struct mst_deriv_vrs {

@@ -18,6 +18,9 @@ void mst_deriv_lc_result_free(mst_deriv_lc_result *r)
     free(r->alpha);
     free(r->delta_e);
     free(r->residual);
+    free(r->rot);
+    free(r->drot_dx);
+    free(r->drot_dp);
     free(r->dg_dx);
     free(r->dg_dp);
     free(r->dr_dx);
@@ -40,11 +43,15 @@ static int dl_alloc(mst_system *s, const size_t *cases, size_t n_cases, size_t n
     r->alpha = calloc(m, sizeof *r->alpha);
     r->delta_e = calloc(m, sizeof *r->delta_e);
     r->residual = calloc(2 * m, sizeof *r->residual);
-    int bad = !r->cases || !r->g || !r->alpha || !r->delta_e || !r->residual;
+    r->rot = calloc(m * MST_DL_N_ROT, sizeof *r->rot);
+    int bad = !r->cases || !r->g || !r->alpha || !r->delta_e || !r->residual || !r->rot;
     if (with_derivs) {
         r->dg_dx = calloc(m * NC * nx, sizeof *r->dg_dx);
-        bad = bad || !r->dg_dx;
+        r->drot_dx = calloc(m * MST_DL_N_ROT * nx, sizeof *r->drot_dx);
+        bad = bad || !r->dg_dx || !r->drot_dx;
         if (study) {
+            r->drot_dp = calloc(m * MST_DL_N_ROT * 2, sizeof *r->drot_dp);
+            bad = bad || !r->drot_dp;
             r->dg_dp = calloc(m * NC * 2, sizeof *r->dg_dp);
             r->dr_dx = calloc(m * 2 * nx, sizeof *r->dr_dx);
             r->dr_dp = calloc(m * 4, sizeof *r->dr_dp);
@@ -74,6 +81,26 @@ static int dl_read_criteria(mst_system *s, double *g, char *err, size_t err_len)
     if (mst_deriv_criteria_vrs(s, vr, err, err_len)) return -1;
     if (mst_fmu_get_real(mst_system_unit(s, MST_ROLE_STRUCTURE), vr, NC, g) >= 3) {
         snprintf(err, err_len, "load cases: reading Structure's criteria failed (see the log)");
+        return -1;
+    }
+    return 0;
+}
+
+/* The station rotations of the converged state: the aero unit's disp[i].rx, ry, rz inputs. */
+static int dl_read_rotations(mst_system *s, double *rot, char *err, size_t err_len)
+{
+    static const char *const rc[3] = {"rx", "ry", "rz"};
+    unsigned vr[MST_DL_N_ROT];
+    char name[48];
+    for (int i = 0; i < MST_DL_N_ROT; ++i) {
+        snprintf(name, sizeof name, "disp[%d].%s", i / 3, rc[i % 3]);
+        if (mst_system_vr(s, MST_ROLE_AERO, name, &vr[i])) {
+            snprintf(err, err_len, "load cases: the aero unit has no input %s", name);
+            return -1;
+        }
+    }
+    if (mst_fmu_get_real(mst_system_unit(s, MST_ROLE_AERO), vr, MST_DL_N_ROT, rot) >= 3) {
+        snprintf(err, err_len, "load cases: reading the aero unit's station rotations failed (see the log)");
         return -1;
     }
     return 0;
@@ -123,6 +150,7 @@ static int dl_run(mst_system *s, const mst_point_settings *set, const size_t *ca
             r->residual[2 * i] = o.residual_normal;
             r->residual[2 * i + 1] = o.residual_moment;
         }
+        if (dl_read_rotations(s, r->rot + i * MST_DL_N_ROT, err, err_len)) goto fail;
         if (!with_derivs) {
             if (dl_read_criteria(s, r->g + i * NC, err, err_len)) goto fail;
             continue;
@@ -132,14 +160,25 @@ static int dl_run(mst_system *s, const mst_point_settings *set, const size_t *ca
         if (mst_deriv_jac_form(s, &in, n_x, 1, 0, &j, err, err_len)) goto fail;
         /* columns of dy: nested z = (8 point inputs, x); study p = (alpha, delta_e, 8 point inputs, x) */
         const size_t c0 = study ? 2 : 0, np = c0 + j.n_z;
-        double *dy = malloc(j.n_y * np * sizeof *dy);
-        if (!dy || (study ? mst_deriv_jac_study(&j, dy) : mst_deriv_jac_direct(&j, dy))) {
+        /* the state's rows: nested du/dz (MST_DJ_NU rows), study dq/dp (MST_DJ_NQ rows) */
+        const size_t n_st = study ? MST_DJ_NQ : MST_DJ_NU;
+        double *dy = malloc(j.n_y * np * sizeof *dy), *du = malloc(n_st * np * sizeof *du);
+        if (!dy || !du || (study ? mst_deriv_jac_study_state(&j, dy, du) : mst_deriv_jac_direct_state(&j, dy, du))) {
             free(dy);
+            free(du);
             mst_deriv_jac_free(&j);
             snprintf(err, err_len, "the %s solve failed", study ? "study-formulation" : "direct");
             goto fail;
         }
         memcpy(r->g + i * NC, j.y + MST_DJ_Y_CRIT0, NC * sizeof *r->g);
+        /* rotation q of station st is motion 6 st + 3 + q */
+        for (size_t c = 0; c < np; ++c) {
+            double *to = c < c0 ? r->drot_dp + (i * 2 + c) * MST_DL_N_ROT
+                       : c < c0 + MST_DPT_N_IN ? NULL
+                                               : r->drot_dx + (i * n_x + (c - c0 - MST_DPT_N_IN)) * MST_DL_N_ROT;
+            for (int q = 0; to && q < MST_DL_N_ROT; ++q) to[q] = du[c * n_st + (size_t)(6 * (q / 3) + 3 + q % 3)];
+        }
+        free(du);
         for (size_t p = 0; study && p < 2; ++p) {
             memcpy(r->dg_dp + i * NC * 2 + p * NC, dy + p * j.n_y + MST_DJ_Y_CRIT0, NC * sizeof(double));
             r->dr_dp[i * 4 + p * 2] = dy[p * j.n_y + MST_DJ_Y_RN];

@@ -25,12 +25,20 @@
 
 #include "mst_deriv_jac.h"
 
+/* Station rotations per load case: rx, ry, rz of the 20 stations (station-major), the converged motions the
+ * aero unit holds (mst_point refuses a state whose largest |rotation| exceeds the case's rotation_max). */
+#define MST_DL_N_ROT (3 * MST_DJ_NQ / 6)
+
 typedef struct mst_deriv_lc_result {
     size_t n_cases, n_x;
     size_t *cases;          /* indices into the case's load cases */
     double *g;              /* n_cases x 383: criteria (-), case-major */
     double *alpha, *delta_e; /* n_cases: rad (nested: the trim's; study: the given values) */
     double *residual;       /* n_cases x 2: R_n (N), R_m (N m) (nested: ~0) */
+    double *rot;            /* n_cases x MST_DL_N_ROT: station rotations (rad) */
+    double *drot_dx;        /* with derivatives: n_cases blocks of MST_DL_N_ROT x n_x, column-major (rad per
+                               unit of x; nested: total, study: alpha and delta_e held) */
+    double *drot_dp;        /* study with derivatives: n_cases blocks of MST_DL_N_ROT x 2 (alpha, delta_e) */
     /* nested (trimmed) */
     double *dg_dx;          /* n_cases blocks of 383 x n_x, column-major: total dg/dx */
     /* study (alpha_i, delta_e_i variables); NULL for the nested formulation or without derivatives */

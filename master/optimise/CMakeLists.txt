@@ -4,6 +4,7 @@ add_library(acs_optimise STATIC
   opt_ipopt.c
   opt_checkpoint.c
   opt_study.c
+  opt_aggregate.c
   opt_svg_map.c
   opt_cmd.c
 )

@@ -37,16 +37,20 @@ void opt_cmd_optimise_help(void)
 {
     printf("usage: aerocosim optimise <case dir> --objective owe|drag2|drag6|ld2|ld6|breguet|fuel|range|fuel+profile\n"
            "                          [--trim nested|study] [--design FILE] [--out DIR] [--max-iter N] [--tol T]\n"
-           "                          [--load-cases LC01,LC02,...] [--resume] [--fmu-dir DIR] [--verbose]\n"
+           "                          [--load-cases LC01,LC02,...] [--constraints patches|patch-ks|type-ks]\n"
+           "                          [--resume] [--fmu-dir DIR] [--verbose]\n"
            "  Minimises the objective over Structure's design variables (and, with --trim study, every load\n"
            "  case's alpha and delta_e with the trim residuals as equality constraints) subject to every\n"
-           "  per-patch criterion of every load case <= 0, with Ipopt (exact gradients, L-BFGS Hessian).\n"
+           "  per-patch criterion of every load case <= 0 and every load case's station rotations within the\n"
+           "  case's rotation_max_deg, with Ipopt (exact gradients, L-BFGS Hessian).\n"
            "  --design FILE   start from this design.json instead of the FMU's initial design\n"
            "  --out DIR       results (default out/<case>-optimise-<objective>): design.json, history.csv,\n"
            "                  ipopt.log, convergence.svg, thickness.svg, summary.txt; work files in DIR.work/\n"
            "  --max-iter N    total Ipopt iterations, resumes included (default 200)\n"
            "  --tol T         Ipopt's tol on the scaled KKT conditions (default 1e-6)\n"
            "  --load-cases    constrain only these load cases (default: all of load_cases.json)\n"
+           "  --constraints   the criteria rows: patches (each load case's every patch), patch-ks (default:\n"
+           "                  per patch, a KS over the load cases), type-ks (per load case and criterion kind)\n"
            "  --mission-steps N, --mission-scheme euler|heun|simpson\n"
            "                  fuel, range: the mission's communication steps (default 100) and coupling scheme\n"
            "                  (default euler; heun and simpson without split steps), on the initial design's grid\n"
@@ -66,6 +70,7 @@ static int opt_cmd_parse(int argc, char **argv, opt_cmd_opts *o)
     memset(o, 0, sizeof *o);
     o->max_iter = 200;
     o->tol = 1e-6;
+    o->study.constraints = OPT_CON_PATCH_KS; /* master/optimise/README.md, Decisions: measured */
     int have_obj = 0;
     /* the shared options go to mst_cmd_parse; ours are taken out first */
     char **rest = malloc((size_t)(argc + 1) * sizeof *rest);
@@ -129,6 +134,13 @@ static int opt_cmd_parse(int argc, char **argv, opt_cmd_opts *o)
                 free(rest);
                 return 2;
             }
+        } else if (strcmp(a, "--constraints") == 0 && has) {
+            if (opt_con_mode_parse(argv[++i], &o->study.constraints)) {
+                fprintf(stderr, "aerocosim optimise: --constraints \"%s\": must be patches, patch-ks or type-ks\n",
+                        argv[i]);
+                free(rest);
+                return 2;
+            }
         } else if (strcmp(a, "--load-cases") == 0 && has)
             o->study.load_cases = argv[++i];
         else if (strcmp(a, "--resume") == 0)
@@ -158,6 +170,7 @@ static cJSON *opt_problem_json(const opt_cmd_opts *o, const char *case_dir, int 
     cJSON_AddStringToObject(j, "objective", opt_objective_name(o->study.objective));
     cJSON_AddStringToObject(j, "trim", o->study.trim == OPT_TRIM_STUDY ? "study" : "nested");
     cJSON_AddStringToObject(j, "load_cases", o->study.load_cases ? o->study.load_cases : "all");
+    cJSON_AddStringToObject(j, "constraints", opt_con_mode_name(o->study.constraints));
     cJSON_AddStringToObject(j, "design", o->base.design ? o->base.design : "initial");
     cJSON_AddNumberToObject(j, "mission_steps", o->study.mission_steps);
     cJSON_AddNumberToObject(j, "mission_scheme", o->study.mission_scheme);

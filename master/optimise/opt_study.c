@@ -15,9 +15,8 @@
 #include "mst_mission.h"
 #include "mst_mission_program.h"
 #include "mst_point.h"
+#include "opt_aggregate.h"
 #include "planform.h"
-
-#define OPT_NC 380 /* per-patch criteria of one load case: 152 von Mises + 114 panel + 114 stringer */
 
 static const char *const opt_obj_names[OPT_OBJ_N] = {"owe", "drag2", "drag6", "ld2", "ld6", "breguet",
                                                      "fuel", "range", "fuel+profile"};
@@ -52,7 +51,11 @@ struct opt_study {
     int n_x;                  /* Structure design variables */
     int n;                    /* n_x (+ 2 n_lc in the study's formulation) */
     int m;                    /* constraints */
-    int per_lc;               /* constraint rows per load case: OPT_NC (+ 2 trim residuals) */
+    opt_agg agg;              /* the criteria rows (--constraints): rows 0..agg.n_rows-1 */
+    const char **ids;         /* n_lc: the selected load cases' ids (row names) */
+    int r_rot;                /* first rotation validity row (one per load case) */
+    int r_res;                /* study: first trim residual row (two per load case) */
+    double rot_max;           /* rad: the case's rotation_max (mst_point's validity) */
     double *x0, *lo, *up, *xs, *glo, *gup;
     int *jrow, *jcol, nnz;
     char (*names)[32];
@@ -201,58 +204,95 @@ double opt_study_trip_fuel(const opt_study *st, const double *x)
                : NAN;
 }
 
+/* Whether a criteria row (members of the aggregate) involves load case k (study: its trim columns). */
+static int opt_row_has_case(const opt_study *st, int row, int k)
+{
+    for (int q = st->agg.start[row]; q < st->agg.start[row + 1]; ++q)
+        if (st->agg.mem_case[q] == k) return 1;
+    return 0;
+}
+
+/* The load cases' rows from r: criteria aggregates, rotation validity, study trim residuals; with jac not NULL
+ * also their Jacobian values in the declared order (opt_study_create: each row's n_x design columns, then
+ * in the study formulation the trim columns of its load cases, in case order). Returns the next value. */
+static double *opt_lc_rows(opt_study *st, const mst_deriv_lc_result *r, double *g, double *jac)
+{
+    const size_t nx = (size_t)st->n_x, nc = MST_DJ_N_CRIT, nr = MST_DL_N_ROT;
+    const int study = st->set.trim == OPT_TRIM_STUDY;
+    opt_agg_eval(&st->agg, r->g, nc, g);
+    for (int k = 0; k < st->n_lc; ++k) {
+        g[st->r_rot + k] = opt_rotation_row(r->rot + (size_t)k * nr, (int)nr, st->rot_max, OPT_KS_RHO, NULL);
+        if (study) {
+            g[st->r_res + 2 * k] = r->residual[2 * k] * st->lcs[k].r_scale[0];
+            g[st->r_res + 2 * k + 1] = r->residual[2 * k + 1] * st->lcs[k].r_scale[1];
+        }
+    }
+    if (!jac) return NULL;
+    double *v = jac;
+    for (int row = 0; row < st->agg.n_rows; ++row) {
+        opt_agg_jac(&st->agg, row, -1, r->dg_dx, nc * nx, nc, nx, v);
+        v += nx;
+        for (int k = 0; study && k < st->n_lc; ++k)
+            if (opt_row_has_case(st, row, k)) {
+                opt_agg_jac(&st->agg, row, k, r->dg_dp, nc * 2, nc, 2, v);
+                v += 2;
+            }
+    }
+    for (int k = 0; k < st->n_lc; ++k) {
+        double drot[MST_DL_N_ROT];
+        opt_rotation_row(r->rot + (size_t)k * nr, (int)nr, st->rot_max, OPT_KS_RHO, drot);
+        const double *dx = r->drot_dx + (size_t)k * nr * nx;
+        for (size_t c = 0; c < nx; ++c) {
+            double a = 0.0;
+            for (size_t q = 0; q < nr; ++q) a += drot[q] * dx[q + nr * c];
+            *v++ = a;
+        }
+        for (size_t p = 0; study && p < 2; ++p) {
+            double a = 0.0;
+            for (size_t q = 0; q < nr; ++q) a += drot[q] * r->drot_dp[(size_t)k * nr * 2 + q + nr * p];
+            *v++ = a;
+        }
+    }
+    for (size_t k = 0; study && k < (size_t)st->n_lc; ++k)
+        for (int q = 0; q < 2; ++q) {
+            const double sc = st->lcs[k].r_scale[q];
+            for (size_t c = 0; c < nx; ++c) *v++ = sc * r->dr_dx[k * 2 * nx + 2 * c + (size_t)q];
+            *v++ = sc * r->dr_dp[k * 4 + (size_t)q];
+            *v++ = sc * r->dr_dp[k * 4 + 2 + (size_t)q];
+        }
+    return v;
+}
+
 static int opt_eval(void *u, const double *x, double *f, double *g)
 {
     opt_study *st = u;
     mst_deriv_lc_result r;
     if (opt_eval_objective(st, x, f, NULL) || opt_cases(st, x, 0, &r)) return 1;
-    for (int k = 0; k < st->n_lc; ++k) {
-        memcpy(g + k * st->per_lc, r.g + (size_t)k * MST_DJ_N_CRIT, OPT_NC * sizeof *g);
-        if (st->set.trim == OPT_TRIM_STUDY) {
-            g[k * st->per_lc + OPT_NC] = r.residual[2 * k] * st->lcs[k].r_scale[0];
-            g[k * st->per_lc + OPT_NC + 1] = r.residual[2 * k + 1] * st->lcs[k].r_scale[1];
-        }
-    }
+    opt_lc_rows(st, &r, g, NULL);
     mst_deriv_lc_result_free(&r);
     if (st->mission) opt_mission_rows(st, g + st->m_lc, NULL);
     return 0;
 }
 
-/* Jacobian values in the declared order: per case, row-major over its rows; nested rows span the n_x
- * design columns, study rows the n_x design columns then the case's alpha and delta_e. */
+/* Gradient and the Jacobian values in the declared order (opt_lc_rows, then the mission's rows). */
 static int opt_eval_deriv(void *u, const double *x, double *grad, double *jac)
 {
     opt_study *st = u;
-    const size_t nx = (size_t)st->n_x, nc = MST_DJ_N_CRIT;
-    const int study = st->set.trim == OPT_TRIM_STUDY;
     double f;
     memset(grad, 0, (size_t)st->n * sizeof *grad);
     if (opt_eval_objective(st, x, &f, grad)) return 1;
     mst_deriv_lc_result r;
     if (opt_cases(st, x, 1, &r)) return 1;
-    double *v = jac;
-    for (size_t k = 0; k < (size_t)st->n_lc; ++k) {
-        const double *dg = r.dg_dx + k * nc * nx; /* 383 x n_x, column-major */
-        for (int i = 0; i < OPT_NC; ++i) {
-            for (size_t c = 0; c < nx; ++c) *v++ = dg[(size_t)i + nc * c];
-            if (study) {
-                *v++ = r.dg_dp[k * nc * 2 + (size_t)i];
-                *v++ = r.dg_dp[k * nc * 2 + nc + (size_t)i];
-            }
-        }
-        if (study)
-            for (int q = 0; q < 2; ++q) {
-                const double sc = st->lcs[k].r_scale[q];
-                for (size_t c = 0; c < nx; ++c) *v++ = sc * r.dr_dx[k * 2 * nx + 2 * c + (size_t)q];
-                *v++ = sc * r.dr_dp[k * 4 + (size_t)q];
-                *v++ = sc * r.dr_dp[k * 4 + 2 + (size_t)q];
-            }
+    double *g = malloc((size_t)st->m * sizeof *g);
+    if (!g) {
+        mst_deriv_lc_result_free(&r);
+        snprintf(st->err, sizeof st->err, "out of memory");
+        return 1;
     }
+    double *v = opt_lc_rows(st, &r, g, jac);
     mst_deriv_lc_result_free(&r);
-    if (st->mission) {
-        double g[OPT_N_MISSION_CON];
-        opt_mission_rows(st, g, v);
-    }
+    if (st->mission) opt_mission_rows(st, g + st->m_lc, v);
+    free(g);
     return 0;
 }
 
@@ -415,6 +455,7 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->c = c;
     st->set = *set;
     mst_point_settings_from_case(c, &st->pset);
+    if (set->point) st->pset = *set->point;
     st->mission = set->objective == OPT_OBJ_FUEL || set->objective == OPT_OBJ_RANGE;
     st->k_len = -1;
     st->n_samples = set->objective == OPT_OBJ_OWE || st->mission                  ? 0
@@ -431,11 +472,13 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->idx = calloc(n_all ? n_all : 1, sizeof *st->idx);
     st->alpha = calloc(n_all ? n_all : 1, sizeof *st->alpha);
     st->delta_e = calloc(n_all ? n_all : 1, sizeof *st->delta_e);
-    if (!st->lcs || !st->idx || !st->alpha || !st->delta_e) goto oom;
+    st->ids = calloc(n_all ? n_all : 1, sizeof *st->ids);
+    if (!st->lcs || !st->idx || !st->alpha || !st->delta_e || !st->ids) goto oom;
     for (size_t k = 0; k < n_all; ++k) {
         const mst_load_case *l = mst_case_load_case(c, k);
         if (!opt_select(st, l)) continue;
         st->idx[st->n_lc] = k;
+        st->ids[st->n_lc] = l->id;
         st->lcs[st->n_lc++].lc = l;
     }
     if (st->n_lc == 0) {
@@ -454,11 +497,18 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
     st->n_x = (int)mst_deriv_n_design(s);
     st->n = st->n_x + (study ? 2 * st->n_lc : 0);
     if (set->objective == OPT_OBJ_RANGE) st->k_len = st->n++; /* the last variable */
-    st->per_lc = OPT_NC + (study ? 2 : 0);
-    st->m_lc = st->per_lc * st->n_lc;
+    if (opt_agg_init(&st->agg, set->constraints, st->n_lc, OPT_KS_RHO)) goto oom;
+    st->rot_max = mst_case_get_settings(c)->rotation_max;
+    st->r_rot = st->agg.n_rows;
+    st->r_res = st->r_rot + st->n_lc;
+    st->m_lc = st->r_res + (study ? 2 * st->n_lc : 0);
     st->m = st->m_lc + (st->mission ? OPT_N_MISSION_CON : 0);
-    const int row_nnz = st->n_x + (study ? 2 : 0);
-    st->nnz = st->m_lc * row_nnz + (st->m - st->m_lc) * (st->n_x + (st->k_len >= 0 ? 1 : 0));
+    st->nnz = (st->m_lc + (st->m - st->m_lc)) * st->n_x + (st->m - st->m_lc) * (st->k_len >= 0 ? 1 : 0);
+    if (study) { /* each row's trim columns: its load cases' (opt_lc_rows) */
+        for (int row = 0; row < st->agg.n_rows; ++row)
+            for (int k = 0; k < st->n_lc; ++k) st->nnz += 2 * opt_row_has_case(st, row, k);
+        st->nnz += 2 * st->n_lc + 2 * 2 * st->n_lc; /* rotation rows and trim residual rows: their case's */
+    }
     st->x0 = malloc((size_t)st->n * sizeof *st->x0);
     st->lo = malloc((size_t)st->n * sizeof *st->lo);
     st->up = malloc((size_t)st->n * sizeof *st->up);
@@ -502,10 +552,16 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
             goto fail;
         }
         st->viol0 = -INFINITY;
+        double *g0 = malloc((size_t)st->m_lc * sizeof *g0);
+        if (!g0) {
+            mst_deriv_lc_result_free(&r);
+            goto oom;
+        }
+        opt_lc_rows(st, &r, g0, NULL); /* the rows Ipopt sees (the residual rows before r_scale is set: unused) */
+        for (int row = 0; row < st->r_res; ++row)
+            if (g0[row] > st->viol0) st->viol0 = g0[row], st->viol0_row = row;
+        free(g0);
         for (int k = 0; k < st->n_lc; ++k) {
-            for (int q = 0; q < OPT_NC; ++q)
-                if (r.g[(size_t)k * MST_DJ_N_CRIT + (size_t)q] > st->viol0)
-                    st->viol0 = r.g[(size_t)k * MST_DJ_N_CRIT + (size_t)q], st->viol0_row = k * st->per_lc + q;
             /* Trim's total mass at the start design: OWE + payload + fuel */
             const double mg = (owe0 + st->lcs[k].lc->payload + st->lcs[k].lc->fuel) * 9.80665; /* standard gravity */
             st->lcs[k].r_scale[0] = 1.0 / mg;
@@ -526,17 +582,19 @@ opt_study *opt_study_create(mst_system *s, const mst_case *c, const opt_study_se
         mst_deriv_lc_result_free(&r);
     }
     int q = 0;
-    for (int k = 0; k < st->n_lc; ++k)
-        for (int r = 0; r < st->per_lc; ++r) {
-            const int row = k * st->per_lc + r;
-            st->glo[row] = r < OPT_NC ? -2e19 : 0.0;
-            st->gup[row] = 0.0;
-            for (int cidx = 0; cidx < st->n_x; ++cidx) st->jrow[q] = row, st->jcol[q++] = cidx;
-            if (study) {
-                st->jrow[q] = row, st->jcol[q++] = st->n_x + 2 * k;
-                st->jrow[q] = row, st->jcol[q++] = st->n_x + 2 * k + 1;
-            }
+    for (int row = 0; row < st->m_lc; ++row) { /* the order of opt_lc_rows */
+        st->glo[row] = row < st->r_res ? -2e19 : 0.0; /* criteria and validity <= 0; trim residuals = 0 */
+        st->gup[row] = 0.0;
+        for (int cidx = 0; cidx < st->n_x; ++cidx) st->jrow[q] = row, st->jcol[q++] = cidx;
+        for (int k = 0; study && k < st->n_lc; ++k) {
+            const int has = row < st->r_rot ? opt_row_has_case(st, row, k)
+                            : row < st->r_res ? row - st->r_rot == k
+                                              : (row - st->r_res) / 2 == k;
+            if (!has) continue;
+            st->jrow[q] = row, st->jcol[q++] = st->n_x + 2 * k;
+            st->jrow[q] = row, st->jcol[q++] = st->n_x + 2 * k + 1;
         }
+    }
     for (int row = st->m_lc; row < st->m; ++row) { /* the mission's rows: dense over the design */
         st->glo[row] = -2e19;
         st->gup[row] = 0.0;
@@ -604,6 +662,8 @@ void opt_study_free(opt_study **pst)
 {
     opt_study *st = *pst;
     if (!st) return;
+    opt_agg_free(&st->agg);
+    free(st->ids);
     free(st->lcs);
     free(st->x0);
     free(st->lo);
@@ -652,15 +712,15 @@ void opt_study_constraint_name(const opt_study *st, int j, char *buf, size_t len
         snprintf(buf, len, "%s", mc[j - st->m_lc]);
         return;
     }
-    const int k = j / st->per_lc, r = j % st->per_lc;
-    if (r >= OPT_NC) {
-        snprintf(buf, len, "%s trim residual %s", st->lcs[k].lc->id, r == OPT_NC ? "R_n" : "R_m");
+    if (j >= st->r_res) {
+        snprintf(buf, len, "%s trim residual %s", st->lcs[(j - st->r_res) / 2].lc->id, (j - st->r_res) % 2 ? "R_m" : "R_n");
         return;
     }
-    static const char *const kind[3] = {"g_stress", "g_panel", "g_stringer"};
-    const int kd = r < 152 ? 0 : r < 266 ? 1 : 2, off = kd == 0 ? r : kd == 1 ? r - 152 : r - 266,
-              per = kd == 0 ? 8 : 6;
-    snprintf(buf, len, "%s %s[%d,%d]", st->lcs[k].lc->id, kind[kd], off / per, off % per);
+    if (j >= st->r_rot) {
+        snprintf(buf, len, "%s station rotation <= %.1f deg (KS)", st->lcs[j - st->r_rot].lc->id, st->rot_max * 180 / M_PI);
+        return;
+    }
+    opt_agg_row_name(&st->agg, j, st->ids, buf, len);
 }
 
 double opt_study_initial_violation(const opt_study *st, char *name, size_t len)

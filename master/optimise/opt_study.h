@@ -42,7 +42,9 @@
 #include <stddef.h>
 
 #include "mst_case.h"
+#include "mst_point.h"
 #include "mst_system.h"
+#include "opt_aggregate.h"
 #include "opt_ipopt.h"
 
 typedef enum { OPT_OBJ_OWE, OPT_OBJ_DRAG2, OPT_OBJ_DRAG6, OPT_OBJ_LD2, OPT_OBJ_LD6, OPT_OBJ_BREGUET, OPT_OBJ_FUEL,
@@ -61,6 +63,8 @@ typedef struct opt_study_settings {
                                  else computed from the reference mission and saved there (NULL: not saved) */
     int mission_steps;        /* fuel, range: communication steps of the mission (0: 100) */
     int mission_scheme;       /* fuel, range: mst_mission_scheme (heun and simpson without split steps) */
+    opt_con_mode constraints; /* the load cases' criteria rows: patches, patch-ks, type-ks (opt_aggregate.h) */
+    const mst_point_settings *point; /* point tolerances; NULL: the case's (tests of derivatives tighten them) */
     int verbose;
 } opt_study_settings;
 

@@ -12,6 +12,9 @@
  *    same tolerance (residual floor 1e-3 m g);
  *  - the formulations agree at the trimmed point: dg/dx|nested = dg/dx - dg/dp (dR/dp)^-1 dR/dx (study) to
  *    1e-8 relative (the same exact derivatives, two routes; round-off of the 2 x 2 elimination);
+ *  - the 60 station rotations (the validity constraint's, MST_DL_N_ROT): nested drot/dx, study drot/dx and
+ *    drot/dp along the same directions = the same central differences, max |ad - fd| / max(|fd|, 1e-4 rad)
+ *    < 1e-5 (the rotations are O(0.01-0.1 rad); the floor keeps the root stations' ~0 from dividing);
  *  - OWE: 42,100 kg at the initial design (case m_owe_ref; m_wing_half_ref is the initial mass to 1e-12) and
  *    its gradient along dx equals central differences to 1e-8 (the mass is linear in x: no truncation).
  * Usage: test_deriv_loads <case dir> <fmu dir>
@@ -92,7 +95,7 @@ int main(int argc, char **argv)
     if (rc) goto done_nest;
     /* central differences, Richardson-extrapolated (D(h) and D(h/2): the h^2 term cancels; the criteria's
      * curvature (KS rho 80, buckling ~ 1/t^2) makes plain central differences at 1e-4 err at ~5e-5) */
-    static double gN[4][2 * NC], gS[4][2 * NC], rS[4][4];
+    static double gN[4][2 * NC], gS[4][2 * NC], rS[4][4], qN[4][2 * MST_DL_N_ROT], qS[4][2 * MST_DL_N_ROT];
     const double ts[4] = {h, -h, h / 2, -h / 2};
     for (int t = 0; t < 4; ++t) {
         mst_deriv_lc_result a1, a2;
@@ -103,6 +106,8 @@ int main(int argc, char **argv)
         if (a1.g) memcpy(gN[t], a1.g, sizeof gN[t]);
         if (a2.g) memcpy(gS[t], a2.g, sizeof gS[t]);
         if (a2.residual) memcpy(rS[t], a2.residual, sizeof rS[t]);
+        if (a1.rot) memcpy(qN[t], a1.rot, sizeof qN[t]);
+        if (a2.rot) memcpy(qS[t], a2.rot, sizeof qS[t]);
         mst_deriv_lc_result_free(&a1);
         mst_deriv_lc_result_free(&a2);
     }
@@ -144,6 +149,26 @@ int main(int argc, char **argv)
         CHECK(e_s < 1e-5, what);
         snprintf(what, sizeof what, "%s: nested = study + dg/dp dp/dx (the two formulations agree)", id);
         CHECK(e_c < 1e-8, what);
+        {
+            double rn[MST_DL_N_ROT], rs[MST_DL_N_ROT], fn[MST_DL_N_ROT], fsr[MST_DL_N_ROT];
+            const double *Qn = nest.drot_dx + i * MST_DL_N_ROT * nx, *Qs = st.drot_dx + i * MST_DL_N_ROT * nx;
+            for (size_t q = 0; q < MST_DL_N_ROT; ++q) {
+                rn[q] = rs[q] = 0;
+                for (size_t k = 0; k < nx; ++k) {
+                    rn[q] += Qn[k * MST_DL_N_ROT + q] * dx[k];
+                    rs[q] += Qs[k * MST_DL_N_ROT + q] * dx[k];
+                }
+                fn[q] = RICH(qN, i * MST_DL_N_ROT + q);
+                fsr[q] = RICH(qS, i * MST_DL_N_ROT + q);
+            }
+            const double e_rn = max_rel(rn, fn, MST_DL_N_ROT, 1e-4), e_rs = max_rel(rs, fsr, MST_DL_N_ROT, 1e-4);
+            printf("%s: station rotations: nested max rel err %.3g, study %.3g (largest |rotation| %.4f rad)\n", id,
+                   e_rn, e_rs, fabs(nest.rot[i * MST_DL_N_ROT + MST_DL_N_ROT - 2]));
+            snprintf(what, sizeof what, "%s nested: 60 station rotations along dx = central differences", id);
+            CHECK(e_rn < 1e-5, what);
+            snprintf(what, sizeof what, "%s study: 60 station rotations along dx = central differences", id);
+            CHECK(e_rs < 1e-5, what);
+        }
         snprintf(what, sizeof what, "%s study: dR_n/dx along dx = central differences", id);
         CHECK_REL(ar[0], fr[0], 1e-5, mg, what);
         snprintf(what, sizeof what, "%s study: dR_m/dx along dx = central differences", id);
@@ -172,6 +197,19 @@ int main(int argc, char **argv)
             }
             const double e = max_rel(ad, fd, NC, 1e-3);
             printf("%s study: criteria along (dalpha, ddelta_e) max rel err %.3g\n", id, e);
+            {
+                double aq[MST_DL_N_ROT], fq[MST_DL_N_ROT];
+                const double *Qp = st.drot_dp + i * MST_DL_N_ROT * 2;
+                for (size_t q = 0; q < MST_DL_N_ROT; ++q) {
+                    aq[q] = Qp[q] * dp[0] + Qp[MST_DL_N_ROT + q] * dp[1];
+                    fq[q] = (pp.rot[i * MST_DL_N_ROT + q] - pm.rot[i * MST_DL_N_ROT + q]) / (2 * hp);
+                }
+                const double eq = max_rel(aq, fq, MST_DL_N_ROT, 1e-4);
+                printf("%s study: rotations along (dalpha, ddelta_e) max rel err %.3g\n", id, eq);
+                snprintf(what, sizeof what, "%s study: 60 station rotations along (dalpha, ddelta_e) = central differences",
+                         id);
+                CHECK(eq < 1e-5, what);
+            }
             snprintf(what, sizeof what, "%s study: 383 criteria along (dalpha, ddelta_e) = central differences", id);
             CHECK(e < 1e-5, what);
             for (int r = 0; r < 2; ++r) {

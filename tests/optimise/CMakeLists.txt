@@ -25,3 +25,17 @@ if(TARGET test_opt_cmd)
                         COMMAND test_opt_cmd ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR}
                                 ${OPT_WORK}/vg_cmd_design design)
 endif()
+
+# The KS aggregates and the rotation validity row: closed forms and central differences (no FMU).
+add_executable(test_opt_aggregate test_opt_aggregate.c)
+target_link_libraries(test_opt_aggregate acs_optimise m)
+acs_add_test(NAME optimise.aggregate COMMAND test_opt_aggregate)
+
+# The assembled problem's rows (KS over load cases, rotation validity, trim residuals) and its declared
+# sparsity against central differences of its own values (two load cases, both trim formulations).
+if(TARGET fmu_Structure AND TARGET fmu_Aerodynamics AND TARGET fmu_Trim)
+  add_executable(test_opt_rows test_opt_rows.c)
+  target_include_directories(test_opt_rows PRIVATE ${PROJECT_SOURCE_DIR}/tests/deriv)
+  target_link_libraries(test_opt_rows acs_optimise m)
+  acs_add_test(NAME optimise.rows COMMAND test_opt_rows ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR})
+endif()
