@@ -8,6 +8,10 @@
  *   tol / acceptable_tol from the settings (scaled problem), max_iter = what remains of the total budget.
  *   mu_strategy adaptive: fewer iterations than the monotone default on the test problems and on the
  *     sizing problem, where many bounds become active (measured: bench_optimise).
+ *   bound_relax_factor 0: Ipopt's default 1e-8 relaxes a bound by 1e-8 max(1, |bound|) in the caller's
+ *     units, 0.05 % of a 2e-5 m^2 minimum stringer area; an FMU refuses a value outside its declared range
+ *     and, after that error, every later call (FMI 2.0's error state): a320 LC02 stopped with status -13 at
+ *     iteration 87 that way (x[263] = 1.99934e-5 < 2e-5). With 0 the iterates stay strictly inside.
  * On resume additionally: warm_start_init_point no (the 3.11 C interface gives no multipliers during the
  * run), mu_init = the checkpoint's mu, bound_mult_init_method mu-based (z = mu / slack: the central-path
  * value), bound_push = bound_frac = 1e-10 (the checkpointed x is already interior: keep it where it was).
@@ -264,6 +268,7 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
     AddIpoptStrOption(ip, "hessian_approximation", "limited-memory");
     AddIpoptStrOption(ip, "nlp_scaling_method", "user-scaling");
     AddIpoptStrOption(ip, "mu_strategy", "adaptive");
+    AddIpoptNumOption(ip, "bound_relax_factor", 0.0);
     if (s->theta_max_fact > 0) AddIpoptNumOption(ip, "theta_max_fact", s->theta_max_fact);
     if (s->lbfgs_history > 0) AddIpoptIntOption(ip, "limited_memory_max_history", s->lbfgs_history);
     AddIpoptNumOption(ip, "tol", s->tol);

@@ -84,8 +84,16 @@ struct opt_study {
     char err[1024];
 };
 
+/* Sets the design into Structure; a value outside its declared range is refused here, an evaluation error,
+ * without calling the FMU (which would enter FMI's error state and refuse every later call). */
 static int opt_set_x(opt_study *st, const double *x)
 {
+    for (int k = 0; k < st->n_x; ++k)
+        if (!(x[k] >= st->lo[k] && x[k] <= st->up[k])) {
+            snprintf(st->err, sizeof st->err, "design variable %s = %.17g outside its range [%.17g, %.17g]",
+                     st->names[k], x[k], st->lo[k], st->up[k]);
+            return -1;
+        }
     return mst_deriv_set_design(st->s, x, (size_t)st->n_x, st->err, sizeof st->err);
 }
 

@@ -6,13 +6,19 @@
  * With the study's trim formulation also alpha_i and delta_e_i of every load case (rad), bounded by the
  * case's validity limits (settings alpha_max_deg, delta_e_max_deg), scaled by 10 (0.1 rad = 1).
  *
- * Constraints: every per-patch criterion of every selected load case <= 0 (Structure's 152 von Mises,
- * 114 panel and 114 stringer KS values per case; scale 1: they are already relative margins).
+ * Constraints, in this row order (scale 1: all are relative margins or relative residuals):
+ *   1. the load cases' per-patch criteria (Structure's 152 von Mises, 114 panel and 114 stringer KS values
+ *      per case) <= 0, as settings.constraints rows (opt_aggregate.h): every one (patches), a KS per patch
+ *      over the load cases (patch-ks, the command's default), or a KS per case and kind (type-ks);
+ *   2. one validity row per load case <= 0: a KS of its 60 station rotations against the case's
+ *      rotation_max (mst_point refuses a state beyond it; stated so that Ipopt is stopped by a constraint,
+ *      not by evaluation errors), its gradient from acs_deriv's state derivatives;
+ *   3. study formulation: the trim residuals R_n / (m g), R_m / (m g c_ref) of each case = 0;
+ *   4. the mission's rows (fuel, range), below.
  *   nested trim (default): each evaluation trims every load case (mst_point_trim); a criterion depends on
  *     every design variable (mass -> trim -> loads; stiffness -> deformation -> loads): dense rows;
- *   study: alpha_i, delta_e_i are variables; each case is an FSI solve at them (mst_point_residual) and
- *     the trim residuals R_n / (m g), R_m / (m g c_ref) of each case are equality constraints (scale 1:
- *     already relative); a case's rows depend on the design and on its own two trim variables only.
+ *   study: alpha_i, delta_e_i are variables; each case is an FSI solve at them (mst_point_residual); a row
+ *     depends on the design and on the two trim variables of each load case among its members.
  * Objective owe: OWE = m_owe_ref + 2 (mass - m_wing_half_ref) (Trim's OWE model), kg, scaled by
  * 1 / (0.1 % of the initial OWE) (opt_study.c says why).
  * Sampled objectives (mst_deriv_samples.h): drag2 / drag6 minimise psi_D = sum D_i dt_i over 2 / 6 cruise

@@ -12,7 +12,7 @@ endforeach()
 if(TARGET fmu_Structure AND TARGET fmu_Aerodynamics AND TARGET fmu_Trim)
   add_executable(test_opt_cmd test_opt_cmd.c)
   target_link_libraries(test_opt_cmd acs_optimise acs_coupled acs_cjson m)
-  foreach(t design owe drag2 fuel range resume sigint)
+  foreach(t design owe converge drag2 fuel range resume sigint)
     acs_add_test(NAME optimise.cmd.${t} COMMAND test_opt_cmd ${PROJECT_SOURCE_DIR}/cases/a320 ${AEROCOSIM_FMU_DIR}
                  ${OPT_WORK}/cmd_${t} ${t})
   endforeach()

@@ -1,7 +1,7 @@
 /* test_opt_cmd.c: `aerocosim optimise` on the a320 case (reduced: one load case, a few iterations) and
  * design.json, checked against independent computations.
  *
- * Usage: test_opt_cmd <a320 case dir> <fmu dir> <work dir> design|owe|drag2|fuel|range|resume|sigint
+ * Usage: test_opt_cmd <a320 case dir> <fmu dir> <work dir> design|owe|converge|drag2|fuel|range|resume|sigint
  *   design  a design written by mst_design_write and applied by --design reads back bit for bit (17-digit
  *           numbers); an out-of-range value, an unknown variable and a wrong version are refused with a
  *           message naming the file, the field and the value.
@@ -11,6 +11,13 @@
  *           written design.json (an independent run of the analysis) finds the largest LC02 criterion equal
  *           to the history's last max violation (when positive; relative 1e-5: FSI and trim converge to
  *           1e-9, criteria.csv prints 6 digits) or <= 1e-6 (when 0).
+ *   converge --objective owe --load-cases LC02 --tol 1e-3 (CI-sized: the same run to 1e-6 takes 184
+ *           iterations, 118 s CPU, and is bench_optimise's; at 1e-3 it stops near iteration 105, ~70 s CPU,
+ *           0.07 kg above that optimum, measured): status converged (summary.txt), OWE more than 1,000 kg
+ *           below the initial 42,100 kg, the history's max violation at the optimum <= 1e-6, and an independent
+ *           `aerocosim loads --design` on the written design finds every LC02 criterion <= 1e-5 (criteria.csv
+ *           prints 6 digits) and its point inside the rotation validity (the loads run refuses it otherwise).
+ *           Before the rotation validity row and bound_relax_factor 0, this run ended with Ipopt status -13.
  *   drag2   --objective drag2 --load-cases LC02 --max-iter 2: the sample states were saved (samples.json in
  *           the work folder, kept after the iteration limit) and the objective psi_D = sum D_i dt_i of the
  *           last iterate is below the start's (history rows 0 and 2).
@@ -51,6 +58,10 @@
 #include "opt_checkpoint.h"
 #include "opt_commands.h"
 #include "test_util.h"
+
+/* converge: Ipopt's tol for the CI-sized run and its iteration cap (the reason: the test's header) */
+#define CONVERGE_TOL "1e-3"
+#define CONVERGE_MAX_ITER "200" /* a cap well above the ~105 iterations measured: a slower path fails, not hangs */
 
 static const char *g_case, *g_fmu, *g_work;
 
@@ -206,25 +217,19 @@ static int copy_case_one_lc(const char *dir, const char *id)
     return 0;
 }
 
-static void test_owe(void)
+/* The largest LC02 criterion of the design in dir (dir/design.json) by an independent `aerocosim loads
+ * --design` on a copy of the case with LC02 only; NAN if that run failed (a failed check says so). */
+static double loads_worst_lc02(const char *dir, const char *tag)
 {
-    char out[1024], loads_out[1024], design[1100], crit[1200];
-    snprintf(out, sizeof out, "%s/owe", g_work);
-    snprintf(loads_out, sizeof loads_out, "%s/owe_loads", g_work);
-    CHECK(run_optimise(out, "--max-iter", "4", NULL) == 0, "optimise owe runs");
-    double owe = NAN, viol = NAN;
-    int rows = 0;
-    CHECK(history_last(out, &owe, &viol, &rows) == 0, "history readable");
-    CHECK(rows == 5, "history rows 0..4");
-    CHECK(owe < 42100.0 - 1.0, "OWE below the initial 42,100 kg by more than 1 kg");
-    printf("OWE after 4 iterations: %.3f kg\n", owe);
-    snprintf(design, sizeof design, "%s/design.json", out);
-    char lc_case[1100];
+    char loads_out[1100], design[1100], crit[1200], lc_case[1100];
+    snprintf(loads_out, sizeof loads_out, "%s/%s_loads", g_work, tag);
+    snprintf(design, sizeof design, "%s/design.json", dir);
     snprintf(lc_case, sizeof lc_case, "%s/case_LC02", g_work);
     CHECK(copy_case_one_lc(lc_case, "LC02") == 0, "a copy of the case with LC02 only");
     const char *argv[] = {"loads", lc_case, "--fmu-dir", g_fmu, "--out", loads_out, "--design", design, NULL};
     fflush(stdout);
-    CHECK(mst_cmd_loads(8, (char **)argv) == 0, "loads --design runs on the optimised design");
+    const int ok = mst_cmd_loads(8, (char **)argv) == 0;
+    CHECK(ok, "loads --design runs on the optimised design");
     snprintf(crit, sizeof crit, "%s/criteria.csv", loads_out);
     static char r[400][512];
     const int n = csv_rows(crit, r, 400);
@@ -235,11 +240,52 @@ static void test_owe(void)
         const char *q = strstr(r[i], "\","); /* the quoted name holds a comma itself */
         if (q) worst = fmax(worst, atof(q + 2));
     }
+    return ok ? worst : NAN;
+}
+
+static void test_owe(void)
+{
+    char out[1024];
+    snprintf(out, sizeof out, "%s/owe", g_work);
+    CHECK(run_optimise(out, "--max-iter", "4", NULL) == 0, "optimise owe runs");
+    double owe = NAN, viol = NAN;
+    int rows = 0;
+    CHECK(history_last(out, &owe, &viol, &rows) == 0, "history readable");
+    CHECK(rows == 5, "history rows 0..4");
+    CHECK(owe < 42100.0 - 1.0, "OWE below the initial 42,100 kg by more than 1 kg");
+    printf("OWE after 4 iterations: %.3f kg\n", owe);
+    const double worst = loads_worst_lc02(out, "owe");
     if (viol > 0)
         CHECK_REL(worst, viol, 1e-5, 1e-6, "largest LC02 criterion (independent loads run) = the history's max violation");
     else
         CHECK(worst <= 1e-6, "every LC02 criterion <= 0 (independent loads run) as the history says");
     printf("largest LC02 criterion of the written design: %.6g (history: max violation %.6g)\n", worst, viol);
+}
+
+/* --objective owe --load-cases LC02 to Ipopt's tolerance (CONVERGE_TOL, reason at the top): converged,
+ * feasible by an independent loads run, lighter than the start. */
+static void test_converge(void)
+{
+    char out[1024], sum[1100];
+    snprintf(out, sizeof out, "%s/converge", g_work);
+    snprintf(sum, sizeof sum, "%s/summary.txt", out);
+    g_more[0] = "--max-iter";
+    g_more[1] = CONVERGE_MAX_ITER;
+    CHECK(run_optimise(out, "--tol", CONVERGE_TOL, NULL) == 0, "optimise owe LC02 runs");
+    g_more[0] = g_more[1] = NULL;
+    char *text = test_read_file(sum);
+    CHECK(text && strstr(text, "status converged"), "Ipopt converged to the tolerance (summary.txt: status converged)");
+    if (text) printf("%s", text);
+    free(text);
+    double owe = NAN, viol = NAN;
+    int rows = 0;
+    CHECK(history_last(out, &owe, &viol, &rows) == 0, "history readable");
+    CHECK(owe < 42100.0 - 1000.0, "OWE at the optimum more than 1,000 kg below the initial 42,100 kg");
+    CHECK(viol <= 1e-6, "the history's max violation at the optimum <= 1e-6 (Ipopt's tol on the unscaled rows)");
+    const double worst = loads_worst_lc02(out, "converge");
+    printf("converged: %d iterations, OWE %.3f kg, max violation %.3g, largest LC02 criterion (loads --design) %.6g\n",
+           rows - 1, owe, viol, worst);
+    CHECK(worst <= 1e-5, "every LC02 criterion <= 1e-5 by the independent loads run (criteria.csv's 6 digits)");
 }
 
 static void test_drag2(void)
@@ -419,7 +465,7 @@ static void test_sigint(void)
 int main(int argc, char **argv)
 {
     if (argc < 5) {
-        fprintf(stderr, "usage: %s <case dir> <fmu dir> <work dir> design|owe|drag2|fuel|range|resume|sigint\n", argv[0]);
+        fprintf(stderr, "usage: %s <case dir> <fmu dir> <work dir> design|owe|converge|drag2|fuel|range|resume|sigint\n", argv[0]);
         return 2;
     }
     g_case = argv[1];
@@ -431,6 +477,7 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[4], "owe")) test_owe();
     else if (!strcmp(argv[4], "resume")) test_resume();
     else if (!strcmp(argv[4], "drag2")) test_drag2();
+    else if (!strcmp(argv[4], "converge")) test_converge();
     else if (!strcmp(argv[4], "fuel")) test_fuel();
     else if (!strcmp(argv[4], "range")) test_range();
     else if (!strcmp(argv[4], "sigint")) test_sigint();
