@@ -102,7 +102,7 @@ void opt_study_constraint_name(const opt_study *st, int j, char *buf, size_t len
 int opt_study_owe(opt_study *st, const double *x, double *owe);
 /* Trip fuel (kg) of the last mission flown at x (the first n_x variables) if it was flown there, else NAN. */
 double opt_study_trip_fuel(const opt_study *st, const double *x);
-/* The starting design's largest criterion (> 0: an infeasible start) and the constraint's name. */
+/* The starting design's largest criteria or validity row (> 0: an infeasible start) and the row's name. */
 double opt_study_initial_violation(const opt_study *st, char *name, size_t len);
 /* The last evaluation's message (what failed), or "". */
 const char *opt_study_error(const opt_study *st);

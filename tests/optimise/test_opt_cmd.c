@@ -11,10 +11,12 @@
  *           written design.json (an independent run of the analysis) finds the largest LC02 criterion equal
  *           to the history's last max violation (when positive; relative 1e-5: FSI and trim converge to
  *           1e-9, criteria.csv prints 6 digits) or <= 1e-6 (when 0).
- *   converge --objective owe --load-cases LC02 --tol 1e-3 (CI-sized: the same run to 1e-6 takes 184
- *           iterations, 118 s CPU, and is bench_optimise's; at 1e-3 it stops near iteration 105, ~70 s CPU,
- *           0.07 kg above that optimum, measured): status converged (summary.txt), OWE more than 1,000 kg
- *           below the initial 42,100 kg, the history's max violation at the optimum <= 1e-6, and an independent
+ *   converge --objective owe --load-cases LC02 --tol 1e-3 (one load case: ten take ~10x the CPU per
+ *           iteration; to 1e-6 the run takes 184 iterations, 118 s CPU, bench_optimise; at 1e-3 it still
+ *           takes 173, 98 s CPU, measured: Ipopt's compl_inf_tol, 1e-4 in the unscaled objective's kg, binds
+ *           rather than tol, so this test is slower than CI's ~60 s aim): status converged (summary.txt),
+ *           OWE more than 1,000 kg below the initial 42,100 kg, the history's max violation at the optimum
+ *           <= 1e-6, and an independent
  *           `aerocosim loads --design` on the written design finds every LC02 criterion <= 1e-5 (criteria.csv
  *           prints 6 digits) and its point inside the rotation validity (the loads run refuses it otherwise).
  *           Before the rotation validity row and bound_relax_factor 0, this run ended with Ipopt status -13.
@@ -61,7 +63,7 @@
 
 /* converge: Ipopt's tol for the CI-sized run and its iteration cap (the reason: the test's header) */
 #define CONVERGE_TOL "1e-3"
-#define CONVERGE_MAX_ITER "200" /* a cap well above the ~105 iterations measured: a slower path fails, not hangs */
+#define CONVERGE_MAX_ITER "300" /* a cap above the 173 iterations measured: a slower path fails, not hangs */
 
 static const char *g_case, *g_fmu, *g_work;
 
