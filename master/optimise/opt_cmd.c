@@ -480,6 +480,7 @@ int opt_cmd_optimise(int argc, char **argv)
      * path) was measured on LC02: 41,387 kg after 22 iterations against 39,654 kg after 40 with the default,
      * whose intermediate iterates violate the criteria by up to 3 but recover. */
     set.lbfgs_history = 20;
+    set.strict_bounds = 1; /* Structure refuses a design outside its gauges (opt_ipopt.c) */
     const double t1 = mst_cmd_now();
     if (opt_solve(p, &set, x, &r)) {
         fprintf(stderr, "aerocosim optimise: %s\n", r.message);

@@ -8,10 +8,12 @@
  *   tol / acceptable_tol from the settings (scaled problem), max_iter = what remains of the total budget.
  *   mu_strategy adaptive: fewer iterations than the monotone default on the test problems and on the
  *     sizing problem, where many bounds become active (measured: bench_optimise).
- *   bound_relax_factor 0: Ipopt's default 1e-8 relaxes a bound by 1e-8 max(1, |bound|) in the caller's
- *     units, 0.05 % of a 2e-5 m^2 minimum stringer area; an FMU refuses a value outside its declared range
- *     and, after that error, every later call (FMI 2.0's error state): a320 LC02 stopped with status -13 at
- *     iteration 87 that way (x[263] = 1.99934e-5 < 2e-5). With 0 the iterates stay strictly inside.
+ *   bound_relax_factor 0 with settings.strict_bounds (the study's problems): Ipopt's default 1e-8 relaxes a
+ *     bound by 1e-8 max(1, |bound|) in the caller's units, 0.05 % of a 2e-5 m^2 minimum stringer area; an
+ *     FMU refuses a value outside its declared range and, after that error, every later call (FMI 2.0's
+ *     error state): a320 LC02 stopped with status -13 at iteration 87 that way (x[263] = 1.99934e-5 < 2e-5).
+ *     With 0 the iterates stay strictly inside. Not for every problem: on the bounded Rosenbrock test
+ *     (optimise.driver.kill) it took Ipopt from 136 iterations to beyond 200.
  * Resume: with the evaluation journal (opt_journal.h) Ipopt restarts from the run's start point with the
  * same options and the journal answers its requests, so it retraces the interrupted run exactly
  * (multipliers and L-BFGS memory included) without an analysis. Without a readable journal, the fallback:
@@ -339,7 +341,7 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
     AddIpoptStrOption(ip, "hessian_approximation", "limited-memory");
     AddIpoptStrOption(ip, "nlp_scaling_method", "user-scaling");
     AddIpoptStrOption(ip, "mu_strategy", "adaptive");
-    AddIpoptNumOption(ip, "bound_relax_factor", 0.0);
+    if (s->strict_bounds) AddIpoptNumOption(ip, "bound_relax_factor", 0.0);
     if (s->theta_max_fact > 0) AddIpoptNumOption(ip, "theta_max_fact", s->theta_max_fact);
     if (s->lbfgs_history > 0) AddIpoptIntOption(ip, "limited_memory_max_history", s->lbfgs_history);
     AddIpoptNumOption(ip, "tol", s->tol);

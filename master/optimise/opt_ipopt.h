@@ -70,6 +70,8 @@ typedef struct opt_settings {
     double theta_max_fact;    /* Ipopt theta_max_fact (the filter's ceiling on the constraint violation,
                                  relative to max(1, the start's)); 0 = Ipopt's default 1e4 */
     int lbfgs_history;        /* Ipopt limited_memory_max_history; 0 = Ipopt's default 6 */
+    int strict_bounds;        /* 1: bound_relax_factor 0 (never evaluate outside x_lo..x_up: an FMU refuses
+                                 it); 0: Ipopt's default relaxation 1e-8 max(1, |bound|) */
     const char *log_file;     /* Ipopt's own log (output_file), or NULL */
     const char *checkpoint;   /* checkpoint path, or NULL for none */
     const char *journal;      /* evaluation journal path (an exact resume), or NULL for none */
