@@ -510,6 +510,11 @@ static void dj_gemm_acc(const double *A, size_t m, size_t k, const double *B, si
 
 int mst_deriv_jac_direct(mst_deriv_jac *j, double *dydz)
 {
+    return mst_deriv_jac_direct_state(j, dydz, NULL);
+}
+
+int mst_deriv_jac_direct_state(mst_deriv_jac *j, double *dydz, double *dudz)
+{
     const size_t nz = j->n_z, ny = j->n_y;
     double *du = malloc(sizeof(double) * NU * (nz ? nz : 1));
     if (!du) return -1;
@@ -518,6 +523,7 @@ int mst_deriv_jac_direct(mst_deriv_jac *j, double *dydz)
     j->counts.solves += (int)nz;
     memcpy(dydz, j->y_z, sizeof(double) * ny * nz);
     dj_gemm_acc(j->y_u, ny, NU, du, NU, nz, dydz);
+    if (dudz) memcpy(dudz, du, sizeof(double) * NU * nz);
     free(du);
     return 0;
 }
@@ -544,6 +550,11 @@ int mst_deriv_jac_adjoint(mst_deriv_jac *j, const double *w, double *dfdz)
 
 int mst_deriv_jac_study(mst_deriv_jac *j, double *dydp)
 {
+    return mst_deriv_jac_study_state(j, dydp, NULL);
+}
+
+int mst_deriv_jac_study_state(mst_deriv_jac *j, double *dydp, double *dqdp)
+{
     const size_t np = 2 + j->n_z, ny = j->n_y;
     double *lu = malloc(sizeof(double) * NQ * NQ), *dq = malloc(sizeof(double) * NQ * np);
     int *ipiv = malloc(sizeof(int) * NQ), rc = -1, info = 0;
@@ -564,6 +575,7 @@ int mst_deriv_jac_study(mst_deriv_jac *j, double *dydp)
     memcpy(dydp, j->y_u + (size_t)NQ * ny, sizeof(double) * ny * 2);
     memcpy(dydp + 2 * ny, j->y_z, sizeof(double) * ny * j->n_z);
     dj_gemm_acc(j->y_u, ny, NQ, dq, NQ, np, dydp);
+    if (dqdp) memcpy(dqdp, dq, sizeof(double) * NQ * np);
     rc = 0;
 out:
     free(lu);

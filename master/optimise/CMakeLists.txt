@@ -5,6 +5,7 @@ add_library(acs_optimise STATIC
   opt_checkpoint.c
   opt_journal.c
   opt_study.c
+  opt_aggregate.c
   opt_svg_map.c
   opt_cmd.c
 )
