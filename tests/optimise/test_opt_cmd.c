@@ -59,6 +59,7 @@
 #include "mst_system.h"
 #include "opt_checkpoint.h"
 #include "opt_commands.h"
+#include "opt_test_csv.h"
 #include "test_util.h"
 
 /* converge: Ipopt's tol for the CI-sized run and its iteration cap (the reason: the test's header) */
@@ -82,21 +83,6 @@ static int run_optimise(const char *out, const char *extra1, const char *extra2,
     argv[n] = NULL;
     fflush(stdout);
     return opt_cmd_optimise(n, (char **)argv);
-}
-
-/* Rows of a CSV file (header excluded) as malloc'd lines; returns the count. */
-static int csv_rows(const char *path, char rows[][512], int max)
-{
-    FILE *f = fopen(path, "r");
-    if (!f) return -1;
-    char line[512];
-    int n = -1;
-    while (fgets(line, sizeof line, f)) {
-        if (n >= 0 && n < max) snprintf(rows[n], 512, "%s", line);
-        ++n;
-    }
-    fclose(f);
-    return n;
 }
 
 static int exists(const char *p)
@@ -174,7 +160,7 @@ static int history_last(const char *dir, double *owe, double *viol, int *rows)
     static char r[1000][512];
     char p[1200];
     snprintf(p, sizeof p, "%s/history.csv", dir);
-    *rows = csv_rows(p, r, 1000);
+    *rows = opt_test_csv_rows(p, r, 1000);
     if (*rows < 1) return -1;
     /* iteration,restoration,objective,infeasibility,ipopt_inf_pr,optimality,mu,owe_kg,... */
     const char *q = r[*rows - 1];
@@ -234,7 +220,7 @@ static double loads_worst_lc02(const char *dir, const char *tag)
     CHECK(ok, "loads --design runs on the optimised design");
     snprintf(crit, sizeof crit, "%s/criteria.csv", loads_out);
     static char r[400][512];
-    const int n = csv_rows(crit, r, 400);
+    const int n = opt_test_csv_rows(crit, r, 400);
     CHECK(n == 380, "380 criteria rows");
     /* "name",LC02,max: the LC02 column is the first value */
     double worst = -INFINITY;
@@ -300,23 +286,12 @@ static void test_drag2(void)
     CHECK(run_optimise(out, "--max-iter", "2", NULL) == 0, "optimise drag2 runs");
     CHECK(exists(smp), "sample states saved in the work folder");
     static char r[10][512];
-    CHECK(csv_rows(hist, r, 10) == 3, "history rows 0..2");
+    CHECK(opt_test_csv_rows(hist, r, 10) == 3, "history rows 0..2");
     /* iteration,restoration,objective,...: the objective is the third field */
     const char *a = strchr(strchr(r[0], ',') + 1, ','), *b = strchr(strchr(r[2], ',') + 1, ',');
     const double f0 = atof(a + 1), f2 = atof(b + 1);
     CHECK(f2 < f0, "psi_D lower after two iterations");
     printf("psi_D %.6e -> %.6e N s\n", f0, f2);
-}
-
-/* the trip_fuel_kg column (9th field) of CSV row r */
-static double trip_field(const char *r)
-{
-    const char *q = r;
-    for (int k = 0; k < 8 && q; ++k) {
-        q = strchr(q, ',');
-        if (q) ++q;
-    }
-    return q && *q != ',' ? atof(q) : NAN;
 }
 
 static void test_fuel(void)
@@ -329,13 +304,13 @@ static void test_fuel(void)
     g_more[1] = "16";
     CHECK(run_optimise(out, "--max-iter", "2", NULL) == 0, "optimise fuel runs");
     static char r[10][512];
-    const int n = csv_rows(hist, r, 10);
+    const int n = opt_test_csv_rows(hist, r, 10);
     CHECK(n == 3, "history rows 0..2");
     if (n != 3) return;
     int filled = 1;
-    for (int k = 0; k < n; ++k) filled &= isfinite(trip_field(r[k]));
+    for (int k = 0; k < n; ++k) filled &= isfinite(opt_test_csv_field(r[k], 8));
     CHECK(filled, "trip fuel column filled in every row");
-    const double t0 = trip_field(r[0]), t2 = trip_field(r[2]);
+    const double t0 = opt_test_csv_field(r[0], 8), t2 = opt_test_csv_field(r[2], 8);
     CHECK(t2 < t0, "trip fuel lower after two iterations");
     printf("trip fuel %.4f -> %.4f kg\n", t0, t2);
     snprintf(design, sizeof design, "%s/design.json", out);
@@ -363,7 +338,7 @@ static void test_range(void)
     g_more[1] = "16";
     CHECK(run_optimise(out, "--max-iter", "2", NULL) == 0, "optimise range runs");
     static char r[10][512];
-    const int n = csv_rows(hist, r, 10);
+    const int n = opt_test_csv_rows(hist, r, 10);
     CHECK(n == 3, "history rows 0..2");
     if (n != 3) return;
     /* iteration,restoration,objective,...: the objective (minus the range, m) is the third field */
@@ -426,9 +401,9 @@ static void test_resume(void)
     CHECK(run_optimise(out, "--max-iter", "2", NULL) == 0, "first run to iteration 2");
     CHECK(exists(work), "work folder kept after the iteration limit");
     static char a[10][512], b[10][512];
-    CHECK(csv_rows(hist, a, 10) == 3, "3 rows after the first run");
+    CHECK(opt_test_csv_rows(hist, a, 10) == 3, "3 rows after the first run");
     CHECK(run_optimise(out, "--max-iter", "4", "--resume") == 0, "resumed run to iteration 4");
-    CHECK(csv_rows(hist, b, 10) == 5, "5 rows after the resume");
+    CHECK(opt_test_csv_rows(hist, b, 10) == 5, "5 rows after the resume");
     int same = 1;
     for (int k = 0; k < 3; ++k) same &= strcmp(a[k], b[k]) == 0;
     CHECK(same, "rows 0..2 unchanged by the resume");

@@ -54,6 +54,7 @@
 #include "mst_system.h"
 #include "opt_commands.h"
 #include "opt_study.h"
+#include "opt_test_csv.h"
 #include "test_util.h"
 
 static const char *g_case, *g_fmu, *g_work;
@@ -135,7 +136,8 @@ static void test_jacobian(void)
     if (!st) goto out;
     const opt_problem *p = opt_study_problem(st);
     const int n = p->n, m = p->m, nx = opt_study_n_design(st), nm = opt_study_n_mission(st);
-    CHECK(n == 266 + 12 && nx == 266 && nm == 12 && m == 380 + 4, "278 variables, 384 constraints");
+    CHECK(n == 266 + 12 && nx == 266 && nm == 12 && m == 380 + 1 + 4,
+          "278 variables; 385 constraints: 380 criteria (patch-ks of one case), LC02's rotation row, 4 mission rows");
     const double *x0 = opt_study_x0(st);
     double *grad = calloc((size_t)n, sizeof *grad), *jac = calloc((size_t)p->nnz, sizeof *jac);
     double *xp = malloc((size_t)n * sizeof *xp), *xm = malloc((size_t)n * sizeof *xm), *d = calloc((size_t)n, sizeof *d);
@@ -193,32 +195,6 @@ out:
     mst_case_free(&c);
 }
 
-/* Rows of a CSV file (header excluded); returns the count. */
-static int csv_rows(const char *path, char rows[][512], int max)
-{
-    FILE *f = fopen(path, "r");
-    if (!f) return -1;
-    char line[512];
-    int n = -1;
-    while (fgets(line, sizeof line, f)) {
-        if (n >= 0 && n < max) snprintf(rows[n], 512, "%s", line);
-        ++n;
-    }
-    fclose(f);
-    return n;
-}
-
-/* field k (0-based) of a CSV row, NAN when empty */
-static double field(const char *r, int k)
-{
-    const char *q = r;
-    for (int i = 0; i < k && q; ++i) {
-        q = strchr(q, ',');
-        if (q) ++q;
-    }
-    return q && *q != ',' && *q != '\n' ? atof(q) : NAN;
-}
-
 /* `aerocosim mission --design` on design; its summary's trip fuel (kg) and landing-fuel margin (kg). */
 static double fly_design(const char *design, const char *out, double *margin)
 {
@@ -253,7 +229,7 @@ static void test_run(const char *obj, const char *max_iter, int with_lc, int low
     fflush(stdout);
     CHECK(opt_cmd_optimise(argc, (char **)argv) == 0, "optimise runs");
     static char r[64][512];
-    const int nr = csv_rows(hist, r, 64);
+    const int nr = opt_test_csv_rows(hist, r, 64);
     CHECK(nr == atoi(max_iter) + 1, "history rows 0..max-iter");
     if (nr < 2) return;
     /* design.json: both sections, and which iterate it is */
@@ -273,11 +249,11 @@ static void test_run(const char *obj, const char *max_iter, int with_lc, int low
         return;
     }
     /* iteration,restoration,objective,infeasibility,ipopt_inf_pr,optimality,mu,owe_kg,trip_fuel_kg,time_s */
-    const double t0 = field(r[0], 8), t1 = field(r[it], 8), viol = field(r[it], 3), owe = field(r[it], 7);
+    const double t0 = opt_test_csv_field(r[0], 8), t1 = opt_test_csv_field(r[it], 8), viol = opt_test_csv_field(r[it], 3), owe = opt_test_csv_field(r[it], 7);
     printf("%s: trip fuel %.4f -> %.4f kg at iteration %d (of %d), max violation there %.3e\n", obj, t0, t1, it, nr - 1,
            viol);
     int best = 1;
-    for (int k = 0; k < nr; ++k) best &= !(field(r[k], 3) <= 1e-6 && field(r[k], 8) < t1);
+    for (int k = 0; k < nr; ++k) best &= !(opt_test_csv_field(r[k], 3) <= 1e-6 && opt_test_csv_field(r[k], 8) < t1);
     CHECK(best, "design.json is the feasible iterate with the lowest trip fuel");
     if (lower)
         CHECK(t1 < t0, "trip fuel lower than the start's");
