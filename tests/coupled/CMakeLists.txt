@@ -33,14 +33,14 @@ if(TARGET fmu_Mission)
   add_executable(test_mission_polar test_mission_polar.c)
   target_link_libraries(test_mission_polar PRIVATE acs_coupled acs_physics)
   add_dependencies(test_mission_polar fmu_Mission)
-  acs_add_test(NAME coupled.mission.polar COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu)
+  acs_add_test(NAME coupled.mission.polar COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu LABELS slow)
   acs_add_test(NAME coupled.mission.polar_quick COMMAND test_mission_polar ${AEROCOSIM_FMU_DIR}/Mission.fmu quick
                VALGRIND)
 endif()
 add_executable(test_mission_coupled test_mission_coupled.c)
 target_link_libraries(test_mission_coupled PRIVATE acs_coupled)
 acs_add_test(NAME coupled.mission.coupled COMMAND test_mission_coupled ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR}
-             ${COUPLED_WORK}/mission)
+             ${COUPLED_WORK}/mission LABELS slow)
 acs_add_test(NAME coupled.mission.coupled_quick COMMAND test_mission_coupled ${COUPLED_CASE} ${AEROCOSIM_FMU_DIR}
              ${COUPLED_WORK}/mission_quick quick)
 # valgrind twin with valgrind.supp (the ld.so false positive on Structure's bundled libraries)

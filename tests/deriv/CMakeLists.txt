@@ -30,7 +30,8 @@ if(TARGET fmu_Mission)
   add_executable(test_deriv_mission_analytic test_mission_analytic.c)
   target_link_libraries(test_deriv_mission_analytic PRIVATE acs_deriv acs_physics)
   add_dependencies(test_deriv_mission_analytic fmu_Mission)
-  acs_add_test(NAME deriv.mission.analytic COMMAND test_deriv_mission_analytic ${AEROCOSIM_FMU_DIR}/Mission.fmu)
+  acs_add_test(NAME deriv.mission.analytic COMMAND test_deriv_mission_analytic ${AEROCOSIM_FMU_DIR}/Mission.fmu
+               LABELS slow)
   acs_add_test(NAME deriv.mission.analytic_quick COMMAND test_deriv_mission_analytic
                ${AEROCOSIM_FMU_DIR}/Mission.fmu quick VALGRIND)
 endif()
@@ -41,4 +42,4 @@ target_link_libraries(test_deriv_mission_coupled PRIVATE acs_deriv m)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/work)
 # (quick: Euler, one direction; the full run with Simpson takes minutes, by hand)
 acs_add_test(NAME deriv.mission.coupled COMMAND test_deriv_mission_coupled ${DERIV_CASE} ${AEROCOSIM_FMU_DIR}
-             ${CMAKE_CURRENT_BINARY_DIR}/work quick)
+             ${CMAKE_CURRENT_BINARY_DIR}/work quick LABELS slow)

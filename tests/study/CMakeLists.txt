@@ -5,7 +5,8 @@ file(MAKE_DIRECTORY ${STUDY_WORK})
 
 add_executable(test_study_payload test_payload.c)
 target_link_libraries(test_study_payload PRIVATE acs_study)
-acs_add_test(NAME study.payload COMMAND test_study_payload ${STUDY_CASE} ${AEROCOSIM_FMU_DIR} ${STUDY_WORK}/payload)
+acs_add_test(NAME study.payload COMMAND test_study_payload ${STUDY_CASE} ${AEROCOSIM_FMU_DIR} ${STUDY_WORK}/payload
+             LABELS slow)
 
 # The reduced study end to end (one objective, two Ipopt iterations on LC01, Euler at 8 steps): a plain run,
 # --resume, two MPI ranks, kill -9 and resume. It runs `aerocosim` itself (the study starts its tasks as
@@ -15,6 +16,6 @@ target_link_libraries(test_study_reduced PRIVATE m)
 add_dependencies(test_study_reduced aerocosim)
 if(AEROCOSIM_STUDY_MPI)
   acs_add_test(NAME study.reduced COMMAND test_study_reduced $<TARGET_FILE:aerocosim> ${STUDY_CASE}
-               ${AEROCOSIM_FMU_DIR} ${STUDY_WORK}/reduced)
+               ${AEROCOSIM_FMU_DIR} ${STUDY_WORK}/reduced LABELS slow)
   set_tests_properties(study.reduced PROPERTIES TIMEOUT 3000)
 endif()
