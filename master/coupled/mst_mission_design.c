@@ -9,8 +9,6 @@
 
 #include "atm.h"
 
-/* A320 ceiling, 39,800 ft (maximum operating altitude, EASA type-certificate data sheet A.064). */
-#define MMD_CEILING_M (39800.0 * ATM_FT)
 /* Usable fuel of the A320 tanks: 2 x 5,980 kg wing + 6,718 kg centre = 18,678 kg (A320.md "Fuel"). */
 #define MMD_TANKS_KG 18678.0
 /* The lowest end-of-climb level: FL290, one flight level above the ISA crossover of 300 kt CAS and M0.76
@@ -103,11 +101,11 @@ void mst_mission_design_bounds(const mst_mission_program *p, double lo[MST_DMS_N
     lo[7] = 100.0 * ATM_FT / 60.0;
     up[7] = 1000.0 * ATM_FT / 60.0;
     lo[8] = MMD_LEVEL_MIN_M;
-    up[8] = MMD_CEILING_M - MMD_STEP_MIN_M;
+    up[8] = MST_CEILING_M - MMD_STEP_MIN_M;
     lo[9] = 0.5;
     up[9] = 0.99;
     lo[10] = MMD_STEP_MIN_M;
-    up[10] = MMD_CEILING_M - MMD_LEVEL_MIN_M;
+    up[10] = MST_CEILING_M - MMD_LEVEL_MIN_M;
     lo[11] = 100e3;
     up[11] = 6000e3;
 }

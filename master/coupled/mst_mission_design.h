@@ -16,6 +16,11 @@
 #include "mst_deriv_mission.h"
 #include "mst_mission_program.h"
 
+/* The A320's ceiling, 39,800 ft = 12,131.04 m: the highest-altitude row of the mission objectives and the
+ * upper bounds of the climb variables. Source: Airbus A320 FCOM, Limitations (LIM, general): maximum operating altitude 39,800 ft, the highest at which the
+ * cabin altitude can be held at 8,000 ft (public FCOM extracts; some operators' versions state 39,100 ft) */
+#define MST_CEILING_M (39800.0 * 0.3048)
+
 /* Values of program p (v[k] named mst_dms_design_name[k]). 0, or -1 with err naming the missing segment. */
 int mst_mission_design_get(const mst_mission_program *p, double v[MST_DMS_N_DESIGN], char *err, size_t err_len);
 

@@ -204,7 +204,7 @@ static void opt_mission_rows(const opt_study *st, double *g, double *jac)
         int fn;
         double sign, ref;
     } row[OPT_N_MISSION_CON_MAX] = {{MST_DMS_LANDING_FUEL, -1.0, st->reserve}, {MST_DMS_TOW, 1.0, st->mtow},
-                                    {MST_DMS_MAX_ALTITUDE, 1.0, OPT_CEILING_M}, {MST_DMS_RANGE, -1.0, st->range_ref}};
+                                    {MST_DMS_MAX_ALTITUDE, 1.0, MST_CEILING_M}, {MST_DMS_RANGE, -1.0, st->range_ref}};
     for (int q = 0; q < st->n_mrow; ++q) {
         g[q] = row[q].sign * (st->mval[row[q].fn] - row[q].ref) / row[q].ref;
         if (jac) {

@@ -31,7 +31,7 @@
  * design would not exist); scaled by 1 / (0.1 % of the start value). Three more constraints, dense over x:
  * (reserve - landing fuel) / reserve <= 0 (start.min_landing_fuel_kg), (take-off mass - MTOW) / MTOW <= 0
  * (start.tow_kg), (highest altitude - ceiling) / ceiling <= 0 (A320 maximum operating altitude 39,800 ft,
- * EASA type-certificate data sheet A.064); relative margins, O(1) like the criteria. Values and gradients
+ * MST_CEILING_M of mst_mission_design.h, from the FCOM limitations); relative margins, O(1) like the criteria. Values and gradients
  * from acs_deriv's mst_deriv_mission_coupled (the reverse sweep with the point adjoints).
  * Objective range: maximises the mission's range (m; minus it is minimised), with one more variable, the
  * second cruise's length (segment 3.3's end distance, m, the last variable; bounds 100-6,000 km, opt_study.c
@@ -88,8 +88,6 @@ typedef struct opt_study_settings {
  * the reference range (the initial fuel moves). */
 #define OPT_N_MISSION_CON 3
 #define OPT_N_MISSION_CON_MAX 4
-/* A320 maximum operating altitude (ceiling), 39,800 ft = 12,131.04 m: EASA TCDS A.064, A320 family. */
-#define OPT_CEILING_M (39800.0 * 0.3048)
 
 typedef struct opt_study opt_study;
 
