@@ -12,9 +12,9 @@
  *           to the history's last max violation (when positive; relative 1e-5: FSI and trim converge to
  *           1e-9, criteria.csv prints 6 digits) or <= 1e-6 (when 0).
  *   converge --objective owe --load-cases LC02 --tol 1e-3 (one load case: ten take ~10x the CPU per
- *           iteration; to 1e-6 the run takes 184 iterations, 118 s CPU, bench_optimise; at 1e-3 it still
- *           takes 173, 98 s CPU, measured: Ipopt's compl_inf_tol, 1e-4 in the unscaled objective's kg, binds
- *           rather than tol, so this test is slower than CI's ~60 s aim): status converged (summary.txt),
+ *           iteration; with 20 L-BFGS pairs it took 173 iterations, with the default 100 it takes 94, 18 s
+ *           on an idle machine; Ipopt's compl_inf_tol, 1e-4 in the unscaled objective's kg, binds rather
+ *           than tol): status converged (summary.txt),
  *           OWE more than 1,000 kg below the initial 42,100 kg, the history's max violation at the optimum
  *           <= 1e-6, and an independent
  *           `aerocosim loads --design` on the written design finds every LC02 criterion <= 1e-5 (criteria.csv
