@@ -494,14 +494,14 @@ int opt_cmd_optimise(int argc, char **argv)
     set.journal = journal;
     set.resume = o.resume;
     set.progress = stderr;
-    /* 100 L-BFGS pairs for 266+ variables (Ipopt's default is 6). Measured (master/optimise/README.md), owe:
-     * LC02 to tol 1e-3 in 94 iterations with 100 against 149 with 20 (the same 39,549.920 kg); all ten load
-     * cases after 300 iterations 40,786 kg with 100 (mu down to 1e-11 from iteration ~160) against 40,854 kg
-     * with 20 (mu stuck near 1e-2, dual infeasibility ~2). The filter's ceiling stays Ipopt's:
-     * theta_max_fact 1 (a near-feasible path) was measured on LC02: 41,387 kg after 22 iterations against
-     * 39,654 kg after 40 with the default, whose intermediate iterates violate the criteria by up to 3 but
-     * recover. */
-    set.lbfgs_history = 100;
+    /* As many L-BFGS pairs as variables (full memory; Ipopt's default is 6). Measured (master/optimise/
+     * README.md), owe on all ten load cases: converged (Ipopt 0) in 174 iterations, 40,785.223 kg, with 266
+     * pairs; not converged after 300 with 100 (40,786 kg, wandering after iteration ~225) or 20 (40,854 kg,
+     * mu stuck near 1e-2); LC02 alone in 94 iterations with 100 or 266 against 149 with 20 (the same
+     * 39,549.920 kg). The filter's ceiling stays Ipopt's: theta_max_fact 1 (a near-feasible path) was
+     * measured on LC02: 41,387 kg after 22 iterations against 39,654 kg after 40 with the default, whose
+     * intermediate iterates violate the criteria by up to 3 but recover. */
+    set.lbfgs_history = p->n;
     /* profile objectives: the discrete mission is only piecewise smooth in the program (a segment switch
      * crossing a grid point moves the held drag; opt_study.h) and the iterates wander in and out of the
      * mission rows, so the result is the best feasible iterate (the reference program is one) */
