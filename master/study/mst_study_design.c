@@ -137,6 +137,13 @@ static int write_result(const char *out, const char *case_dir, const mst_study_d
         rc = mst_study_out_close(f, "profile.csv", err, err_len);
     } else
         rc = -1;
+    if (rc == 0 && d->mission_error[0]) {
+        if ((f = mst_study_out_open(o, "mission_error.txt", err, err_len)) != NULL) {
+            fprintf(f, "%s\n", d->mission_error);
+            rc = mst_study_out_close(f, "mission_error.txt", err, err_len);
+        } else
+            rc = -1;
+    }
     if (rc == 0)
         return mst_study_out_commit(&o, err, err_len);
     mst_study_out_abort(&o);
@@ -208,16 +215,25 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
     ps.cb = &cb;
     int scaled = 0;
     if (mst_payload_fly(s, &q, &ps, 0.0, &scaled, &res, e2, sizeof e2) != 0) {
-        snprintf(err, err_len, "%s: fixed-profile mission: %s", label, e2);
-        goto done;
+        /* not flyable on the program: a result (the row says why), not a failure */
+        mst_mission_result_free(&res);
+        memset(&res, 0, sizeof res);
+        for (char *ch = e2; *ch; ++ch)
+            if (*ch == '\n' || *ch == '\r' || *ch == ',')
+                *ch = *ch == ',' ? ';' : ' ';
+        snprintf(d.mission_error, sizeof d.mission_error, "%.500s", e2);
+        d.takeoff = d.owe + q.payload + d.fuel0;
+        d.trip_fuel = d.landing_fuel = d.reserve = d.range = d.block_time = NAN;
+        d.feasible = 0;
+    } else {
+        d.takeoff = res.mass_start;
+        d.trip_fuel = res.trip_fuel;
+        d.landing_fuel = res.m_fuel0 - res.trip_fuel;
+        d.reserve = res.m_reserve;
+        d.range = res.range;
+        d.block_time = res.block_time;
+        d.feasible = d.max_criterion <= 0.0 && d.takeoff <= d.mtow * (1.0 + 1e-12) && d.landing_fuel >= d.reserve;
     }
-    d.takeoff = res.mass_start;
-    d.trip_fuel = res.trip_fuel;
-    d.landing_fuel = res.m_fuel0 - res.trip_fuel;
-    d.reserve = res.m_reserve;
-    d.range = res.range;
-    d.block_time = res.block_time;
-    d.feasible = d.max_criterion <= 0.0 && d.takeoff <= d.mtow * (1.0 + 1e-12) && d.landing_fuel >= d.reserve;
     clock_gettime(CLOCK_MONOTONIC, &t1);
     d.seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
     rc = write_result(out, case_dir, &d, &res, err, err_len);
@@ -264,6 +280,13 @@ int mst_study_design_read(const char *dir, mst_study_design *d, char *err, size_
     if (!ok) {
         snprintf(err, err_len, "%s: %d stations of y, uz, ry expected", path, PF_N_ST);
         return -1;
+    }
+    snprintf(path, sizeof path, "%s/mission_error.txt", dir);
+    if ((f = fopen(path, "r")) != NULL) {
+        if (!fgets(d->mission_error, sizeof d->mission_error, f) || !d->mission_error[0])
+            snprintf(d->mission_error, sizeof d->mission_error, "(no message)");
+        d->mission_error[strcspn(d->mission_error, "\n")] = '\0';
+        fclose(f);
     }
     return 0;
 }

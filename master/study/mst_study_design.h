@@ -35,10 +35,16 @@ typedef struct mst_study_design {
     int feasible;           /* max_criterion <= 0, takeoff <= mtow, landing_fuel >= reserve */
     double seconds;         /* s, wall time of the analysis */
     char lc_2g5[16];        /* id of the load case of the span plots */
+    char mission_error[512]; /* empty: the mission was flown; else why it could not be (mission fields NaN,
+                              * feasible 0; mission_error.txt of the folder) */
     double y[PF_N_ST], uz[PF_N_ST], ry[PF_N_ST]; /* m, m, rad */
 } mst_study_design;
 
 /* Analyses a design (design file path, NULL = the initial design) of the case and writes the folder out.
+ * A design whose fixed-profile mission cannot be flown (too heavy to climb on the program, for instance) is
+ * still a result: its OWE, criteria and 2.5 g shape, take-off mass, feasible 0, the mission's message in
+ * mission_error.txt, NaN in the mission's fields and an empty profile.csv; any other failure writes
+ * nothing.
  * scheme, steps: the mission's; load_cases: comma-separated ids of the load cases to check (NULL: all).
  * Returns 0, or -1 with err. */
 int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *design, const char *label,

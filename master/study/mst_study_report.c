@@ -54,11 +54,21 @@ static int copy_file(mst_study_out *o, const char *from, const char *name, char 
     return rc;
 }
 
+/* flown rows by trip fuel, then the rows whose mission could not be flown (by OWE), then the failed ones */
+static int flown(const row *r)
+{
+    return r->ok && !r->d.mission_error[0];
+}
+
 static int cmp_trip(const void *a, const void *b)
 {
     const row *x = a, *y = b;
     if (x->ok != y->ok)
         return x->ok ? -1 : 1;
+    if (flown(x) != flown(y))
+        return flown(x) ? -1 : 1;
+    if (!flown(x))
+        return (x->d.owe > y->d.owe) - (x->d.owe < y->d.owe);
     return (x->d.trip_fuel > y->d.trip_fuel) - (x->d.trip_fuel < y->d.trip_fuel);
 }
 
@@ -81,6 +91,11 @@ static int write_tables(mst_study_out *o, const char *base, const char *intro, c
             fprintf(f, "%s,,,,,,,,,,,%s\n", d->label, rows[i].status);
             continue;
         }
+        if (!flown(&rows[i])) {
+            fprintf(f, "%s,%.6f,%.6f,%.6f,,,,%.6f,,%.6e,0,mission not flown: %s\n", d->label, d->owe, d->owe - ini->owe,
+                    100.0 * (d->owe - ini->owe) / ini->owe, d->takeoff, d->max_criterion, d->mission_error);
+            continue;
+        }
         fprintf(f, "%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6e,%d,ok\n", d->label, d->owe, d->owe - ini->owe,
                 100.0 * (d->owe - ini->owe) / ini->owe, d->trip_fuel, d->trip_fuel - ini->trip_fuel,
                 100.0 * (d->trip_fuel - ini->trip_fuel) / ini->trip_fuel, d->takeoff, d->landing_fuel, d->max_criterion,
@@ -99,12 +114,21 @@ static int write_tables(mst_study_out *o, const char *base, const char *intro, c
         const mst_study_design *d = &rows[i].d;
         if (!rows[i].ok)
             fprintf(f, "| %s | %s | | | | | | | | | |\n", d->label, rows[i].status);
+        else if (!flown(&rows[i]))
+            fprintf(f, "| %s | %.1f | %+.1f | %+.3f | not flown (below) | | | %.1f | | %.4f | NO |\n", d->label,
+                    d->owe, d->owe - ini->owe, 100.0 * (d->owe - ini->owe) / ini->owe, d->takeoff, d->max_criterion);
         else
             fprintf(f, "| %s | %.1f | %+.1f | %+.3f | %.1f | %+.1f | %+.3f | %.1f | %.1f | %.4f | %s |\n", d->label,
                     d->owe, d->owe - ini->owe, 100.0 * (d->owe - ini->owe) / ini->owe, d->trip_fuel,
                     d->trip_fuel - ini->trip_fuel, 100.0 * (d->trip_fuel - ini->trip_fuel) / ini->trip_fuel, d->takeoff,
                     d->landing_fuel, d->max_criterion, d->feasible ? "yes" : "NO");
     }
+    for (int i = 0, first = 1; i < n; ++i)
+        if (rows[i].ok && !flown(&rows[i])) {
+            fprintf(f, "%s- %s: the mission could not be flown (take-off mass %.1f kg, MTOW %.1f kg): %s\n",
+                    first ? "\n" : "", rows[i].d.label, rows[i].d.takeoff, rows[i].d.mtow, rows[i].d.mission_error);
+            first = 0;
+        }
     return mst_study_out_close(f, md, err, err_len);
 }
 
@@ -142,13 +166,14 @@ static int write_figures(mst_study_out *o, const char *work, const char *prefix,
     char path[4200], dir[8192];
     mst_svg_series alt[MAX_ROWS], uz[MAX_ROWS], tw[MAX_ROWS];
     double *dist[MAX_ROWS], *h[MAX_ROWS], twd[MAX_ROWS][PF_N_ST], yk[MAX_ROWS][PF_N_ST];
-    int k = 0, rc = 0;
+    int k = 0, ka = 0, rc = 0;
     for (int i = 0; i < n && rc == 0; ++i) {
         if (!rows[i].ok)
             continue;
         size_t m = 0;
         snprintf(dir, sizeof dir, "%.4000s/%s%.60s", work, prefix, rows[i].d.label);
-        if (mst_study_profile_read(dir, &dist[k], &h[k], &m, err, err_len) != 0) {
+        dist[k] = h[k] = NULL;
+        if (flown(&rows[i]) && mst_study_profile_read(dir, &dist[k], &h[k], &m, err, err_len) != 0) {
             rc = -1;
             break;
         }
@@ -156,7 +181,8 @@ static int write_figures(mst_study_out *o, const char *work, const char *prefix,
             dist[k][j] /= 1000.0;
             h[k][j] /= 0.3048; /* ft */
         }
-        alt[k] = (mst_svg_series){dist[k], h[k], m, rows[i].d.label};
+        if (flown(&rows[i]))
+            alt[ka++] = (mst_svg_series){dist[k], h[k], m, rows[i].d.label};
         for (int j = 0; j < PF_N_ST; ++j) {
             twd[k][j] = rows[i].d.ry[j] * 180.0 / M_PI;
             yk[k][j] = rows[i].d.y[j];
@@ -166,7 +192,7 @@ static int write_figures(mst_study_out *o, const char *work, const char *prefix,
         ++k;
     }
     if (rc == 0 && mst_study_out_path(o, fixed ? "profiles.svg" : "optimised_profiles.svg", path, sizeof path) == 0) {
-        mst_svg_panel p = {"altitude [ft]", alt, (size_t)k};
+        mst_svg_panel p = {"altitude [ft]", alt, (size_t)ka};
         rc = mst_svg_write(path, fixed ? "Designs flown on the fixed reference profile"
                                        : "Designs flown on their optimised mission profiles",
                            "distance [km]", &p, 1, err, err_len);
@@ -333,6 +359,11 @@ int mst_study_report_write(const mst_study_report_in *in, char *err, size_t err_
     snprintf(dir, sizeof dir, "%s/design-initial", in->work);
     if (mst_study_design_read(dir, &ini, err, err_len) != 0)
         return -1;
+    if (ini.mission_error[0]) {
+        snprintf(err, err_len, "%s: the initial design's reference mission could not be flown: %s", dir,
+                 ini.mission_error);
+        return -1;
+    }
     const int n = read_rows(in, "design-", rows), no = in->profiles ? read_rows(in, "oprof-", orows) : 0;
     qsort(rows, (size_t)n, sizeof rows[0], cmp_trip);
     qsort(orows, (size_t)no, sizeof orows[0], cmp_trip);

@@ -8,6 +8,12 @@ target_link_libraries(test_study_payload PRIVATE acs_study)
 acs_add_test(NAME study.payload COMMAND test_study_payload ${STUDY_CASE} ${AEROCOSIM_FMU_DIR} ${STUDY_WORK}/payload
              LABELS slow)
 
+# study-design on a design whose fixed-profile mission cannot be flown: a result row, not a failure.
+add_executable(test_study_design test_study_design.c)
+target_link_libraries(test_study_design PRIVATE acs_study m)
+acs_add_test(NAME study.design.unflyable VALGRIND COMMAND test_study_design ${STUDY_CASE} ${AEROCOSIM_FMU_DIR}
+             ${STUDY_WORK}/design)
+
 # The reduced study end to end (one objective, two Ipopt iterations on LC01, Euler at 8 steps): a plain run,
 # --resume, two MPI ranks, kill -9 and resume. It runs `aerocosim` itself (the study starts its tasks as
 # processes of that binary). Minutes on the shared 2-core machine: the optimiser's iterations dominate.
