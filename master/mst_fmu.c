@@ -70,6 +70,7 @@ struct mst_fmu {
     fmi2Component c;
     mst_state state;
     mst_fmu_state *states;
+    char first_error[512]; /* the unit's first message with status >= fmi2Error since instantiation or reset */
 };
 
 static const char *status_name(int s)
@@ -134,8 +135,8 @@ static void expand_refs(const mst_fmu *f, const char *in, char *out, size_t n)
 static void mst_fmi_logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
                            fmi2String category, fmi2String message, ...)
 {
-    const mst_fmu *f = env;
-    if (!f || !f->cb.log || !message)
+    mst_fmu *f = env;
+    if (!f || !message || (!f->cb.log && status < fmi2Error))
         return;
     char small[1024], *buf = small;
     va_list ap;
@@ -154,12 +155,14 @@ static void mst_fmi_logger(fmi2ComponentEnvironment env, fmi2String instance, fm
     }
     size_t en = strlen(buf) * 2 + 256;
     char *expanded = malloc(en);
-    if (expanded) {
+    if (expanded)
         expand_refs(f, buf, expanded, en);
-        f->cb.log(f->cb.user, instance ? instance : "?", (int)status, category ? category : "", expanded);
-        free(expanded);
-    } else
-        f->cb.log(f->cb.user, instance ? instance : "?", (int)status, category ? category : "", buf);
+    const char *text = expanded ? expanded : buf;
+    if (status >= fmi2Error && !f->first_error[0]) /* the first: the cause, before the layer's consequences */
+        snprintf(f->first_error, sizeof f->first_error, "%s", text);
+    if (f->cb.log)
+        f->cb.log(f->cb.user, instance ? instance : "?", (int)status, category ? category : "", text);
+    free(expanded);
     if (buf != small)
         free(buf);
 }
@@ -323,6 +326,11 @@ const char *mst_fmu_path(const mst_fmu *f)
 {
     return f ? f->path : NULL;
 }
+
+const char *mst_fmu_first_error(const mst_fmu *f)
+{
+    return f ? f->first_error : "";
+}
 const char *mst_fmu_unzip_dir(const mst_fmu *f)
 {
     return f ? f->dir : NULL;
@@ -411,6 +419,7 @@ int mst_fmu_instantiate(mst_fmu *f, const char *instance_name)
     if (!allowed(f, F_Instantiate, B(S_NONE)))
         return fmi2Error;
     free(f->instance_name);
+    f->first_error[0] = '\0';
     f->instance_name = dupstr(instance_name ? instance_name : f->md->model_identifier);
     char *uri = resource_uri(f->dir);
     if (!f->instance_name || !uri) {
@@ -485,6 +494,7 @@ int mst_fmu_reset(mst_fmu *f)
 {
     if (!allowed(f, F_Reset, ANY_INSTANCE))
         return fmi2Error;
+    f->first_error[0] = '\0';
     int s = FN(f, fmi2ResetTYPE, F_Reset)(f->c);
     if (s < fmi2Error)
         f->state = S_INSTANTIATED;

@@ -39,6 +39,10 @@ mst_fmu *mst_fmu_load_lenient(const char *fmu_path, const mst_callbacks *cb, cha
 
 const mst_md *mst_fmu_md(const mst_fmu *f);
 const char *mst_fmu_path(const mst_fmu *f);
+/* The unit's own first message logged with status >= fmi2Error since its instantiation or last reset ("" if
+ * none; the cause, where the messages that follow are its consequences): for a master's error text after a
+ * failed call. */
+const char *mst_fmu_first_error(const mst_fmu *f);
 const char *mst_fmu_unzip_dir(const mst_fmu *f);
 /* Looks up a function pointer by name ("fmi2DoStep"); NULL if absent. For the checker. */
 void *mst_fmu_symbol(const mst_fmu *f, const char *fmi2_name);

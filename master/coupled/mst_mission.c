@@ -618,8 +618,9 @@ static int do_step(mst_mission_ctx *c, double t, double h)
 {
     int st = mst_fmu_do_step(c->f, t, h);
     if (st > fmi2Warning) {
-        snprintf(c->err, c->err_len, "mission: Mission fmi2DoStep(t = %.3f s, h = %.3f s) returned status %d", t, h,
-                 st);
+        const char *why = mst_fmu_first_error(c->f);
+        snprintf(c->err, c->err_len, "mission: Mission fmi2DoStep(t = %.3f s, h = %.3f s) returned status %d%s%.700s", t,
+                 h, st, why[0] ? ": " : "", why);
         return -1;
     }
     return c->tape ? tape_step(c, t, h) : 0;
@@ -674,28 +675,10 @@ static void quiet_log(void *user, const char *instance, int status, const char *
     (void)message;
 }
 
-/* The time-estimate instance's logger: keeps the unit's first error message (for the command's error) and
- * passes everything on to the caller's logger. */
-typedef struct estimate_log {
-    const mst_callbacks *inner;
-    char first_error[512];
-} estimate_log;
-
-static void estimate_log_fn(void *user, const char *instance, int status, const char *category, const char *message)
-{
-    estimate_log *l = user;
-    if (status >= fmi2Error && !l->first_error[0] && message)
-        snprintf(l->first_error, sizeof l->first_error, "%s", message);
-    if (l->inner && l->inner->log)
-        l->inner->log(l->inner->user, instance, status, category, message);
-}
-
 int mst_mission_estimate_time(mst_fmu *f, const mst_callbacks *cb, double *t_est, char *err, size_t err_len)
 {
     mst_callbacks quiet = {quiet_log, NULL, 0};
-    estimate_log lg = {cb ? cb : &quiet, ""};
-    mst_callbacks wrap = {estimate_log_fn, &lg, cb ? cb->debug_logging : 0};
-    mst_fmu *g = mst_fmu_load(mst_fmu_path(f), &wrap, err, err_len);
+    mst_fmu *g = mst_fmu_load(mst_fmu_path(f), cb ? cb : &quiet, err, err_len);
     if (!g)
         return -1;
     const mst_md *md = mst_fmu_md(f);
@@ -724,9 +707,9 @@ int mst_mission_estimate_time(mst_fmu *f, const mst_callbacks *cb, double *t_est
     }
     if (mst_fmu_do_step(g, 0.0, max_time) > fmi2Warning || mst_fmu_get_by_name(g, "finished", &fin) > fmi2Warning ||
         fin != 1.0 || mst_fmu_get_by_name(g, "mission_time", t_est) > fmi2Warning || !(*t_est > 0.0)) {
-        if (lg.first_error[0])
+        if (mst_fmu_first_error(g)[0])
             snprintf(err, err_len, "mission: the program flown with the built-in polar (for the step size) failed: %s",
-                     lg.first_error);
+                     mst_fmu_first_error(g));
         else
             snprintf(err, err_len,
                      "mission: the program flown with the built-in polar (for the step size) did not end within %.0f s",

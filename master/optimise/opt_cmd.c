@@ -57,7 +57,9 @@ void opt_cmd_optimise_help(void)
            "                  per patch, a KS over the load cases), type-ks (per load case and criterion kind)\n"
            "  --mission-steps N, --mission-scheme euler|heun|simpson\n"
            "                  fuel, range, fuel+profile, profile: the mission's communication steps (default 100) and coupling scheme\n"
-           "                  (default euler; heun and simpson without split steps), on the initial design's grid\n"
+           "                  (default euler; heun and simpson without split steps), on the start design's grid\n"
+           "  --mission-t-est S  the grid's mission-time estimate instead of the start design's (h = S / N; the\n"
+           "                  study passes its initial design's, so that every design is flown on one grid)\n"
            "  --resume        continue from DIR.work/checkpoint.json (after a kill, Ctrl-C or --max-iter)\n"
            "  Ctrl-C (SIGINT) or SIGTERM: the current iteration's checkpoint is written, exit status 130.\n");
 }
@@ -128,6 +130,15 @@ static int opt_cmd_parse(int argc, char **argv, opt_cmd_opts *o)
                 return 2;
             }
             o->study.mission_steps = (int)v;
+        } else if (strcmp(a, "--mission-t-est") == 0 && has) {
+            char *end = NULL;
+            double v = strtod(argv[++i], &end);
+            if (!end || *end || !(v > 0.0) || !(v < 1e7)) {
+                fprintf(stderr, "aerocosim optimise: --mission-t-est \"%s\": must be a time in s, > 0\n", argv[i]);
+                free(rest);
+                return 2;
+            }
+            o->study.mission_t_est = v;
         } else if (strcmp(a, "--mission-scheme") == 0 && has) {
             ++i;
             if (strcmp(argv[i], "euler") == 0) o->study.mission_scheme = MST_MISSION_EULER;
@@ -178,6 +189,7 @@ static cJSON *opt_problem_json(const opt_cmd_opts *o, const char *case_dir, int 
     cJSON_AddStringToObject(j, "design", o->base.design ? o->base.design : "initial");
     cJSON_AddNumberToObject(j, "mission_steps", o->study.mission_steps);
     cJSON_AddNumberToObject(j, "mission_scheme", o->study.mission_scheme);
+    cJSON_AddNumberToObject(j, "mission_t_est", o->study.mission_t_est);
     cJSON_AddNumberToObject(j, "n", n);
     cJSON_AddNumberToObject(j, "m", m);
     return j;

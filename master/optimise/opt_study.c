@@ -433,8 +433,11 @@ static int opt_mission_setup(opt_study *st, char *err, size_t err_len)
     st->mset.n_steps = st->set.mission_steps > 0 ? st->set.mission_steps : 100;
     st->mset.split_switches = 0; /* the derivative needs a fixed step layout (mst_deriv_mission.h) */
     mst_mission_coupled mc;
-    if (mst_mission_coupled_prepare(st->s, &st->prog, &mc, err, err_len) ||
-        mst_mission_estimate_time(mc.mission, NULL, &st->mset.t_est, err, err_len))
+    if (mst_mission_coupled_prepare(st->s, &st->prog, &mc, err, err_len))
+        return -1;
+    if (st->set.mission_t_est > 0.0)
+        st->mset.t_est = st->set.mission_t_est;
+    else if (mst_mission_estimate_time(mc.mission, NULL, &st->mset.t_est, err, err_len))
         return -1;
     st->mx = malloc((size_t)st->n * sizeof *st->mx);
     st->mgrad = malloc(((size_t)st->n_x + 1) * MST_DMS_N * sizeof *st->mgrad);

@@ -79,6 +79,7 @@ typedef struct opt_study_settings {
                                  else computed from the reference mission and saved there (NULL: not saved) */
     int mission_steps;        /* fuel, range: communication steps of the mission (0: 100) */
     int mission_scheme;       /* fuel, range: mst_mission_scheme (heun and simpson without split steps) */
+    double mission_t_est;     /* s, > 0: the grid's mission-time estimate (h = t / steps); 0: the start design's */
     opt_con_mode constraints; /* the load cases' criteria rows: patches, patch-ks, type-ks (opt_aggregate.h) */
     const mst_point_settings *point; /* point tolerances; NULL: the case's (tests of derivatives tighten them) */
     int verbose;

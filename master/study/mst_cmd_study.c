@@ -126,8 +126,11 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
     for (int i = 0; i < n_obj; ++i) {
         snprintf(out, sizeof out, "%s/opt-%s", work, obj[i]);
         snprintf(ck, sizeof ck, "%s.work/checkpoint.json", out);
-        const char *a[14] = {"optimise", o->c.case_dir, "--objective", obj[i], "--out", out, "--fmu-dir", o->c.fmu_dir};
-        int n = 8;
+        /* the study's mission scheme and steps for the mission and sampled objectives (and the structural
+         * ones, which ignore them): a re-flight then reproduces the optimiser's mission (mst_study_design.c) */
+        const char *a[20] = {"optimise", o->c.case_dir, "--objective", obj[i], "--out", out, "--fmu-dir", o->c.fmu_dir,
+                             "--mission-scheme", scheme, "--mission-steps", steps, "--mission-t-est", o->grid_t_est};
+        int n = 14;
         if (o->load_cases)
             a[n++] = "--load-cases", a[n++] = o->load_cases;
         if (o->max_iter > 0)
@@ -249,6 +252,15 @@ int mst_cmd_study(int argc, char **argv)
     mpi_barrier();
     static mst_study_plan plan;
     memset(&plan, 0, sizeof plan);
+    if (rc == MST_STUDY_OK) { /* the one mission grid of the study (mst_study_design.h) */
+        double t_grid = 0.0;
+        char e2[4096];
+        if (mst_study_grid_t_est(o.c.case_dir, o.c.fmu_dir, &t_grid, e2, sizeof e2) != 0) {
+            fprintf(stderr, "aerocosim study: the initial design's mission-time estimate: %s\n", e2);
+            rc = 1;
+        } else
+            snprintf(o.grid_t_est, sizeof o.grid_t_est, "%.17g", t_grid);
+    }
     if (rc == MST_STUDY_OK && make_plan(&o, obj, n_obj, work, accuracy, payload_range, profiles, &plan) != 0) {
         fprintf(stderr, "aerocosim study: too many tasks\n");
         rc = 1;

@@ -60,8 +60,12 @@ int mst_payload_fly(mst_system *s, const mst_mission_program *q, const mst_paylo
     ms.scheme = set->scheme;
     ms.n_steps = set->n_steps;
     ms.cb = set->cb;
+    if (set->no_split)
+        ms.split_switches = 0;
     *scaled = 0;
-    if (mst_mission_estimate_time(mc.mission, set->cb, &ms.t_est, err, err_len) != 0) {
+    if (set->t_est > 0.0)
+        ms.t_est = set->t_est;
+    else if (mst_mission_estimate_time(mc.mission, set->cb, &ms.t_est, err, err_len) != 0) {
         if (!(t_hint > 0.0))
             return -1;
         ms.t_est = t_hint;

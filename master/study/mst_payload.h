@@ -40,6 +40,9 @@ typedef struct mst_payload_settings {
     double tol_kg;     /* kg, |landing fuel - reserve| ending the root find */
     int max_flights;   /* flights per corner at most */
     const mst_callbacks *cb; /* logger of the time-estimating unit (may be NULL) */
+    double t_est;      /* s, > 0: the grid's mission-time estimate h = t_est / n_steps, no estimate flown
+                        * (the optimiser's fixed grid); 0: estimated for each flight */
+    int no_split;      /* 1: no split steps at segment switches (the optimiser's layout, mst_mission.h) */
     /* progress: called after every flight (corner index, flight number, L, landing fuel - reserve) */
     void (*progress)(void *user, int corner, int flight, double cruise2, double g);
     void *progress_user;
@@ -79,7 +82,7 @@ int mst_payload_range(mst_system *s, const mst_mission_program *p, const mst_pay
                       mst_payload_result *out, char *err, size_t err_len);
 
 /* One plain coupled mission of program q with set's scheme and steps (the mission command's flight: fresh
- * unit, T estimated with the built-in polar). Where that estimate fails (the polar burns more than the
+ * unit, T estimated with the built-in polar unless set->t_est > 0). Where that estimate fails (the polar burns more than the
  * coupled aircraft: near the ferry corner its flight can run dry where the coupled one does not) and
  * t_hint > 0, T = t_hint instead and *scaled = 1 (`aerocosim mission` cannot fly such a mission: its
  * estimate fails too). 0, or -1 with err; res is the caller's (mst_mission_result_free). */

@@ -150,6 +150,27 @@ static int write_result(const char *out, const char *case_dir, const mst_study_d
     return -1;
 }
 
+int mst_study_grid_t_est(const char *case_dir, const char *fmu_dir, double *t_est, char *err, size_t err_len)
+{
+    mst_case *c = mst_case_load(case_dir, err, err_len);
+    mst_system *s = NULL;
+    mst_mission_program prog;
+    mst_mission_coupled mc;
+    int rc = -1;
+    if (!c)
+        return -1;
+    if (!mst_case_mission_file(c))
+        snprintf(err, err_len, "%s: the case names no mission file", mst_case_file(c));
+    else if (mst_mission_program_load(mst_case_mission_file(c), &prog, err, err_len) == 0 &&
+             (s = mst_system_open(c, fmu_dir, NULL, err, err_len)) != NULL &&
+             mst_mission_coupled_prepare(s, &prog, &mc, err, err_len) == 0 &&
+             mst_mission_estimate_time(mc.mission, NULL, t_est, err, err_len) == 0)
+        rc = 0;
+    mst_system_close(&s);
+    mst_case_free(&c);
+    return rc;
+}
+
 int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *design, const char *label,
                          const char *load_cases, mst_mission_scheme scheme, int steps, int own_profile, int verbose,
                          const char *out, char *err, size_t err_len)
@@ -180,6 +201,12 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
     if (mst_mission_coupled_prepare(s, &prog, &mc, err, err_len) != 0)
         goto done;
     d.fuel0 = mc.m_fuel0;
+    /* The study's one grid: h = T_est / N of the initial design on the reference program, no split steps, the
+     * grid every optimisation of the study flies (it passes the same T_est with --mission-t-est), so that a
+     * re-flight reproduces its optimiser's mission and every row of both tables shares h. */
+    double t_grid = 0.0;
+    if (mst_mission_estimate_time(mc.mission, &cb, &t_grid, err, err_len) != 0)
+        goto done;
     if (design && mst_design_apply_file(s, design, err, err_len) != 0)
         goto done;
     if (own_profile) { /* the design's own profile: its 12 mission variables, its take-off fuel */
@@ -213,6 +240,8 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
     ps.scheme = scheme;
     ps.n_steps = steps;
     ps.cb = &cb;
+    ps.t_est = t_grid;
+    ps.no_split = 1;
     int scaled = 0;
     if (mst_payload_fly(s, &q, &ps, 0.0, &scaled, &res, e2, sizeof e2) != 0) {
         /* not flyable on the program: a result (the row says why), not a failure */

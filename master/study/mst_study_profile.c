@@ -17,8 +17,8 @@ static int plan_design(mst_study_plan *p, const mst_study_opts *o, const char *l
     snprintf(out, sizeof out, "%s/prof-%s", work, label);
     snprintf(ck, sizeof ck, "%s.work/checkpoint.json", out);
     const char *a[20] = {"optimise", o->c.case_dir, "--objective", "profile", "--out", out, "--fmu-dir", o->c.fmu_dir,
-                         "--mission-scheme", scheme, "--mission-steps", steps};
-    int n = 12;
+                         "--mission-scheme", scheme, "--mission-steps", steps, "--mission-t-est", o->grid_t_est};
+    int n = 14;
     if (design)
         a[n++] = "--design", a[n++] = design;
     if (o->max_iter > 0)

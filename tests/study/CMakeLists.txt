@@ -12,7 +12,7 @@ acs_add_test(NAME study.payload COMMAND test_study_payload ${STUDY_CASE} ${AEROC
 add_executable(test_study_design test_study_design.c)
 target_link_libraries(test_study_design PRIVATE acs_study m)
 acs_add_test(NAME study.design.unflyable VALGRIND COMMAND test_study_design ${STUDY_CASE} ${AEROCOSIM_FMU_DIR}
-             ${STUDY_WORK}/design)
+             ${PROJECT_SOURCE_DIR}/modelDescriptions/Structure.xml ${STUDY_WORK}/design)
 
 # The reduced study end to end (one objective, two Ipopt iterations on LC01, Euler at 8 steps): a plain run,
 # --resume, two MPI ranks, kill -9 and resume. It runs `aerocosim` itself (the study starts its tasks as

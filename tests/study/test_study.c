@@ -1,7 +1,9 @@
 /* test_study.c: a reduced `aerocosim study` end to end (study.reduced): the short-program case
  * (study_test_case.h: STUDY_TEST_PROFILE_PROGRAM, with the segments of the 12 mission variables), objective
- * owe with two Ipopt iterations on load case LC01, Euler at 8 steps.
+ * owe and fuel, two Ipopt iterations each on load case LC01, Euler at 8 steps.
  * Invariants (issue 12: never expected rankings):
+ *  - the fuel design re-flown on the fixed profile reproduces the optimiser's own trip fuel (its history's
+ *    last row, 1e-8 relative: the same grid, the initial design's step without split steps) and OWE;
  *  - the OWE design has the lowest OWE of the table, and its OWE equals the optimiser's own final OWE
  *    (history.csv's last row; the study re-derives it from Structure's mass through the mission's OEM:
  *    1e-6 kg, two evaluations of the same sum);
@@ -13,9 +15,11 @@
  *    invariant "every optimised row is feasible" holds for converged optimisations only);
  *  - the table is sorted by trip fuel, and its changes are against the initial row (1e-6 kg);
  *  - optimised profile (every design's profile optimised alone, `optimise --objective profile`, and flown):
- *    a row for every design; profile optimisation never raises a design's trip fuel (the table's re-flight
- *    against the fixed-profile row, 5e-3 relative: the re-flight's own grid; the optimiser's own history
- *    exactly: its written iterate against its iteration 0); same OWE as the fixed row; take-off <= MTOW;
+ *    a row for every design; the re-flown optimised profile reproduces its profile optimiser's trip fuel (the
+ *    written iterate's history row, 1e-8 relative: the same grid); profile
+ *    optimisation never raises a design's trip fuel (the table's row against the fixed-profile row, and the
+ *    optimiser's own history: its written iterate against its iteration 0; every mission of the study is
+ *    flown on one grid, the initial design's step); same OWE as the fixed row; take-off <= MTOW;
  *    landing fuel >= reserve (1 %); the feasible flag; sorted; in report.html;
  *  - report.html is self-contained (inline <svg>, no src= or external href) and names the version;
  *  - --resume after a finished study reruns nothing and writes the same fixed_profile.csv byte for byte;
@@ -60,7 +64,7 @@ static pid_t spawn_study(const char *mpirun, const char *out, const char *extra,
         a[n++] = "-np";
         a[n++] = "2";
     }
-    const char *b[] = {exe, "study", case_dir, "--objectives", "owe", "--max-iter", "2", "--load-cases", "LC01",
+    const char *b[] = {exe, "study", case_dir, "--objectives", "owe,fuel", "--max-iter", "2", "--load-cases", "LC01",
                        "--no-accuracy", "--no-payload-range", "--scheme", "euler", "--steps", "8", "--fmu-dir", fmu,
                        "--out", out};
     for (size_t i = 0; i < sizeof b / sizeof b[0]; ++i)
@@ -151,8 +155,9 @@ static int read_design(const char *dir, double *fuel0, double *mtow, double *res
     return 0;
 }
 
-/* the optimiser's history: last OWE and infeasibility, and whether the iteration numbers strictly increase */
-static int read_history(const char *path, double *owe, double *viol, int *increasing, int *rows)
+/* the optimiser's history: last OWE, infeasibility and trip fuel (0 where not flown), and whether the iteration
+ * numbers strictly increase */
+static int read_history(const char *path, double *owe, double *viol, double *trip, int *increasing, int *rows)
 {
     char *t = test_read_file(path);
     if (!t)
@@ -164,9 +169,10 @@ static int read_history(const char *path, double *owe, double *viol, int *increa
     *rows = 0;
     for (char *l = strtok_r(NULL, "\n", &save); l; l = strtok_r(NULL, "\n", &save)) {
         int it = 0, rest = 0;
-        double f, inf, pr, opt, mu, w;
-        if (sscanf(l, "%d,%d,%lf,%lf,%lf,%lf,%lf,%lf", &it, &rest, &f, &inf, &pr, &opt, &mu, &w) != 8)
+        double f, inf, pr, opt, mu, w, tf = 0.0;
+        if (sscanf(l, "%d,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &it, &rest, &f, &inf, &pr, &opt, &mu, &w, &tf) < 8)
             break;
+        *trip = tf;
         *increasing &= it > last;
         last = it;
         *owe = w;
@@ -183,17 +189,19 @@ static void check_table(const char *dir, const char *work, trow *r, int *n_out)
     snprintf(path, sizeof path, "%s/fixed_profile.csv", dir);
     int n = read_table(path, r, 8);
     *n_out = n;
-    CHECK(n == 2, "fixed_profile.csv: initial and owe rows");
-    int ini = -1, owe = -1;
+    CHECK(n == 3, "fixed_profile.csv: initial, owe and fuel rows");
+    int ini = -1, owe = -1, fuel = -1;
     for (int i = 0; i < n; ++i) {
         CHECK(r[i].n == 10, r[i].label);
         if (!strcmp(r[i].label, "initial"))
             ini = i;
         if (!strcmp(r[i].label, "owe"))
             owe = i;
+        if (!strcmp(r[i].label, "fuel"))
+            fuel = i;
     }
-    CHECK(ini >= 0 && owe >= 0, "rows named initial and owe");
-    if (ini < 0 || owe < 0 || n != 2)
+    CHECK(ini >= 0 && owe >= 0 && fuel >= 0, "rows named initial, owe and fuel");
+    if (ini < 0 || owe < 0 || fuel < 0 || n != 3)
         return;
     double fuel0 = 0, mtow = 0, reserve = 0;
     snprintf(path, sizeof path, "%s/design-initial", work);
@@ -211,11 +219,20 @@ static void check_table(const char *dir, const char *work, trow *r, int *n_out)
         if (i > 0)
             CHECK(v[3] >= r[i - 1].v[3], "sorted by trip fuel");
     }
-    CHECK(r[owe].v[0] <= r[ini].v[0], "the OWE design has the lowest OWE");
-    double hist_owe = 0, viol = 0;
+    for (int i = 0; i < n; ++i)
+        CHECK(r[owe].v[0] <= r[i].v[0], "the OWE design has the lowest OWE");
+    double hist_owe = 0, viol = 0, trip = 0;
     int inc = 0, rows = 0;
+    /* the fuel design re-flown on the fixed profile (the optimiser's grid: the initial design's step, no split
+     * steps) reproduces the optimiser's own trip fuel (history: 10 significant digits; the point's noise) */
+    snprintf(path, sizeof path, "%s/history_fuel.csv", dir);
+    CHECK(read_history(path, &hist_owe, &viol, &trip, &inc, &rows) == 0 && rows >= 2, "history_fuel.csv");
+    printf("fuel design: trip fuel re-flown %.6f kg, the optimiser's %.6f kg\n", r[fuel].v[3], trip);
+    CHECK_REL(r[fuel].v[3], trip, 1e-8, 1e-6, "re-flown fuel design: the optimiser's own trip fuel");
+    CHECK_ABS(r[fuel].v[0], hist_owe, 2e-5, "re-flown fuel design: the optimiser's own OWE");
+    CHECK(inc, "fuel history iterations strictly increase");
     snprintf(path, sizeof path, "%s/history_owe.csv", dir);
-    CHECK(read_history(path, &hist_owe, &viol, &inc, &rows) == 0 && rows >= 2, "history_owe.csv");
+    CHECK(read_history(path, &hist_owe, &viol, &trip, &inc, &rows) == 0 && rows >= 2, "history_owe.csv");
     /* history prints 10 significant digits: 1e-5 kg */
     CHECK_ABS(r[owe].v[0], hist_owe, 2e-5, "re-flown OWE design: the optimiser's own OWE");
     /* the largest criterion over the same load case, evaluated by the study and by the optimiser (6 digits) */
@@ -265,11 +282,9 @@ static void check_profiles(const char *dir, const char *work, const trow *fixed,
         const double *v = r[i].v;
         printf("%s: trip fuel fixed profile %.3f kg, optimised profile %.3f kg (%+.3f kg)\n", r[i].label, f->v[3], v[3],
                v[3] - f->v[3]);
-        /* the optimiser keeps its best feasible iterate (the fixed profile is one, on its own grid): on that
-         * grid it never raises the trip fuel (exact); the re-flight fixes its step from the optimised program's
-         * estimated time, so the table's number differs by Euler's O(h) error times the change of that
-         * estimate (8 steps here): 5e-3 relative */
-        CHECK(v[3] <= f->v[3] * (1.0 + 5e-3), "profile optimisation never raises a design's trip fuel (5e-3)");
+        /* the optimiser keeps its best feasible iterate (the fixed profile is one, on the study's one grid):
+         * it never raises the trip fuel (the CSV's 6 decimals) */
+        CHECK(v[3] <= f->v[3] * (1.0 + 1e-8) + 2e-6, "profile optimisation never raises a design's trip fuel");
         CHECK_ABS(v[0], f->v[0], 2e-6, "same structure: the optimised row's OWE = the fixed row's");
         CHECK_ABS(v[4], v[3] - fixed[ini].v[3], 2e-6, "d_trip against the initial design's fixed-profile row");
         CHECK(v[6] <= mtow + 1e-6, "optimised profile: take-off mass <= MTOW");
@@ -293,6 +308,7 @@ static void check_profiles(const char *dir, const char *work, const trow *fixed,
         printf("%s: the optimiser's trip fuel %.3f kg at iteration 0, %.3f kg at the written iterate %d\n", r[i].label, t0,
                ti, it);
         CHECK(ti <= t0, "the profile optimiser's written iterate: trip fuel <= the start's (its own grid, exact)");
+        CHECK_REL(v[3], ti, 1e-8, 1e-6, "the re-flown optimised profile: its profile optimiser's trip fuel");
     }
     snprintf(path, sizeof path, "%s/report.html", dir);
     char *html = test_read_file(path);
