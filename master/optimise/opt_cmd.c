@@ -32,7 +32,6 @@
 #include "opt_ipopt.h"
 #include "opt_svg_map.h"
 #include "opt_study.h"
-#include "planform.h"
 
 void opt_cmd_optimise_help(void)
 {
@@ -345,33 +344,9 @@ static int opt_write_results(const char *dir, const opt_cmd_opts *o, opt_study *
         if (bad) goto fail;
     }
     /* thickness.svg: upper skin, lower skin, spar webs (mm), stringer areas (mm^2) by patch */
-    {
-        enum { NE = PF_N_ST - 1 };
-        double up[NE * 3], lo[NE * 3], sp[NE * 2], sup[NE * 3], slo[NE * 3];
-        for (int e = 0; e < NE; ++e) {
-            for (int q = 0; q < 3; ++q) {
-                up[e * 3 + q] = 1e3 * xst[e * 6 + q];
-                lo[e * 3 + q] = 1e3 * xst[e * 6 + 3 + q];
-                sup[e * 3 + q] = 1e6 * xst[152 + e * 6 + q];
-                slo[e * 3 + q] = 1e6 * xst[152 + e * 6 + 3 + q];
-            }
-            sp[e * 2] = 1e3 * xst[114 + 2 * e];
-            sp[e * 2 + 1] = 1e3 * xst[114 + 2 * e + 1];
-        }
-        const opt_map maps[5] = {{"upper skin thickness (mm)", OPT_MAP_UPPER, up},
-                                 {"lower skin thickness (mm)", OPT_MAP_LOWER, lo},
-                                 {"spar web thickness (mm), front and rear", OPT_MAP_SPARS, sp},
-                                 {"upper stringer area (mm^2)", OPT_MAP_UPPER, sup},
-                                 {"lower stringer area (mm^2)", OPT_MAP_LOWER, slo}};
-        snprintf(path, sizeof path, "%s/thickness.svg", tmp);
-        if (ns != 266) {
-            snprintf(err, err_len, "thickness maps need Structure's 266-variable layout (have %d)", ns);
-            goto fail;
-        }
-        if (opt_svg_map_write(path, "Design by patch on the planform (starboard box, plan view)", maps, 5, err,
-                              err_len))
-            goto fail;
-    }
+    snprintf(path, sizeof path, "%s/thickness.svg", tmp);
+    if (opt_svg_design_write(path, xst, ns, err, err_len))
+        goto fail;
     /* summary.txt */
     {
         char s[2048];

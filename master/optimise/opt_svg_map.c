@@ -92,3 +92,29 @@ int opt_svg_map_write(const char *path, const char *title, const opt_map *maps, 
     }
     return 0;
 }
+
+int opt_svg_design_write(const char *path, const double *xs, int n, char *err, size_t err_len)
+{
+    enum { NE = PF_N_ST - 1 };
+    if (n != 266) {
+        snprintf(err, err_len, "thickness maps need Structure's 266-variable layout (have %d)", n);
+        return -1;
+    }
+    double up[NE * 3], lo[NE * 3], sp[NE * 2], sup[NE * 3], slo[NE * 3];
+    for (int e = 0; e < NE; ++e) {
+        for (int q = 0; q < 3; ++q) {
+            up[e * 3 + q] = 1e3 * xs[e * 6 + q];
+            lo[e * 3 + q] = 1e3 * xs[e * 6 + 3 + q];
+            sup[e * 3 + q] = 1e6 * xs[152 + e * 6 + q];
+            slo[e * 3 + q] = 1e6 * xs[152 + e * 6 + 3 + q];
+        }
+        sp[e * 2] = 1e3 * xs[114 + 2 * e];
+        sp[e * 2 + 1] = 1e3 * xs[114 + 2 * e + 1];
+    }
+    const opt_map maps[5] = {{"upper skin thickness (mm)", OPT_MAP_UPPER, up},
+                             {"lower skin thickness (mm)", OPT_MAP_LOWER, lo},
+                             {"spar web thickness (mm), front and rear", OPT_MAP_SPARS, sp},
+                             {"upper stringer area (mm^2)", OPT_MAP_UPPER, sup},
+                             {"lower stringer area (mm^2)", OPT_MAP_LOWER, slo}};
+    return opt_svg_map_write(path, "Design by patch on the planform (starboard box, plan view)", maps, 5, err, err_len);
+}

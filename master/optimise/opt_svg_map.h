@@ -22,4 +22,9 @@ typedef struct opt_map {
 /* Writes n maps stacked into one SVG. 0, or -1 with a message naming the file. */
 int opt_svg_map_write(const char *path, const char *title, const opt_map *maps, size_t n, char *err, size_t err_len);
 
+/* The five maps of a structural design (Structure's 266 variables x[0..265], SI): upper skin, lower skin and
+ * spar web thicknesses (mm), upper and lower stringer areas (mm^2), by patch. 0, or -1 with err (also for
+ * another variable layout). */
+int opt_svg_design_write(const char *path, const double *xs, int n, char *err, size_t err_len);
+
 #endif

@@ -14,7 +14,7 @@ add_library(acs_study STATIC
   mst_study_mpi.c
 )
 target_include_directories(acs_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(acs_study PUBLIC acs_coupled acs_cjson m ${CMAKE_DL_LIBS})
+target_link_libraries(acs_study PUBLIC acs_optimise acs_coupled acs_cjson m ${CMAKE_DL_LIBS})
 set_property(SOURCE mst_study_opts.c APPEND PROPERTY COMPILE_DEFINITIONS MST_DEFAULT_FMU_DIR="${AEROCOSIM_FMU_DIR}")
 
 # libmpi is loaded at run time (mst_study_mpi.h says why it is not linked): its path from find_package.

@@ -16,6 +16,7 @@
 #include "mst_payload.h"
 #include "mst_point.h"
 #include "mst_study_out.h"
+#include "opt_svg_map.h"
 
 /* Every per-patch criterion of every load case: the largest, where, and the 2.5 g case's span shape. */
 /* 1 if id is in the comma-separated list (NULL: every id) */
@@ -108,7 +109,7 @@ static int criteria(mst_system *s, const mst_case *c, const char *load_cases, ms
 }
 
 static int write_result(const char *out, const char *case_dir, const mst_study_design *d, const mst_mission_result *res,
-                        char *err, size_t err_len)
+                        const double *xs, int nxs, char *err, size_t err_len)
 {
     mst_study_out *o = mst_study_out_begin(out, case_dir, "study-design", err, err_len);
     if (!o)
@@ -137,6 +138,11 @@ static int write_result(const char *out, const char *case_dir, const mst_study_d
         rc = mst_study_out_close(f, "profile.csv", err, err_len);
     } else
         rc = -1;
+    if (rc == 0) { /* the design's thickness maps (the optimiser's own picture, for the initial design too) */
+        char path[4200];
+        rc = mst_study_out_path(o, "thickness.svg", path, sizeof path) != 0 ? -1
+             : opt_svg_design_write(path, xs, nxs, err, err_len);
+    }
     if (rc == 0 && d->mission_error[0]) {
         if ((f = mst_study_out_open(o, "mission_error.txt", err, err_len)) != NULL) {
             fprintf(f, "%s\n", d->mission_error);
@@ -265,7 +271,15 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
     }
     clock_gettime(CLOCK_MONOTONIC, &t1);
     d.seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-    rc = write_result(out, case_dir, &d, &res, err, err_len);
+    double xs[266];
+    int nxs = 0;
+    mst_fmu *stu = mst_system_unit(s, MST_ROLE_STRUCTURE);
+    for (char name[16]; stu && nxs < 266; ++nxs) {
+        snprintf(name, sizeof name, "x[%d]", nxs);
+        if (mst_fmu_get_by_name(stu, name, &xs[nxs]) > 1) /* above fmi2Warning */
+            break;
+    }
+    rc = write_result(out, case_dir, &d, &res, xs, nxs, err, err_len);
 done:
     mst_mission_result_free(&res);
     mst_system_close(&s);

@@ -308,11 +308,12 @@ static int write_html(mst_study_out *o, const mst_study_report_in *in, int have_
         inline_svg(f, path);
     else
         fputs("<p>Payload-range: not run in this study (--no-payload-range, or its tasks failed).</p>\n", f);
-    for (int i = 0; i < in->n_obj; ++i) {
+    for (int i = -1; i < in->n_obj; ++i) {
         char name[128];
-        snprintf(name, sizeof name, "thickness_%s.svg", in->obj[i]);
+        const char *label = i < 0 ? "initial" : in->obj[i];
+        snprintf(name, sizeof name, "thickness_%s.svg", label);
         if (mst_study_out_path(o, name, path, sizeof path) == 0 && exists(path)) {
-            fprintf(f, "<h3>Thickness map, %s design</h3>\n", in->obj[i]);
+            fprintf(f, "<h3>Thickness map, %s design</h3>\n", label);
             inline_svg(f, path);
         }
     }
@@ -382,6 +383,10 @@ int mst_study_report_write(const mst_study_report_in *in, char *err, size_t err_
         rc = write_figures(o, in->work, "design-", rows, n, err, err_len);
     if (rc == 0 && in->profiles)
         rc = write_figures(o, in->work, "oprof-", orows, no, err, err_len);
+    /* the initial design's thickness maps (the optimised designs' come with their optimisations' results) */
+    snprintf(path, sizeof path, "%s/design-initial/thickness.svg", in->work);
+    if (rc == 0 && exists(path))
+        rc = copy_file(o, path, "thickness_initial.svg", err, err_len);
     /* the optimisations' own results */
     static const char *const own[][2] = {{"design.json", "design_%s.json"}, {"history.csv", "history_%s.csv"},
                                          {"thickness.svg", "thickness_%s.svg"}, {"summary.txt", "optimise_%s.txt"}};

@@ -21,7 +21,8 @@
  *    optimiser's own history: its written iterate against its iteration 0; every mission of the study is
  *    flown on one grid, the initial design's step); same OWE as the fixed row; take-off <= MTOW;
  *    landing fuel >= reserve (1 %); the feasible flag; sorted; in report.html;
- *  - report.html is self-contained (inline <svg>, no src= or external href) and names the version;
+ *  - report.html is self-contained (inline <svg>, no src= or external href), names the version and shows
+ *    the thickness maps of the initial and the optimised designs;
  *  - --resume after a finished study reruns nothing and writes the same fixed_profile.csv byte for byte;
  *    without --resume an existing work folder is refused (exit 2) and the result is untouched;
  *  - two MPI ranks (mpirun -np 2) give the same fixed_profile.csv byte for byte as one process (this run
@@ -352,6 +353,10 @@ int main(int argc, char **argv)
     CHECK(html && strstr(html, "<svg") && !strstr(html, "src=") && !strstr(html, "href=\"http") &&
               strstr(html, "aerocosim 0."),
           "report.html self-contained with inline figures and the version");
+    CHECK(html && strstr(html, "Thickness map, initial design") && strstr(html, "Thickness map, owe design"),
+          "report.html: the thickness maps of the initial and the optimised designs");
+    snprintf(path, sizeof path, "%s/thickness_initial.svg", a);
+    CHECK(exists(path), "thickness_initial.svg");
     free(html);
     snprintf(path, sizeof path, "%s/fixed_profile.csv", a);
     char *ta = test_read_file(path);

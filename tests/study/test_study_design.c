@@ -9,6 +9,7 @@
  *  - the heavy design is a result, not a failure (status 0, the folder written): mission_error holds the
  *    coupled mission's message with the Mission unit's own cause (fuel exhausted); trip fuel, landing fuel,
  *    range and block time are NaN, the row is infeasible, profile.csv holds its header only;
+ *  - both folders hold the design's thickness maps (thickness.svg);
  *  - its OWE is above the initial one, its take-off mass = OWE + payload + the initial design's take-off fuel
  *    (1e-6 kg), and that take-off fuel is the initial run's (1e-9 kg).
  * Usage: test_study_design <a320 case dir> <fmu dir> <Structure modelDescription.xml> <work dir>
@@ -95,6 +96,12 @@ int main(int argc, char **argv)
     CHECK(isfinite(far.max_criterion) && far.max_criterion_at[0], "heavy: its criteria evaluated");
     CHECK_ABS(far.fuel0, ok.fuel0, 1e-9, "the initial design's take-off fuel");
     CHECK_ABS(far.takeoff, far.owe + 20000.0 + far.fuel0, 1e-6, "take-off = OWE + payload + take-off fuel");
+    for (int k = 0; k < 2; ++k) {
+        snprintf(path, sizeof path, "%s/%s/thickness.svg", work, k ? "heavy" : "initial");
+        char *svg = test_read_file(path);
+        CHECK(svg && strstr(svg, "<svg") && strstr(svg, "upper skin thickness"), "the design's thickness maps");
+        free(svg);
+    }
     snprintf(path, sizeof path, "%s/profile.csv", out);
     char *t = test_read_file(path);
     CHECK(t && strcmp(t, "distance_m,altitude_m,mach\n") == 0, "profile.csv: header only");
