@@ -255,7 +255,7 @@ int mst_cmd_study(int argc, char **argv)
     if (rc == MST_STUDY_OK) { /* the one mission grid of the study (mst_study_design.h) */
         double t_grid = 0.0;
         char e2[4096];
-        if (mst_study_grid_t_est(o.c.case_dir, o.c.fmu_dir, &t_grid, e2, sizeof e2) != 0) {
+        if (mst_study_grid_t_est(&o, &t_grid, e2, sizeof e2) != 0) {
             fprintf(stderr, "aerocosim study: the initial design's mission-time estimate: %s\n", e2);
             rc = 1;
         } else

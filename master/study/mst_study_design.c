@@ -9,6 +9,7 @@
 
 #include "mst_case.h"
 #include "mst_cmd_common.h"
+#include "mst_deriv_jac.h"
 #include "mst_deriv_mission.h"
 #include "mst_design.h"
 #include "mst_md.h"
@@ -156,22 +157,17 @@ static int write_result(const char *out, const char *case_dir, const mst_study_d
     return -1;
 }
 
-int mst_study_grid_t_est(const char *case_dir, const char *fmu_dir, double *t_est, char *err, size_t err_len)
+int mst_study_grid_t_est(const mst_study_opts *o, double *t_est, char *err, size_t err_len)
 {
-    mst_case *c = mst_case_load(case_dir, err, err_len);
+    mst_case *c = NULL;
     mst_system *s = NULL;
     mst_mission_program prog;
     mst_mission_coupled mc;
-    int rc = -1;
-    if (!c)
-        return -1;
-    if (!mst_case_mission_file(c))
-        snprintf(err, err_len, "%s: the case names no mission file", mst_case_file(c));
-    else if (mst_mission_program_load(mst_case_mission_file(c), &prog, err, err_len) == 0 &&
-             (s = mst_system_open(c, fmu_dir, NULL, err, err_len)) != NULL &&
-             mst_mission_coupled_prepare(s, &prog, &mc, err, err_len) == 0 &&
-             mst_mission_estimate_time(mc.mission, NULL, t_est, err, err_len) == 0)
-        rc = 0;
+    const int rc = mst_study_open(o, &c, &s, &prog, err, err_len) == 0 &&
+                           mst_mission_coupled_prepare(s, &prog, &mc, err, err_len) == 0 &&
+                           mst_mission_estimate_time(mc.mission, NULL, t_est, err, err_len) == 0
+                       ? 0
+                       : -1;
     mst_system_close(&s);
     mst_case_free(&c);
     return rc;
@@ -271,15 +267,16 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
     }
     clock_gettime(CLOCK_MONOTONIC, &t1);
     d.seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-    double xs[266];
-    int nxs = 0;
-    mst_fmu *stu = mst_system_unit(s, MST_ROLE_STRUCTURE);
-    for (char name[16]; stu && nxs < 266; ++nxs) {
-        snprintf(name, sizeof name, "x[%d]", nxs);
-        if (mst_fmu_get_by_name(stu, name, &xs[nxs]) > 1) /* above fmi2Warning */
-            break;
+    const size_t nxs = mst_deriv_n_design(s);
+    double *xs = malloc((nxs ? nxs : 1) * sizeof *xs);
+    if (!xs || mst_deriv_get_design(s, xs, nxs, err, err_len) != 0) {
+        if (!xs)
+            snprintf(err, err_len, "out of memory");
+        free(xs);
+        goto done;
     }
-    rc = write_result(out, case_dir, &d, &res, xs, nxs, err, err_len);
+    rc = write_result(out, case_dir, &d, &res, xs, (int)nxs, err, err_len);
+    free(xs);
 done:
     mst_mission_result_free(&res);
     mst_system_close(&s);

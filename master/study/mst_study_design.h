@@ -20,6 +20,7 @@
 #include <stddef.h>
 
 #include "mst_mission.h"
+#include "mst_study_opts.h"
 #include "planform.h"
 
 typedef struct mst_study_design {
@@ -51,10 +52,10 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
                          const char *load_cases, mst_mission_scheme scheme, int steps, int own_profile, int verbose,
                          const char *out, char *err, size_t err_len);
 
-/* The study's mission grid: the mission-time estimate T_est of the case's initial design on its reference
- * program (h = T_est / N for every mission of the study: study-design computes the same value itself and
+/* The study's mission grid: the mission-time estimate T_est of the case's initial design (o->design NULL) on
+ * its reference program (h = T_est / N for every mission of the study: study-design computes the same value itself and
  * the optimisations get it with --mission-t-est). 0, or -1 with err. */
-int mst_study_grid_t_est(const char *case_dir, const char *fmu_dir, double *t_est, char *err, size_t err_len);
+int mst_study_grid_t_est(const mst_study_opts *o, double *t_est, char *err, size_t err_len);
 
 /* Reads design.csv and stations.csv of a folder written by mst_study_design_run. 0, or -1 with err. */
 int mst_study_design_read(const char *dir, mst_study_design *d, char *err, size_t err_len);
