@@ -83,8 +83,11 @@ acs_find_archive(ACS_AMD_A libamd.a libsuitesparse-dev)
 acs_find_archive(ACS_COLAMD_A libcolamd.a libsuitesparse-dev)
 acs_find_archive(ACS_BTF_A libbtf.a libsuitesparse-dev)
 acs_find_archive(ACS_SUITESPARSECONFIG_A libsuitesparseconfig.a libsuitesparse-dev)
-acs_find_archive(ACS_LAPACK_PIC_A liblapack_pic.a liblapack-dev)
-acs_find_archive(ACS_BLAS_A libblas.a libblas-dev)
+macro(acs_find_archive_in var file dir package)
+  find_library(${var} NAMES ${file} PATH_SUFFIXES ${dir} NO_CMAKE_PATH NO_CMAKE_ENVIRONMENT_PATH)
+  acs_require(${var} "${dir}/${file}" "${package}")
+endmacro()
+acs_find_archive_in(ACS_OPENBLAS_A libopenblas.a openblas-serial libopenblas-serial-dev)
 
 # CVODES with the serial vector and the dense matrix and solver (the generic part last: the dense modules
 # call it).
@@ -99,4 +102,4 @@ target_include_directories(acs_klu_static INTERFACE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(acs_klu_static INTERFACE ${ACS_KLU_A} ${ACS_AMD_A} ${ACS_COLAMD_A} ${ACS_BTF_A}
                       ${ACS_SUITESPARSECONFIG_A} m)
 # Reference LAPACK and BLAS; the XERBLA replacement is acs_lapack (fmus/common).
-set(ACS_LAPACK_STATIC_LIBRARIES ${ACS_LAPACK_PIC_A} ${ACS_BLAS_A} m CACHE INTERNAL "static LAPACK and BLAS")
+set(ACS_LAPACK_STATIC_LIBRARIES ${ACS_OPENBLAS_A} m CACHE INTERNAL "static LAPACK and BLAS")

@@ -302,19 +302,24 @@ static fmu_status aero_directional_derivative(void *state, void *work, const siz
         }
         pd[known[j]] += dv_known[j];
     }
-    vlm_out dout;
-    if (vlm_model_tangent(&w->m, &din, &dout)) {
-        fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: out of memory for the Mach derivatives of the lattice");
-        return FMU_ERROR;
-    }
-    const double *po = (const double *)&dout;
-    for (size_t i = 0; i < n_unknown; ++i) {
+    for (size_t i = 0; i < n_unknown; ++i)
         if (unknown[i] < AERO_VR_OUT0 || unknown[i] >= AERO_VR_PAR0) {
             fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: value reference %zu is not an output", unknown[i]);
             return FMU_ERROR;
         }
-        dv_unknown[i] = po[unknown[i] - AERO_VR_OUT0];
+    /* one station rotation (the master's interface-Jacobian columns): from the block of all rotation
+     * tangents, formed once per evaluation; the tangent is linear in the seed */
+    vlm_out dout;
+    const size_t q = n_known == 1 && known[0] >= AERO_IN_DISP0 ? known[0] - AERO_IN_DISP0 : 0;
+    const int one_rotation = n_known == 1 && known[0] >= AERO_IN_DISP0 && q % 6 >= 3;
+    const double scale = one_rotation ? dv_known[0] : 1.0;
+    if (one_rotation ? vlm_model_rotation_tangent(&w->m, (int)(q / 6), (int)(q % 6) - 3, &dout)
+                     : vlm_model_tangent(&w->m, &din, &dout)) {
+        fmu_log(env, FMU_ERROR, "logStatusError", "Aerodynamics: out of memory for the derivatives of the lattice");
+        return FMU_ERROR;
     }
+    const double *po = (const double *)&dout;
+    for (size_t i = 0; i < n_unknown; ++i) dv_unknown[i] = scale * po[unknown[i] - AERO_VR_OUT0];
     return FMU_OK;
 }
 

@@ -38,6 +38,12 @@ void vlm_model_free(vlm_model *m)
     vlm_transfer_free(&m->tr);
     free(m->gamma);
     m->gamma = NULL;
+    free(m->tan_work);
+    m->tan_work = NULL;
+    m->tan_nd = 0;
+    free(m->rot);
+    m->rot = NULL;
+    m->have_rot = 0;
 }
 
 int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, char *err, size_t err_len)
@@ -193,6 +199,7 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
     }
     m->last = *in;
     m->have_dg = 0;
+    m->have_rot = 0;
     m->rho = as.rho;
     m->a = as.a;
     m->mu = as.mu;
@@ -279,31 +286,33 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
     return 0;
 }
 
-int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
+/* Per-direction scalars of the tangent: the free-stream, density and Prandtl-Glauert perturbations. */
+typedef struct tan_dir {
+    double drho, dV, dbeta, dVinf[3];
+} tan_dir;
+
+static void tan_dir_make(const vlm_model *m, const vlm_in *din, tan_dir *t)
+{
+    const double M = m->last.mach, V = m->V;
+    const double ca = cos(m->last.alpha), sa = sin(m->last.alpha);
+    t->drho = m->drho * din->alt;
+    /* Mach 0: the reference speed is a constant (the coefficients do not depend on it) */
+    t->dV = M > 0.0 ? din->mach * m->a + M * m->da * din->alt : 0.0;
+    t->dbeta = -M / m->beta * din->mach;
+    /* dVinf = dV e_V + V e_L dalpha */
+    t->dVinf[0] = t->dV * ca - V * sa * din->alpha;
+    t->dVinf[1] = 0.0;
+    t->dVinf[2] = t->dV * sa + V * ca * din->alpha;
+}
+
+/* The perturbed right-hand side of the lattice for one direction: d(-U . n) - dbeta dA/dbeta Gamma. */
+static void tan_rhs(vlm_model *m, const vlm_in *din, const tan_dir *t, double *dth, double *dg)
 {
     const vlm_in *in = &m->last;
-    const int n = m->g.n_panel, ns = m->g.n_strip;
-    if (din->mach != 0.0 && !m->have_dg) {
-        if (vlm_system_mach_derivatives(&m->sys, &m->g)) return -1;
-        for (int k = 0; k < n; ++k) m->dAg[k] = 0.0;
-        for (int k = 0; k < 3 * n; ++k) m->dBg[k] = 0.0;
-        vlm_dA_times(&m->sys, m->gamma, m->dAg);
-        vlm_induced(&m->sys, m->gamma, m->dBg, 1);
-        m->have_dg = 1;
-    }
-    const int use_dg = din->mach != 0.0;
-    double *dg = m->work, *dW = dg + n, *dF = dW + 3 * n, *dth = dF + 3 * n, *dgs = dth + 3 * n;
-    const double M = in->mach, V = m->V, rho = m->rho;
-    const double drho = m->drho * din->alt;
-    /* Mach 0: the reference speed is a constant (the coefficients do not depend on it) */
-    const double dV = M > 0.0 ? din->mach * m->a + M * m->da * din->alt : 0.0;
-    const double dbeta = -M / m->beta * din->mach;
-    const double ca = cos(in->alpha), sa = sin(in->alpha);
-    /* dVinf = dV e_V + V e_L dalpha */
-    const double dVinf[3] = {dV * ca - V * sa * din->alpha, 0.0, dV * sa + V * ca * din->alpha};
     const double xr = m->ac.x_ref, zr = m->ac.z_ref, dq = din->q;
+    const int use_dg = din->mach != 0.0;
     vlm_transfer_rotations(&m->tr, &m->g, &din->disp[0][0], dth);
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < m->g.n_panel; ++k) {
         const vlm_panel *p = &m->g.panel[k];
         double dn1[3] = {0.0, 0.0, 0.0}, dn2[3];
         if (m->g.deformable[p->surf]) cross(&dth[3 * k], p->n, dn1);
@@ -314,18 +323,71 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
             for (int c = 0; c < 3; ++c) dn2[c] += dr[c] * din->delta_e;
         } else
             for (int c = 0; c < 3; ++c) dn2[c] = dn1[c];
-        const double dU[3] = {dVinf[0] - dq * (p->c[2] - zr), 0.0, dVinf[2] + dq * (p->c[0] - xr)};
-        dg[k] = -dot(dU, &m->nrm[3 * k]) - dot(&m->U[3 * k], dn2) - (use_dg ? dbeta * m->dAg[k] : 0.0);
+        const double dU[3] = {t->dVinf[0] - dq * (p->c[2] - zr), 0.0, t->dVinf[2] + dq * (p->c[0] - xr)};
+        dg[k] = -dot(dU, &m->nrm[3 * k]) - dot(&m->U[3 * k], dn2) - (use_dg ? t->dbeta * m->dAg[k] : 0.0);
     }
-    vlm_system_solve(&m->sys, dg, 1);
-    for (int k = 0; k < n; ++k) {
+}
+
+/* The explicit part of the perturbed velocity at the force points (before the induced term B dGamma). */
+static void tan_wash(const vlm_model *m, const vlm_in *din, const tan_dir *t, double *dW)
+{
+    const double xr = m->ac.x_ref, zr = m->ac.z_ref, dq = din->q;
+    const int use_dg = din->mach != 0.0;
+    for (int k = 0; k < m->g.n_panel; ++k) {
         const vlm_panel *p = &m->g.panel[k];
         const double *dbg = &m->dBg[3 * k];
-        dW[3 * k] = dVinf[0] - dq * (p->f[2] - zr) + (use_dg ? dbeta * dbg[0] : 0.0);
-        dW[3 * k + 1] = use_dg ? dbeta * dbg[1] : 0.0;
-        dW[3 * k + 2] = dVinf[2] + dq * (p->f[0] - xr) + (use_dg ? dbeta * dbg[2] : 0.0);
+        dW[3 * k] = t->dVinf[0] - dq * (p->f[2] - zr) + (use_dg ? t->dbeta * dbg[0] : 0.0);
+        dW[3 * k + 1] = use_dg ? t->dbeta * dbg[1] : 0.0;
+        dW[3 * k + 2] = t->dVinf[2] + dq * (p->f[0] - xr) + (use_dg ? t->dbeta * dbg[2] : 0.0);
     }
-    vlm_induced(&m->sys, dg, dW, 0);
+}
+
+/* What the outputs' tangents share: the values at the linearisation point. */
+typedef struct tan_base {
+    double L, Dnf, My, Lh, Lx, Lhx, Tq, cdp0, cdp0M, cdp0h, dpM, dph, CL, CD, Cm, cm_fus;
+} tan_base;
+
+static void tan_base_make(vlm_model *m, tan_base *b)
+{
+    const vlm_in *in = &m->last;
+    const double M = in->mach, V = m->V, qinf = m->qinf, S = m->ac.s_ref, cref = m->ac.c_ref;
+    const double ca = cos(in->alpha), sa = sin(in->alpha);
+    integrate(m, m->F, ca, sa, &b->L, &b->Dnf, &b->My, &b->Lh);
+    b->Lx = b->Lhx = 0.0; /* sum F . de_L / dalpha = -(sum F . e_V) */
+    for (int k = 0; k < m->g.n_panel; ++k) {
+        const double *f = &m->F[3 * k];
+        const double t = -(ca * f[0] + sa * f[2]);
+        b->Lx += t;
+        if (m->g.panel[k].surf == 1) b->Lhx += t;
+    }
+    b->Tq = vlm_trefftz(&m->sys, m->gs, m->gs);
+    b->cdp0M = b->cdp0h = 0.0;
+    b->cdp0 = M > 0.0 ? vlm_wing_cdp0(&m->prof, M, in->alt, &b->cdp0M, &b->cdp0h) : 0.0;
+    b->dpM = b->dph = 0.0;
+    const double Dp = M > 0.0 ? vlm_profile_drag(&m->prof, M, in->alt, &b->dpM, &b->dph) : 0.0;
+    double Dw = 0.0, Dvl = 0.0;
+    for (int s = 0; s < m->g.n_strip; ++s) {
+        if (!exposed(m, s)) continue;
+        const vlm_strip *st = &m->g.strip[s];
+        const double cl = 2.0 * m->gs[s] / (V * st->chord);
+        Dw += qinf * vlm_wave_cd(m->prof.korn_kappa, M, cl, st->tc, st->sweep, NULL, NULL) * st->chord * st->width;
+        if (st->surf == 0 && b->cdp0 > 0.0) Dvl += qinf * vlm_viscous_lift_cd(b->cdp0, cl, NULL) * st->chord * st->width;
+    }
+    b->cm_fus = m->body.cm0 + m->body.cm_alpha * in->alpha;
+    const double drag = m->rho * b->Tq + Dp + 2.0 * Dw + 2.0 * Dvl;
+    b->CL = 2.0 * b->L / (qinf * S);
+    b->CD = drag / (qinf * S);
+    b->Cm = 2.0 * b->My / (qinf * S * cref) + b->cm_fus;
+}
+
+/* The outputs' tangents of one direction from its dGamma and its full dW. */
+static void tan_outputs(vlm_model *m, const vlm_in *din, const tan_dir *t, const tan_base *b, const double *dg,
+                        const double *dW, double *dF, double *dgs, vlm_out *dout)
+{
+    const vlm_in *in = &m->last;
+    const int n = m->g.n_panel, ns = m->g.n_strip;
+    const double M = in->mach, V = m->V, rho = m->rho, drho = t->drho, dV = t->dV;
+    const double ca = cos(in->alpha), sa = sin(in->alpha);
     for (int k = 0; k < n; ++k) {
         const vlm_panel *p = &m->g.panel[k];
         const double l[3] = {p->b[0] - p->a[0], p->b[1] - p->a[1], p->b[2] - p->a[2]};
@@ -336,27 +398,17 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
             dF[3 * k + c] = (drho * m->gamma[k] + rho * dg[k]) * wl[c] + rho * m->gamma[k] * dwl[c];
     }
     /* integrated quantities: d(sum F . e(alpha)) = sum dF . e + sum F . de */
-    double dL, dDnf, dMy, dLh, L, Dnf, My, Lh;
+    double dL, dDnf, dMy, dLh;
     integrate(m, dF, ca, sa, &dL, &dDnf, &dMy, &dLh);
-    integrate(m, m->F, ca, sa, &L, &Dnf, &My, &Lh);
-    double Lx = 0.0, Lhx = 0.0; /* sum F . de_L / dalpha = -(sum F . e_V) */
-    for (int k = 0; k < n; ++k) {
-        const double *f = &m->F[3 * k];
-        const double t = -(ca * f[0] + sa * f[2]);
-        Lx += t;
-        if (m->g.panel[k].surf == 1) Lhx += t;
-    }
-    dL += Lx * din->alpha;
-    dLh += Lhx * din->alpha;
-    dDnf += L * din->alpha; /* de_V/dalpha = e_L */
+    dL += b->Lx * din->alpha;
+    dLh += b->Lhx * din->alpha;
+    dDnf += b->L * din->alpha; /* de_V/dalpha = e_L */
     vlm_strip_gamma(&m->g, dg, dgs);
-    const double Tq = vlm_trefftz(&m->sys, m->gs, m->gs);
-    const double dDi = 0.5 * drho * Tq + 0.5 * rho * (vlm_trefftz(&m->sys, dgs, m->gs) + vlm_trefftz(&m->sys, m->gs, dgs));
+    const double dDi =
+        0.5 * drho * b->Tq + 0.5 * rho * (vlm_trefftz(&m->sys, dgs, m->gs) + vlm_trefftz(&m->sys, m->gs, dgs));
     const double qinf = m->qinf, dqinf = 0.5 * drho * V * V + rho * V * dV;
-    double dDw = 0.0, dDvl = 0.0, Dvl = 0.0;
-    double cdp0M = 0.0, cdp0h = 0.0;
-    const double cdp0 = M > 0.0 ? vlm_wing_cdp0(&m->prof, M, in->alt, &cdp0M, &cdp0h) : 0.0;
-    const double dcdp0 = cdp0M * din->mach + cdp0h * din->alt;
+    double dDw = 0.0, dDvl = 0.0;
+    const double dcdp0 = b->cdp0M * din->mach + b->cdp0h * din->alt;
     for (int s = 0; s < ns; ++s) {
         if (!exposed(m, s)) continue;
         const vlm_strip *st = &m->g.strip[s];
@@ -365,17 +417,14 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
         double cdM, cdcl;
         const double cd = vlm_wave_cd(m->prof.korn_kappa, M, cl, st->tc, st->sweep, &cdM, &cdcl);
         dDw += (dqinf * cd + qinf * (cdM * din->mach + cdcl * dcl)) * st->chord * st->width;
-        if (st->surf == 0 && cdp0 > 0.0) {
+        if (st->surf == 0 && b->cdp0 > 0.0) {
             double cvl;
-            const double cv = vlm_viscous_lift_cd(cdp0, cl, &cvl);
-            Dvl += qinf * cv * st->chord * st->width;
+            const double cv = vlm_viscous_lift_cd(b->cdp0, cl, &cvl);
             /* d(K cdp0 cl^2) = K cl^2 dcdp0 + 2 K cdp0 cl dcl (linear in cdp0) */
             dDvl += (dqinf * cv + qinf * (vlm_viscous_lift_cd(dcdp0, cl, NULL) + cvl * dcl)) * st->chord * st->width;
         }
     }
-    double dpM = 0.0, dph = 0.0;
-    if (M > 0.0) vlm_profile_drag(&m->prof, M, in->alt, &dpM, &dph);
-    dout->drag_friction = dpM * din->mach + dph * din->alt;
+    dout->drag_friction = b->dpM * din->mach + b->dph * din->alt;
     dout->lift = 2.0 * dL;
     dout->lift_htp = 2.0 * dLh;
     dout->drag_induced = 2.0 * dDi;
@@ -383,24 +432,12 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
     dout->drag_wave = 2.0 * dDw;
     dout->drag_viscous_lift = 2.0 * dDvl;
     dout->drag = dout->drag_induced + dout->drag_friction + dout->drag_wave + dout->drag_viscous_lift;
-    /* coefficients: recompute the values to avoid storing them */
     const double S = m->ac.s_ref, cref = m->ac.c_ref;
     /* fuselage: M_fus = q_inf S c Cm_fus(alpha), so dM_fus = dq_inf S c Cm_fus + q_inf S c Cm_alpha,fus dalpha */
-    const double cm_fus = m->body.cm0 + m->body.cm_alpha * in->alpha;
-    dout->moment = 2.0 * dMy + S * cref * (dqinf * cm_fus + qinf * m->body.cm_alpha * din->alpha);
-    double Dw = 0.0;
-    for (int s = 0; s < ns; ++s) {
-        if (!exposed(m, s)) continue;
-        const vlm_strip *st = &m->g.strip[s];
-        Dw += qinf * vlm_wave_cd(m->prof.korn_kappa, M, 2.0 * m->gs[s] / (V * st->chord), st->tc, st->sweep, NULL, NULL) *
-              st->chord * st->width;
-    }
-    const double drag =
-        rho * Tq + (M > 0.0 ? vlm_profile_drag(&m->prof, M, in->alt, NULL, NULL) : 0.0) + 2.0 * Dw + 2.0 * Dvl;
-    const double CL = 2.0 * L / (qinf * S), CD = drag / (qinf * S), Cm = 2.0 * My / (qinf * S * cref) + cm_fus;
-    dout->CL = dout->lift / (qinf * S) - CL * dqinf / qinf;
-    dout->CD = dout->drag / (qinf * S) - CD * dqinf / qinf;
-    dout->Cm = dout->moment / (qinf * S * cref) - Cm * dqinf / qinf;
+    dout->moment = 2.0 * dMy + S * cref * (dqinf * b->cm_fus + qinf * m->body.cm_alpha * din->alpha);
+    dout->CL = dout->lift / (qinf * S) - b->CL * dqinf / qinf;
+    dout->CD = dout->drag / (qinf * S) - b->CD * dqinf / qinf;
+    dout->Cm = dout->moment / (qinf * S * cref) - b->Cm * dqinf / qinf;
     vlm_transfer_loads(&m->tr, &m->g, dF, dout->load);
     for (int i = 0; i < PF_N_ST; ++i) {
         const int sa_ = m->span_sa[i], sb = m->span_sb[i];
@@ -411,5 +448,82 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
         dout->cl_c[i] = 2.0 / V * dgi - 2.0 * g / (V * V) * dV;
     }
     if (M == 0.0) mach0_forces_zero(dout);
+}
+
+/* Room for nd directions' dGamma (n each), dW (3n) and the induced products (n). */
+static int tan_room(vlm_model *m, int nd)
+{
+    if (nd <= m->tan_nd) return 0;
+    double *p = realloc(m->tan_work, (size_t)nd * 5 * (size_t)m->g.n_panel * sizeof(double));
+    if (!p) return -1;
+    m->tan_work = p;
+    m->tan_nd = nd;
+    return 0;
+}
+
+int vlm_model_tangent_n(vlm_model *m, int nd, const vlm_in *din, vlm_out *dout)
+{
+    const int n = m->g.n_panel;
+    int any_mach = 0;
+    for (int d = 0; d < nd; ++d) any_mach |= din[d].mach != 0.0;
+    if (any_mach && !m->have_dg) {
+        if (vlm_system_mach_derivatives(&m->sys, &m->g)) return -1;
+        for (int k = 0; k < n; ++k) m->dAg[k] = 0.0;
+        for (int k = 0; k < 3 * n; ++k) m->dBg[k] = 0.0;
+        vlm_dA_times(&m->sys, m->gamma, m->dAg);
+        vlm_induced(&m->sys, m->gamma, m->dBg, 1);
+        m->have_dg = 1;
+    }
+    /* one direction in the model's own scratch; several in tan_work, solved and multiplied together */
+    double *dF = m->work, *dth = dF + 3 * n, *dgs = dth + 3 * n, *dg, *dW;
+    if (nd == 1) {
+        dg = dgs + m->g.n_strip;
+        dW = dg + n;
+    } else {
+        if (tan_room(m, nd)) return -1;
+        dg = m->tan_work;
+        dW = dg + (size_t)nd * n;
+    }
+    tan_dir t;
+    for (int d = 0; d < nd; ++d) {
+        tan_dir_make(m, &din[d], &t);
+        tan_rhs(m, &din[d], &t, dth, dg + (size_t)d * n);
+    }
+    vlm_system_solve(&m->sys, dg, nd);
+    for (int d = 0; d < nd; ++d) {
+        tan_dir_make(m, &din[d], &t);
+        tan_wash(m, &din[d], &t, dW + (size_t)d * 3 * n);
+    }
+    if (nd == 1)
+        vlm_induced(&m->sys, dg, dW, 0);
+    else
+        vlm_induced_n(&m->sys, dg, nd, dW, dW + (size_t)nd * 3 * n, 0);
+    tan_base b;
+    tan_base_make(m, &b);
+    for (int d = 0; d < nd; ++d) {
+        tan_dir_make(m, &din[d], &t);
+        tan_outputs(m, &din[d], &t, &b, dg + (size_t)d * n, dW + (size_t)d * 3 * n, dF, dgs, &dout[d]);
+    }
+    return 0;
+}
+
+int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
+{
+    return vlm_model_tangent_n(m, 1, din, dout);
+}
+
+int vlm_model_rotation_tangent(vlm_model *m, int station, int axis, vlm_out *dout)
+{
+    if (station < 0 || station >= PF_N_ST || axis < 0 || axis > 2) return -1;
+    if (!m->rot && !(m->rot = malloc(3 * PF_N_ST * sizeof *m->rot))) return -1;
+    if (!m->have_rot) {
+        vlm_in din[3 * PF_N_ST];
+        memset(din, 0, sizeof din);
+        for (int i = 0; i < PF_N_ST; ++i)
+            for (int c = 0; c < 3; ++c) din[3 * i + c].disp[i][3 + c] = 1.0;
+        if (vlm_model_tangent_n(m, 3 * PF_N_ST, din, m->rot)) return -1;
+        m->have_rot = 1;
+    }
+    *dout = m->rot[3 * station + axis];
     return 0;
 }

@@ -104,6 +104,12 @@ typedef struct vlm_model {
     double *gamma, *W, *F, *U, *nrm, *nrm1, *theta, *gs, *dAg, *dBg, *work;
     int have_dg;
     int n_wing_strips;
+    /* tangents of several directions at once (vlm_model_tangent_n): nd x 5n scratch */
+    double *tan_work;
+    int tan_nd;
+    /* the 3 PF_N_ST station-rotation tangents at the last evaluation (vlm_model_rotation_tangent) */
+    vlm_out *rot;
+    int have_rot;
 } vlm_model;
 
 /* Builds the lattice, transfer and profile data for aircraft ac (copied) and mesh. Returns 0, or -1
@@ -123,5 +129,16 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
  * The first tangent with a Mach component after a new factorisation assembles dA/dbeta, dB/dbeta.
  * Returns 0, or -1 if that assembly ran out of memory. */
 int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout);
+
+/* The tangents of nd directions din[0..nd-1] at once: one back-substitution with nd right-hand sides and one
+ * matrix product for the induced velocities (BLAS level 3) instead of nd of each. Equal to nd calls of
+ * vlm_model_tangent to rounding. Returns 0, or -1 when out of memory. */
+int vlm_model_tangent_n(vlm_model *m, int nd, const vlm_in *din, vlm_out *dout);
+
+/* The tangent for a unit rotation of station `station` about axis `axis` (0 x, 1 y, 2 z): all 3 PF_N_ST
+ * rotation tangents are formed together (vlm_model_tangent_n) on the first call after an evaluation and
+ * kept until the next one; a host that asks the station-rotation columns one by one (FMI 2.0 has one
+ * seed vector per call) pays for one block solve. Returns 0, or -1 (out of memory, or no such rotation). */
+int vlm_model_rotation_tangent(vlm_model *m, int station, int axis, vlm_out *dout);
 
 #endif

@@ -12,6 +12,12 @@ typedef double complex cplx;
 extern void dgetrf_(const int *m, const int *n, double *a, const int *lda, int *ipiv, int *info);
 extern void dgetrs_(const char *trans, const int *n, const int *nrhs, const double *a, const int *lda,
                     const int *ipiv, double *b, const int *ldb, int *info, size_t trans_len);
+extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha,
+                   const double *a, const int *lda, const double *b, const int *ldb, const double *beta, double *c,
+                   const int *ldc, size_t ta_len, size_t tb_len);
+extern void dgemv_(const char *trans, const int *m, const int *n, const double *alpha, const double *a,
+                   const int *lda, const double *x, const int *incx, const double *beta, double *y, const int *incy,
+                   size_t trans_len);
 
 #define VLM_H_CS 1e-20   /* complex step; any value far below sqrt(eps) works for an analytic kernel */
 #define VLM_MACH_MAX 0.95
@@ -523,23 +529,13 @@ int vlm_system_solve(const vlm_system *s, double *b, int nrhs)
     return info == 0 ? 0 : -1;
 }
 
-/* y (n) += M x for the column-major n x n M, four columns per pass over y (a quarter of the loads and
- * stores of y; contiguous, vectorised loops). The sum order differs from a row-wise dot product only in
- * rounding. */
-static void gemv_cols(const double *restrict M, const double *restrict x, double *restrict y, int n)
+/* y (n) += M x for the column-major n x n M (BLAS dgemv). */
+static void gemv_add(const double *M, const double *x, double *y, int n)
 {
-    const size_t nz = (size_t)n;
-    int j = 0;
-    for (; j + 4 <= n; j += 4) {
-        const double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
-        const double *restrict c0 = M + (size_t)j * nz, *restrict c1 = c0 + nz, *restrict c2 = c1 + nz,
-                              *restrict c3 = c2 + nz;
-        for (int i = 0; i < n; ++i) y[i] += (x0 * c0[i] + x1 * c1[i]) + (x2 * c2[i] + x3 * c3[i]);
-    }
-    for (; j < n; ++j) {
-        const double xj = x[j], *restrict c = M + (size_t)j * nz;
-        for (int i = 0; i < n; ++i) y[i] += xj * c[i];
-    }
+    const char tr = 'N';
+    const double one = 1.0;
+    const int inc = 1;
+    dgemv_(&tr, &n, &n, &one, M, &n, x, &inc, &one, y, &inc, 1);
 }
 
 void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB)
@@ -549,14 +545,27 @@ void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB
     double *t = s->work;
     for (int c = 0; c < 3; ++c) {
         for (int i = 0; i < n; ++i) t[i] = 0.0;
-        gemv_cols(M + (size_t)c * n * n, gamma, t, n);
+        gemv_add(M + (size_t)c * n * n, gamma, t, n);
         for (int i = 0; i < n; ++i) w[3 * i + c] += t[i];
+    }
+}
+
+void vlm_induced_n(const vlm_system *s, const double *gamma, int nd, double *w, double *tmp, int use_dB)
+{
+    const int n = s->n;
+    const double *M = use_dB ? s->dB : s->B;
+    const char tr = 'N';
+    const double one = 1.0, zero = 0.0;
+    for (int c = 0; c < 3; ++c) {
+        dgemm_(&tr, &tr, &n, &nd, &n, &one, M + (size_t)c * n * n, &n, gamma, &n, &zero, tmp, &n, 1, 1);
+        for (int d = 0; d < nd; ++d)
+            for (int i = 0; i < n; ++i) w[(size_t)d * 3 * n + 3 * i + c] += tmp[(size_t)d * n + i];
     }
 }
 
 void vlm_dA_times(const vlm_system *s, const double *gamma, double *y)
 {
-    gemv_cols(s->dA, gamma, y, s->n);
+    gemv_add(s->dA, gamma, y, s->n);
 }
 
 double vlm_trefftz(const vlm_system *s, const double *g1, const double *g2)

@@ -86,6 +86,9 @@ int vlm_system_solve(const vlm_system *s, double *b, int nrhs);
 /* w (3 n, force-point velocities, interleaved x y z per panel) += B gamma; with use_dB, w += dB gamma
  * (requires vlm_system_mach_derivatives). */
 void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB);
+/* vlm_induced for nd circulations at once: gamma n x nd (column d at gamma + d n), w 3n per direction (at
+ * w + 3 n d), tmp n x nd scratch; one matrix product (dgemm) per velocity component. */
+void vlm_induced_n(const vlm_system *s, const double *gamma, int nd, double *w, double *tmp, int use_dB);
 /* y (n) += dA/dbeta gamma (requires vlm_system_mach_derivatives). */
 void vlm_dA_times(const vlm_system *s, const double *gamma, double *y);
 /* Trefftz form g1^T Q g2 over strip circulations. */

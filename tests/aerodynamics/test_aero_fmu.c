@@ -6,7 +6,10 @@
  * included) equals Richardson-extrapolated central differences through fmi2SetReal/fmi2GetReal (h = 0.1
  * in the scaled direction; 1e-6 relative, floor 1e-6 of the group's largest derivative; test_tangent.c
  * says why this difference scheme and tolerance);
- * (3) a station translation has zero derivative, as the ModelStructure declares; (4) ModelStructure:
+ * (3) a station translation has zero derivative, as the ModelStructure declares; a single station
+ * rotation seeded alone (answered from the unit's kept block of rotation tangents) equals the same seed
+ * given with a second, zero-seeded input (the general tangent), 1e-12 of the largest, for every rotation
+ * in reverse order and with seed 2.5 (the block is linear in the seed); (4) ModelStructure:
  * drag_friction depends on exactly mach and altitude, lift on the 5 flight inputs and the 60 station
  * rotations; (5) FMU state get/set and serialise/deserialise reproduce the outputs bit for bit;
  * (6) an input outside its range (mach 0.97) is refused with fmi2Error; (7) a new jig twist (parameter)
@@ -191,6 +194,26 @@ int main(int argc, char **argv) {
     for (int j = 0; j < N_OUT; ++j)
         mx = fmax(mx, fabs(dv[j]));
     CHECK_ABS(mx, 0.0, 0.0, "station translations do not change the aerodynamics");
+    {
+        double *dv1 = malloc(N_OUT * sizeof *dv1), *dv2 = malloc(N_OUT * sizeof *dv2), worst = 0.0;
+        int ok = dv1 && dv2;
+        for (int k = 3 * PF_N_ST - 1; ok && k >= 0; --k) {
+            const unsigned kr[2] = {vin[5 + 6 * (k / 3) + 3 + k % 3], vin[2]};
+            const double seed2[2] = {2.5, 0.0};
+            ok = mst_fmu_dirder(f, vout, N_OUT, kr, 1, seed2, dv1) == 0 &&
+                 mst_fmu_dirder(f, vout, N_OUT, kr, 2, seed2, dv2) == 0;
+            double big = 0.0, diff = 0.0;
+            for (int j = 0; ok && j < N_OUT; ++j) {
+                big = fmax(big, fabs(dv2[j]));
+                diff = fmax(diff, fabs(dv1[j] - dv2[j]));
+            }
+            worst = fmax(worst, diff / fmax(big, 1e-300));
+        }
+        printf("one rotation seeded alone vs with a second known: worst difference %.2e of the largest\n", worst);
+        CHECK(ok && worst <= 1e-12, "a single-rotation seed (kept block) equals the general tangent");
+        free(dv1);
+        free(dv2);
+    }
 
     /* (4) ModelStructure */
     const mst_md *md = mst_fmu_md(f);

@@ -16,6 +16,10 @@
  * configurations occur) with fewer chordwise panels (5 on the wing, 3 on the HTP) for a fast test.
  * The fuselage's empirical moment (vlm_body.h) is on, with a non-zero Cm0_fus = 0.03 so that its q_inf
  * term (Mach and altitude seeds) is exercised as well as its alpha slope.
+ * The block forms (vlm_model_tangent_n: several directions in one multi-right-hand-side solve and one
+ * matrix product; vlm_model_rotation_tangent: the 3 PF_N_ST station rotations formed together and kept)
+ * are checked against the single-direction tangent above, output by output, to 1e-12 of the largest
+ * |value| of the output's group: they are the same arithmetic but for the BLAS level-3 summation order.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -94,6 +98,75 @@ static void check_dir(vlm_model *m, const vlm_in *x, const vlm_in *d, const char
     CHECK(nbad == 0, what);
 }
 
+/* max |a - b| / max(group max |b|) over every output, with the worst output index in *jw */
+static double block_error(const vlm_out *a, const vlm_out *b, int nd, int *jw)
+{
+    double gmax[128] = {0.0}, worst = 0.0;
+    for (int d = 0; d < nd; ++d)
+        for (int j = 0; j < N_OUT; ++j) {
+            const int g = group_of(j) % 128;
+            gmax[g] = fmax(gmax[g], fabs(((const double *)&b[d])[j]));
+        }
+    *jw = -1;
+    for (int d = 0; d < nd; ++d)
+        for (int j = 0; j < N_OUT; ++j) {
+            const double e = fabs(((const double *)&a[d])[j] - ((const double *)&b[d])[j]) /
+                             fmax(gmax[group_of(j) % 128], 1e-300);
+            if (!(e <= worst)) {
+                worst = e;
+                *jw = j;
+            }
+        }
+    return worst;
+}
+
+static void check_blocks(vlm_model *m, const vlm_in *x, const vlm_in *dirs, int nd, int state)
+{
+    vlm_out o0, single[9], block[9];
+    if (eval(m, x, &o0)) {
+        ++test_n_fail;
+        return;
+    }
+    for (int d = 0; d < nd; ++d) vlm_model_tangent(m, &dirs[d], &single[d]);
+    CHECK(vlm_model_tangent_n(m, nd, dirs, block) == 0, "vlm_model_tangent_n");
+    int jw;
+    double e = block_error(block, single, nd, &jw);
+    printf("state %d: %d directions in one block: worst difference %.2e of the group's largest (output %d)\n", state,
+           nd, e, jw);
+    CHECK(e <= 1e-12, "the block tangent equals the single-direction tangents");
+    vlm_out rs[3 * PF_N_ST], rb[3 * PF_N_ST];
+    for (int i = 0; i < PF_N_ST; ++i)
+        for (int c = 0; c < 3; ++c) {
+            vlm_in d;
+            memset(&d, 0, sizeof d);
+            d.disp[i][3 + c] = 1.0;
+            vlm_model_tangent(m, &d, &rs[3 * i + c]);
+        }
+    int ok = 1;
+    for (int k = 3 * PF_N_ST - 1; k >= 0; --k) ok &= vlm_model_rotation_tangent(m, k / 3, k % 3, &rb[k]) == 0;
+    CHECK(ok, "vlm_model_rotation_tangent");
+    e = block_error(rb, rs, 3 * PF_N_ST, &jw);
+    printf("state %d: the %d station-rotation tangents of the kept block: worst difference %.2e (output %d)\n", state,
+           3 * PF_N_ST, e, jw);
+    CHECK(e <= 1e-12, "the kept rotation tangents equal the single-direction tangents");
+    /* a new evaluation drops the kept block: rotation tangents at another state are that state's */
+    vlm_in x2 = *x;
+    x2.alpha += 0.01;
+    if (eval(m, &x2, &o0)) {
+        ++test_n_fail;
+        return;
+    }
+    vlm_in d;
+    memset(&d, 0, sizeof d);
+    d.disp[PF_N_ST / 2][4] = 1.0;
+    vlm_model_tangent(m, &d, &rs[0]);
+    CHECK(vlm_model_rotation_tangent(m, PF_N_ST / 2, 1, &rb[0]) == 0, "vlm_model_rotation_tangent after a new eval");
+    e = block_error(rb, rs, 1, &jw);
+    CHECK(e <= 1e-12, "the rotation tangent after a new evaluation is the new state's");
+    CHECK(vlm_model_rotation_tangent(m, PF_N_ST, 0, &rb[0]) == -1 && vlm_model_rotation_tangent(m, 0, 3, &rb[0]) == -1,
+          "vlm_model_rotation_tangent refuses a station or axis out of range");
+}
+
 int main(void)
 {
     pf_aircraft ac;
@@ -126,6 +199,7 @@ int main(void)
         for (int i = 0; i < PF_N_ST; ++i)
             for (int c = 0; c < 6; ++c) x.disp[i][c] = 0.02 * test_rand(&seed) * (c < 3 ? 10.0 : 1.0);
         static const char *names[6] = {"mach", "altitude", "alpha", "delta_e", "q", "station motions"};
+        vlm_in dirs[9];
         for (int k = 0; k < 9; ++k) {
             vlm_in d;
             memset(&d, 0, sizeof d);
@@ -143,7 +217,9 @@ int main(void)
             char what[64];
             snprintf(what, sizeof what, "state %d: %s", state, k < 6 ? names[k] : "random all inputs");
             check_dir(&m, &x, &d, what);
+            dirs[k] = d;
         }
+        check_blocks(&m, &x, dirs, 9, state);
     }
     vlm_model_free(&m);
     return test_summary();

@@ -3,8 +3,11 @@
  * argv[1] = directory the FMU was unzipped into. Checks: the 2x2 solve gives the closed form
  * x1 = (3a - 1)/5, x2 = (2 - a)/5 (1e-14 relative: LU of a 2x2 well-conditioned matrix, a few roundings),
  * dx/da = (3/5, -1/5) against central differences (1e-9: linear, rounding only), and every liblapack,
- * libblas, libgfortran and libquadmath mapped into the process comes from the FMU's binaries/linux64
- * (read from /proc/self/maps), i.e. DT_RPATH $ORIGIN also resolves the bundled libraries' own dependencies.
+ * libopenblas, libblas, libgfortran and libquadmath mapped into the process comes from the FMU's
+ * binaries/linux64 (read from /proc/self/maps), i.e. DT_RPATH $ORIGIN also resolves the bundled libraries'
+ * own dependencies. Which LAPACK the unit links is Debian's liblapack.so alternative (reference LAPACK with
+ * libblas, or OpenBLAS when installed, which carries its BLAS): a LAPACK, libgfortran and libquadmath must
+ * be among them.
  */
 #include <limits.h>
 #include <stdlib.h>
@@ -58,8 +61,8 @@ int main(int argc, char **argv)
     /* which files back the mapped libraries */
     FILE *maps = fopen("/proc/self/maps", "r");
     CHECK(maps != NULL, "read /proc/self/maps");
-    int seen[4] = {0, 0, 0, 0}, outside = 0;
-    static const char *libs[4] = {"liblapack.so", "libblas.so", "libgfortran.so", "libquadmath.so"};
+    int seen[5] = {0, 0, 0, 0, 0}, outside = 0;
+    static const char *libs[5] = {"liblapack.so", "libopenblas.so", "libblas.so", "libgfortran.so", "libquadmath.so"};
     char line[PATH_MAX + 256];
     while (maps && fgets(line, sizeof line, maps)) {
         char *path = strchr(line, '/');
@@ -67,7 +70,7 @@ int main(int argc, char **argv)
             continue;
         path[strcspn(path, "\n")] = '\0';
         const char *base = strrchr(path, '/') + 1;
-        for (int i = 0; i < 4; ++i)
+        for (int i = 0; i < 5; ++i)
             if (strncmp(base, libs[i], strlen(libs[i])) == 0) {
                 seen[i] = 1;
                 if (strncmp(path, bin, strlen(bin)) != 0) {
@@ -78,7 +81,7 @@ int main(int argc, char **argv)
     }
     if (maps)
         fclose(maps);
-    CHECK(seen[0] && seen[1] && seen[2] && seen[3], "liblapack, libblas, libgfortran, libquadmath are loaded");
+    CHECK((seen[0] || seen[1]) && seen[3] && seen[4], "a LAPACK (liblapack or libopenblas), libgfortran, libquadmath are loaded");
     CHECK(!outside, "all of them from the FMU's binaries/linux64");
     F.FreeInstance(c);
     CHECK(sink.env_mismatch == 0, "environment passed back unchanged");

@@ -61,12 +61,15 @@ static void host_use_libraries(void)
     CHECK_ABS(a[3], 3.0 - 0.25, 1e-15, "host: LU pivot u22 = 3 - 1/4");
 
     /* the host's definitions are in the global scope, found before any FMU's */
-    static const char *const sym_lib[][2] = {
-        {"CVodeCreate", "libsundials_cvode"}, {"dgetrf_", "liblapack"}, {"klu_analyze", "libklu"}};
+    /* (Debian's liblapack.so.3 is an alternative: reference LAPACK, or OpenBLAS when it is installed) */
+    static const char *const sym_lib[][3] = {{"CVodeCreate", "libsundials_cvode", "libsundials_cvode"},
+                                             {"dgetrf_", "liblapack", "libopenblas"},
+                                             {"klu_analyze", "libklu", "libklu"}};
     for (size_t i = 0; i < sizeof sym_lib / sizeof sym_lib[0]; ++i) {
         void *p = dlsym(RTLD_DEFAULT, sym_lib[i][0]);
         Dl_info di;
-        CHECK(p && dladdr(p, &di) && di.dli_fname && strstr(di.dli_fname, sym_lib[i][1]),
+        CHECK(p && dladdr(p, &di) && di.dli_fname &&
+                  (strstr(di.dli_fname, sym_lib[i][1]) || strstr(di.dli_fname, sym_lib[i][2])),
               "host: the global scope's definition comes from the host's shared library");
     }
 }
