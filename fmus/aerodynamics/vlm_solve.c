@@ -4,6 +4,7 @@
 
 #include <complex.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -18,6 +19,17 @@ extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, c
 extern void dgemv_(const char *trans, const int *m, const int *n, const double *alpha, const double *a,
                    const int *lda, const double *x, const int *incx, const double *beta, double *y, const int *incy,
                    size_t trans_len);
+
+/* The BLAS/LAPACK linked into the unit is OpenBLAS built single-threaded (cmake/Dependencies.cmake), whose
+ * pool of work buffers has no lock of its own: FMI lets a host run different instances in different
+ * threads, so every call into it holds this process-wide lock (uncontended: tens of nanoseconds). */
+static pthread_mutex_t blas_lock = PTHREAD_MUTEX_INITIALIZER;
+#define BLAS_LOCKED(call)                                                                                             \
+    do {                                                                                                           \
+        pthread_mutex_lock(&blas_lock);                                                                            \
+        call;                                                                                                      \
+        pthread_mutex_unlock(&blas_lock);                                                                          \
+    } while (0)
 
 #define VLM_H_CS 1e-20   /* complex step; any value far below sqrt(eps) works for an analytic kernel */
 #define VLM_MACH_MAX 0.95
@@ -476,7 +488,7 @@ int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int ima
         }
     }
     int info = 0;
-    dgetrf_(&n, &n, s->lu, &n, s->ipiv, &info);
+    BLAS_LOCKED(dgetrf_(&n, &n, s->lu, &n, s->ipiv, &info));
     if (info != 0) {
         snprintf(err, err_len, "vlm: influence matrix is singular (dgetrf info %d) for %d panels at Mach %g", info, n, mach);
         vlm_system_free(s);
@@ -525,7 +537,7 @@ int vlm_system_solve(const vlm_system *s, double *b, int nrhs)
 {
     int info = 0;
     const char tr = 'N';
-    dgetrs_(&tr, &s->n, &nrhs, s->lu, &s->n, s->ipiv, b, &s->n, &info, 1);
+    BLAS_LOCKED(dgetrs_(&tr, &s->n, &nrhs, s->lu, &s->n, s->ipiv, b, &s->n, &info, 1));
     return info == 0 ? 0 : -1;
 }
 
@@ -535,7 +547,7 @@ static void gemv_add(const double *M, const double *x, double *y, int n)
     const char tr = 'N';
     const double one = 1.0;
     const int inc = 1;
-    dgemv_(&tr, &n, &n, &one, M, &n, x, &inc, &one, y, &inc, 1);
+    BLAS_LOCKED(dgemv_(&tr, &n, &n, &one, M, &n, x, &inc, &one, y, &inc, 1));
 }
 
 void vlm_induced(const vlm_system *s, const double *gamma, double *w, int use_dB)
@@ -557,7 +569,7 @@ void vlm_induced_n(const vlm_system *s, const double *gamma, int nd, double *w, 
     const char tr = 'N';
     const double one = 1.0, zero = 0.0;
     for (int c = 0; c < 3; ++c) {
-        dgemm_(&tr, &tr, &n, &nd, &n, &one, M + (size_t)c * n * n, &n, gamma, &n, &zero, tmp, &n, 1, 1);
+        BLAS_LOCKED(dgemm_(&tr, &tr, &n, &nd, &n, &one, M + (size_t)c * n * n, &n, gamma, &n, &zero, tmp, &n, 1, 1));
         for (int d = 0; d < nd; ++d)
             for (int i = 0; i < n; ++i) w[(size_t)d * 3 * n + 3 * i + c] += tmp[(size_t)d * n + i];
     }

@@ -6,6 +6,11 @@ foreach(t flat_plate elliptic compressibility symmetry transfer body a320 tangen
     acs_add_test(NAME aero.${t} COMMAND test_aero_${t})
   endif()
 endforeach()
+# instances in concurrent threads (the unit's BLAS is single-threaded OpenBLAS behind a lock)
+find_package(Threads REQUIRED)
+add_executable(test_aero_threads test_threads.c)
+target_link_libraries(test_aero_threads acs_aero Threads::Threads)
+acs_add_test(NAME aero.threads COMMAND test_aero_threads)
 
 if(TARGET fmu_Aerodynamics AND TARGET acs_import)
   add_executable(test_aero_fmu test_aero_fmu.c)
