@@ -62,12 +62,16 @@ find_library(MATH_LIBRARY m REQUIRED)
 # The libraries linked INTO the FMUs, as static archives (issue 13): behind each FMU's version script
 # (exports fmi2* only) their symbols are local and bound at link time, so a copy of SUNDIALS, KLU or
 # LAPACK/BLAS that the host process has loaded can never be interposed, and the FMU needs nothing but glibc.
-# Debian's archives are position-independent: liblapack_pic.a and the SUNDIALS ones are -fPIC (GOT-relative
-# relocations), KLU, AMD, COLAMD, BTF and BLAS are gcc's default -fPIE (PC-relative, no absolute 32-bit
+# Debian's archives are position-independent: OpenBLAS's and the SUNDIALS ones are -fPIC (GOT-relative
+# relocations), KLU, AMD, COLAMD and BTF are gcc's default -fPIE (PC-relative, no absolute 32-bit
 # relocations), which links into a shared object because the version script makes their symbols local;
-# the FMU link uses -z text, so a non-PIC object would be an error, never a text relocation. Not the Fortran runtime:
-# libgfortran.a is not PIC (local-exec TLS), so it is kept out altogether: reference LAPACK and BLAS need
-# it only in XERBLA (formatted WRITE and STOP), which LAPACK lets the user replace (fmus/common/fmu_xerbla.c).
+# the FMU link uses -z text, so a non-PIC object would be an error, never a text relocation. Not the Fortran
+# runtime: libgfortran.a is not PIC (local-exec TLS), so it is kept out altogether. LAPACK and BLAS are
+# OpenBLAS's single-threaded build (libopenblas-serial-dev): its dgetrf/dgetrs are C (no Fortran object is
+# pulled in), it starts no threads in the host, and at the lattice's size (492 unknowns) it is 5.5 x
+# reference LAPACK's LU, 3.5 x its 60 back-substitutions and 3.3 x its dgemv on this machine (bench_aero
+# and docs/STATUS.md). XERBLA, which would print on stdout, is replaced (fmus/common/fmu_xerbla.c). The
+# price: DYNAMIC_ARCH keeps kernels for every x86-64 CPU, so Aerodynamics.fmu grows to about 6.6 MB.
 # The SUNDIALS::*_static targets are not used: Debian's sunlinsoldense_static links sunmatrixdense_shared.
 macro(acs_find_archive var file package)
   find_library(${var} NAMES ${file} PATH_SUFFIXES blas lapack)
@@ -101,5 +105,5 @@ add_library(acs_klu_static INTERFACE)
 target_include_directories(acs_klu_static INTERFACE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(acs_klu_static INTERFACE ${ACS_KLU_A} ${ACS_AMD_A} ${ACS_COLAMD_A} ${ACS_BTF_A}
                       ${ACS_SUITESPARSECONFIG_A} m)
-# Reference LAPACK and BLAS; the XERBLA replacement is acs_lapack (fmus/common).
+# OpenBLAS (LAPACK and BLAS); the XERBLA replacement is acs_lapack (fmus/common).
 set(ACS_LAPACK_STATIC_LIBRARIES ${ACS_OPENBLAS_A} m CACHE INTERNAL "static LAPACK and BLAS")

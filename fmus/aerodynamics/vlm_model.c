@@ -33,7 +33,7 @@ static double dot(const double u[3], const double v[3]) { return u[0] * v[0] + u
 void vlm_model_free(vlm_model *m)
 {
     vlm_geom_free(&m->g);
-    if (m->have_sys) vlm_system_free(&m->sys);
+    vlm_system_free(&m->sys);
     m->have_sys = 0;
     vlm_transfer_free(&m->tr);
     free(m->gamma);
@@ -191,9 +191,8 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
         return -1;
     }
     if (!m->have_sys || m->sys_mach != in->mach) {
-        if (m->have_sys) vlm_system_free(&m->sys);
         m->have_sys = 0;
-        if (vlm_system_build_with(&m->sys, &m->g, in->mach, 1, m->assembly, err, err_len)) return -1;
+        if (vlm_system_rebuild(&m->sys, &m->g, in->mach, 1, m->assembly, err, err_len)) return -1;
         m->have_sys = 1;
         m->sys_mach = in->mach;
     }

@@ -153,6 +153,7 @@ void vlm_system_free(vlm_system *s)
     s->lu = s->dA = s->B = s->dB = s->Q = s->work = NULL;
     s->ipiv = NULL;
     s->n = s->ns = 0;
+    s->have_d = 0;
 }
 
 /* 2-D velocity (y, z components) at (y, z) of a unit vortex along +x through (y0, z0). */
@@ -432,30 +433,13 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
     return vlm_system_build_with(s, g, mach, image, VLM_ASSEMBLY_COLUMNS, err, err_len);
 }
 
-int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
-                          size_t err_len)
+/* Assembles A, B and the Trefftz form into the system's memory (allocated for g) and factorises A. On
+ * failure the system is freed. */
+static int system_fill(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
+                       size_t err_len)
 {
-    s->lu = s->dA = s->B = s->dB = s->Q = s->work = NULL;
-    s->ipiv = NULL;
-    s->n = s->ns = 0;
-    if (!(mach >= 0.0 && mach < VLM_MACH_MAX)) {
-        snprintf(err, err_len, "vlm: Mach number %g outside [0, %g) of the Prandtl-Glauert model", mach, VLM_MACH_MAX);
-        return -1;
-    }
     const int n = g->n_panel, ns = g->n_strip;
-    const size_t nn = (size_t)n * (size_t)n;
-    s->lu = malloc(nn * sizeof(double));
-    s->B = malloc(3 * nn * sizeof(double));
-    s->Q = malloc((size_t)ns * (size_t)ns * sizeof(double));
-    s->ipiv = malloc((size_t)n * sizeof(int));
-    s->work = malloc((size_t)n * sizeof(double));
-    if (!s->lu || !s->B || !s->Q || !s->ipiv || !s->work) {
-        vlm_system_free(s);
-        snprintf(err, err_len, "vlm: out of memory for the %d x %d influence matrices", n, n);
-        return -1;
-    }
-    s->n = n;
-    s->ns = ns;
+    s->have_d = 0;
     s->beta = sqrt(1.0 - mach * mach);
     s->image = image;
     s->assembly = assembly;
@@ -497,13 +481,56 @@ int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int ima
     return 0;
 }
 
+int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
+                          size_t err_len)
+{
+    s->lu = s->dA = s->B = s->dB = s->Q = s->work = NULL;
+    s->ipiv = NULL;
+    s->n = s->ns = 0;
+    s->have_d = 0;
+    if (!(mach >= 0.0 && mach < VLM_MACH_MAX)) {
+        snprintf(err, err_len, "vlm: Mach number %g outside [0, %g) of the Prandtl-Glauert model", mach, VLM_MACH_MAX);
+        return -1;
+    }
+    const int n = g->n_panel, ns = g->n_strip;
+    const size_t nn = (size_t)n * (size_t)n;
+    s->lu = malloc(nn * sizeof(double));
+    s->B = malloc(3 * nn * sizeof(double));
+    s->Q = malloc((size_t)ns * (size_t)ns * sizeof(double));
+    s->ipiv = malloc((size_t)n * sizeof(int));
+    s->work = malloc((size_t)n * sizeof(double));
+    if (!s->lu || !s->B || !s->Q || !s->ipiv || !s->work) {
+        vlm_system_free(s);
+        snprintf(err, err_len, "vlm: out of memory for the %d x %d influence matrices", n, n);
+        return -1;
+    }
+    s->n = n;
+    s->ns = ns;
+    return system_fill(s, g, mach, image, assembly, err, err_len);
+}
+
+int vlm_system_rebuild(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
+                       size_t err_len)
+{
+    if (!s->lu || s->n != g->n_panel || s->ns != g->n_strip) {
+        vlm_system_free(s);
+        return vlm_system_build_with(s, g, mach, image, assembly, err, err_len);
+    }
+    if (!(mach >= 0.0 && mach < VLM_MACH_MAX)) {
+        vlm_system_free(s);
+        snprintf(err, err_len, "vlm: Mach number %g outside [0, %g) of the Prandtl-Glauert model", mach, VLM_MACH_MAX);
+        return -1;
+    }
+    return system_fill(s, g, mach, image, assembly, err, err_len);
+}
+
 int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g)
 {
-    if (s->dA) return 0;
+    if (s->have_d) return 0;
     const int n = s->n;
     const size_t nn = (size_t)n * (size_t)n;
-    s->dA = malloc(nn * sizeof(double));
-    s->dB = malloc(3 * nn * sizeof(double));
+    if (!s->dA) s->dA = malloc(nn * sizeof(double));
+    if (!s->dB) s->dB = malloc(3 * nn * sizeof(double));
     if (!s->dA || !s->dB) {
         free(s->dA);
         free(s->dB);
@@ -511,11 +538,14 @@ int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g)
         return -1;
     }
     if (s->assembly != VLM_ASSEMBLY_DIRECT) {
-        if (assemble_columns(s, g, s->image, 1) == 0) return 0;
-        free(s->dA);
-        free(s->dB);
-        s->dA = s->dB = NULL;
-        return -1;
+        if (assemble_columns(s, g, s->image, 1)) {
+            free(s->dA);
+            free(s->dB);
+            s->dA = s->dB = NULL;
+            return -1;
+        }
+        s->have_d = 1;
+        return 0;
     }
     const cplx beta = s->beta + VLM_H_CS * I;
     for (int j = 0; j < n; ++j) {
@@ -530,6 +560,7 @@ int vlm_system_mach_derivatives(vlm_system *s, const vlm_geom *g)
             for (int c = 0; c < 3; ++c) s->dB[((size_t)c * n + j) * n + i] = cimag(v[c]) / VLM_H_CS;
         }
     }
+    s->have_d = 1;
     return 0;
 }
 

@@ -54,6 +54,7 @@ typedef struct vlm_system {
     int image;      /* 1: symmetry images included */
     int assembly;   /* VLM_ASSEMBLY_*: how A, B and their Mach derivatives are assembled */
     double *dA;     /* n x n, column-major dA/dbeta; NULL until vlm_system_mach_derivatives */
+    int have_d;     /* dA, dB hold this Mach number's derivatives (their memory outlives a rebuild) */
     double *B;      /* 3 x n x n, by columns: B[(c n + j) n + i] = component c of v at force point i of unit Gamma_j */
     double *dB;     /* its derivative w.r.t. beta; NULL until vlm_system_mach_derivatives */
     double *Q;      /* ns x ns, row-major Trefftz form */
@@ -73,6 +74,12 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
 int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
                           size_t err_len);
 void vlm_system_free(vlm_system *s);
+/* Re-assembles and factorises at a new Mach number in the memory of s (built before for the same lattice,
+ * or zeroed: then as vlm_system_build_with), so a new Mach number touches no fresh pages; the Mach
+ * derivatives are marked stale (vlm_system_mach_derivatives re-assembles them in their memory). On failure
+ * s is freed. */
+int vlm_system_rebuild(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
+                       size_t err_len);
 
 /* Computes dA/dbeta and dB/dbeta if not yet there, with the system's assembly method (columns, by hand:
  * about 3 times the real column assembly; direct, complex step: about 10 times the real direct one, 8 to

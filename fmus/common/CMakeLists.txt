@@ -12,8 +12,9 @@ target_link_libraries(acs_fmi_common PUBLIC acs_hash ${MATH_LIBRARY})
 # the generator main linked into every mdgen_<Id> (cmake/AddFmu.cmake)
 set(ACS_FMI_MDGEN_MAIN ${CMAKE_CURRENT_SOURCE_DIR}/fmu_mdgen_main.c CACHE INTERNAL "mdgen main source")
 
-# Static reference LAPACK and BLAS for the units (cmake/Dependencies.cmake), with the XERBLA that returns
-# instead of stopping the host; -u makes the linker take it before BLAS's xerbla.o (which needs libgfortran).
+# Static LAPACK and BLAS (OpenBLAS, single-threaded) for the units (cmake/Dependencies.cmake), with the
+# XERBLA that returns silently instead of printing (or, in reference LAPACK, stopping the host); -u makes the
+# linker take it before the library's own xerbla.o.
 add_library(acs_lapack STATIC fmu_xerbla.c)
 set_target_properties(acs_lapack PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(acs_lapack PUBLIC ${ACS_LAPACK_STATIC_LIBRARIES})

@@ -7,7 +7,9 @@
  * in order to call system-specific exception-handling facilities"). This one returns: every LAPACK
  * routine then returns INFO = -(number of the bad argument) to its caller, which reports it (for example
  * vlm_solve.c: "dgetrf info -4"). The linker is told to take this definition first (-u xerbla_, in
- * fmus/common/CMakeLists.txt), so BLAS's own xerbla.o is never pulled in.
+ * fmus/common/CMakeLists.txt), so the library's own xerbla.o is never pulled in. The units now link
+ * OpenBLAS, whose XERBLA prints on stdout (a unit logs through the host's callback only) and which calls
+ * it with the same arguments; this one serves both.
  */
 #include "fmu_xerbla.h"
 

@@ -641,17 +641,18 @@ static void deriv_fill(const fem_wing *w, const fem_seed *s, const double *du, f
     memset(d->reaction, 0, sizeof d->reaction);
 }
 
-int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
-                        const fem_seed *seeds, fem_result *dr, char *err, size_t err_len)
+/* fem_wing_derivative and, without the criteria, fem_wing_derivative_motions. */
+static int derivative(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
+                      const fem_seed *seeds, fem_result *dr, int criteria, const char *who, char *err, size_t err_len)
 {
-    if (deriv_ready(w, r, "fem_wing_derivative", err, err_len) != 0) return -1;
+    if (deriv_ready(w, r, who, err, err_len) != 0) return -1;
     if (n <= 0) return 0;
     double *rhs = malloc(sizeof(double) * FEM_N_DOF * (size_t)n);
     double *du = malloc(sizeof(double) * FEM_N_DOF * (size_t)n);
     if (!rhs || !du) {
         free(rhs);
         free(du);
-        set_err(err, err_len, "fem_wing_derivative: out of memory for %d seeds", n);
+        set_err(err, err_len, "%s: out of memory for %d seeds", who, n);
         return -1;
     }
     for (int c = 0; c < n; ++c) seed_rhs(w, load, nz, fuel, r->u, &seeds[c], rhs + (size_t)c * FEM_N_DOF);
@@ -660,12 +661,27 @@ int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel,
         for (int c = 0; c < n; ++c) {
             const double *duc = du + (size_t)c * FEM_N_DOF;
             deriv_fill(w, &seeds[c], duc, &dr[c]);
+            memset(dr[c].crit, 0, sizeof dr[c].crit);
+            memset(dr[c].ks, 0, sizeof dr[c].ks);
+            if (!criteria) continue;
             for (int e = 0; e < FEM_N_ELEM; ++e) criteria_deriv_elem(w, e, duc, seeds[c].dx, dr[c].crit);
             ks_deriv(w, &dr[c]);
         }
     free(rhs);
     free(du);
     return rc;
+}
+
+int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
+                        const fem_seed *seeds, fem_result *dr, char *err, size_t err_len)
+{
+    return derivative(w, load, nz, fuel, r, n, seeds, dr, 1, "fem_wing_derivative", err, err_len);
+}
+
+int fem_wing_derivative_motions(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
+                                const fem_seed *seeds, fem_result *dr, char *err, size_t err_len)
+{
+    return derivative(w, load, nz, fuel, r, n, seeds, dr, 0, "fem_wing_derivative_motions", err, err_len);
 }
 
 int fem_wing_tank_last(const fem_wing *w)

@@ -129,6 +129,11 @@ int fem_wing_analyse(fem_wing *w, const double *load, double nz, double fuel, fe
 int fem_wing_derivative(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
                         const fem_seed *seeds, fem_result *dr, char *err, size_t err_len);
 
+/* As fem_wing_derivative without the criteria and KS (left 0): displacements, mass and tip values only, for a
+ * caller that asks no criterion (the interface Jacobian's structure columns). */
+int fem_wing_derivative_motions(fem_wing *w, const double *load, double nz, double fuel, const fem_result *r, int n,
+                                const fem_seed *seeds, fem_result *dr, char *err, size_t err_len);
+
 /* As fem_wing_derivative, with the criteria of element e computed from the part of each seed they depend on:
  * the design of elements >= e, the loads at nodes > e, nz, and fuel_wing when the tank reaches element e or
  * beyond (fem_wing_tank_last). The cantilever is statically determinate, so the rest of the seed moves

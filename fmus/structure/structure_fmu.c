@@ -351,11 +351,14 @@ static fmu_status st_directional_derivative(void *state, void *work, const size_
     }
     /* One call: the core differentiates the criteria of element e with the seed restricted to the inputs
      * they depend on (the same pattern as st_dep, checked at instantiation), the other outputs with the
-     * whole seed. */
+     * whole seed; when no criterion or KS value is asked, the motions, mass and tip values alone. */
     memset(seed, 0, sizeof *seed);
     for (size_t j = 0; j < n_known; ++j) seed_add(seed, known[j], dv_known[j]);
+    int criteria = 0;
+    for (size_t i = 0; i < n_unknown; ++i) criteria |= unknown[i] >= ST_VR_CRIT && unknown[i] < ST_VR_TIP_DEFL;
     char err[256];
-    if (fem_wing_derivative_split(k->w, s->load, s->nz, s->fuel_wing, &k->r, 1, seed, d, err, sizeof err) != 0) {
+    if ((criteria ? fem_wing_derivative_split : fem_wing_derivative_motions)(k->w, s->load, s->nz, s->fuel_wing,
+                                                                           &k->r, 1, seed, d, err, sizeof err) != 0) {
         fmu_log(env, FMU_ERROR, "logStatusError", "Structure: %s", err);
         rc = FMU_ERROR;
     } else

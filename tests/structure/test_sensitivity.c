@@ -9,7 +9,8 @@
  * same differences and the same tolerance, on the same seeds plus a seed confined to one level (the design
  * of element 7 and the loads at node 8): there the criteria of elements 8..18 must be exactly zero (the
  * cantilever moves them rigidly), and the split criteria of the other seeds must agree with
- * fem_wing_derivative's to 1e-10 of the largest (both exact; only the order of the sums differs). The level
+ * fem_wing_derivative's to 1e-10 of the largest (both exact; only the order of the sums differs).
+ * fem_wing_derivative_motions equals fem_wing_derivative in u, mass and tip bit for bit, criteria 0. The level
  * seed's KS aggregates are not compared with differences: it moves few criteria, off the critical patches,
  * so their derivative is small and the differences' round-off (~1e-16 |KS| / h, measured 2e-6 of it at
  * h = 1e-5 and 2e-5 at 1e-6) exceeds the tolerance; the dense seeds check the split KS path.
@@ -87,11 +88,23 @@ int main(void)
     }
     for (int d = 0; d < 6; ++d) seeds[3].dload[6 * (LEVEL + 1) + d] = 2e4 * test_rand(&rs);
     fem_result r;
-    static fem_result dr_full[N_SEED], dr_split[N_SEED];
+    static fem_result dr_full[N_SEED], dr_split[N_SEED], dr_mot[N_SEED];
     CHECK(fem_wing_set_design(w, x0, err, sizeof err) == 0, err);
     CHECK(fem_wing_analyse(w, l0, nz0, f0, &r, err, sizeof err) == 0, err);
     CHECK(fem_wing_derivative(w, l0, nz0, f0, &r, N_SEED, seeds, dr_full, err, sizeof err) == 0, err);
     CHECK(fem_wing_derivative_split(w, l0, nz0, f0, &r, N_SEED, seeds, dr_split, err, sizeof err) == 0, err);
+    /* the motions-only derivative is the whole-seed one without the criteria: the same arithmetic for u,
+     * mass and tip (bit for bit), criteria and KS left 0 */
+    CHECK(fem_wing_derivative_motions(w, l0, nz0, f0, &r, N_SEED, seeds, dr_mot, err, sizeof err) == 0, err);
+    int same = 1, crit0 = 1;
+    for (int c = 0; c < N_SEED; ++c) {
+        same &= memcmp(dr_mot[c].u, dr_full[c].u, sizeof dr_mot[c].u) == 0 && dr_mot[c].mass == dr_full[c].mass &&
+                dr_mot[c].tip_defl == dr_full[c].tip_defl && dr_mot[c].tip_twist == dr_full[c].tip_twist;
+        for (int i = 0; i < FEM_NC; ++i) crit0 &= dr_mot[c].crit[i] == 0.0;
+        for (int i = 0; i < 3; ++i) crit0 &= dr_mot[c].ks[i] == 0.0;
+    }
+    CHECK(same, "motions-only derivative: displacements, mass, tip = the whole-seed derivative's, bit for bit");
+    CHECK(crit0, "motions-only derivative: criteria and KS left 0");
     for (int c = 0; c < 3; ++c) {
         double num = 0.0, den = 0.0;
         for (int i = 0; i < FEM_NC; ++i) {
