@@ -15,6 +15,7 @@
  * differentiated by hand; the fastest of 2).
  */
 #include "bench_clock.h"
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -108,19 +109,25 @@ int main(int argc, char **argv)
     const double t_direct = time_build(&m.g, VLM_ASSEMBLY_DIRECT), t_columns = time_build(&m.g, VLM_ASSEMBLY_COLUMNS);
     const double t_lu = time_lu(&m.g);
     const double t_dm_direct = time_dmach(&m.g, VLM_ASSEMBLY_DIRECT), t_dm_columns = time_dmach(&m.g, VLM_ASSEMBLY_COLUMNS);
-    double t0 = bench_cpu_now();
-    const int nf = 5;
+    /* new Mach numbers, each with its Mach derivatives: the first in fresh memory, the others in the memory
+     * of the one before (vlm_system_rebuild) */
+    const int nf = 6;
+    double t_fact0 = 0.0, t_dmach0 = 0.0, t_fact = 0.0, t_dmach = 0.0, t0;
     for (int k = 0; k < nf; ++k) {
-        in.mach = 0.78 + 1e-3 * k; /* a new Mach number: assembly + LU each time */
+        in.mach = 0.78 + 1e-3 * k;
+        t0 = bench_cpu_now();
         if (vlm_model_eval(&m, &in, &out, err, sizeof err)) {
             printf("%s\n", err);
             return 1;
         }
+        const double t1 = bench_cpu_now();
+        vlm_system_mach_derivatives(&m.sys, &m.g);
+        const double t2 = bench_cpu_now();
+        *(k ? &t_fact : &t_fact0) += t1 - t0;
+        *(k ? &t_dmach : &t_dmach0) += t2 - t1;
     }
-    const double t_fact = (bench_cpu_now() - t0) / nf;
-    t0 = bench_cpu_now();
-    vlm_system_mach_derivatives(&m.sys, &m.g);
-    const double t_dmach = bench_cpu_now() - t0;
+    t_fact /= nf - 1;
+    t_dmach /= nf - 1;
 
     /* the machine is shared: report the fastest of 10 batches (mean within a batch) */
     unsigned long long s = 12345;
@@ -155,6 +162,23 @@ int main(int argc, char **argv)
         const double t = bench_cpu_now() - t0;
         if (t < t_jac) t_jac = t;
     }
+    /* the 60 station-rotation tangents: one direction at a time, and as the kept block (a new evaluation
+     * before each block, which drops the one before) */
+    double t_rot1 = 1e30, t_rotb = 1e30;
+    for (int b = 0; b < 5; ++b) {
+        t0 = bench_cpu_now();
+        for (int i = 0; i < PF_N_ST; ++i)
+            for (int c = 0; c < 3; ++c) {
+                memset(&d, 0, sizeof d);
+                d.disp[i][3 + c] = 1.0;
+                vlm_model_tangent(&m, &d, &dout);
+            }
+        t_rot1 = fmin(t_rot1, bench_cpu_now() - t0);
+        vlm_model_eval(&m, &in, &out, err, sizeof err);
+        t0 = bench_cpu_now();
+        for (int k = 0; k < 3 * PF_N_ST; ++k) vlm_model_rotation_tangent(&m, k / 3, k % 3, &dout);
+        t_rotb = fmin(t_rotb, bench_cpu_now() - t0);
+    }
     printf("panels %d (wing %d x %d, HTP %d x %d), strips %d\n", m.g.n_panel,
            mesh.ns_in + mesh.ns_mid + mesh.ns_out, mesh.nc_wing, mesh.ns_htp, mesh.nc_htp, m.g.n_strip);
     printf("CPU time, assembly + LU, direct (old):   %9.3f ms  (assembly %.3f ms)\n", 1e3 * t_direct,
@@ -167,15 +191,18 @@ int main(int argc, char **argv)
     printf("CPU time, Mach derivatives, complex step of the direct assembly (old): %9.3f ms\n", 1e3 * t_dm_direct);
     printf("CPU time, Mach derivatives, columns by hand (new):                    %9.3f ms  (ratio %.1f)\n",
            1e3 * t_dm_columns, t_dm_direct / t_dm_columns);
-    printf("assembly + LU factorisation (new Mach):  %9.3f ms  (as the model does it)\n", 1e3 * t_fact);
-    printf("Mach-derivative assembly (on demand):    %9.3f ms  (%.1f x factorisation)\n", 1e3 * t_dmach,
-           t_dmach / t_fact);
+    printf("assembly + LU factorisation (new Mach):  %9.3f ms  (as the model does it; %.3f ms the first, in fresh "
+           "memory)\n", 1e3 * t_fact, 1e3 * t_fact0);
+    printf("Mach-derivative assembly (on demand):    %9.3f ms  (%.1f x factorisation; %.3f ms the first)\n",
+           1e3 * t_dmach, t_dmach / t_fact, 1e3 * t_dmach0);
     printf("new flight state (same Mach):            %9.3f ms  (factorisation / state = %.0f)\n", 1e3 * t_eval,
            t_fact / t_eval);
     printf("one directional derivative:              %9.3f ms  (%.2f x a state)\n", 1e3 * t_jac / nin,
            t_jac / nin / t_eval);
     printf("all %d directional derivatives:         %9.3f ms  (%.1f x a state)\n", nin, 1e3 * t_jac,
            t_jac / t_eval);
+    printf("the %d station-rotation tangents: one at a time %.3f ms, as one kept block %.3f ms (ratio %.1f)\n",
+           3 * PF_N_ST, 1e3 * t_rot1, 1e3 * t_rotb, t_rot1 / t_rotb);
     vlm_model_free(&m);
     return 0;
 }
