@@ -90,13 +90,9 @@ static double time_lu(const vlm_geom *g)
 int main(int argc, char **argv)
 {
     const int reps = argc > 1 ? atoi(argv[1]) : 200;
-    pf_aircraft ac;
-    pf_a320(&ac);
-    vlm_mesh mesh;
-    vlm_mesh_default(&mesh);
     vlm_model m;
     char err[256];
-    if (vlm_model_init(&m, &ac, &mesh, err, sizeof err)) {
+    if (vlm_model_init_a320(&m, err, sizeof err)) {
         printf("%s\n", err);
         return 1;
     }
@@ -180,7 +176,7 @@ int main(int argc, char **argv)
         t_rotb = fmin(t_rotb, bench_cpu_now() - t0);
     }
     printf("panels %d (wing %d x %d, HTP %d x %d), strips %d\n", m.g.n_panel,
-           mesh.ns_in + mesh.ns_mid + mesh.ns_out, mesh.nc_wing, mesh.ns_htp, mesh.nc_htp, m.g.n_strip);
+           m.mesh.ns_in + m.mesh.ns_mid + m.mesh.ns_out, m.mesh.nc_wing, m.mesh.ns_htp, m.mesh.nc_htp, m.g.n_strip);
     printf("CPU time, assembly + LU, direct (old):   %9.3f ms  (assembly %.3f ms)\n", 1e3 * t_direct,
            1e3 * (t_direct - t_lu));
     printf("CPU time, assembly + LU, columns (new):  %9.3f ms  (assembly %.3f ms)\n", 1e3 * t_columns,

@@ -123,6 +123,15 @@ int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, ch
     return 0;
 }
 
+int vlm_model_init_a320(vlm_model *m, char *err, size_t err_len)
+{
+    pf_aircraft ac;
+    pf_a320(&ac);
+    vlm_mesh mesh;
+    vlm_mesh_default(&mesh);
+    return vlm_model_init(m, &ac, &mesh, err, err_len);
+}
+
 int vlm_model_set_fuselage_cm0(vlm_model *m, double cm0, char *err, size_t err_len)
 {
     return vlm_body_build(&m->body, &m->ac, cm0, err, err_len);

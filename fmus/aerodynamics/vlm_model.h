@@ -115,6 +115,8 @@ typedef struct vlm_model {
 /* Builds the lattice, transfer and profile data for aircraft ac (copied) and mesh. Returns 0, or -1
  * with a message. Free with vlm_model_free (safe after a failed init). */
 int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, char *err, size_t err_len);
+/* vlm_model_init for the a320 planform (pf_a320) on the default lattice (vlm_mesh_default). */
+int vlm_model_init_a320(vlm_model *m, char *err, size_t err_len);
 void vlm_model_free(vlm_model *m);
 
 /* Sets the fuselage's zero-alpha pitching-moment coefficient Cm0_fus (vlm_body.h). Returns 0, or -1 with a

@@ -27,13 +27,9 @@ typedef struct job {
 static void *run(void *arg)
 {
     job *jb = arg;
-    pf_aircraft ac;
-    pf_a320(&ac);
-    vlm_mesh mesh;
-    vlm_mesh_default(&mesh);
     vlm_model m;
     char err[256];
-    if (vlm_model_init(&m, &ac, &mesh, err, sizeof err)) {
+    if (vlm_model_init_a320(&m, err, sizeof err)) {
         jb->failed = 1;
         return NULL;
     }

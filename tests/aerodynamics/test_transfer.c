@@ -14,13 +14,9 @@
 
 int main(void)
 {
-    pf_aircraft ac;
-    pf_a320(&ac);
-    vlm_mesh mesh;
-    vlm_mesh_default(&mesh);
     vlm_model m;
     char err[256];
-    if (vlm_model_init(&m, &ac, &mesh, err, sizeof err)) {
+    if (vlm_model_init_a320(&m, err, sizeof err)) {
         printf("%s\n", err);
         return 1;
     }
@@ -84,12 +80,12 @@ int main(void)
         }
         if (!moving) {
             ++n_fixed;
-            CHECK(m.g.panel[k].f[1] < ac.wing.y_sob || m.g.panel[k].surf == 1, "only carry-through and HTP fixed");
+            CHECK(m.g.panel[k].f[1] < m.ac.wing.y_sob || m.g.panel[k].surf == 1, "only carry-through and HTP fixed");
         }
     }
     CHECK_ABS(err_moving, 0.0, 1e-15, "uniform translation reproduced (partition of unity)");
     CHECK_ABS(err_fixed, 0.0, 0.0, "inboard of the side of body and HTP do not move");
-    CHECK(n_fixed == (mesh.ns_in * mesh.nc_wing + mesh.ns_htp * mesh.nc_htp), "fixed panel count");
+    CHECK(n_fixed == (m.mesh.ns_in * m.mesh.nc_wing + m.mesh.ns_htp * m.mesh.nc_htp), "fixed panel count");
     free(F);
     free(u);
     vlm_model_free(&m);
