@@ -278,39 +278,52 @@ static void seg_col_d(int m, const double *restrict X, const double *restrict Y,
 
 /* node_col and its derivative: e holds inv, invq, ty, tz (as node_col) and then their derivatives
  * (4 more arrays of m). */
-static void node_col_d(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
-                       const double node[3], int image, double sb, double *restrict e)
+static void node_col_d_k(int m, const double *restrict X, const double *restrict Y, const double *restrict Z,
+                         const double node[3], int image, double sb, double *restrict inv, double *restrict invq,
+                         double *restrict ty, double *restrict tz, double *restrict dinv, double *restrict dinvq,
+                         double *restrict dty, double *restrict dtz)
 {
-    double *restrict inv = e, *restrict invq = e + m, *restrict ty = e + 2 * m, *restrict tz = e + 3 * m;
-    double *restrict dinv = e + 4 * m, *restrict dinvq = e + 5 * m, *restrict dty = e + 6 * m,
-                     *restrict dtz = e + 7 * m;
     const double ax = node[0], ay = node[1], az = node[2];
-    for (int pass = 0; pass < 1 + (image != 0); ++pass) {
-        const double sy = pass == 0 ? -1.0 : 1.0, sg = pass == 0 ? 1.0 : -1.0; /* image: y -> -y, leg reversed */
-        double *restrict ir_out = pass == 0 ? inv : invq, *restrict dir_out = pass == 0 ? dinv : dinvq;
-        for (int i = 0; i < m; ++i) {
-            const double rx = X[i] - ax, ry = Y[i] + sy * ay, rz = Z[i] - az;
-            const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
-            const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
-            const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
-            const double dir = -sb * rx * rx * ir * ir * ir; /* d r2 = 2 s rx^2 */
-            ir_out[i] = ir;
-            dir_out[i] = dir;
-            const double den = 1.0 / (d2 + off);
-            const double k = sg * on * (1.0 + rx * ir) * den, dk = sg * on * (sb * rx * ir + rx * dir) * den;
-            if (pass == 0) {
-                ty[i] = -k * rz;
-                tz[i] = k * ry;
-                dty[i] = -dk * rz;
-                dtz[i] = dk * ry;
-            } else {
-                ty[i] -= k * rz;
-                tz[i] += k * ry;
-                dty[i] -= dk * rz;
-                dtz[i] += dk * ry;
-            }
-        }
+    /* the node (two loops without a branch inside, so that both vectorise) */
+    for (int i = 0; i < m; ++i) {
+        const double rx = X[i] - ax, ry = Y[i] - ay, rz = Z[i] - az;
+        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
+        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        const double dir = -sb * rx * rx * ir * ir * ir; /* d r2 = 2 s rx^2 */
+        inv[i] = ir;
+        dinv[i] = dir;
+        const double den = 1.0 / (d2 + off);
+        const double k = on * (1.0 + rx * ir) * den, dk = on * (sb * rx * ir + rx * dir) * den;
+        ty[i] = -k * rz;
+        tz[i] = k * ry;
+        dty[i] = -dk * rz;
+        dtz[i] = dk * ry;
     }
+    if (!image) return;
+    /* its image: y -> -y, the leg reversed */
+    for (int i = 0; i < m; ++i) {
+        const double rx = X[i] - ax, ry = Y[i] + ay, rz = Z[i] - az;
+        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
+        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
+        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        const double dir = -sb * rx * rx * ir * ir * ir;
+        invq[i] = ir;
+        dinvq[i] = dir;
+        const double den = 1.0 / (d2 + off);
+        const double k = on * (1.0 + rx * ir) * den, dk = on * (sb * rx * ir + rx * dir) * den;
+        ty[i] += k * rz;
+        tz[i] -= k * ry;
+        dty[i] += dk * rz;
+        dtz[i] -= dk * ry;
+    }
+}
+
+static void node_col_d(int m, const double *X, const double *Y, const double *Z, const double node[3], int image,
+                       double sb, double *e)
+{
+    node_col_d_k(m, X, Y, Z, node, image, sb, e, e + m, e + 2 * m, e + 3 * m, e + 4 * m, e + 5 * m, e + 6 * m,
+                 e + 7 * m);
 }
 
 /* A column's legs: v = (0, tby - tay, tbz - taz). */
