@@ -512,6 +512,9 @@ int opt_cmd_optimise(int argc, char **argv)
         rc = 130;
         goto out;
     }
+    if (r.status == OPT_STOPPED)
+        fprintf(stderr, "optimise: %s%s%s; the result is the best feasible iterate (iteration %d)\n", r.message,
+                opt_study_error(st)[0] ? "; last analysis: " : "", opt_study_error(st), r.iter_x);
     if (r.status == OPT_FAILED) {
         fprintf(stderr, "aerocosim optimise: %s%s%s\n", r.message, opt_study_error(st)[0] ? "; last analysis: " : "",
                 opt_study_error(st));

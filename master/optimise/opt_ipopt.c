@@ -83,6 +83,7 @@ const char *opt_status_name(opt_status s)
     case OPT_ACCEPTABLE: return "acceptable";
     case OPT_MAX_ITER: return "iteration limit";
     case OPT_INTERRUPTED: return "interrupted";
+    case OPT_STOPPED: return "stopped by Ipopt at the best feasible iterate";
     default: return "failed";
     }
 }
@@ -407,6 +408,10 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
         r->status = OPT_FAILED;
         memcpy(r->message, w.err, sizeof r->message);
     }
+    /* Ipopt gave up (local infeasibility, restoration failure, a step too small: the profile problems'
+     * piecewise-smooth mission rows lead there) but a feasible iterate was kept: that is a result, not a
+     * failure; the message keeps Ipopt's status for the summary */
+    if (r->status == OPT_FAILED && !w.err[0] && s->keep_best > 0 && w.best_iter >= 0) r->status = OPT_STOPPED;
     r->iter_x = w.n_hist ? w.hist[w.n_hist - 1].iter : 0;
     if (s->keep_best > 0 && w.best_iter >= 0 && r->status != OPT_INTERRUPTED && r->status != OPT_FAILED) {
         memcpy(x, w.best_x, n * sizeof *x); /* the best feasible iterate instead of the last */

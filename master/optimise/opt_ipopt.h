@@ -92,6 +92,8 @@ typedef enum {
     OPT_ACCEPTABLE,           /* Ipopt's acceptable level reached */
     OPT_MAX_ITER,             /* the iteration limit stopped it */
     OPT_INTERRUPTED,          /* SIGINT/SIGTERM or on_iter: checkpoint written, stopped */
+    OPT_STOPPED,              /* Ipopt stopped otherwise (ipopt_status, message) with keep_best and a best
+                               * feasible iterate: the result is that iterate */
     OPT_FAILED                /* anything else (message in opt_result.message) */
 } opt_status;
 

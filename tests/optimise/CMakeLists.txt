@@ -4,7 +4,7 @@ file(MAKE_DIRECTORY ${OPT_WORK})
 
 add_executable(test_opt_driver test_opt_driver.c)
 target_link_libraries(test_opt_driver acs_optimise m)
-foreach(t hs71 quadratic evalerror kill sigint badcheckpoint)
+foreach(t hs71 quadratic evalerror stopped kill sigint badcheckpoint)
   acs_add_test(NAME optimise.driver.${t} COMMAND test_opt_driver ${OPT_WORK} ${t})
 endforeach()
 

@@ -1,6 +1,6 @@
 /* test_opt_driver.c: the Ipopt driver on small problems with known optima; checkpoint, kill -9, resume, SIGINT.
  *
- * Usage: test_opt_driver <work dir> <hs71|quadratic|evalerror|kill|sigint|badcheckpoint>
+ * Usage: test_opt_driver <work dir> <hs71|quadratic|evalerror|stopped|kill|sigint|badcheckpoint>
  *   hs71       Hock-Schittkowski 71 (the problem of Ipopt's own examples): f* = 17.0140171451792 at
  *              x* = (1, 4.7429996, 3.8211500, 1.3794083) (Hock & Schittkowski 1981; Ipopt's documented
  *              solution); relative 1e-6 on x and 1e-8 on f* (tol 1e-9 on the KKT conditions).
@@ -10,6 +10,10 @@
  *   evalerror  min 10 (x0 - 2)^2 + (x1 - 1)^2, the function undefined for x0 > 3 (callback error): from 0
  *              the first L-BFGS step (unit initial Hessian: step -grad = 40) lands in the error region; the
  *              run must record the error, shorten the step and still reach (2, 1) to 1e-6.
+ *   stopped    min (x0 - 10)^2 + (x1 - 1)^2, x0 + x1 <= 100, keep_best set, and an ipopt.opt in the work
+ *              dir that makes Ipopt give up (diverging_iterates_tol 3: status 4 on the way to x0 = 10): the
+ *              driver must return status "stopped" with the best feasible iterate it kept (feasible, better
+ *              than the start's f = 101, no recorded iterate better), not "failed".
  *   kill       chained Rosenbrock (n = 10, x* = 1): a child process is killed with SIGKILL after iteration
  *              6's checkpoint (and again after iteration 0's). Resumed three ways from copies of its work
  *              files:
@@ -186,6 +190,55 @@ static void test_evalerror(void)
     CHECK_ABS(x[1], 1, 1e-6, "evalerror x1*");
     printf("evalerror: %d evaluation errors, %d iterations\n", r.n_eval_errors, r.n_hist - 1);
     opt_result_free(&r);
+}
+
+/* ---- Ipopt gives up; the best feasible iterate is the result ---- */
+static int st_eval(void *u, const double *x, double *f, double *g)
+{
+    (void)u;
+    *f = (x[0] - 10) * (x[0] - 10) + (x[1] - 1) * (x[1] - 1);
+    g[0] = x[0] + x[1];
+    return 0;
+}
+
+static int st_deriv(void *u, const double *x, double *gr, double *j)
+{
+    (void)u;
+    gr[0] = 2 * (x[0] - 10);
+    gr[1] = 2 * (x[1] - 1);
+    j[0] = j[1] = 1;
+    return 0;
+}
+
+static void test_stopped(const char *dir)
+{
+    /* Ipopt reads ipopt.opt from the working directory: its divergence test at |x| > 3 stops it (status 4,
+     * Diverging_Iterates) on the way to x0 = 10, a deterministic "gave up" */
+    char path[4096];
+    snprintf(path, sizeof path, "%s/ipopt.opt", dir);
+    FILE *f = fopen(path, "w");
+    CHECK(f && fputs("diverging_iterates_tol 3\n", f) >= 0 && fclose(f) == 0, "write ipopt.opt");
+    CHECK(chdir(dir) == 0, "chdir to the work dir");
+    static const double lo[2] = {-50, -50}, up[2] = {50, 50}, glo[1] = {-1e20}, gup[1] = {100};
+    static const int jr[2] = {0, 0}, jc[2] = {0, 1};
+    opt_problem p = {.n = 2, .m = 1, .x_lo = lo, .x_up = up, .g_lo = glo, .g_up = gup, .nnz = 2, .jac_row = jr,
+                     .jac_col = jc, .eval = st_eval, .eval_deriv = st_deriv};
+    opt_settings s;
+    opt_settings_default(&s);
+    s.keep_best = 1e-6;
+    double x[2] = {0, 0};
+    opt_result r;
+    const int rc = opt_solve(&p, &s, x, &r);
+    const double fx = (x[0] - 10) * (x[0] - 10) + (x[1] - 1) * (x[1] - 1);
+    printf("stopped: status %s (Ipopt %d: %s), result iteration %d of %d, x = (%.6f, %.6f), f %.6g\n",
+           opt_status_name(r.status), r.ipopt_status, r.message, r.iter_x, r.n_hist - 1, x[0], x[1], fx);
+    CHECK(rc == 0 && r.status == OPT_STOPPED, "Ipopt gave up with a feasible iterate kept: status stopped");
+    CHECK(r.ipopt_status == 4, "Ipopt's own status: Diverging_Iterates (4)");
+    CHECK(x[0] + x[1] <= 100 && fx < 101.0, "the result is feasible and better than the start (f = 101)");
+    CHECK(r.iter_x >= 0 && r.iter_x < r.n_hist && fx <= r.hist[0].f, "the result is a recorded iterate, the best");
+    for (int k = 0; k < r.n_hist; ++k) CHECK(r.hist[k].f >= r.hist[r.iter_x].f, "no recorded iterate is better");
+    opt_result_free(&r);
+    remove("ipopt.opt");
 }
 
 /* ---- chained Rosenbrock for checkpoint / resume ---- */
@@ -442,13 +495,14 @@ static void test_badcheckpoint(const char *dir)
 int main(int argc, char **argv)
 {
     if (argc < 3) {
-        fprintf(stderr, "usage: %s <work dir> <hs71|quadratic|evalerror|kill|sigint|badcheckpoint>\n", argv[0]);
+        fprintf(stderr, "usage: %s <work dir> <hs71|quadratic|evalerror|stopped|kill|sigint|badcheckpoint>\n", argv[0]);
         return 2;
     }
     const char *what = argv[2];
     if (strcmp(what, "hs71") == 0) test_hs71();
     else if (strcmp(what, "quadratic") == 0) test_quadratic();
     else if (strcmp(what, "evalerror") == 0) test_evalerror();
+    else if (strcmp(what, "stopped") == 0) test_stopped(argv[1]);
     else if (strcmp(what, "kill") == 0) test_kill(argv[1]);
     else if (strcmp(what, "sigint") == 0) test_sigint(argv[1]);
     else if (strcmp(what, "badcheckpoint") == 0) test_badcheckpoint(argv[1]);
