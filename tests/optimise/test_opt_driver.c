@@ -39,6 +39,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -214,11 +215,14 @@ static void test_stopped(const char *dir)
 {
     /* Ipopt reads ipopt.opt from the working directory: its divergence test at |x| > 3 stops it (status 4,
      * Diverging_Iterates) on the way to x0 = 10, a deterministic "gave up" */
-    char path[4096];
-    snprintf(path, sizeof path, "%s/ipopt.opt", dir);
+    /* (in a folder of its own: the other tests share the work dir and must not read this ipopt.opt) */
+    char sub[4096], path[4200];
+    snprintf(sub, sizeof sub, "%s/stopped", dir);
+    CHECK(mkdir(sub, 0777) == 0 || errno == EEXIST, "make the test's folder");
+    snprintf(path, sizeof path, "%s/ipopt.opt", sub);
     FILE *f = fopen(path, "w");
     CHECK(f && fputs("diverging_iterates_tol 3\n", f) >= 0 && fclose(f) == 0, "write ipopt.opt");
-    CHECK(chdir(dir) == 0, "chdir to the work dir");
+    CHECK(chdir(sub) == 0, "chdir to the test's folder");
     static const double lo[2] = {-50, -50}, up[2] = {50, 50}, glo[1] = {-1e20}, gup[1] = {100};
     static const int jr[2] = {0, 0}, jc[2] = {0, 1};
     opt_problem p = {.n = 2, .m = 1, .x_lo = lo, .x_up = up, .g_lo = glo, .g_up = gup, .nnz = 2, .jac_row = jr,
