@@ -162,6 +162,15 @@ static int parse_segment(const char *file, int j, const cJSON *s, mst_mission_pr
     return 0;
 }
 
+int mst_mission_program_set_reserve(mst_mission_program *p, double reserve)
+{
+    if (reserve > 0.0) {
+        p->has_min_landing_fuel = 1;
+        p->min_landing_fuel = reserve;
+    }
+    return 0;
+}
+
 int mst_mission_program_load(const char *path, mst_mission_program *p, char *err, size_t err_len)
 {
     memset(p, 0, sizeof *p);

@@ -46,6 +46,10 @@ typedef struct mst_mission_program {
 /* Reads and validates path. Returns 0, or -1 with err. */
 int mst_mission_program_load(const char *path, mst_mission_program *p, char *err, size_t err_len);
 
+/* reserve > 0: the minimum landing fuel (start.min_landing_fuel_kg) set to reserve kg; 0: unchanged.
+ * Returns 0 (an int so that it chains after mst_mission_program_load). */
+int mst_mission_program_set_reserve(mst_mission_program *p, double reserve);
+
 /* Sets the program on a Mission unit that is instantiated and not yet initialised (parameters n_seg,
  * seg[j].id/kind/event, inputs seg[j].c1/c2/end_value, m_payload). Returns 0, or -1 with err. */
 int mst_mission_program_apply(mst_fmu *mission, const mst_mission_program *p, char *err, size_t err_len);

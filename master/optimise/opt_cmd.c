@@ -59,6 +59,8 @@ void opt_cmd_optimise_help(void)
            "                  (default euler; heun and simpson without split steps), on the start design's grid\n"
            "  --mission-t-est S  the grid's mission-time estimate instead of the start design's (h = S / N; the\n"
            "                  study passes its initial design's, so that every design is flown on one grid)\n"
+           "  --mission-reserve KG  the minimum landing fuel instead of the case's start.min_landing_fuel_kg (the\n"
+           "                  study passes its initial design's landing fuel on the study's grid)\n"
            "  --resume        continue from DIR.work/checkpoint.json (after a kill, Ctrl-C or --max-iter)\n"
            "  Ctrl-C (SIGINT) or SIGTERM: the current iteration's checkpoint is written, exit status 130.\n");
 }
@@ -138,6 +140,16 @@ static int opt_cmd_parse(int argc, char **argv, opt_cmd_opts *o)
                 return 2;
             }
             o->study.mission_t_est = v;
+        } else if (strcmp(a, "--mission-reserve") == 0 && has) {
+            char *end = NULL;
+            double v = strtod(argv[++i], &end);
+            if (!end || *end || !(v > 0.0) || !(v < 1e6)) {
+                fprintf(stderr, "aerocosim optimise: --mission-reserve \"%s\": must be a fuel mass in kg, > 0\n",
+                        argv[i]);
+                free(rest);
+                return 2;
+            }
+            o->study.mission_reserve = v;
         } else if (strcmp(a, "--mission-scheme") == 0 && has) {
             ++i;
             if (strcmp(argv[i], "euler") == 0) o->study.mission_scheme = MST_MISSION_EULER;
@@ -189,6 +201,7 @@ static cJSON *opt_problem_json(const opt_cmd_opts *o, const char *case_dir, int 
     cJSON_AddNumberToObject(j, "mission_steps", o->study.mission_steps);
     cJSON_AddNumberToObject(j, "mission_scheme", o->study.mission_scheme);
     cJSON_AddNumberToObject(j, "mission_t_est", o->study.mission_t_est);
+    cJSON_AddNumberToObject(j, "mission_reserve", o->study.mission_reserve);
     cJSON_AddNumberToObject(j, "n", n);
     cJSON_AddNumberToObject(j, "m", m);
     return j;

@@ -385,7 +385,8 @@ static int opt_samples(opt_study *st, char *err, size_t err_len)
     }
     mst_mission_settings ms;
     mst_mission_settings_default(&ms);
-    if (mst_mission_program_load(mfile, &prog, err, err_len) || mst_mission_coupled_prepare(st->s, &prog, &mc, err, err_len) ||
+    if (mst_mission_program_load(mfile, &prog, err, err_len) || mst_mission_program_set_reserve(&prog, st->set.mission_reserve) ||
+        mst_mission_coupled_prepare(st->s, &prog, &mc, err, err_len) ||
         mst_mission_run(mc.mission, &ms, mst_mission_coupled_aero, &mc, &res, err, err_len) ||
         mst_deriv_samples_from_mission(&res, &mc, st->n_samples, &st->smp, err, err_len))
         goto out;
@@ -415,7 +416,9 @@ static int opt_mission_setup(opt_study *st, char *err, size_t err_len)
         snprintf(err, err_len, "%s: the case names no mission file (objective fuel needs it)", mst_case_dir(st->c));
         return -1;
     }
-    if (mst_mission_program_load(mfile, &st->prog, err, err_len)) return -1;
+    if (mst_mission_program_load(mfile, &st->prog, err, err_len) ||
+        mst_mission_program_set_reserve(&st->prog, st->set.mission_reserve))
+        return -1;
     if (!st->prog.has_fuel0 || !st->prog.has_min_landing_fuel) {
         snprintf(err, err_len, "%s: start.%s missing: objective fuel needs the fixed initial fuel and the reserve "
                  "(aerocosim reserve writes both)", mfile, st->prog.has_fuel0 ? "min_landing_fuel_kg" : "fuel_kg");

@@ -80,6 +80,8 @@ typedef struct opt_study_settings {
     int mission_steps;        /* fuel, range: communication steps of the mission (0: 100) */
     int mission_scheme;       /* fuel, range: mst_mission_scheme (heun and simpson without split steps) */
     double mission_t_est;     /* s, > 0: the grid's mission-time estimate (h = t / steps); 0: the start design's */
+    double mission_reserve;   /* kg, > 0: the minimum landing fuel instead of the case's start.min_landing_fuel_kg
+                               * (a study on another grid than the reserve's: its own grid's); 0: the case's */
     opt_con_mode constraints; /* the load cases' criteria rows: patches, patch-ks, type-ks (opt_aggregate.h) */
     const mst_point_settings *point; /* point tolerances; NULL: the case's (tests of derivatives tighten them) */
     int verbose;

@@ -14,13 +14,14 @@
 void mst_cmd_payload_range_help(void)
 {
     printf("usage: aerocosim payload-range <case dir> [--design FILE] [--out DIR] [--scheme euler|heun|simpson]\n"
-           "                               [--steps N] [--fmu-dir DIR] [--verbose]\n"
+           "                               [--steps N] [--reserve KG] [--fmu-dir DIR] [--verbose]\n"
            "The payload-range envelope of a design: maximum payload at MTOW, MTOW with full tanks, and the\n"
            "ferry (full tanks, no payload), each flown as the fully coupled reference mission (mission.json)\n"
            "with the second cruise's length found (secant) so that it lands with the reserve.\n"
            "  --design FILE  the structural design (design.json of `aerocosim optimise`); default the initial\n"
            "  --out DIR      results folder (default out/<case name>-payload-range), complete or not at all\n"
            "  --scheme, --steps  the missions' coupling scheme and communication steps (as `aerocosim mission`)\n"
+           "  --reserve KG   the landing fuel of every corner instead of the case's reserve\n"
            "Writes payload_range.csv, payload_range.svg and summary.txt; prints the corners.\n");
 }
 

@@ -36,7 +36,7 @@ void mst_cmd_study_help(void)
 {
     printf("usage: aerocosim study <case dir> [--out DIR] [--jobs N] [--resume] [--objectives LIST] [--max-iter N]\n"
            "                       [--scheme S] [--steps N] [--load-cases L] [--no-accuracy] [--no-payload-range]\n"
-           "                       [--no-profiles] [--fmu-dir DIR] [--verbose]\n"
+           "                       [--no-profiles] [--reserve KG] [--fmu-dir DIR] [--verbose]\n"
            "Optimises every objective (default owe,drag2,drag6,ld2,ld6,breguet,fuel,range,fuel+profile), re-flies\n"
            "the initial and every optimised design on the fixed reference profile (same program, the initial\n"
            "design's take-off fuel) with its load-case criteria, draws the payload-range of the initial and the\n"
@@ -54,6 +54,9 @@ void mst_cmd_study_help(void)
            "  --no-payload-range  skip the payload-range envelopes (for reduced studies)\n"
            "  --no-profiles    skip the profile optimisations and optimised_profile.* (for reduced studies)\n"
            "  --load-cases L   optimise and check only these load cases (e.g. LC01,LC02; default all)\n"
+           "  --reserve KG     the minimum landing fuel of every mission; default: the initial design's landing\n"
+           "                   fuel on the study's grid (the case's reserve is the same quantity on the case's\n"
+           "                   default grid: on another grid the initial design would miss it by a few kg)\n"
            "Progress on stderr: each task's start and end, every 10 s the running optimisations' iteration,\n"
            "elapsed time and an estimate of the rest.\n");
 }
@@ -61,10 +64,11 @@ void mst_cmd_study_help(void)
 void mst_cmd_study_design_help(void)
 {
     printf("usage: aerocosim study-design <case dir> --out DIR [--design FILE] [--label L] [--scheme S] [--steps N]\n"
-           "                              [--load-cases L] [--own-profile] [--fmu-dir DIR] [--verbose]\n"
+           "                              [--load-cases L] [--own-profile] [--reserve KG] [--fmu-dir DIR] [--verbose]\n"
            "One design of a study: OWE, every per-patch criterion of every load case, deflection and twist under\n"
            "2.5 g, and the reference mission on the fixed profile (the initial design's take-off fuel); with\n"
            "--own-profile on the design file's own mission variables (a profile optimisation's design.json).\n"
+           "--reserve KG: the minimum landing fuel instead of the case's (the study passes its grid's).\n"
            "Writes design.csv, stations.csv, profile.csv into DIR (complete or not at all).\n");
 }
 
@@ -93,8 +97,7 @@ int mst_cmd_study_design(int argc, char **argv)
     }
     char err[8192];
     if (mst_study_design_run(o.c.case_dir, o.c.fmu_dir, o.design, label, o.load_cases, o.scheme, o.steps, own_profile,
-                             o.c.verbose,
-                             o.c.out_dir, err, sizeof err) != 0) {
+                             o.c.verbose, o.reserve, o.c.out_dir, NULL, NULL, err, sizeof err) != 0) {
         fprintf(stderr, "aerocosim study-design: %s\naerocosim study-design: nothing written\n", err);
         return 1;
     }
@@ -120,7 +123,7 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
     const char *scheme = mst_study_scheme_name(o->scheme);
     snprintf(steps, sizeof steps, "%d", o->steps);
     snprintf(iters, sizeof iters, "%d", o->max_iter);
-    const char *fl[] = {"--fmu-dir", o->c.fmu_dir, "--scheme", scheme, "--steps", steps};
+    const char *fl[] = {"--fmu-dir", o->c.fmu_dir, "--scheme", scheme, "--steps", steps, "--reserve", o->grid_reserve};
     mst_study_task *t;
     int have_fuel = 0;
     for (int i = 0; i < n_obj; ++i) {
@@ -128,9 +131,10 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
         snprintf(ck, sizeof ck, "%s.work/checkpoint.json", out);
         /* the study's mission scheme and steps for the mission and sampled objectives (and the structural
          * ones, which ignore them): a re-flight then reproduces the optimiser's mission (mst_study_design.c) */
-        const char *a[20] = {"optimise", o->c.case_dir, "--objective", obj[i], "--out", out, "--fmu-dir", o->c.fmu_dir,
-                             "--mission-scheme", scheme, "--mission-steps", steps, "--mission-t-est", o->grid_t_est};
-        int n = 14;
+        const char *a[24] = {"optimise", o->c.case_dir, "--objective", obj[i], "--out", out, "--fmu-dir", o->c.fmu_dir,
+                             "--mission-scheme", scheme, "--mission-steps", steps, "--mission-t-est", o->grid_t_est,
+                             "--mission-reserve", o->grid_reserve};
+        int n = 16;
         if (o->load_cases)
             a[n++] = "--load-cases", a[n++] = o->load_cases;
         if (o->max_iter > 0)
@@ -148,12 +152,12 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
     }
     snprintf(out, sizeof out, "%s/design-initial", work);
     const char *di[] = {"study-design", o->c.case_dir, "--out", out, "--label", "initial", fl[0], fl[1], fl[2], fl[3],
-                        fl[4], fl[5], "--load-cases", o->load_cases};
-    if (!mst_study_plan_add(p, "design initial", 0, out, "design.csv", o->load_cases ? 14 : 12, di))
+                        fl[4], fl[5], fl[6], fl[7], "--load-cases", o->load_cases};
+    if (!mst_study_plan_add(p, "design initial", 0, out, "design.csv", o->load_cases ? 16 : 14, di))
         return -1;
     snprintf(out, sizeof out, "%s/pr-initial", work);
-    const char *pi[] = {"payload-range", o->c.case_dir, "--out", out, fl[0], fl[1], fl[2], fl[3], fl[4], fl[5]};
-    if (payload_range && !mst_study_plan_add(p, "payload-range initial", 0, out, "payload_range.csv", 10, pi))
+    const char *pi[] = {"payload-range", o->c.case_dir, "--out", out, fl[0], fl[1], fl[2], fl[3], fl[4], fl[5], fl[6], fl[7]};
+    if (payload_range && !mst_study_plan_add(p, "payload-range initial", 0, out, "payload_range.csv", 12, pi))
         return -1;
     if (accuracy) {
         snprintf(out, sizeof out, "%s/accuracy", work);
@@ -165,18 +169,18 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
         snprintf(out, sizeof out, "%s/design-%s", work, obj[i]);
         snprintf(design, sizeof design, "%s/opt-%s/design.json", work, obj[i]);
         const char *dd[] = {"study-design", o->c.case_dir, "--out", out, "--label", obj[i], "--design", design,
-                            fl[0], fl[1], fl[2], fl[3], fl[4], fl[5], "--load-cases", o->load_cases};
+                            fl[0], fl[1], fl[2], fl[3], fl[4], fl[5], fl[6], fl[7], "--load-cases", o->load_cases};
         char name[64];
         snprintf(name, sizeof name, "design %s", obj[i]);
-        if (!mst_study_plan_add(p, name, 1, out, "design.csv", o->load_cases ? 16 : 14, dd))
+        if (!mst_study_plan_add(p, name, 1, out, "design.csv", o->load_cases ? 18 : 16, dd))
             return -1;
     }
     if (have_fuel && payload_range) {
         snprintf(out, sizeof out, "%s/pr-fuel", work);
         snprintf(design, sizeof design, "%s/opt-fuel/design.json", work);
         const char *pf[] = {"payload-range", o->c.case_dir, "--out", out, "--design", design,
-                            fl[0], fl[1], fl[2], fl[3], fl[4], fl[5]};
-        if (!mst_study_plan_add(p, "payload-range fuel", 1, out, "payload_range.csv", 12, pf))
+                            fl[0], fl[1], fl[2], fl[3], fl[4], fl[5], fl[6], fl[7]};
+        if (!mst_study_plan_add(p, "payload-range fuel", 1, out, "payload_range.csv", 14, pf))
             return -1;
     }
     return profiles ? mst_study_plan_profiles(p, o, obj, n_obj, work) : 0;
@@ -252,14 +256,21 @@ int mst_cmd_study(int argc, char **argv)
     mpi_barrier();
     static mst_study_plan plan;
     memset(&plan, 0, sizeof plan);
-    if (rc == MST_STUDY_OK) { /* the one mission grid of the study (mst_study_design.h) */
-        double t_grid = 0.0;
+    if (rc == MST_STUDY_OK) { /* the one mission grid of the study and its reserve (mst_study_design.h) */
+        double t_grid = 0.0, reserve = 0.0;
         char e2[4096];
-        if (mst_study_grid_t_est(&o, &t_grid, e2, sizeof e2) != 0) {
-            fprintf(stderr, "aerocosim study: the initial design's mission-time estimate: %s\n", e2);
+        if (mst_study_grid(&o, &t_grid, &reserve, e2, sizeof e2) != 0) {
+            fprintf(stderr, "aerocosim study: the initial design on the study's grid: %s\n", e2);
             rc = 1;
-        } else
+        } else {
             snprintf(o.grid_t_est, sizeof o.grid_t_est, "%.17g", t_grid);
+            /* --reserve given: the user's; otherwise the initial design's landing fuel on this grid */
+            snprintf(o.grid_reserve, sizeof o.grid_reserve, "%.17g", o.reserve > 0.0 ? o.reserve : reserve);
+            if (rank == 0)
+                fprintf(stderr, "study: mission grid T_est %.1f s (h = %.2f s); reserve %.3f kg (%s)\n", t_grid,
+                        t_grid / o.steps, o.reserve > 0.0 ? o.reserve : reserve,
+                        o.reserve > 0.0 ? "--reserve" : "the initial design's landing fuel on this grid");
+        }
     }
     if (rc == MST_STUDY_OK && make_plan(&o, obj, n_obj, work, accuracy, payload_range, profiles, &plan) != 0) {
         fprintf(stderr, "aerocosim study: too many tasks\n");

@@ -157,25 +157,10 @@ static int write_result(const char *out, const char *case_dir, const mst_study_d
     return -1;
 }
 
-int mst_study_grid_t_est(const mst_study_opts *o, double *t_est, char *err, size_t err_len)
-{
-    mst_case *c = NULL;
-    mst_system *s = NULL;
-    mst_mission_program prog;
-    mst_mission_coupled mc;
-    const int rc = mst_study_open(o, &c, &s, &prog, err, err_len) == 0 &&
-                           mst_mission_coupled_prepare(s, &prog, &mc, err, err_len) == 0 &&
-                           mst_mission_estimate_time(mc.mission, NULL, t_est, err, err_len) == 0
-                       ? 0
-                       : -1;
-    mst_system_close(&s);
-    mst_case_free(&c);
-    return rc;
-}
-
 int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *design, const char *label,
                          const char *load_cases, mst_mission_scheme scheme, int steps, int own_profile, int verbose,
-                         const char *out, char *err, size_t err_len)
+                         double reserve, const char *out, mst_study_design *d_out, double *t_grid_out, char *err,
+                         size_t err_len)
 {
     struct timespec t0, t1;
     clock_gettime(CLOCK_MONOTONIC, &t0);
@@ -196,7 +181,7 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
         goto done;
     }
     if (mst_mission_program_load(mst_case_mission_file(c), &prog, err, err_len) != 0 ||
-        !(s = mst_system_open(c, fmu_dir, &cb, err, err_len)))
+        mst_mission_program_set_reserve(&prog, reserve) || !(s = mst_system_open(c, fmu_dir, &cb, err, err_len)))
         goto done;
     /* the initial design's take-off fuel, then the design */
     mst_mission_coupled mc;
@@ -275,8 +260,10 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
         free(xs);
         goto done;
     }
-    rc = write_result(out, case_dir, &d, &res, xs, (int)nxs, err, err_len);
+    rc = out ? write_result(out, case_dir, &d, &res, xs, (int)nxs, err, err_len) : 0;
     free(xs);
+    if (rc == 0 && d_out) *d_out = d;
+    if (rc == 0 && t_grid_out) *t_grid_out = t_grid;
 done:
     mst_mission_result_free(&res);
     mst_system_close(&s);
@@ -367,5 +354,20 @@ int mst_study_profile_read(const char *dir, double **distance, double **altitude
         (*altitude)[(*n)++] = h;
     }
     fclose(f);
+    return 0;
+}
+
+int mst_study_grid(const mst_study_opts *o, double *t_est, double *reserve, char *err, size_t err_len)
+{
+    mst_study_design d;
+    if (mst_study_design_run(o->c.case_dir, o->c.fmu_dir, NULL, "initial", o->load_cases, o->scheme, o->steps, 0,
+                             o->c.verbose, 0.0, NULL, &d, t_est, err, err_len) != 0)
+        return -1;
+    if (d.mission_error[0]) {
+        snprintf(err, err_len, "the initial design cannot fly the reference program on the study's grid: %s",
+                 d.mission_error);
+        return -1;
+    }
+    *reserve = d.landing_fuel;
     return 0;
 }

@@ -46,16 +46,24 @@ typedef struct mst_study_design {
  * still a result: its OWE, criteria and 2.5 g shape, take-off mass, feasible 0, the mission's message in
  * mission_error.txt, NaN in the mission's fields and an empty profile.csv; any other failure writes
  * nothing.
- * scheme, steps: the mission's; load_cases: comma-separated ids of the load cases to check (NULL: all).
+ * scheme, steps: the mission's; load_cases: comma-separated ids of the load cases to check (NULL: all);
+ * reserve > 0: the minimum landing fuel instead of the case's. out NULL: nothing written; d_out (may be
+ * NULL): the row, with the grid's T_est in *t_grid (may be NULL).
  * Returns 0, or -1 with err. */
 int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *design, const char *label,
                          const char *load_cases, mst_mission_scheme scheme, int steps, int own_profile, int verbose,
-                         const char *out, char *err, size_t err_len);
+                         double reserve, const char *out, mst_study_design *d_out, double *t_grid, char *err,
+                         size_t err_len);
 
-/* The study's mission grid: the mission-time estimate T_est of the case's initial design (o->design NULL) on
- * its reference program (h = T_est / N for every mission of the study: study-design computes the same value itself and
- * the optimisations get it with --mission-t-est). 0, or -1 with err. */
-int mst_study_grid_t_est(const mst_study_opts *o, double *t_est, char *err, size_t err_len);
+/* The study's mission grid and reserve: the mission-time estimate T_est of the case's initial design on its
+ * reference program (h = T_est / N for every mission of the study: study-design computes the same value
+ * itself and the optimisations get it with --mission-t-est), and that design's landing fuel on the
+ * fixed profile flown on this grid, by the very computation of the study's "design initial" row
+ * (mst_study_design_run), as the study's reserve: the case's reserve is the initial design's landing fuel
+ * on its own default grid (A320.md, `aerocosim reserve`), and on another grid the same definition gives a
+ * few kg more or less (5.7 kg at Euler 50 for the a320 case), which the initial design would then miss.
+ * 0, or -1 with err. */
+int mst_study_grid(const mst_study_opts *o, double *t_est, double *reserve, char *err, size_t err_len);
 
 /* Reads design.csv and stations.csv of a folder written by mst_study_design_run. 0, or -1 with err. */
 int mst_study_design_read(const char *dir, mst_study_design *d, char *err, size_t err_len);

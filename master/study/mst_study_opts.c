@@ -76,6 +76,13 @@ int mst_study_opts_parse_any(int argc, char **argv, mst_study_opts *o, void (*he
         } else if (study && !strcmp(a, "--max-iter") && has) {
             if (int_arg(cmd, a, argv[++i], 1, 100000, &o->max_iter) != 0)
                 return 2;
+        } else if (!strcmp(a, "--reserve") && has) {
+            char *end = NULL;
+            o->reserve = strtod(argv[++i], &end);
+            if (!end || *end || !(o->reserve > 0.0) || !(o->reserve < 1e6)) {
+                fprintf(stderr, "aerocosim %s: --reserve \"%s\": must be a fuel mass in kg, > 0\n", cmd, argv[i]);
+                return 2;
+            }
         } else if (!strcmp(a, "--load-cases") && has)
             o->load_cases = argv[++i];
         else if (study && !strcmp(a, "--resume"))
@@ -137,7 +144,7 @@ int mst_study_open(const mst_study_opts *o, mst_case **c, mst_system **s, mst_mi
         snprintf(err, err_len, "%s: the case names no mission file", mst_case_file(*c));
         return -1;
     }
-    if (mst_mission_program_load(mfile, prog, err, err_len) != 0)
+    if (mst_mission_program_load(mfile, prog, err, err_len) != 0 || mst_mission_program_set_reserve(prog, o->reserve))
         return -1;
     mst_callbacks cb = {mst_cmd_log, (void *)&o->c.verbose, 0}; /* o outlives the system */
     *s = mst_system_open(*c, o->c.fmu_dir, &cb, err, err_len);

@@ -23,7 +23,9 @@ typedef struct mst_study_opts {
     int n_obj;                  /* --objectives a,b,c (default every objective of SPEC.md) */
     const char *obj[MST_STUDY_MAX_OBJ];
     char obj_buf[512];
-    char grid_t_est[40];        /* the study's mission grid (mst_study_grid_t_est) as --mission-t-est's value */
+    double reserve;             /* --reserve KG: the minimum landing fuel instead of the case's (0: the case's) */
+    char grid_t_est[40];        /* the study's mission grid (mst_study_grid) as --mission-t-est's value */
+    char grid_reserve[40];      /* the study's reserve on that grid (mst_study_grid) as --reserve's value */
 } mst_study_opts;
 
 /* Parses argv; with study == 0 the study-only options are refused. Returns 0, 1 after --help (printed),

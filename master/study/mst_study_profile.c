@@ -16,9 +16,10 @@ static int plan_design(mst_study_plan *p, const mst_study_opts *o, const char *l
     snprintf(iters, sizeof iters, "%d", o->max_iter);
     snprintf(out, sizeof out, "%s/prof-%s", work, label);
     snprintf(ck, sizeof ck, "%s.work/checkpoint.json", out);
-    const char *a[20] = {"optimise", o->c.case_dir, "--objective", "profile", "--out", out, "--fmu-dir", o->c.fmu_dir,
-                         "--mission-scheme", scheme, "--mission-steps", steps, "--mission-t-est", o->grid_t_est};
-    int n = 14;
+    const char *a[24] = {"optimise", o->c.case_dir, "--objective", "profile", "--out", out, "--fmu-dir", o->c.fmu_dir,
+                         "--mission-scheme", scheme, "--mission-steps", steps, "--mission-t-est", o->grid_t_est,
+                         "--mission-reserve", o->grid_reserve};
+    int n = 16;
     if (design)
         a[n++] = "--design", a[n++] = design;
     if (o->max_iter > 0)
@@ -35,9 +36,10 @@ static int plan_design(mst_study_plan *p, const mst_study_opts *o, const char *l
     snprintf(dj, sizeof dj, "%s/design.json", out);
     snprintf(fly, sizeof fly, "%s/oprof-%s", work, label);
     const char *f[] = {"study-design", o->c.case_dir, "--out", fly, "--label", label, "--design", dj, "--own-profile",
-                       "--fmu-dir", o->c.fmu_dir, "--scheme", scheme, "--steps", steps, "--load-cases", o->load_cases};
+                       "--fmu-dir", o->c.fmu_dir, "--scheme", scheme, "--steps", steps, "--reserve", o->grid_reserve,
+                       "--load-cases", o->load_cases};
     snprintf(name, sizeof name, "optimised profile %s", label);
-    return mst_study_plan_add(p, name, ph + 1, fly, "design.csv", o->load_cases ? 17 : 15, f) ? 0 : -1;
+    return mst_study_plan_add(p, name, ph + 1, fly, "design.csv", o->load_cases ? 19 : 17, f) ? 0 : -1;
 }
 
 int mst_study_plan_profiles(mst_study_plan *p, const mst_study_opts *o, const char *const *obj, int n_obj,

@@ -10,7 +10,7 @@
  *  - every row's constraints: take-off mass = OWE + payload + the initial design's fuel (the fixed-profile
  *    rule, 2e-6 kg: the CSV's 6-decimal rounding), landing fuel = take-off fuel - trip fuel (2e-6 kg); the feasible flag is exactly
  *    (largest per-patch criterion <= 0, take-off <= MTOW, landing fuel >= reserve) and the initial design is
- *    feasible; the OWE design's largest criterion equals the optimiser's own constraint violation (its
+ *    feasible, landing with exactly the study's reserve (its landing fuel on the study's grid, 2e-6 kg); the OWE design's largest criterion equals the optimiser's own constraint violation (its
  *    history, 6 digits) or is <= 0 where that is 0. (Two iterations do not make a converged design: the
  *    invariant "every optimised row is feasible" holds for converged optimisations only);
  *  - the table is sorted by trip fuel, and its changes are against the initial row (1e-6 kg);
@@ -136,6 +136,17 @@ static int read_table(const char *path, trow *r, int max)
     return n;
 }
 
+/* A table row's feasible flag against its own numbers: largest criterion <= 0, take-off <= MTOW, landing
+ * fuel >= reserve. The table's landing fuel has 6 decimals, so within 1e-6 kg of the reserve (the initial
+ * design lands with exactly the study's reserve, which the profile optimisations keep as a bound) the
+ * landing condition cannot be decided from the CSV and either flag agrees with it. */
+static int flag_agrees(const double *v, double mtow, double reserve)
+{
+    const int rest = v[8] <= 0.0 && v[6] <= mtow + 1e-6;
+    if (fabs(v[7] - reserve) <= 1e-6) return v[9] == (double)rest || (v[9] == 0.0 && rest);
+    return v[9] == (double)(rest && v[7] >= reserve);
+}
+
 /* design.csv of a design task: reserve (column 8), mtow (6), fuel0 (4) */
 static int read_design(const char *dir, double *fuel0, double *mtow, double *reserve)
 {
@@ -214,9 +225,13 @@ static void check_table(const char *dir, const char *work, trow *r, int *n_out)
         CHECK_ABS(v[4], v[3] - r[ini].v[3], 2e-6, "d_trip against the initial row");
         CHECK_ABS(v[6], v[0] + 20000.0 + fuel0, 2e-6, "take-off = OWE + payload + the initial design's fuel");
         CHECK_ABS(v[7], fuel0 - v[3], 2e-6, "landing fuel = take-off fuel - trip fuel");
-        CHECK(v[9] == (v[8] <= 0.0 && v[6] <= mtow + 1e-6 && v[7] >= reserve), "the feasible flag agrees");
-        if (i == ini)
+        CHECK(flag_agrees(v, mtow, reserve), "the feasible flag agrees");
+        if (i == ini) {
             CHECK(v[9] == 1.0, "the initial design is feasible");
+            /* the study's reserve is the initial design's landing fuel on the study's grid (mst_study_grid):
+             * the initial row lands with exactly it (the same computation; 2e-6 kg: the CSV's rounding) */
+            CHECK_ABS(v[7], reserve, 2e-6, "the initial design lands with exactly the study's reserve");
+        }
         if (i > 0)
             CHECK(v[3] >= r[i - 1].v[3], "sorted by trip fuel");
     }
@@ -290,7 +305,7 @@ static void check_profiles(const char *dir, const char *work, const trow *fixed,
         CHECK_ABS(v[4], v[3] - fixed[ini].v[3], 2e-6, "d_trip against the initial design's fixed-profile row");
         CHECK(v[6] <= mtow + 1e-6, "optimised profile: take-off mass <= MTOW");
         CHECK(v[7] >= reserve * (1.0 - 1e-2), "optimised profile: lands with the reserve (1 %: the re-flight's grid)");
-        CHECK(v[9] == (v[8] <= 0.0 && v[6] <= mtow + 1e-6 && v[7] >= reserve), "the optimised row's feasible flag agrees");
+        CHECK(flag_agrees(v, mtow, reserve), "the optimised row's feasible flag agrees");
         if (i > 0)
             CHECK(v[3] >= r[i - 1].v[3], "optimised_profile.csv sorted by trip fuel");
         /* the optimiser's own numbers: design.json's iterate against iteration 0 (the fixed profile) */

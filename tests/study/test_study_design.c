@@ -31,7 +31,7 @@ static int analyse(const char *case_dir, const char *fmu, const char *design, co
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", out);
     CHECK(system(cmd) == 0, cmd);
     int rc = mst_study_design_run(case_dir, fmu, design, design ? "heavy" : "initial", "LC01", MST_MISSION_EULER, 16,
-                                  0, 0, out, err, sizeof err);
+                                  0, 0, 0.0, out, NULL, NULL, err, sizeof err);
     if (rc != 0)
         printf("%s\n", err);
     CHECK(rc == 0, "study-design runs");
