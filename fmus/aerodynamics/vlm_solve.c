@@ -204,6 +204,18 @@ static void seg_col(int m, const double *restrict X, const double *restrict Y, c
     }
 }
 
+/* The node kernel's geometry for a target at r = (rx, ry, rz) from the node: d2 = ry^2 + rz^2, the cut-off
+ * factor on (0 on the trailing leg's line, off = 1 - on) and ir = 1 / |r| (1 for a target on the node). Inline,
+ * so that the loops of node_col and node_col_d_k stay straight-line code the vectoriser takes. */
+static inline void node_geom(double rx, double ry, double rz, double *d2, double *on, double *off, double *ir)
+{
+    *d2 = ry * ry + rz * rz;
+    const double r2 = rx * rx + *d2;
+    *on = *d2 > 1e-20 * r2 ? 1.0 : 0.0;
+    *off = 1.0 - *on;
+    *ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+}
+
 /* Per-node data at the m targets: inverse distances to the node (inv) and, with image, to its mirror
  * image in y = 0 (invq; a target on a node gets 1, never used: its segments are cut off), and the
  * trailing legs T = semi(node) - semi(image node) (ty, tz; x component 0), i.e. the leg leaving the node
@@ -216,9 +228,8 @@ static void node_col(int m, const double *restrict X, const double *restrict Y, 
     const double ax = node[0], ay = node[1], az = node[2];
     for (int i = 0; i < m; ++i) {
         const double rx = X[i] - ax, ry = Y[i] - ay, rz = Z[i] - az;
-        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
-        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
-        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        double d2, on, off, ir;
+        node_geom(rx, ry, rz, &d2, &on, &off, &ir);
         inv[i] = ir;
         const double k = on * (1.0 + rx * ir) / (d2 + off);
         ty[i] = -k * rz;
@@ -227,9 +238,8 @@ static void node_col(int m, const double *restrict X, const double *restrict Y, 
     if (!image) return;
     for (int i = 0; i < m; ++i) {
         const double rx = X[i] - ax, ry = Y[i] + ay, rz = Z[i] - az;
-        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
-        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
-        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        double d2, on, off, ir;
+        node_geom(rx, ry, rz, &d2, &on, &off, &ir);
         invq[i] = ir;
         const double k = on * (1.0 + rx * ir) / (d2 + off);
         ty[i] += k * rz;
@@ -287,9 +297,8 @@ static void node_col_d_k(int m, const double *restrict X, const double *restrict
     /* the node (two loops without a branch inside, so that both vectorise) */
     for (int i = 0; i < m; ++i) {
         const double rx = X[i] - ax, ry = Y[i] - ay, rz = Z[i] - az;
-        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
-        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
-        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        double d2, on, off, ir;
+        node_geom(rx, ry, rz, &d2, &on, &off, &ir);
         const double dir = -sb * rx * rx * ir * ir * ir; /* d r2 = 2 s rx^2 */
         inv[i] = ir;
         dinv[i] = dir;
@@ -304,9 +313,8 @@ static void node_col_d_k(int m, const double *restrict X, const double *restrict
     /* its image: y -> -y, the leg reversed */
     for (int i = 0; i < m; ++i) {
         const double rx = X[i] - ax, ry = Y[i] + ay, rz = Z[i] - az;
-        const double d2 = ry * ry + rz * rz, r2 = rx * rx + d2;
-        const double on = d2 > 1e-20 * r2 ? 1.0 : 0.0, off = 1.0 - on;
-        const double ir = 1.0 / sqrt(r2 + (r2 > 0.0 ? 0.0 : 1.0));
+        double d2, on, off, ir;
+        node_geom(rx, ry, rz, &d2, &on, &off, &ir);
         const double dir = -sb * rx * rx * ir * ir * ir;
         invq[i] = ir;
         dinvq[i] = dir;
