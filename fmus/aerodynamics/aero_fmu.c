@@ -281,6 +281,9 @@ static fmu_status aero_calculate(void *state, void *work, const fmu_env *env)
     return FMU_OK;
 }
 
+/* 1 if input value reference vr is a station rotation (disp[i][3..5]) */
+static int is_rotation(size_t vr) { return vr >= AERO_IN_DISP0 && vr < AERO_N_IN && (vr - AERO_IN_DISP0) % 6 >= 3; }
+
 static fmu_status aero_directional_derivative(void *state, void *work, const size_t *unknown, size_t n_unknown,
                                               const size_t *known, size_t n_known, const double *dv_known,
                                               double *dv_unknown, const fmu_env *env)
@@ -310,8 +313,8 @@ static fmu_status aero_directional_derivative(void *state, void *work, const siz
     /* one station rotation (the master's interface-Jacobian columns): from the block of all rotation
      * tangents, formed once per evaluation; the tangent is linear in the seed */
     vlm_out dout;
-    const size_t q = n_known == 1 && known[0] >= AERO_IN_DISP0 ? known[0] - AERO_IN_DISP0 : 0;
-    const int one_rotation = n_known == 1 && known[0] >= AERO_IN_DISP0 && q % 6 >= 3;
+    const int one_rotation = n_known == 1 && is_rotation(known[0]);
+    const size_t q = one_rotation ? known[0] - AERO_IN_DISP0 : 0;
     const double scale = one_rotation ? dv_known[0] : 1.0;
     if (one_rotation ? vlm_model_rotation_tangent(&w->m, (int)(q / 6), (int)(q % 6) - 3, &dout)
                      : vlm_model_tangent(&w->m, &din, &dout)) {
@@ -329,9 +332,8 @@ static int aero_depends(const fmu_vars *vars, size_t output_vr, size_t input_vr)
     if (output_vr < AERO_VR_OUT0 || output_vr >= AERO_VR_PAR0 || input_vr >= AERO_N_IN) return 0;
     const size_t o = output_vr - AERO_VR_OUT0;
     if (o == AERO_OUT_FRICTION) return input_vr <= 1; /* mach, altitude */
-    if (input_vr < AERO_IN_DISP0) return 1;
     /* station motions: rotations only (translations are aerodynamically neutral in this model) */
-    return (input_vr - AERO_IN_DISP0) % 6 >= 3;
+    return input_vr < AERO_IN_DISP0 || is_rotation(input_vr);
 }
 
 static void aero_state_restored(void *state, void *work)

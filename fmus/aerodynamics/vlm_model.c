@@ -525,11 +525,14 @@ int vlm_model_rotation_tangent(vlm_model *m, int station, int axis, vlm_out *dou
     if (station < 0 || station >= PF_N_ST || axis < 0 || axis > 2) return -1;
     if (!m->rot && !(m->rot = malloc(3 * PF_N_ST * sizeof *m->rot))) return -1;
     if (!m->have_rot) {
-        vlm_in din[3 * PF_N_ST];
-        memset(din, 0, sizeof din);
+        /* the unit directions on the heap (60 kB: too much for a host thread's stack) */
+        vlm_in *din = calloc(3 * PF_N_ST, sizeof *din);
+        if (!din) return -1;
         for (int i = 0; i < PF_N_ST; ++i)
             for (int c = 0; c < 3; ++c) din[3 * i + c].disp[i][3 + c] = 1.0;
-        if (vlm_model_tangent_n(m, 3 * PF_N_ST, din, m->rot)) return -1;
+        const int rc = vlm_model_tangent_n(m, 3 * PF_N_ST, din, m->rot);
+        free(din);
+        if (rc) return -1;
         m->have_rot = 1;
     }
     *dout = m->rot[3 * station + axis];

@@ -454,6 +454,14 @@ int vlm_system_build(vlm_system *s, const vlm_geom *g, double mach, int image, c
     return vlm_system_build_with(s, g, mach, image, VLM_ASSEMBLY_COLUMNS, err, err_len);
 }
 
+/* 1 with a message if the Prandtl-Glauert model does not cover mach. */
+static int mach_refused(double mach, char *err, size_t err_len)
+{
+    if (mach >= 0.0 && mach < VLM_MACH_MAX) return 0;
+    snprintf(err, err_len, "vlm: Mach number %g outside [0, %g) of the Prandtl-Glauert model", mach, VLM_MACH_MAX);
+    return 1;
+}
+
 /* Assembles A, B and the Trefftz form into the system's memory (allocated for g) and factorises A. On
  * failure the system is freed. */
 static int system_fill(vlm_system *s, const vlm_geom *g, double mach, int image, int assembly, char *err,
@@ -509,10 +517,8 @@ int vlm_system_build_with(vlm_system *s, const vlm_geom *g, double mach, int ima
     s->ipiv = NULL;
     s->n = s->ns = 0;
     s->have_d = 0;
-    if (!(mach >= 0.0 && mach < VLM_MACH_MAX)) {
-        snprintf(err, err_len, "vlm: Mach number %g outside [0, %g) of the Prandtl-Glauert model", mach, VLM_MACH_MAX);
+    if (mach_refused(mach, err, err_len))
         return -1;
-    }
     const int n = g->n_panel, ns = g->n_strip;
     const size_t nn = (size_t)n * (size_t)n;
     s->lu = malloc(nn * sizeof(double));
@@ -537,9 +543,8 @@ int vlm_system_rebuild(vlm_system *s, const vlm_geom *g, double mach, int image,
         vlm_system_free(s);
         return vlm_system_build_with(s, g, mach, image, assembly, err, err_len);
     }
-    if (!(mach >= 0.0 && mach < VLM_MACH_MAX)) {
+    if (mach_refused(mach, err, err_len)) {
         vlm_system_free(s);
-        snprintf(err, err_len, "vlm: Mach number %g outside [0, %g) of the Prandtl-Glauert model", mach, VLM_MACH_MAX);
         return -1;
     }
     return system_fill(s, g, mach, image, assembly, err, err_len);

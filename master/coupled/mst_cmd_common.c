@@ -136,6 +136,19 @@ static double cmd_clock(clockid_t id)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
+int mst_cmd_real_arg(const char *cmd, const char *opt, const char *v, double lo, double hi, const char *what,
+                     double *out)
+{
+    char *end = NULL;
+    const double x = strtod(v, &end);
+    if (end == v || !end || *end || !(x > lo) || !(x <= hi)) {
+        fprintf(stderr, "aerocosim %s: %s \"%s\": must be %s\n", cmd, opt, v, what);
+        return -1;
+    }
+    *out = x;
+    return 0;
+}
+
 double mst_cmd_now(void) { return cmd_clock(CLOCK_MONOTONIC); }
 
 double mst_cmd_cpu_now(void) { return cmd_clock(CLOCK_PROCESS_CPUTIME_ID); }

@@ -33,6 +33,11 @@ int mst_cmd_case_paths(const char *case_arg, const char *fmu_dir, const char **c
 /* The FMU folder the command's system was opened from (the archive's resources/ for an .ssp). */
 const char *mst_cmd_fmu_dir(const mst_cmd_opts *o);
 
+/* A real option value: v parsed whole as a number in (lo, hi] into *out, 0; otherwise prints
+ * "aerocosim CMD: OPT \"v\": must be WHAT" and returns -1. */
+int mst_cmd_real_arg(const char *cmd, const char *opt, const char *v, double lo, double hi, const char *what,
+                     double *out);
+
 /* Seconds of a monotonic clock. */
 double mst_cmd_now(void);
 

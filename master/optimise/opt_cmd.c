@@ -114,14 +114,10 @@ static int opt_cmd_parse(int argc, char **argv, opt_cmd_opts *o)
             }
             o->max_iter = (int)v;
         } else if (strcmp(a, "--tol") == 0 && has) {
-            char *end = NULL;
-            double v = strtod(argv[++i], &end);
-            if (!end || *end || !(v > 0) || v > 1) {
-                fprintf(stderr, "aerocosim optimise: --tol \"%s\": must be a number in (0, 1]\n", argv[i]);
+            if (mst_cmd_real_arg("optimise", a, argv[++i], 0.0, 1.0, "a number in (0, 1]", &o->tol)) {
                 free(rest);
                 return 2;
             }
-            o->tol = v;
         } else if (strcmp(a, "--mission-steps") == 0 && has) {
             char *end = NULL;
             long v = strtol(argv[++i], &end, 10);
@@ -132,24 +128,16 @@ static int opt_cmd_parse(int argc, char **argv, opt_cmd_opts *o)
             }
             o->study.mission_steps = (int)v;
         } else if (strcmp(a, "--mission-t-est") == 0 && has) {
-            char *end = NULL;
-            double v = strtod(argv[++i], &end);
-            if (!end || *end || !(v > 0.0) || !(v < 1e7)) {
-                fprintf(stderr, "aerocosim optimise: --mission-t-est \"%s\": must be a time in s, > 0\n", argv[i]);
+            if (mst_cmd_real_arg("optimise", a, argv[++i], 0.0, 1e7, "a time in s, > 0", &o->study.mission_t_est)) {
                 free(rest);
                 return 2;
             }
-            o->study.mission_t_est = v;
         } else if (strcmp(a, "--mission-reserve") == 0 && has) {
-            char *end = NULL;
-            double v = strtod(argv[++i], &end);
-            if (!end || *end || !(v > 0.0) || !(v < 1e6)) {
-                fprintf(stderr, "aerocosim optimise: --mission-reserve \"%s\": must be a fuel mass in kg, > 0\n",
-                        argv[i]);
+            if (mst_cmd_real_arg("optimise", a, argv[++i], 0.0, 1e6, "a fuel mass in kg, > 0",
+                                 &o->study.mission_reserve)) {
                 free(rest);
                 return 2;
             }
-            o->study.mission_reserve = v;
         } else if (strcmp(a, "--mission-scheme") == 0 && has) {
             ++i;
             if (strcmp(argv[i], "euler") == 0) o->study.mission_scheme = MST_MISSION_EULER;

@@ -252,16 +252,20 @@ int mst_study_design_run(const char *case_dir, const char *fmu_dir, const char *
     }
     clock_gettime(CLOCK_MONOTONIC, &t1);
     d.seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
-    const size_t nxs = mst_deriv_n_design(s);
-    double *xs = malloc((nxs ? nxs : 1) * sizeof *xs);
-    if (!xs || mst_deriv_get_design(s, xs, nxs, err, err_len) != 0) {
-        if (!xs)
-            snprintf(err, err_len, "out of memory");
+    rc = 0;
+    if (out) { /* the design vector only for the folder's thickness maps */
+        const size_t nxs = mst_deriv_n_design(s);
+        double *xs = malloc((nxs ? nxs : 1) * sizeof *xs);
+        if (!xs || mst_deriv_get_design(s, xs, nxs, err, err_len) != 0) {
+            if (!xs)
+                snprintf(err, err_len, "out of memory");
+            free(xs);
+            rc = -1;
+            goto done;
+        }
+        rc = write_result(out, case_dir, &d, &res, xs, (int)nxs, err, err_len);
         free(xs);
-        goto done;
     }
-    rc = out ? write_result(out, case_dir, &d, &res, xs, (int)nxs, err, err_len) : 0;
-    free(xs);
     if (rc == 0 && d_out) *d_out = d;
     if (rc == 0 && t_grid_out) *t_grid_out = t_grid;
 done:

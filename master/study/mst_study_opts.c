@@ -77,12 +77,8 @@ int mst_study_opts_parse_any(int argc, char **argv, mst_study_opts *o, void (*he
             if (int_arg(cmd, a, argv[++i], 1, 100000, &o->max_iter) != 0)
                 return 2;
         } else if (!strcmp(a, "--reserve") && has) {
-            char *end = NULL;
-            o->reserve = strtod(argv[++i], &end);
-            if (!end || *end || !(o->reserve > 0.0) || !(o->reserve < 1e6)) {
-                fprintf(stderr, "aerocosim %s: --reserve \"%s\": must be a fuel mass in kg, > 0\n", cmd, argv[i]);
+            if (mst_cmd_real_arg(cmd, a, argv[++i], 0.0, 1e6, "a fuel mass in kg, > 0", &o->reserve) != 0)
                 return 2;
-            }
         } else if (!strcmp(a, "--load-cases") && has)
             o->load_cases = argv[++i];
         else if (study && !strcmp(a, "--resume"))
