@@ -315,7 +315,7 @@ static int tape_point(mst_mission_ctx *c, const mst_mission_point *p, const mst_
         memcpy(pt->gt_idx, gt->gt_idx, sizeof pt->gt_idx);
         memcpy(pt->gt_w, gt->gt_w, sizeof pt->gt_w);
     }
-    pt->drag = a->drag;
+    pt->drag = a->drag + a->thrust_loss; /* Mission's drag input (mst_mission_aero) */
     ++t->n_points;
     return tape_op(c, -(int)t->n_points);
 }
@@ -466,26 +466,27 @@ static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int p
         }
         mst_mission_point p = {r->time, r->mach,  r->altitude, r->tas,    r->gamma,     r->accel,
                                r->nz,   r->mass,  r->fuel,     r->thrust, r->fuel_flow, r->segment};
-        mst_mission_aero a = {NAN, NAN, NAN, NAN, 0, 0};
+        mst_mission_aero a = {NAN, NAN, NAN, NAN, 0.0, 0, 0};
         char msg[2048];
         msg[0] = '\0';
         int rc = c->aero(c->aero_user, &p, &a, msg, sizeof msg);
         ++c->res->n_aero_evals;
         c->res->fsi_iterations += a.fsi_iterations;
         c->res->trim_iterations += a.trim_iterations;
-        if (rc != 0 || !isfinite(a.drag)) {
+        if (rc != 0 || !isfinite(a.drag) || !isfinite(a.thrust_loss)) {
             snprintf(c->err, c->err_len,
                      "mission: the aerodynamic analysis failed at t = %.1f s (segment %d, altitude %.1f m, Mach %.4f, "
                      "fuel %.1f kg): %s",
                      r->time, r->segment, r->altitude, r->mach, r->fuel,
-                     rc != 0 ? msg : "drag is not a finite number");
+                     rc != 0 ? msg : "drag or thrust loss is not a finite number");
             return -1;
         }
-        r->drag = a.drag;
+        const double y = a.drag + a.thrust_loss; /* Mission's drag input (mst_mission_aero) */
+        r->drag = y;
+        r->thrust_loss = a.thrust_loss;
         r->lift = a.lift;
         r->alpha = a.alpha;
         r->delta_e = a.delta_e;
-        const double y = a.drag;
         if (isfinite(x_prev) && x != x_prev) {
             double sl = (y - y_prev) / (x - x_prev);
             if (fabs(sl) < 0.5)
@@ -506,13 +507,14 @@ static int eval_point_n(mst_mission_ctx *c, double d0, mst_mission_row *r, int p
                 return -1;
             if (c->tape)
                 c->hold = combo1((int)c->tape->n_points - 1, 1.0);
-            double keep[4] = {r->drag, r->lift, r->alpha, r->delta_e};
+            double keep[5] = {r->drag, r->lift, r->alpha, r->delta_e, r->thrust_loss};
             if (read_row(c, r, NULL) != 0)
                 return -1;
             r->drag = keep[0];
             r->lift = keep[1];
             r->alpha = keep[2];
             r->delta_e = keep[3];
+            r->thrust_loss = keep[4];
             return 0;
         }
         double x_next = y;
@@ -1002,7 +1004,7 @@ int mst_mission_run(mst_fmu *f, const mst_mission_settings *set, mst_mission_aer
         if (set->progress)
             set->progress(set->progress_user, res->t_est > 0.0 ? row.time / res->t_est : 1.0);
     }
-    row.drag = row.lift = row.alpha = row.delta_e = NAN;
+    row.drag = row.lift = row.alpha = row.delta_e = row.thrust_loss = NAN;
     if (push_row(&c, &row) != 0) {
         snprintf(err, err_len, "mission: out of memory for the time history");
         goto done;
@@ -1085,5 +1087,7 @@ void mst_mission_interp(const mst_mission_result *res, double t, mst_mission_row
     row->lift = isfinite(b->lift) ? a->lift + w * (b->lift - a->lift) : a->lift;
     row->alpha = isfinite(b->alpha) ? a->alpha + w * (b->alpha - a->alpha) : a->alpha;
     row->delta_e = isfinite(b->delta_e) ? a->delta_e + w * (b->delta_e - a->delta_e) : a->delta_e;
+    row->thrust_loss =
+        isfinite(b->thrust_loss) ? a->thrust_loss + w * (b->thrust_loss - a->thrust_loss) : a->thrust_loss;
     row->segment = w < 0.5 ? a->segment : b->segment;
 }

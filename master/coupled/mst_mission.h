@@ -4,7 +4,12 @@
  * Coupling variable: the drag D (N), a Mission.fmu input held constant over each fmi2DoStep. At a
  * communication point the aerodynamic analysis (a callback: the trimmed aeroelastic point of mst_point.h
  * in the real mission, any drag model in tests) maps the flight state (Mach, altitude, flight path angle,
- * acceleration, load factor, fuel, thrust) to D. Some of Mission's outputs depend on its drag input
+ * acceleration, load factor, fuel, thrust) to D = drag + thrust_loss (mst_mission_aero): Mission.fmu's
+ * point-mass model takes its engine thrust T along the path, so an analysis whose thrust line is inclined
+ * at alpha + tilt to the path hands it the axial loss T (1 - cos(alpha + tilt)) as part of the resisting
+ * force; Mission's along-path balance T - D - m g sin gamma = m a is then the engine-axis balance
+ * T cos(alpha + tilt) = drag + m g sin gamma + m a that Trim uses, and its fuel flow comes from the engine
+ * thrust T. Some of Mission's outputs depend on its drag input
  * (thrust in cruise, flight path angle in climbs), so D at a point is a fixed point
  * D = A(state, outputs(D)), iterated (secant-accelerated, from the value extrapolated along the segment)
  * until the estimated error of D, |s / (1 - s)| |A(D_k) - D_k| with s = dA/dD from the secant, is below
@@ -73,17 +78,19 @@ typedef struct mst_mission_point {
     double nz;        /* -, load factor L/(m g) */
     double mass;      /* kg */
     double fuel;      /* kg */
-    double thrust;    /* N, total along the path */
+    double thrust;    /* N, total engine thrust (Mission takes it along the path) */
     double fuel_flow; /* kg/s */
     int segment;      /* 1-based */
 } mst_mission_point;
 
-/* What the analysis returns. drag is required; the rest is recorded (NAN where the model has none). */
+/* What the analysis returns. drag is required; thrust_loss is 0 unless set; the rest is recorded (NAN where
+ * the model has none). Mission's drag input is drag + thrust_loss. */
 typedef struct mst_mission_aero {
-    double drag;    /* N */
-    double lift;    /* N */
-    double alpha;   /* rad */
-    double delta_e; /* rad */
+    double drag;        /* N, aerodynamic drag */
+    double lift;        /* N */
+    double alpha;       /* rad */
+    double delta_e;     /* rad */
+    double thrust_loss; /* N, T (1 - cos(alpha + tilt)): the thrust's axial loss to its inclination (>= 0) */
     int fsi_iterations, trim_iterations;
 } mst_mission_aero;
 
@@ -92,7 +99,7 @@ typedef int (*mst_mission_aero_fn)(void *user, const mst_mission_point *p, mst_m
                                    size_t err_len);
 /* Recording for total derivatives (master/deriv/mst_deriv_mission.h). The analysis' derivative: at the
  * point p where the mission just called the mst_mission_aero_fn (which returned a), the partial derivatives
- * of the drag w.r.t. the point's fields (d_point, indexed below) and w.r.t. the analysis' own design
+ * of Mission's drag input (drag + thrust_loss) w.r.t. the point's fields (d_point, indexed below) and w.r.t. the analysis' own design
  * vector (d_x[0..n_x-1], written; e.g. Structure's design variables). Returns 0, or non-zero with err. */
 typedef enum {
     MST_MPT_MACH, MST_MPT_ALTITUDE, MST_MPT_TAS, MST_MPT_GAMMA, MST_MPT_ACCEL, MST_MPT_NZ, MST_MPT_MASS,
@@ -204,7 +211,9 @@ typedef struct mst_mission_row {
     double time, distance, altitude, mach, tas, cas; /* s, m, m, -, m/s, m/s */
     double gamma, accel, nz;                         /* rad, m/s^2, - */
     double mass, fuel, thrust, fuel_flow;            /* kg, kg, N, kg/s */
-    double drag, lift, alpha, delta_e;               /* N, N, rad, rad (drag held from here; NAN at the end) */
+    double drag, lift, alpha, delta_e;               /* N, N, rad, rad (Mission's drag input held from here:
+                                                      * the aerodynamic drag + thrust_loss; NAN at the end) */
+    double thrust_loss;                              /* N, its thrust-inclination part (mst_mission_aero) */
     int segment;
 } mst_mission_row;
 

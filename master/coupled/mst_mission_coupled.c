@@ -34,7 +34,8 @@ int mst_mission_coupled_prepare(mst_system *s, const mst_mission_program *p, mst
     mc->mission = m;
     if (get_named(st, "Structure", "mass", &mc->m_wing_half, err, err_len) ||
         get_named(tr, "Trim", "m_wing_half_ref", &mc->m_wing_half_ref, err, err_len) ||
-        get_named(tr, "Trim", "m_owe_ref", &mc->m_owe_ref, err, err_len))
+        get_named(tr, "Trim", "m_owe_ref", &mc->m_owe_ref, err, err_len) ||
+        get_named(tr, "Trim", "tilt", &mc->tilt, err, err_len))
         return -1;
     double cap_wing = 0.0, cap_centre = 0.0, reserve = 0.0;
     if (get_named(tr, "Trim", "m_wing_tank_max", &cap_wing, err, err_len) ||
@@ -116,6 +117,7 @@ int mst_mission_coupled_aero(void *user, const mst_mission_point *p, mst_mission
     a->lift = out.lift;
     a->alpha = out.alpha;
     a->delta_e = out.delta_e;
+    a->thrust_loss = p->thrust * (1.0 - cos(out.alpha + mc->tilt));
     return 0;
 }
 

@@ -10,9 +10,13 @@
  * tow_kg (MTOW) for the caller to constrain (a heavier wing exceeds it; the mission is still flown). The
  * initial fuel must lie in (reserve, tank capacity]; start.min_landing_fuel_kg sets Mission's m_reserve.
  * Point inputs from Mission's outputs: Mach, altitude, flight path angle, acceleration, load factor, fuel
- * on board; payload from the program; thrust as Mission gives it (along the path; Trim takes it along the
- * engine axis: the two differ by cos(alpha + tilt), below 0.1 % in cruise, and thrust enters the trim only
- * through its small moment and normal component).
+ * on board; payload from the program; thrust: Mission's engine thrust T, which Trim takes along the engine
+ * axis. Thrust direction: Mission's point-mass model puts T along the path; the analysis returns, besides
+ * the trimmed drag D, the axial loss T (1 - cos(alpha + tilt)) (mst_mission_aero.thrust_loss), so Mission's
+ * drag input is D + T (1 - cos(alpha + tilt)) and its along-path balance is Trim's engine-axis balance
+ * T cos(alpha + tilt) = D + m g sin gamma + m a (Trim's thrust_required equals Mission's thrust at every
+ * point: coupled.mission.coupled); the normal component T sin(alpha + tilt) is in Trim's lift balance. The
+ * loss is about 0.1 % of the thrust in cruise (alpha + tilt about 2.5 deg) and 0.3 % in the climbs.
  */
 #ifndef MST_MISSION_COUPLED_H
 #define MST_MISSION_COUPLED_H
@@ -33,6 +37,7 @@ typedef struct mst_mission_coupled {
     double m_oem, m_fuel0;   /* kg, as set on the Mission unit */
     double m_takeoff;        /* kg, OEM + payload + initial fuel */
     double m_tow_limit;      /* kg, start.tow_kg (MTOW): m_takeoff <= m_tow_limit is the design's constraint */
+    double tilt;             /* rad, Trim's engine-axis inclination (its parameter tilt) */
 } mst_mission_coupled;
 
 /* (Re)initialises the system's Mission unit for a fresh mission: fmi2Reset, the case's mission-role

@@ -20,15 +20,18 @@ static void num(FILE *f, double v, const char *fmt)
 
 static int write_history(FILE *f, const mst_mission_result *res)
 {
-    fprintf(f, "time_s,distance_m,altitude_m,mach,tas_m_s,mass_kg,fuel_kg,drag_N,l_over_d,alpha_deg,delta_e_deg,"
-               "thrust_N,fuel_flow_kg_s,gamma_deg,segment\n");
+    fprintf(f, "time_s,distance_m,altitude_m,mach,tas_m_s,mass_kg,fuel_kg,drag_N,thrust_loss_N,l_over_d,alpha_deg,"
+               "delta_e_deg,thrust_N,fuel_flow_kg_s,gamma_deg,segment\n");
     for (size_t i = 0; i < res->n_rows; ++i) {
         const mst_mission_row *r = &res->rows[i];
+        const double drag = r->drag - r->thrust_loss; /* aerodynamic: the row holds Mission's drag input */
         fprintf(f, "%.6f,%.4f,%.4f,%.6f,%.6f,%.5f,%.5f,", r->time, r->distance, r->altitude, r->mach, r->tas, r->mass,
                 r->fuel);
-        num(f, r->drag, "%.4f");
+        num(f, drag, "%.4f");
         fputc(',', f);
-        num(f, r->lift / r->drag, "%.6f");
+        num(f, r->thrust_loss, "%.4f");
+        fputc(',', f);
+        num(f, r->lift / drag, "%.6f");
         fputc(',', f);
         num(f, r->alpha * MST_RAD2DEG, "%.6f");
         fputc(',', f);

@@ -36,7 +36,7 @@ int mst_mission_samples(const mst_mission_result *res, int n, mst_mission_aero_f
         mst_mission_interp(res, b->t_a + (i + 0.5) * dt, &r);
         mst_mission_point p = {r.time, r.mach, r.altitude, r.tas, r.gamma, r.accel,
                                r.nz,   r.mass, r.fuel,     r.thrust, r.fuel_flow, r.segment};
-        mst_mission_aero a = {NAN, NAN, NAN, NAN, 0, 0};
+        mst_mission_aero a = {NAN, NAN, NAN, NAN, 0.0, 0, 0};
         char msg[2048];
         msg[0] = '\0';
         if (aero(aero_user, &p, &a, msg, sizeof msg) != 0 || !isfinite(a.drag) || !(a.drag > 0.0)) {

@@ -81,7 +81,8 @@ int mst_validate_cruise(mst_system *s, double mass, mst_validation *v, char *err
     msn_engine_eval ev;
     msn_engine_evaluate(&eng, v->altitude, v->mach, &ev);
     v->tsfc = ev.tsfc;
-    v->fuel_flow = ev.tsfc * o.drag;
+    v->thrust = o.thrust; /* Trim's thrust required along the engine axis: D / cos(alpha + tilt) here */
+    v->fuel_flow = ev.tsfc * o.thrust;
     atm_state a;
     atm_isa(v->altitude, &a, NULL);
     v->specific_range = v->mach * a.a / v->fuel_flow;

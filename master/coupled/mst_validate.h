@@ -26,6 +26,7 @@ typedef struct mst_validation {
     double cd_profile, cd_induced, cd_wave, cd_viscous_lift; /* - on S_ref */
     double alpha, delta_e;                /* rad */
     double drag;                          /* N */
+    double thrust;                        /* N, both engines along their axis: drag / cos(alpha + tilt) */
     double tsfc;                          /* kg/(N s), installed */
     double fuel_flow;                     /* kg/s, both engines */
     double specific_range;                /* m/kg */

@@ -1,6 +1,7 @@
 /* mst_deriv_mission_coupled.c: the coupled mission's total derivatives (mst_deriv_mission_coupled.h). */
 #include "mst_deriv_mission_coupled.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,10 +28,14 @@ int mst_deriv_mission_coupled_aero_deriv(void *user, const mst_mission_point *p,
                                          size_t err_len)
 {
     mst_mission_coupled *mc = user;
-    (void)a;
     mst_point_in in;
     mst_mission_coupled_point_in(mc, p, &in);
-    const double w[MST_DPT_N_OUT] = {1.0, 0.0, 0.0, 0.0, 0.0}; /* f = drag */
+    /* f = Mission's drag input D + T (1 - cos phi), phi = alpha + tilt (mst_mission_coupled.h): its
+     * linearisation dD + T sin phi dalpha + (1 - cos phi) dT; the last term is explicit in the point input T */
+    const double phi = a->alpha + mc->tilt;
+    double w[MST_DPT_N_OUT] = {0};
+    w[MST_DPT_DRAG] = 1.0;
+    w[MST_DPT_ALPHA] = p->thrust * sin(phi);
     double d_in[MST_DPT_N_IN];
     if (mst_deriv_point_adjoint(mc->sys, &in, &mc->pset, w, d_in, n_x ? d_x : NULL, n_x, err, err_len) != 0)
         return -1;
@@ -41,7 +46,7 @@ int mst_deriv_mission_coupled_aero_deriv(void *user, const mst_mission_point *p,
     d_point[MST_MPT_ACCEL] = d_in[MST_DPT_ACCEL];
     d_point[MST_MPT_NZ] = d_in[MST_DPT_NZ];
     d_point[MST_MPT_FUEL] = d_in[MST_DPT_FUEL];
-    d_point[MST_MPT_THRUST] = d_in[MST_DPT_THRUST]; /* the payload is fixed: its column is not used */
+    d_point[MST_MPT_THRUST] = d_in[MST_DPT_THRUST] + (1.0 - cos(phi)); /* the payload is fixed: not used */
     return 0;
 }
 

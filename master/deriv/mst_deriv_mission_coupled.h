@@ -2,8 +2,10 @@
  * point as the analysis) w.r.t. Structure's design variables x and the study's 12 mission design variables.
  *
  * The reverse sweep of mst_deriv_mission.h with, at every analysis, the point adjoint of
- * mst_deriv_point.h (f = drag: its derivative w.r.t. the point's inputs and x, trim nested), called right
- * after the trimmed point converged. Structure's design reaches the mission twice: through the drag at
+ * mst_deriv_point.h (f = Mission's drag input D + T (1 - cos(alpha + tilt)), mst_mission_coupled.h: one
+ * adjoint of D + T sin(alpha + tilt) alpha, linearised at the point, plus the explicit (1 - cos) in d/dT;
+ * its derivative w.r.t. the point's inputs and x, trim nested), called right after the trimmed point
+ * converged. Structure's design reaches the mission twice: through the drag at
  * every point (stiffness changes the in-flight shape; mass changes the trim: the point adjoint's d/dx),
  * and through the OEM of Mission.fmu, m_oem = m_owe_ref + 2 (m_wing_half(x) - m_wing_half_ref) (A320.md),
  * chained with Structure's mass directional derivatives. The initial fuel is a design variable of its

@@ -6,7 +6,10 @@
  *  - the structure's mass feeds the OEM: OEM - m_owe_ref = 2 (half-wing mass - m_wing_half_ref) to 1e-9,
  *    also after the skin design variables are scaled by 1.1 (a different half-wing mass);
  *  - trimmed points: at every communication point L + T sin(alpha + tilt) = nz m g (Trim's normal balance,
- *    1e-6: trim_tol 1e-8 with margin); the sample points' L/D = lift/drag of their analysis and their
+ *    1e-6: trim_tol 1e-8 with margin), and the point trimmed afresh at the row's state requires Mission's
+ *    thrust along the engine axis: Trim's thrust_required = (D + m g sin gamma + m a) / cos(alpha + tilt) =
+ *    Mission's thrust (1e-6; without the thrust loss in Mission's drag input they differ by 1 - cos(alpha +
+ *    tilt), 1e-3 to 5e-3 here); the sample points' L/D = lift/drag of their analysis and their
  *    lift is the cruise weight within 1 % (at Mach 0.42 the thrust's normal component is < 1 %);
  *  - convergence: Euler's trip-fuel error against Heun at 48 steps halves from 6 to 12 steps (observed
  *    order in [0.5, 1.6]: few steps, not yet asymptotic), and Heun's error at 6 and 12 steps is smaller
@@ -180,6 +183,19 @@ int main(int argc, char **argv)
              * m g); the row's thrust is re-read after the drag loop, which moves it by < 1e-8 relative */
             CHECK_REL(r->lift + r->thrust * sin(r->alpha + tilt), r->nz * r->mass * 9.80665, 1e-6, 1.0,
                       "trimmed: L + T sin(alpha + tilt) = nz m g");
+            /* along the path: Mission's engine thrust is what Trim requires along the engine axis,
+             * (D + m g sin gamma + m a) / cos(alpha + tilt), at the row's state, the point trimmed afresh */
+            mst_mission_point p = {r->time, r->mach, r->altitude, r->tas,    r->gamma,     r->accel,
+                                   r->nz,   r->mass, r->fuel,     r->thrust, r->fuel_flow, r->segment};
+            mst_point_in in;
+            mst_point_out o;
+            mst_mission_coupled_point_in(&mc, &p, &in);
+            CHECK(mst_point_trim(s, &in, &mc.pset, &o, err, sizeof err) == 0 && o.converged, err);
+            CHECK_REL(o.thrust_required, r->thrust, 1e-6, 1.0, "Trim's thrust required = Mission's thrust");
+            CHECK_REL(r->drag - r->thrust_loss, o.drag, 1e-6, 1.0, "row's aerodynamic drag = the trimmed drag");
+            if (i == 1 || i + 2 == res.n_rows)
+                printf("row %zu (segment %d): T %.2f N, Trim's T_req %.2f N, alpha + tilt %.3f deg, loss %.2f N\n", i,
+                       r->segment, r->thrust, o.thrust_required, (r->alpha + tilt) * 57.29577951308232, r->thrust_loss);
         }
         mst_mission_sample smp[2];
         mst_mission_breguet b;

@@ -45,7 +45,9 @@ int main(int argc, char **argv)
         const double V = v.mach * a.a, q = 0.5 * a.rho * V * V;
         CHECK_REL(v.cd_profile + v.cd_induced + v.cd_wave + v.cd_viscous_lift, v.CD, 1e-12, 1.0, "CD = sum of parts");
         CHECK_REL(v.CL * q * ac.s_ref, v.mass * 9.80665, 0.01, 1.0, "CL q S = m g (1 %)");
-        CHECK_REL(v.fuel_flow, v.tsfc * v.drag, 1e-12, 1.0, "fuel flow = TSFC D");
+        CHECK_REL(v.fuel_flow, v.tsfc * v.thrust, 1e-12, 1.0, "fuel flow = TSFC T");
+        /* level unaccelerated flight, thrust along the engine axis (tilt 0 in the a320 case) */
+        CHECK_REL(v.thrust * cos(v.alpha), v.drag, 1e-9, 1.0, "T cos(alpha + tilt) = D (engine-axis balance)");
         CHECK_REL(v.specific_range, V / v.fuel_flow, 1e-12, 1.0, "specific range = V / fuel flow");
         const double ff = 3600.0 * v.fuel_flow, tsfc = v.tsfc * 3600.0 * 9.80665;
         printf("CL %.4f CD %.5f (profile %.5f induced %.5f viscous lift %.5f wave %.5f) L/D %.2f e %.3f TSFC %.4f "
