@@ -7,11 +7,12 @@
  * checkpoint beside it, design-<label>/, pr-<label>/, accuracy/) and logs; it survives a kill so that
  * --resume keeps the finished tasks and resumes a running optimisation from its checkpoint. DIR itself is
  * written only at the end, complete or not at all.
- * Phase 0: the optimisations, the initial design, its payload-range, the accuracy ladder, the initial
- * design's profile optimisation; phase 1: each optimised design, the fuel design's payload-range, each
- * optimised design's profile optimisation and the initial design's optimised-profile flight; phase 2: the
- * optimised designs' optimised-profile flights (mst_study_profile.h). Under mpirun the ranks share each phase's tasks;
- * rank 0 writes DIR.
+ * Dependencies (mst_study_run.h: a task starts when its dependency has succeeded, the optimisations
+ * first): the optimisations, the initial design, its payload-range, the accuracy ladder and the initial
+ * design's profile optimisation need nothing; each optimised design's analysis, the fuel design's
+ * payload-range and each optimised design's profile optimisation need their optimisation; each optimised
+ * profile's flight needs its profile optimisation (mst_study_profile.h). Under mpirun the ranks share the
+ * tasks level by level; rank 0 writes DIR.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -124,8 +125,9 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
     snprintf(steps, sizeof steps, "%d", o->steps);
     snprintf(iters, sizeof iters, "%d", o->max_iter);
     const char *fl[] = {"--fmu-dir", o->c.fmu_dir, "--scheme", scheme, "--steps", steps, "--reserve", o->grid_reserve};
-    mst_study_task *t;
-    int have_fuel = 0;
+    mst_study_task *t, *opt[MST_STUDY_MAX_TASKS], *opt_fuel = NULL;
+    if (n_obj > MST_STUDY_MAX_TASKS)
+        return -1;
     for (int i = 0; i < n_obj; ++i) {
         snprintf(out, sizeof out, "%s/opt-%s", work, obj[i]);
         snprintf(ck, sizeof ck, "%s.work/checkpoint.json", out);
@@ -144,25 +146,28 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
             a[n++] = "--resume"; /* a running optimisation continues from its checkpoint */
         char name[64];
         snprintf(name, sizeof name, "optimise %s", obj[i]);
-        if (!(t = mst_study_plan_add(p, name, 0, out, "design.json", n, a)))
+        if (!(t = opt[i] = mst_study_plan_add(p, name, NULL, out, "design.json", n, a)))
             return -1;
         memcpy(t->checkpoint, ck, strlen(ck) < sizeof t->checkpoint ? strlen(ck) + 1 : 1);
         t->max_iter = o->max_iter > 0 ? o->max_iter : 200; /* the optimiser's default (opt_cmd.c) */
-        have_fuel |= !strcmp(obj[i], "fuel");
+        /* the mission objectives fly the mission at every evaluation: minutes more than owe and breguet */
+        t->cost = strcmp(obj[i], "owe") && strcmp(obj[i], "breguet") ? 2 : 1;
+        if (!strcmp(obj[i], "fuel"))
+            opt_fuel = t;
     }
     snprintf(out, sizeof out, "%s/design-initial", work);
     const char *di[] = {"study-design", o->c.case_dir, "--out", out, "--label", "initial", fl[0], fl[1], fl[2], fl[3],
                         fl[4], fl[5], fl[6], fl[7], "--load-cases", o->load_cases};
-    if (!mst_study_plan_add(p, "design initial", 0, out, "design.csv", o->load_cases ? 16 : 14, di))
+    if (!mst_study_plan_add(p, "design initial", NULL, out, "design.csv", o->load_cases ? 16 : 14, di))
         return -1;
     snprintf(out, sizeof out, "%s/pr-initial", work);
     const char *pi[] = {"payload-range", o->c.case_dir, "--out", out, fl[0], fl[1], fl[2], fl[3], fl[4], fl[5], fl[6], fl[7]};
-    if (payload_range && !mst_study_plan_add(p, "payload-range initial", 0, out, "payload_range.csv", 12, pi))
+    if (payload_range && !mst_study_plan_add(p, "payload-range initial", NULL, out, "payload_range.csv", 12, pi))
         return -1;
     if (accuracy) {
         snprintf(out, sizeof out, "%s/accuracy", work);
         const char *ma[] = {"mission", o->c.case_dir, "--convergence", "--out", out, fl[0], fl[1]};
-        if (!mst_study_plan_add(p, "accuracy ladder", 0, out, "convergence_derivatives.csv", 7, ma))
+        if (!mst_study_plan_add(p, "accuracy ladder", NULL, out, "convergence_derivatives.csv", 7, ma))
             return -1;
     }
     for (int i = 0; i < n_obj; ++i) {
@@ -172,15 +177,15 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
                             fl[0], fl[1], fl[2], fl[3], fl[4], fl[5], fl[6], fl[7], "--load-cases", o->load_cases};
         char name[64];
         snprintf(name, sizeof name, "design %s", obj[i]);
-        if (!mst_study_plan_add(p, name, 1, out, "design.csv", o->load_cases ? 18 : 16, dd))
+        if (!mst_study_plan_add(p, name, opt[i], out, "design.csv", o->load_cases ? 18 : 16, dd))
             return -1;
     }
-    if (have_fuel && payload_range) {
+    if (opt_fuel && payload_range) {
         snprintf(out, sizeof out, "%s/pr-fuel", work);
         snprintf(design, sizeof design, "%s/opt-fuel/design.json", work);
         const char *pf[] = {"payload-range", o->c.case_dir, "--out", out, "--design", design,
                             fl[0], fl[1], fl[2], fl[3], fl[4], fl[5], fl[6], fl[7]};
-        if (!mst_study_plan_add(p, "payload-range fuel", 1, out, "payload_range.csv", 14, pf))
+        if (!mst_study_plan_add(p, "payload-range fuel", opt_fuel, out, "payload_range.csv", 14, pf))
             return -1;
     }
     return profiles ? mst_study_plan_profiles(p, o, obj, n_obj, work) : 0;

@@ -4,8 +4,8 @@
  * on the optimiser's design.json: the same analysis as the fixed-profile row, on the design's profile).
  *
  * Tasks (folders in DIR.work/): prof-<label>/ (the optimisation; checkpoint in prof-<label>.work/, resumed)
- * and oprof-<label>/ (the flight). The initial design's optimisation runs in phase 0, its flight in phase 1;
- * an optimised design's optimisation in phase 1 (after its optimisation of phase 0), its flight in phase 2.
+ * and oprof-<label>/ (the flight). The initial design's profile optimisation needs nothing; an optimised
+ * design's needs the design's optimisation ("optimise <label>"); a flight needs its profile optimisation.
  * The optimisation flies the study's scheme and steps (heun and simpson without split steps, its fixed grid)
  * and keeps its best feasible iterate (opt_ipopt.h keep_best): the reference program is feasible, so the
  * optimised profile's trip fuel on the optimiser's grid never exceeds the fixed profile's.
@@ -16,8 +16,8 @@
 #include "mst_study_opts.h"
 #include "mst_study_run.h"
 
-/* Adds the profile tasks of the initial design and of every objective's design to p. 0, or -1 when the
- * plan is full. */
+/* Adds the profile tasks of the initial design and of every objective's design to p (after the
+ * objectives' "optimise <objective>" tasks). 0, or -1 when the plan is full (or an optimisation missing). */
 int mst_study_plan_profiles(mst_study_plan *p, const mst_study_opts *o, const char *const *obj, int n_obj,
                             const char *work);
 

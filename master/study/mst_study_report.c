@@ -340,7 +340,11 @@ static int write_html(mst_study_out *o, const mst_study_report_in *in, int have_
             html_text(f, t->arg[a]);
         }
         const char *st = t->status == 0 ? (t->ran ? "done" : "finished before (kept)") : t->status < 0 ? "other rank or not run" : "FAILED";
-        fprintf(f, "</code></td><td>%s", st);
+        fprintf(f, "</code></td><td>%s", t->dep_failed ? "not run: " : st);
+        if (t->dep_failed) {
+            html_text(f, in->plan->t[t->dep].name);
+            fputs(" failed", f);
+        }
         if (t->status > 0)
             fprintf(f, " (exit %d)", t->status);
         if (t->ran)

@@ -1,4 +1,5 @@
-/* mst_study_run.c: study tasks as child processes (fork/exec of this binary), phases, resume, progress, signals. */
+/* mst_study_run.c: study tasks as child processes (fork/exec of this binary), dependencies, resume, progress,
+ * signals. */
 #include "mst_study_run.h"
 
 #include <cjson/cJSON.h>
@@ -29,15 +30,15 @@ static double now_s(void)
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-mst_study_task *mst_study_plan_add(mst_study_plan *p, const char *name, int phase, const char *out, const char *key,
-                                   int argc, const char *const *argv)
+mst_study_task *mst_study_plan_add(mst_study_plan *p, const char *name, const mst_study_task *dep, const char *out,
+                                   const char *key, int argc, const char *const *argv)
 {
-    if (p->n == MST_STUDY_MAX_TASKS || argc > MST_STUDY_MAX_ARGS)
+    if (p->n == MST_STUDY_MAX_TASKS || argc > MST_STUDY_MAX_ARGS || (dep && (dep < p->t || dep >= p->t + p->n)))
         return NULL;
     mst_study_task *t = &p->t[p->n++];
     memset(t, 0, sizeof *t);
     snprintf(t->name, sizeof t->name, "%s", name);
-    t->phase = phase;
+    t->dep = dep ? (int)(dep - p->t) : -1;
     snprintf(t->out, sizeof t->out, "%s", out);
     snprintf(t->key, sizeof t->key, "%s", key);
     snprintf(t->log, sizeof t->log, "%s.log", out);
@@ -46,6 +47,14 @@ mst_study_task *mst_study_plan_add(mst_study_plan *p, const char *name, int phas
         snprintf(t->arg[i], sizeof t->arg[i], "%s", argv[i]);
     t->status = -1;
     return t;
+}
+
+const mst_study_task *mst_study_plan_find(const mst_study_plan *p, const char *name)
+{
+    for (int i = 0; i < p->n; ++i)
+        if (!strcmp(p->t[i].name, name))
+            return &p->t[i];
+    return NULL;
 }
 
 int mst_study_task_finished(const mst_study_task *t)
@@ -120,11 +129,45 @@ static void fmt_time(double s, char *buf, size_t n)
     snprintf(buf, n, "%ld:%02ld", k / 60, k % 60);
 }
 
-static void progress(const mst_study_plan *p, const int *run, const double *t0, int n_run, int n_left,
-                     double mean_task, double t_begin)
+/* a task's state in this run */
+enum { ST_OTHER, ST_WAIT, ST_RUN, ST_OK, ST_FAIL }; /* another rank's, not started, running, ended (or kept), failed */
+
+/* 1: task i's dependency is met, 0: not yet (waiting or running here), -1: failed or not run */
+static int dep_met(const mst_study_plan *p, const int *state, int i)
 {
-    double now = now_s(), rest = 0.0;
+    const int d = p->t[i].dep;
+    if (d < 0)
+        return 1;
+    switch (state[d]) {
+    case ST_WAIT:
+    case ST_RUN:
+        return 0;
+    case ST_OK:
+        return 1;
+    case ST_OTHER: /* another rank's, of a lower level: it has ended (the barrier); its key file says how */
+        return mst_study_task_finished(&p->t[d]) ? 1 : -1;
+    default:
+        return -1;
+    }
+}
+
+/* Progress of this rank: the running tasks, the tasks not yet started and a rough estimate of the rest
+ * (mst_study_run.h). */
+static void progress(const mst_study_plan *p, const int *state, const int *run, const double *t0, int n_run, int jobs,
+                     double t_begin)
+{
+    double now = now_s(), sum[2] = {0.0, 0.0}, proj = 0.0, rest = 0.0, longest = 0.0;
+    int n_done[2] = {0, 0}, n_proj = 0, n_wait[2] = {0, 0};
     char el[32], es[32];
+    for (int i = 0; i < p->n; ++i) {
+        const int k = p->t[i].max_iter > 0;
+        if (state[i] == ST_OK && p->t[i].ran) {
+            sum[k] += p->t[i].seconds;
+            ++n_done[k];
+        } else if (state[i] == ST_WAIT)
+            ++n_wait[k];
+    }
+    const double mean_ana = n_done[0] ? sum[0] / n_done[0] : 0.0;
     for (int r = 0; r < n_run; ++r) {
         const mst_study_task *t = &p->t[run[r]];
         double e = now - t0[r], left = NAN;
@@ -132,58 +175,84 @@ static void progress(const mst_study_plan *p, const int *run, const double *t0, 
         fmt_time(e, el, sizeof el);
         if (t->max_iter > 0 && it > 0) {
             left = e / it * (t->max_iter > it ? t->max_iter - it : 0);
+            proj += e / it * t->max_iter;
+            ++n_proj;
             fmt_time(left, es, sizeof es);
             fprintf(stderr, "study: %s: iteration %d of at most %d, elapsed %s, estimate %s left\n", t->name, it,
                     t->max_iter, el, es);
-        } else
+        } else {
             fprintf(stderr, "study: %s: running, elapsed %s\n", t->name, el);
-        if (isfinite(left) && left > rest)
-            rest = left;
+            if (t->max_iter == 0 && e < mean_ana)
+                left = mean_ana - e;
+        }
+        if (isfinite(left)) {
+            rest += left;
+            longest = left > longest ? left : longest;
+        }
     }
     fmt_time(now - t_begin, el, sizeof el);
-    if (n_left > 0 && mean_task > 0.0) {
-        fmt_time(rest + mean_task * n_left, es, sizeof es);
-        fprintf(stderr, "study: phase elapsed %s, %d tasks waiting, estimate %s left\n", el, n_left, es);
+    const double mean_opt = n_done[1] ? sum[1] / n_done[1] : n_proj ? proj / n_proj : NAN;
+    if (n_wait[1] > 0 && !isfinite(mean_opt)) {
+        fprintf(stderr, "study: elapsed %s, %d tasks waiting\n", el, n_wait[0] + n_wait[1]);
+        return;
     }
+    rest = (rest + (n_wait[1] ? mean_opt * n_wait[1] : 0.0) + mean_ana * n_wait[0]) / jobs;
+    fmt_time(rest > longest ? rest : longest, es, sizeof es);
+    if (n_wait[0] > 0 && n_done[0] == 0) /* no analysis timed yet: said, not counted */
+        fprintf(stderr, "study: elapsed %s, %d tasks waiting, estimate %s left and %d analyses not yet timed\n", el,
+                n_wait[0] + n_wait[1], es, n_wait[0]);
+    else
+        fprintf(stderr, "study: elapsed %s, %d tasks waiting, estimate %s left\n", el, n_wait[0] + n_wait[1], es);
 }
 
-static int run_phase(mst_study_plan *p, int phase, int jobs, int rank, int size, const char *self)
+/* Runs this rank's waiting tasks of the given level (-1: every level), jobs at a time: a task starts when a
+ * slot is free and its dependency is met, in the order of order[]; a task whose dependency failed is not
+ * started. */
+static int run_tasks(mst_study_plan *p, int *state, const int *order, const int *level, int lvl, int jobs,
+                     const char *self, double t_begin)
 {
-    int rc = MST_STUDY_OK, share = 0, queue[MST_STUDY_MAX_TASKS], nq = 0;
-    for (int i = 0; i < p->n; ++i) {
-        mst_study_task *t = &p->t[i];
-        if (t->phase != phase)
-            continue;
-        if (share++ % size != rank)
-            continue;
-        if (mst_study_task_finished(t)) {
-            fprintf(stderr, "study: %s: finished before, kept (%s)\n", t->name, t->out);
-            t->status = 0;
-            continue;
-        }
-        queue[nq++] = i;
-    }
-    int run[MST_STUDY_MAX_TASKS], n_run = 0, next = 0, n_done = 0;
+    int rc = MST_STUDY_OK, run[MST_STUDY_MAX_TASKS], n_run = 0;
     pid_t pids[MST_STUDY_MAX_TASKS];
-    double t0[MST_STUDY_MAX_TASKS], sum_done = 0.0, t_begin = now_s(), last_print = t_begin;
-    while (next < nq || n_run > 0) {
-        while (!mst_study_stop && n_run < jobs && next < nq) {
-            mst_study_task *t = &p->t[queue[next++]];
-            pid_t pid = start(t, self);
-            if (pid < 0) {
-                fprintf(stderr, "study: %s: cannot start a process: %s\n", t->name, strerror(errno));
-                t->status = 127;
-                rc = MST_STUDY_FAILED;
-                continue;
+    double t0[MST_STUDY_MAX_TASKS], last_print = now_s();
+    for (;;) {
+        /* block what cannot run, start what can (again while a block may block a dependent) */
+        for (int again = 1; again && !mst_study_stop;) {
+            again = 0;
+            for (int k = 0; k < p->n; ++k) {
+                const int i = order[k];
+                mst_study_task *t = &p->t[i];
+                if (state[i] != ST_WAIT || (lvl >= 0 && level[i] != lvl))
+                    continue;
+                const int met = dep_met(p, state, i);
+                if (met < 0) {
+                    fprintf(stderr, "study: %s: not run: %s failed\n", t->name, p->t[t->dep].name);
+                    state[i] = ST_FAIL;
+                    t->dep_failed = 1;
+                    rc = MST_STUDY_FAILED;
+                    again = 1;
+                    continue;
+                }
+                if (met == 0 || n_run >= jobs)
+                    continue;
+                pid_t pid = start(t, self);
+                if (pid < 0) {
+                    fprintf(stderr, "study: %s: cannot start a process: %s\n", t->name, strerror(errno));
+                    t->status = 127;
+                    state[i] = ST_FAIL;
+                    rc = MST_STUDY_FAILED;
+                    again = 1;
+                    continue;
+                }
+                fprintf(stderr, "study: %s: started (log %s)\n", t->name, t->log);
+                t->ran = 1;
+                state[i] = ST_RUN;
+                run[n_run] = i;
+                pids[n_run] = pid;
+                t0[n_run++] = now_s();
             }
-            fprintf(stderr, "study: %s: started (log %s)\n", t->name, t->log);
-            t->ran = 1;
-            run[n_run] = (int)(t - p->t);
-            pids[n_run] = pid;
-            t0[n_run++] = now_s();
         }
-        if (mst_study_stop && next < nq)
-            next = nq; /* start nothing more */
+        if (n_run == 0)
+            break; /* every task of the level ended or was blocked (or a signal: nothing more starts) */
         int st = 0;
         pid_t w = waitpid(-1, &st, WNOHANG);
         if (w > 0) {
@@ -192,13 +261,12 @@ static int run_phase(mst_study_plan *p, int phase, int jobs, int rank, int size,
                     mst_study_task *t = &p->t[run[r]];
                     t->seconds = now_s() - t0[r];
                     t->status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + (WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+                    state[run[r]] = t->status == 0 ? ST_OK : ST_FAIL;
                     char el[32];
                     fmt_time(t->seconds, el, sizeof el);
-                    if (t->status == 0) {
+                    if (t->status == 0)
                         fprintf(stderr, "study: %s: done in %s\n", t->name, el);
-                        sum_done += t->seconds;
-                        ++n_done;
-                    } else if (!mst_study_stop) {
+                    else if (!mst_study_stop) {
                         fprintf(stderr, "study: %s: failed (exit status %d, after %s): see %s\n", t->name, t->status,
                                 el, t->log);
                         rc = MST_STUDY_FAILED;
@@ -219,9 +287,9 @@ static int run_phase(mst_study_plan *p, int phase, int jobs, int rank, int size,
         }
         struct timespec ts = {0, 200000000L};
         nanosleep(&ts, NULL);
-        if (now_s() - last_print >= 10.0 && n_run > 0) {
+        if (now_s() - last_print >= 10.0) {
             last_print = now_s();
-            progress(p, run, t0, n_run, nq - next, n_done ? sum_done / n_done : 0.0, t_begin);
+            progress(p, state, run, t0, n_run, jobs, t_begin);
         }
     }
     return mst_study_stop ? MST_STUDY_INTERRUPTED : rc;
@@ -236,6 +304,12 @@ int mst_study_run(mst_study_plan *p, int jobs, int rank, int size, void (*barrie
         return MST_STUDY_FAILED;
     }
     self[n] = '\0';
+    for (int i = 0; i < p->n; ++i)
+        if (p->t[i].dep >= i || p->t[i].dep < -1) {
+            fprintf(stderr, "study: %s: its dependency (%d) is not an earlier task of the plan\n", p->t[i].name,
+                    p->t[i].dep);
+            return MST_STUDY_FAILED;
+        }
     struct sigaction sa, old_int, old_term;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
@@ -243,14 +317,40 @@ int mst_study_run(mst_study_plan *p, int jobs, int rank, int size, void (*barrie
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
     mst_study_stop = 0;
-    int rc = MST_STUDY_OK;
-    for (int phase = 0; phase < MST_STUDY_N_PHASES && rc != MST_STUDY_INTERRUPTED; ++phase) {
-        int r = run_phase(p, phase, jobs, rank, size, self);
-        if (r != MST_STUDY_OK)
-            rc = r;
-        if (barrier && rc != MST_STUDY_INTERRUPTED)
-            barrier();
+    /* the order: cost down, then the plan's order (a stable insertion sort); the levels */
+    int order[MST_STUDY_MAX_TASKS], level[MST_STUDY_MAX_TASKS], state[MST_STUDY_MAX_TASKS], n_level = 0;
+    for (int i = 0; i < p->n; ++i) {
+        int k = i;
+        for (; k > 0 && p->t[order[k - 1]].cost < p->t[i].cost; --k)
+            order[k] = order[k - 1];
+        order[k] = i;
+        level[i] = p->t[i].dep < 0 ? 0 : level[p->t[i].dep] + 1; /* dep < i (mst_study_plan_add) */
+        n_level = level[i] + 1 > n_level ? level[i] + 1 : n_level;
     }
+    /* this rank's share: the k-th task of a level in that order runs on rank k mod size */
+    int share[MST_STUDY_MAX_TASKS] = {0};
+    for (int k = 0; k < p->n; ++k)
+        state[order[k]] = share[level[order[k]]]++ % size != rank ? ST_OTHER : ST_WAIT;
+    for (int i = 0; i < p->n; ++i)
+        if (state[i] == ST_WAIT && mst_study_task_finished(&p->t[i])) {
+            fprintf(stderr, "study: %s: finished before, kept (%s)\n", p->t[i].name, p->t[i].out);
+            p->t[i].status = 0;
+            state[i] = ST_OK;
+        }
+    if (jobs < 1)
+        jobs = 1;
+    int rc = MST_STUDY_OK;
+    const double t_begin = now_s();
+    if (size <= 1)
+        rc = run_tasks(p, state, order, level, -1, jobs, self, t_begin);
+    else
+        for (int l = 0; l < n_level && rc != MST_STUDY_INTERRUPTED; ++l) {
+            int r = run_tasks(p, state, order, level, l, jobs, self, t_begin);
+            if (r != MST_STUDY_OK)
+                rc = r;
+            if (barrier && rc != MST_STUDY_INTERRUPTED)
+                barrier();
+        }
     sigaction(SIGINT, &old_int, NULL);
     sigaction(SIGTERM, &old_term, NULL);
     return rc;

@@ -1,16 +1,40 @@
-/* mst_study_run.h: the study's independent jobs run as processes of the same binary: N at a time locally
- * (fork/exec), and under `mpirun -np R` shared among the ranks (task i of a phase runs on rank i mod R).
+/* mst_study_run.h: the study's jobs run as processes of the same binary: N at a time locally (fork/exec),
+ * and under `mpirun -np R` shared among the ranks.
  *
  * A task is a command line of `aerocosim` (optimise, payload-range, mission, the internal study-design)
  * writing one result folder complete or not at all (mst_result_dir): a task whose folder holds its key
- * file is finished and is not run again (resume). Tasks of phase k + 1 start when every rank has finished
- * phase k (an MPI barrier; locally, when the phase's processes have all ended); phases 0 .. 2. Each task's stdout and
- * stderr go to its log file. Progress (stderr, every few seconds and at every start and end): the task,
- * for an optimisation its iteration (read from the checkpoint the optimiser writes after every
- * iteration), elapsed time, and an estimate of the rest (the running task's time per iteration times the
- * iterations left; the phase's unstarted tasks at the mean time of the finished ones).
- * SIGINT/SIGTERM: forwarded to the running tasks (the optimiser writes its checkpoint and stops), waited
- * for, and the run returns MST_STUDY_INTERRUPTED; a later run resumes.
+ * file is finished and is not run again (resume). A task may depend on one earlier task of the plan (dep:
+ * its index, or -1; e.g. "design fuel" on "optimise fuel", whose design.json it reads). A dependency is
+ * met when it ended in this run with status 0, or, not run here, when its key file exists (finished
+ * before, or by another rank). A task whose dependency failed (or was itself not run) is not started:
+ * "study: design fuel: not run: optimise fuel failed", the run's result is MST_STUDY_FAILED, the other
+ * tasks still run.
+ *
+ * Locally (size 1) there are no phases: a task starts as soon as a process slot is free and its
+ * dependency is met. Order among the ready tasks: the larger expected cost first (cost, set by the
+ * planner: 2 a long optimisation, 1 a short one, 0 an analysis), then the plan's order; deterministic.
+ * So the optimisations start first and an analysis fills a slot only when no ready optimisation waits.
+ *
+ * Under MPI (size > 1) the ranks run level by level: a task's level is 0 without a dependency, its
+ * dependency's level + 1 otherwise; level k + 1 starts when every rank has finished level k (the barrier
+ * callback), and within a level the k-th task in the order above runs on rank k mod R (every rank
+ * computes the same share). Chosen over polling another rank's key file because it needs no rule for a
+ * dependency that is still running, has failed or was interrupted on another rank: after the barrier a
+ * dependency of a lower level has ended everywhere, so its key file alone says whether it succeeded. The
+ * price is the old idle time at the level ends under MPI only.
+ *
+ * Each task's stdout and stderr go to its log file. Progress (stderr, at every start and end, and every
+ * 10 s): for an optimisation its iteration (read from the checkpoint the optimiser writes after every
+ * iteration), elapsed time and an estimate of its rest (time per iteration times the iterations left);
+ * then the number of this rank's tasks not yet started (whatever their dependencies) and a rough estimate
+ * of the rest: the running tasks' rest plus the waiting tasks at the mean time of the finished ones of
+ * their kind (optimisation or analysis; an optimisation not yet timed at the running ones' projected
+ * totals, none printed without any; analyses before the first has ended are not counted but named: "and
+ * 4 analyses not yet timed"), over the N processes, at least the longest running rest.
+ * SIGINT/SIGTERM: forwarded to the running tasks (the optimiser writes its checkpoint and stops), nothing
+ * more is started, the running ones are waited for, and the run returns MST_STUDY_INTERRUPTED; a later
+ * run resumes (finished tasks are kept; the planner adds --resume to an optimisation whose checkpoint
+ * exists).
  */
 #ifndef MST_STUDY_RUN_H
 #define MST_STUDY_RUN_H
@@ -19,11 +43,11 @@
 
 #define MST_STUDY_MAX_TASKS 48
 #define MST_STUDY_MAX_ARGS 24
-#define MST_STUDY_N_PHASES 3 /* optimisations; designs analysed, profiles optimised; optimised profiles flown */
 
 typedef struct mst_study_task {
     char name[64];            /* "optimise owe", "design fuel", ... */
-    int phase;                /* 0 .. MST_STUDY_N_PHASES - 1 */
+    int dep;                  /* index in the plan of the task it needs (lower than its own), or -1 */
+    int cost;                 /* expected run time for the order: 2 long optimisation, 1 short, 0 analysis */
     char out[2048];           /* its result folder */
     char key[64];             /* file in out that marks it finished */
     char log[2100];           /* stdout + stderr */
@@ -35,6 +59,7 @@ typedef struct mst_study_task {
     int ran;                  /* 1: this process ran it (0: finished before, or another rank's) */
     int status;               /* exit status, -1 if not run here */
     double seconds;           /* s, its wall time when run here */
+    int dep_failed;           /* 1: not started because its dependency failed or was not run */
 } mst_study_task;
 
 typedef struct mst_study_plan {
@@ -44,17 +69,22 @@ typedef struct mst_study_plan {
 
 enum { MST_STUDY_OK = 0, MST_STUDY_FAILED = 1, MST_STUDY_INTERRUPTED = 130 };
 
-/* Appends a task (printf-free: args copied). Returns it, or NULL when the plan is full. */
-mst_study_task *mst_study_plan_add(mst_study_plan *p, const char *name, int phase, const char *out, const char *key,
-                                   int argc, const char *const *argv);
+/* Appends a task (args copied) depending on task dep (a task already in the plan, or NULL), cost 0 (the
+ * planner sets cost and max_iter of an optimisation). Returns it, or NULL when the plan is full. */
+mst_study_task *mst_study_plan_add(mst_study_plan *p, const char *name, const mst_study_task *dep, const char *out,
+                                   const char *key, int argc, const char *const *argv);
+
+/* The plan's task of that name, or NULL. */
+const mst_study_task *mst_study_plan_find(const mst_study_plan *p, const char *name);
 
 /* 1 if the task's result folder holds its key file. */
 int mst_study_task_finished(const mst_study_task *t);
 
-/* Runs the plan's unfinished tasks with jobs processes at a time (on this rank's share: rank, size; 0, 1
- * without MPI; barrier: called between phases, may be NULL). Returns MST_STUDY_OK when every task of this
- * rank ended with status 0 (finished ones count), MST_STUDY_FAILED if one failed (the others still run),
- * MST_STUDY_INTERRUPTED after a signal. */
+/* Runs the plan's unfinished tasks with jobs processes at a time, in the order above (on this rank's share:
+ * rank, size; 0, 1 without MPI; barrier: called after each level when size > 1, may be NULL). Returns
+ * MST_STUDY_OK when every task of this rank ended with status 0 (finished ones count), MST_STUDY_FAILED if
+ * one failed or was not run for a failed dependency (the others still run), MST_STUDY_INTERRUPTED after a
+ * signal. */
 int mst_study_run(mst_study_plan *p, int jobs, int rank, int size, void (*barrier)(void));
 
 #endif

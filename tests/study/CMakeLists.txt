@@ -8,6 +8,13 @@ target_link_libraries(test_study_payload PRIVATE acs_study)
 acs_add_test(NAME study.payload COMMAND test_study_payload ${STUDY_CASE} ${AEROCOSIM_FMU_DIR} ${STUDY_WORK}/payload
              LABELS slow)
 
+# The scheduler of the study's tasks (mst_study_run.h) on fake tasks (the test program re-executes itself):
+# dependencies instead of phase barriers, the order, a failed dependency, resume, the MPI level scheme with
+# two processes. Seconds; no FMUs.
+add_executable(test_study_run test_study_run.c)
+target_link_libraries(test_study_run PRIVATE acs_study)
+acs_add_test(NAME study.run COMMAND test_study_run ${STUDY_WORK}/run)
+
 # study-design on a design whose fixed-profile mission cannot be flown: a result row, not a failure.
 add_executable(test_study_design test_study_design.c)
 target_link_libraries(test_study_design PRIVATE acs_study m)
