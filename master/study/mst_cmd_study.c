@@ -150,8 +150,11 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
             return -1;
         memcpy(t->checkpoint, ck, strlen(ck) < sizeof t->checkpoint ? strlen(ck) + 1 : 1);
         t->max_iter = o->max_iter > 0 ? o->max_iter : 200; /* the optimiser's default (opt_cmd.c) */
-        /* the mission objectives fly the mission at every evaluation: minutes more than owe and breguet */
-        t->cost = strcmp(obj[i], "owe") && strcmp(obj[i], "breguet") ? 2 : 1;
+        /* expected cost, longest first (docs/study.md's measured study): fuel, range and fuel+profile fly the
+         * mission with its gradient at every evaluation (about 20 min), the sampled objectives trim their
+         * sample points (about 10 min), owe and breguet the load cases only (about 5 min) */
+        const int mission = !strcmp(obj[i], "fuel") || !strcmp(obj[i], "range") || !strcmp(obj[i], "fuel+profile");
+        t->cost = mission ? 3 : strcmp(obj[i], "owe") && strcmp(obj[i], "breguet") ? 2 : 1;
         if (!strcmp(obj[i], "fuel"))
             opt_fuel = t;
     }

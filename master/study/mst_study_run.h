@@ -12,7 +12,8 @@
  *
  * Locally (size 1) there are no phases: a task starts as soon as a process slot is free and its
  * dependency is met. Order among the ready tasks: the larger expected cost first (cost, set by the
- * planner: 2 a long optimisation, 1 a short one, 0 an analysis), then the plan's order; deterministic.
+ * planner: 3 a mission-objective optimisation, 2 a sampled-objective or profile one, 1 a structural one,
+ * 0 an analysis), then the plan's order; deterministic.
  * So the optimisations start first and an analysis fills a slot only when no ready optimisation waits.
  *
  * Under MPI (size > 1) the ranks run level by level: a task's level is 0 without a dependency, its
@@ -47,7 +48,7 @@
 typedef struct mst_study_task {
     char name[64];            /* "optimise owe", "design fuel", ... */
     int dep;                  /* index in the plan of the task it needs (lower than its own), or -1 */
-    int cost;                 /* expected run time for the order: 2 long optimisation, 1 short, 0 analysis */
+    int cost;                 /* expected run time for the order: 3 .. 1 optimisations (longest 3), 0 analysis */
     char out[2048];           /* its result folder */
     char key[64];             /* file in out that marks it finished */
     char log[2100];           /* stdout + stderr */
