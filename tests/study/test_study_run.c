@@ -134,13 +134,17 @@ static mst_study_task *add(mst_study_plan *p, const char *sc, const char *name, 
     return t;
 }
 
-static void scenario_dir(const char *sc, char *events, size_t n)
+/* a scenario's folder with a fresh events file, its stderr log path (log may be NULL) and an empty plan */
+static void scenario_dir(const char *sc, char *events, size_t n, char *log, size_t n_log, mst_study_plan *p)
 {
     char d[600];
     snprintf(d, sizeof d, "%s/%s", work, sc);
     mkdir(d, 0777);
     snprintf(events, n, "%s/events.txt", d);
     unlink(events);
+    if (log)
+        snprintf(log, n_log, "%s/stderr.txt", d);
+    memset(p, 0, sizeof *p);
 }
 
 /* runs the plan with stderr into log (read back into buf) */
@@ -171,9 +175,7 @@ static char ev[256][80], err[65536];
 static void test_no_barrier(void)
 {
     char events[1200], log[1200];
-    scenario_dir("a", events, sizeof events);
-    snprintf(log, sizeof log, "%s/a/stderr.txt", work);
-    memset(&plan, 0, sizeof plan);
+    scenario_dir("a", events, sizeof events, log, sizeof log, &plan);
     add(&plan, "a", "C", NULL, 0, "sleep", "50");
     add(&plan, "a", "D", NULL, 0, "sleep", "50");
     add(&plan, "a", "L", NULL, 2, "until", "start B");
@@ -202,9 +204,7 @@ static void test_no_barrier(void)
 static void test_failed_dep(void)
 {
     char events[1200], log[1200];
-    scenario_dir("b", events, sizeof events);
-    snprintf(log, sizeof log, "%s/b/stderr.txt", work);
-    memset(&plan, 0, sizeof plan);
+    scenario_dir("b", events, sizeof events, log, sizeof log, &plan);
     add(&plan, "b", "F", NULL, 2, "fail", "0");
     add(&plan, "b", "G", "F", 2, "sleep", "10");
     add(&plan, "b", "H", "G", 0, "sleep", "10");
@@ -227,9 +227,7 @@ static void test_failed_dep(void)
 static void test_resume(void)
 {
     char events[1200], log[1200], key[2200];
-    scenario_dir("c", events, sizeof events);
-    snprintf(log, sizeof log, "%s/c/stderr.txt", work);
-    memset(&plan, 0, sizeof plan);
+    scenario_dir("c", events, sizeof events, log, sizeof log, &plan);
     mst_study_task *k = add(&plan, "c", "K", NULL, 2, "sleep", "10");
     add(&plan, "c", "K2", "K", 0, "sleep", "10");
     if (!k)
@@ -268,8 +266,7 @@ static void file_barrier(void)
 static void test_mpi_levels(void)
 {
     char events[1200], log[2][1200];
-    scenario_dir("d", events, sizeof events);
-    memset(&plan, 0, sizeof plan);
+    scenario_dir("d", events, sizeof events, NULL, 0, &plan);
     /* levels 0: X0 Y0 Z0 W0; 1: Y1 X1 W1; 2: Z2. In the order (cost down, then the plan's) the k-th task
      * of a level runs on rank k mod 2: X0, Z0 | Y0, W0; Y1, W1 | X1; Z2 | - : Y1 needs Y0 of the other rank,
      * X1 X0 of the other, W1 the other's failed W0, Z2 the other's X1. */
