@@ -16,3 +16,9 @@ target_link_libraries(bench_mission_deriv acs_deriv m)
 target_compile_definitions(bench_mission_deriv PRIVATE BENCH_CASE="${PROJECT_SOURCE_DIR}/cases/a320"
                            BENCH_FMU_DIR="${AEROCOSIM_FMU_DIR}")
 add_dependencies(bench bench_mission_deriv)
+# the discrete mission's smoothness along one mission design variable (value, derivative, jumps)
+add_executable(bench_mission_scan bench_mission_scan.c)
+target_link_libraries(bench_mission_scan acs_deriv m)
+target_compile_definitions(bench_mission_scan PRIVATE BENCH_CASE="${PROJECT_SOURCE_DIR}/cases/a320"
+                           BENCH_FMU_DIR="${AEROCOSIM_FMU_DIR}")
+add_dependencies(bench bench_mission_scan)

@@ -6,6 +6,10 @@
  *   nlp_scaling_method user-scaling: the caller scales (x to O(1), functions to O(1)); Ipopt's own
  *     gradient-based scaling would rescale the criteria again at every restart and break a resume.
  *   tol / acceptable_tol from the settings (scaled problem), max_iter = what remains of the total budget.
+ *   dual_inf_tol, compl_inf_tol, acceptable_compl_inf_tol: Ipopt's defaults (1, 1e-4, 1e-2) mapped from the
+ *     scaled problem to the caller's units (they are checked unscaled): without it a drag2 run whose scaled
+ *     error was 5.6e-7 at iteration 185 went on to the 200-iteration limit (unscaled dual infeasibility
+ *     47 against 1: N s per m of skin).
  *   mu_strategy adaptive: fewer iterations than the monotone default on the test problems and on the
  *     sizing problem, where many bounds become active (measured: bench_optimise).
  *   bound_relax_factor 0 with settings.strict_bounds (the study's problems): Ipopt's default 1e-8 relaxes a
@@ -378,7 +382,17 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
         double *xs = NULL, *gs = NULL;
         if (p->x_scale) xs = (double *)p->x_scale;
         if (p->g_scale) gs = (double *)p->g_scale;
+        const double fs = p->f_scale != 0 ? fabs(p->f_scale) : 1.0;
         SetIpoptProblemScaling(ip, p->f_scale != 0 ? p->f_scale : 1.0, xs, gs);
+        /* Ipopt's absolute criteria (dual_inf_tol 1, compl_inf_tol 1e-4, acceptable_compl_inf_tol 1e-2 by
+         * default) are on the unscaled problem, whose units make them arbitrary: d(6.7e8 N s)/d(skin m) must
+         * fall below 1. Expressed in the scaled problem instead: an unscaled dual infeasibility component
+         * is the scaled one times x_scale_k / f_scale, a complementarity the scaled one / f_scale. */
+        double xs_max = 1.0;
+        for (int k = 0; xs && k < p->n; ++k) xs_max = k == 0 || xs[k] > xs_max ? xs[k] : xs_max;
+        AddIpoptNumOption(ip, "dual_inf_tol", xs_max / fs);
+        AddIpoptNumOption(ip, "compl_inf_tol", 1e-4 / fs);
+        AddIpoptNumOption(ip, "acceptable_compl_inf_tol", 1e-2 / fs);
     }
     SetIntermediateCallback(ip, opt_cb_iter);
     opt_signalled = 0;
