@@ -170,8 +170,11 @@ static int make_plan(const mst_study_opts *o, const char *const *obj, int n_obj,
     if (accuracy) {
         snprintf(out, sizeof out, "%s/accuracy", work);
         const char *ma[] = {"mission", o->c.case_dir, "--convergence", "--out", out, fl[0], fl[1]};
-        if (!mst_study_plan_add(p, "accuracy ladder", NULL, out, "convergence_derivatives.csv", 7, ma))
+        /* the ladder to 1,280 steps with its derivatives takes 4-8 minutes: as long as an optimisation, so it
+         * is not left to the end (measured: started last, it kept one process busy after all else ended) */
+        if (!(t = mst_study_plan_add(p, "accuracy ladder", NULL, out, "convergence_derivatives.csv", 7, ma)))
             return -1;
+        t->cost = 2;
     }
     for (int i = 0; i < n_obj; ++i) {
         snprintf(out, sizeof out, "%s/design-%s", work, obj[i]);

@@ -37,6 +37,28 @@ static char *slurp(const char *path)
     return mst_json_read_text(path, NULL, e, sizeof e);
 }
 
+/* Why a task failed, from its log (task.log beside its folder work/<dir>): the last line's text after
+ * "aerocosim <command>: " up to the first ';' (e.g. "Ipopt stopped with status 2"), commas made ';' for the
+ * CSV; "" when the log has none. */
+static void task_reason(const char *work, const char *dir, char *buf, size_t n)
+{
+    char path[4300];
+    snprintf(path, sizeof path, "%s/%s.log", work, dir);
+    buf[0] = '\0';
+    char *t = slurp(path);
+    for (char *l = t ? strstr(t, "aerocosim ") : NULL; l; l = strstr(l + 1, "aerocosim ")) {
+        char *c = strstr(l, ": "), *e = strpbrk(l, "\n");
+        if (!c || (e && c > e) || (l != t && l[-1] != '\n'))
+            continue;
+        size_t k = strcspn(c + 2, ";\n");
+        snprintf(buf, n, "%.*s", (int)(k < n ? k : n - 1), c + 2);
+    }
+    for (char *q = buf; *q; ++q)
+        if (*q == ',')
+            *q = ';';
+    free(t);
+}
+
 static int copy_file(mst_study_out *o, const char *from, const char *name, char *err, size_t err_len)
 {
     char *t = slurp(from);
@@ -150,9 +172,13 @@ static int read_rows(const mst_study_report_in *in, const char *prefix, row *row
         snprintf(path, sizeof path, "%s/opt-%s/design.json", in->work, label);
         const int have_design = i < 0 || exists(path);
         snprintf(path, sizeof path, "%s/prof-%s/design.json", in->work, label);
-        snprintf(rows[n].status, sizeof rows[n].status, "%s",
-                 !have_design ? "optimisation failed" : strcmp(prefix, "oprof-") == 0 && !exists(path)
-                                                            ? "profile optimisation failed" : "re-flight failed");
+        const int no_profile = strcmp(prefix, "oprof-") == 0 && !exists(path);
+        char why[96], task[96];
+        snprintf(task, sizeof task, "%s%s", !have_design ? "opt-" : no_profile ? "prof-" : prefix, label);
+        task_reason(in->work, task, why, sizeof why);
+        snprintf(rows[n].status, sizeof rows[n].status, "%s%s%s%s",
+                 !have_design ? "optimisation failed" : no_profile ? "profile optimisation failed" : "re-flight failed",
+                 why[0] ? " (" : "", why, why[0] ? ")" : "");
     }
     return n;
 }

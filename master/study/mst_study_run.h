@@ -12,8 +12,8 @@
  *
  * Locally (size 1) there are no phases: a task starts as soon as a process slot is free and its
  * dependency is met. Order among the ready tasks: the larger expected cost first (cost, set by the
- * planner: 3 a mission-objective optimisation, 2 a sampled-objective or profile one, 1 a structural one,
- * 0 an analysis), then the plan's order; deterministic.
+ * planner: 3 a mission-objective optimisation, 2 a sampled-objective or profile one and the accuracy
+ * ladder, 1 a structural optimisation, 0 a short analysis), then the plan's order; deterministic.
  * So the optimisations start first and an analysis fills a slot only when no ready optimisation waits.
  *
  * Under MPI (size > 1) the ranks run level by level: a task's level is 0 without a dependency, its
