@@ -44,6 +44,10 @@ void vlm_model_free(vlm_model *m)
     free(m->rot);
     m->rot = NULL;
     m->have_rot = 0;
+    free(m->rb_x);
+    free(m->rb_w);
+    m->rb_x = m->rb_w = NULL;
+    m->rb_have[0] = m->rb_have[1] = m->rb_have[2] = 0;
 }
 
 int vlm_model_init(vlm_model *m, const pf_aircraft *ac, const vlm_mesh *mesh, char *err, size_t err_len)
@@ -204,6 +208,7 @@ int vlm_model_eval(vlm_model *m, const vlm_in *in, vlm_out *out, char *err, size
         if (vlm_system_rebuild(&m->sys, &m->g, in->mach, 1, m->assembly, err, err_len)) return -1;
         m->have_sys = 1;
         m->sys_mach = in->mach;
+        ++m->sys_gen; /* the rotation bases belong to the old factorisation */
     }
     m->last = *in;
     m->have_dg = 0;
@@ -520,19 +525,109 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
     return vlm_model_tangent_n(m, 1, din, dout);
 }
 
+#define VLM_N_ROT (3 * PF_N_ST)
+
+/* The rotation right-hand sides' parts R_b (b = 0 x, 1 z, 2 pitch rate; vlm_model.h) for direction d (station
+ * d / 3, axis d % 3) into r (n): from d(-U . n) with dn = dtheta x n_jig on deformable panels. */
+static void rot_rhs_basis(vlm_model *m, int d, int b, double *dth, double *r)
+{
+    double disp[PF_N_ST][6];
+    memset(disp, 0, sizeof disp);
+    disp[d / 3][3 + d % 3] = 1.0;
+    vlm_transfer_rotations(&m->tr, &m->g, &disp[0][0], dth);
+    const double xr = m->ac.x_ref, zr = m->ac.z_ref;
+    for (int k = 0; k < m->g.n_panel; ++k) {
+        const vlm_panel *p = &m->g.panel[k];
+        double dn[3] = {0.0, 0.0, 0.0};
+        if (m->g.deformable[p->surf]) cross(&dth[3 * k], p->n, dn);
+        r[k] = b == 0 ? -dn[0] : b == 1 ? -dn[2] : (p->c[2] - zr) * dn[0] - (p->c[0] - xr) * dn[2];
+    }
+}
+
+/* Forms basis b: A^-1 R_b and B A^-1 R_b for the VLM_N_ROT directions. 0, or -1 when out of memory. */
+static int rot_basis_make(vlm_model *m, int b)
+{
+    const size_t n = (size_t)m->g.n_panel;
+    if (!m->rb_x && !(m->rb_x = malloc(3 * VLM_N_ROT * n * sizeof *m->rb_x))) return -1;
+    if (!m->rb_w && !(m->rb_w = malloc(3 * VLM_N_ROT * 3 * n * sizeof *m->rb_w))) return -1;
+    double *x = m->rb_x + (size_t)b * VLM_N_ROT * n, *w = m->rb_w + (size_t)b * VLM_N_ROT * 3 * n;
+    double *dth = malloc(3 * n * sizeof *dth), *tmp = malloc(VLM_N_ROT * n * sizeof *tmp);
+    int rc = -1;
+    if (dth && tmp) {
+        for (int d = 0; d < VLM_N_ROT; ++d) rot_rhs_basis(m, d, b, dth, x + (size_t)d * n);
+        rc = vlm_system_solve(&m->sys, x, VLM_N_ROT);
+        if (rc == 0) {
+            memset(w, 0, VLM_N_ROT * 3 * n * sizeof *w);
+            vlm_induced_n(&m->sys, x, VLM_N_ROT, w, tmp, 0);
+            m->rb_have[b] = 1;
+        }
+    }
+    free(dth);
+    free(tmp);
+    return rc;
+}
+
+/* The rotation block from the kept bases: dGamma and dW of every direction combined at the state, then the
+ * outputs as vlm_model_tangent_n forms them. 0, or -1 when out of memory. */
+static int rot_block_from_bases(vlm_model *m)
+{
+    const int n = m->g.n_panel;
+    const double V = m->V, w[3] = {V * cos(m->last.alpha), V * sin(m->last.alpha), m->last.q};
+    const int nb = w[2] != 0.0 ? 3 : 2;
+    for (int b = 0; b < nb; ++b)
+        if (!m->rb_have[b] && rot_basis_make(m, b)) return -1;
+    if (tan_room(m, VLM_N_ROT)) return -1;
+    double *dg = m->tan_work, *dW = dg + (size_t)VLM_N_ROT * n;
+    const size_t nx = (size_t)VLM_N_ROT * n, nw = 3 * nx;
+    for (size_t i = 0; i < nx; ++i) dg[i] = w[0] * m->rb_x[i] + w[1] * m->rb_x[nx + i];
+    for (size_t i = 0; i < nw; ++i) dW[i] = w[0] * m->rb_w[i] + w[1] * m->rb_w[nw + i];
+    if (nb == 3) {
+        for (size_t i = 0; i < nx; ++i) dg[i] += w[2] * m->rb_x[2 * nx + i];
+        for (size_t i = 0; i < nw; ++i) dW[i] += w[2] * m->rb_w[2 * nw + i];
+    }
+    double *dF = m->work, *dgs = dF + 6 * n;
+    tan_base b;
+    tan_base_make(m, &b);
+    vlm_in din;
+    tan_dir t;
+    for (int d = 0; d < VLM_N_ROT; ++d) {
+        memset(&din, 0, sizeof din);
+        din.disp[d / 3][3 + d % 3] = 1.0;
+        tan_dir_make(m, &din, &t);
+        tan_outputs(m, &din, &t, &b, dg + (size_t)d * n, dW + (size_t)d * 3 * n, dF, dgs, &m->rot[d]);
+    }
+    return 0;
+}
+
+/* 1 if a rotation's right-hand side is state-independent but for U (no deformable surface with incidence). */
+static int rot_bases_apply(const vlm_model *m)
+{
+    for (int s = 0; s < VLM_MAX_SURF; ++s)
+        if (m->g.deformable[s] && m->g.incidence[s]) return 0;
+    return 1;
+}
+
 int vlm_model_rotation_tangent(vlm_model *m, int station, int axis, vlm_out *dout)
 {
     if (station < 0 || station >= PF_N_ST || axis < 0 || axis > 2) return -1;
-    if (!m->rot && !(m->rot = malloc(3 * PF_N_ST * sizeof *m->rot))) return -1;
+    if (!m->rot && !(m->rot = malloc(VLM_N_ROT * sizeof *m->rot))) return -1;
     if (!m->have_rot) {
-        /* the unit directions on the heap (60 kB: too much for a host thread's stack) */
-        vlm_in *din = calloc(3 * PF_N_ST, sizeof *din);
-        if (!din) return -1;
-        for (int i = 0; i < PF_N_ST; ++i)
-            for (int c = 0; c < 3; ++c) din[3 * i + c].disp[i][3 + c] = 1.0;
-        const int rc = vlm_model_tangent_n(m, 3 * PF_N_ST, din, m->rot);
-        free(din);
-        if (rc) return -1;
+        if (m->rb_gen != m->sys_gen) /* bases of another factorisation */
+            m->rb_have[0] = m->rb_have[1] = m->rb_have[2] = 0;
+        if (rot_bases_apply(m) && m->rb_seen_gen == m->sys_gen) {
+            m->rb_gen = m->sys_gen;
+            if (rot_block_from_bases(m)) return -1;
+        } else {
+            m->rb_seen_gen = m->sys_gen;
+            /* the unit directions on the heap (60 kB: too much for a host thread's stack) */
+            vlm_in *din = calloc(VLM_N_ROT, sizeof *din);
+            if (!din) return -1;
+            for (int i = 0; i < PF_N_ST; ++i)
+                for (int c = 0; c < 3; ++c) din[3 * i + c].disp[i][3 + c] = 1.0;
+            const int rc = vlm_model_tangent_n(m, VLM_N_ROT, din, m->rot);
+            free(din);
+            if (rc) return -1;
+        }
         m->have_rot = 1;
     }
     *dout = m->rot[3 * station + axis];

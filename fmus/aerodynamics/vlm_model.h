@@ -110,6 +110,12 @@ typedef struct vlm_model {
     /* the 3 PF_N_ST station-rotation tangents at the last evaluation (vlm_model_rotation_tangent) */
     vlm_out *rot;
     int have_rot;
+    /* their state-independent parts at one factorisation (vlm_model_rotation_tangent): sys_gen counts the
+     * factorisations; rb_x[b] = A^-1 R_b, rb_w[b] = B A^-1 R_b for the free-stream components b = x, z and
+     * the pitch rate (rb_have[2] only once a state with q != 0 asked) */
+    unsigned long sys_gen, rb_gen, rb_seen_gen;
+    double *rb_x, *rb_w;
+    int rb_have[3];
 } vlm_model;
 
 /* Builds the lattice, transfer and profile data for aircraft ac (copied) and mesh. Returns 0, or -1
@@ -138,9 +144,16 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout);
 int vlm_model_tangent_n(vlm_model *m, int nd, const vlm_in *din, vlm_out *dout);
 
 /* The tangent for a unit rotation of station `station` about axis `axis` (0 x, 1 y, 2 z): all 3 PF_N_ST
- * rotation tangents are formed together (vlm_model_tangent_n) on the first call after an evaluation and
- * kept until the next one; a host that asks the station-rotation columns one by one (FMI 2.0 has one
- * seed vector per call) pays for one block solve. Returns 0, or -1 (out of memory, or no such rotation). */
+ * rotation tangents are formed together on the first call after an evaluation and kept until the next one;
+ * a host that asks the station-rotation columns one by one (FMI 2.0 has one seed vector per call) pays for
+ * one block. A rotation's lattice right-hand side is linear in the free stream and pitch rate,
+ * dGamma = A^-1 (V cos(alpha) R_x + V sin(alpha) R_z + q R_q), with R_b fixed by the jig geometry (the
+ * rotation turns the jig normal, vlm_model_eval); so from the second block at one factorisation (one Mach
+ * number) on, A^-1 R_b and B A^-1 R_b are kept and each block is their combination at the state: no
+ * back-substitution and no product with B. The first block at a factorisation is solved directly
+ * (vlm_model_tangent_n), so a Mach number used once costs no more than before. Not for a lattice with a
+ * deformable surface that also turns with delta_e (its R would depend on delta_e): such a model always
+ * solves directly. Returns 0, or -1 (out of memory, or no such rotation). */
 int vlm_model_rotation_tangent(vlm_model *m, int station, int axis, vlm_out *dout);
 
 #endif

@@ -70,7 +70,7 @@ int mst_deriv_criteria_vrs(mst_system *s, unsigned vr[MST_DJ_N_CRIT], char *err,
     return 0;
 }
 
-size_t mst_deriv_n_design(mst_system *s)
+static size_t dj_count_design(mst_system *s)
 {
     size_t n = 0;
     char name[32];
@@ -277,6 +277,106 @@ out:
     return rc;
 }
 
+/* What the derivative layer keeps with a system (mst_system_cache, mst_deriv_jac.h): Structure's design
+ * count and, per (n_x, with_crit), the interface's value references and the aero and structure units'
+ * dependency patterns. They depend on the modelDescriptions only, so they are formed once, not at every
+ * point (measured before: about 0.5 ms of a 9 ms point adjoint in name lookups and passes over every
+ * variable). A few keys at most occur in one process (a mission with and without the design, the load
+ * cases with criteria); the least recently used entry is replaced. */
+#define DJ_N_FORM 4
+typedef struct dj_form {
+    int used, pa_ok, ps_ok;
+    size_t n_x;
+    int with_crit;
+    unsigned long tick;
+    mst_deriv_vrs V;
+    dj_pattern pa, ps;
+} dj_form;
+
+struct mst_deriv_sys_cache {
+    void *newton;                 /* the Newton point's solver (mst_deriv_newton.c), or NULL */
+    void (*newton_free)(void *);
+    size_t n_design;
+    int have_n_design;
+    unsigned long tick;
+    dj_form f[DJ_N_FORM];
+};
+
+static void dj_form_clear(dj_form *f)
+{
+    if (!f->used) return;
+    if (f->pa_ok) dj_pattern_free(&f->pa);
+    if (f->ps_ok) dj_pattern_free(&f->ps);
+    mst_deriv_vrs_close(&f->V);
+    memset(f, 0, sizeof *f);
+}
+
+static void dj_cache_free(void *p)
+{
+    mst_deriv_sys_cache *c = p;
+    if (!c) return;
+    if (c->newton && c->newton_free) c->newton_free(c->newton);
+    for (int k = 0; k < DJ_N_FORM; ++k) dj_form_clear(&c->f[k]);
+    free(c);
+}
+
+mst_deriv_sys_cache *mst_deriv_sys_cache_get(mst_system *s)
+{
+    mst_deriv_sys_cache *c = mst_system_cache(s);
+    if (c) return c;
+    if (!(c = calloc(1, sizeof *c))) return NULL;
+    mst_system_set_cache(s, c, dj_cache_free);
+    return c;
+}
+
+void **mst_deriv_sys_cache_newton(mst_deriv_sys_cache *c, void (*free_fn)(void *))
+{
+    c->newton_free = free_fn;
+    return &c->newton;
+}
+
+size_t mst_deriv_n_design(mst_system *s)
+{
+    mst_deriv_sys_cache *c = mst_deriv_sys_cache_get(s);
+    if (!c) return dj_count_design(s);
+    if (!c->have_n_design) {
+        c->n_design = dj_count_design(s);
+        c->have_n_design = 1;
+    }
+    return c->n_design;
+}
+
+/* The value references and patterns for (n_x, with_crit), formed on first use. NULL with err. */
+static dj_form *dj_form_get(mst_system *s, size_t n_x, int with_crit, char *err, size_t err_len)
+{
+    mst_deriv_sys_cache *c = mst_deriv_sys_cache_get(s);
+    if (!c) return dj_err(err, err_len, "derivatives: out of memory"), NULL;
+    dj_form *f = NULL;
+    for (int k = 0; k < DJ_N_FORM && !f; ++k)
+        if (c->f[k].used && c->f[k].n_x == n_x && c->f[k].with_crit == with_crit) f = &c->f[k];
+    if (!f) {
+        f = &c->f[0];
+        for (int k = 1; k < DJ_N_FORM; ++k)
+            if (!c->f[k].used || (f->used && c->f[k].tick < f->tick)) f = &c->f[k];
+        dj_form_clear(f);
+        if (mst_deriv_vrs_open(s, n_x, with_crit, &f->V, err, err_len)) {
+            mst_deriv_vrs_close(&f->V);
+            return NULL;
+        }
+        const size_t n_so = NQ + 1 + (with_crit ? MST_DJ_N_CRIT : 0), n_sk = NQ + 2 + n_x;
+        /* a unit whose declared pattern cannot be read gets full columns */
+        f->pa_ok = dj_pattern_make(mst_fmu_md(mst_system_unit(s, MST_ROLE_AERO)), f->V.a_out, NA, f->V.a_known, NAK,
+                                   &f->pa) == 0;
+        f->ps_ok = dj_pattern_make(mst_fmu_md(mst_system_unit(s, MST_ROLE_STRUCTURE)), f->V.s_out, n_so,
+                                   f->V.s_known, n_sk, &f->ps) == 0;
+        f->n_x = n_x;
+        f->with_crit = with_crit;
+        f->used = 1;
+    }
+    f->tick = ++c->tick;
+    return f;
+}
+
 /* One column of a unit's Jacobian, d(unknowns)/d(known k), asking only for the unknowns the pattern says
  * depend on k (pat NULL: all). */
 static int dj_column(mst_fmu *f, const unsigned *unknown, size_t n_unknown, const dj_pattern *pat, size_t k,
@@ -406,7 +506,6 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
     U.nz = in->nz;
     U.accel = in->accel;
     U.gamma = in->gamma;
-    mst_deriv_vrs V = {0};
     U.A = calloc((size_t)NA * NAK, sizeof *U.A);
     U.S = calloc(U.n_so * U.n_sk, sizeof *U.S);
     j->r_u = calloc((size_t)NU * NU, sizeof *j->r_u);
@@ -416,14 +515,15 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
     j->lu = malloc(sizeof(double) * NU * NU);
     j->ipiv = malloc(sizeof(int) * NU);
     double *v = calloc(NU + j->n_z, sizeof *v), *work = malloc(U.n_so * sizeof *work);
-    int rc = -1, pa_ok = 0, ps_ok = 0;
-    dj_pattern pa, ps;
+    int rc = -1;
     if (!U.A || !U.S || !j->r_u || !j->r_z || !j->y_u || !j->y_z || !j->lu || !j->ipiv ||
         !v || !work) {
         dj_err(err, err_len, "derivatives: out of memory");
         goto out;
     }
-    if (mst_deriv_vrs_open(s, n_x, with_crit, &V, err, err_len)) goto out;
+    dj_form *fc = dj_form_get(s, n_x, with_crit, err, err_len);
+    if (!fc) goto out;
+    const mst_deriv_vrs V = fc->V; /* the cache's arrays, not owned here */
     if (mst_fmu_get_by_name(trim, "g", &U.g) >= 3 || mst_fmu_get_real(aero, &V.a_known[NQ], 1, &U.alpha) >= 3) {
         dj_err(err, err_len, "derivatives: reading trim.g or aero.alpha failed");
         goto out;
@@ -443,18 +543,16 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
     j->y[MST_DJ_Y_RN] = t3[0];
     j->y[MST_DJ_Y_RM] = t3[1];
     /* unit Jacobians (a unit whose declared pattern cannot be read gets full columns) */
-    pa_ok = dj_pattern_make(mst_fmu_md(aero), V.a_out, NA, V.a_known, NAK, &pa) == 0;
-    ps_ok = dj_pattern_make(mst_fmu_md(st), V.s_out, U.n_so, V.s_known, U.n_sk, &ps) == 0;
     for (int k = 0; k < NAK; ++k) {
         if (k >= NQ + 2 && !with_mach) continue;
-        if (dj_column(aero, V.a_out, NA, pa_ok ? &pa : NULL, (size_t)k, V.a_known[k], U.A + (size_t)k * NA,
+        if (dj_column(aero, V.a_out, NA, fc->pa_ok ? &fc->pa : NULL, (size_t)k, V.a_known[k], U.A + (size_t)k * NA,
                       &j->counts.aero_dirders)) {
             dj_err(err, err_len, "derivatives: aero directional derivative w.r.t. input %d failed (see the log)", k);
             goto out;
         }
     }
     for (size_t k = 0; k < U.n_sk; ++k)
-        if (dj_column(st, V.s_out, U.n_so, ps_ok ? &ps : NULL, k, V.s_known[k], U.S + k * U.n_so,
+        if (dj_column(st, V.s_out, U.n_so, fc->ps_ok ? &fc->ps : NULL, k, V.s_known[k], U.S + k * U.n_so,
                       &j->counts.struct_dirders)) {
             dj_err(err, err_len, "derivatives: structure directional derivative w.r.t. input %zu failed (see the log)", k);
             goto out;
@@ -480,9 +578,6 @@ int mst_deriv_jac_form(mst_system *s, const mst_point_in *in, size_t n_x, int wi
     }
     rc = 0;
 out:
-    if (pa_ok) dj_pattern_free(&pa);
-    if (ps_ok) dj_pattern_free(&ps);
-    mst_deriv_vrs_close(&V);
     free(U.A);
     free(U.S);
     free(v);

@@ -92,8 +92,16 @@ typedef struct mst_deriv_vrs {
 int mst_deriv_vrs_open(mst_system *s, size_t n_x, int with_crit, mst_deriv_vrs *v, char *err, size_t err_len);
 void mst_deriv_vrs_close(mst_deriv_vrs *v);
 
-/* Structure's design variable count (x[0], x[1], ... inputs). */
+/* Structure's design variable count (x[0], x[1], ... inputs; counted once per system). */
 size_t mst_deriv_n_design(mst_system *s);
+
+/* What the derivative layer keeps with a system (its mst_system_cache; freed by mst_system_close):
+ * Structure's design count, the interface's value references and the units' dependency patterns per
+ * (n_x, with_crit) (mst_deriv_jac_form), and a slot for the Newton point's solver. NULL when out of memory. */
+typedef struct mst_deriv_sys_cache mst_deriv_sys_cache;
+mst_deriv_sys_cache *mst_deriv_sys_cache_get(mst_system *s);
+/* The Newton solver's slot (NULL until set); free_fn frees what it holds when the system closes. */
+void **mst_deriv_sys_cache_newton(mst_deriv_sys_cache *c, void (*free_fn)(void *));
 /* Sets Structure's design x[0..n_x-1] (m, m^2). Returns 0, or -1 with err. */
 int mst_deriv_set_design(mst_system *s, const double *x, size_t n_x, char *err, size_t err_len);
 int mst_deriv_get_design(mst_system *s, double *x, size_t n_x, char *err, size_t err_len);

@@ -229,12 +229,15 @@ static void nw_cache_free(void *p)
 int mst_deriv_newton_trim_system(mst_system *s, const mst_point_in *in, const mst_point_settings *set,
                                  mst_point_out *out, char *err, size_t err_len)
 {
-    mst_deriv_newton *nw = mst_system_cache(s);
+    mst_deriv_sys_cache *c = mst_deriv_sys_cache_get(s);
+    if (!c) return nw_err(err, err_len, "Newton point: out of memory"), -1;
+    void **slot = mst_deriv_sys_cache_newton(c, nw_cache_free);
+    mst_deriv_newton *nw = *slot;
     if (!nw) {
         nw = malloc(sizeof *nw);
         if (!nw) return nw_err(err, err_len, "Newton point: out of memory"), -1;
         if (mst_deriv_newton_open(s, nw, err, err_len)) return free(nw), -1;
-        mst_system_set_cache(s, nw, nw_cache_free);
+        *slot = nw;
     }
     return mst_deriv_newton_trim(nw, in, set, out, err, err_len);
 }

@@ -20,6 +20,9 @@
  * matrix product; vlm_model_rotation_tangent: the 3 PF_N_ST station rotations formed together and kept)
  * are checked against the single-direction tangent above, output by output, to 1e-12 of the largest
  * |value| of the output's group: they are the same arithmetic but for the BLAS level-3 summation order.
+ * The rotation block from the kept bases (the second block at a factorisation on: A^-1 R_b and B A^-1 R_b
+ * combined at the state) likewise, at four re-evaluations: other alpha, delta_e, motions, q != 0 and
+ * q = 0 at the same Mach, then a new Mach twice (solved, then new bases).
  */
 #include <stdlib.h>
 #include <string.h>
@@ -149,20 +152,39 @@ static void check_blocks(vlm_model *m, const vlm_in *x, const vlm_in *dirs, int 
     printf("state %d: the %d station-rotation tangents of the kept block: worst difference %.2e (output %d)\n", state,
            3 * PF_N_ST, e, jw);
     CHECK(e <= 1e-12, "the kept rotation tangents equal the single-direction tangents");
-    /* a new evaluation drops the kept block: rotation tangents at another state are that state's */
-    vlm_in x2 = *x;
-    x2.alpha += 0.01;
-    if (eval(m, &x2, &o0)) {
-        ++test_n_fail;
-        return;
+    /* a new evaluation drops the kept block: rotation tangents at another state are that state's; from the
+     * second block at one Mach number on they come from the kept bases (vlm_model.h): at the same Mach, other
+     * alpha, delta_e, motions and pitch rate (q != 0: three bases; then q = 0: two), and at a new Mach (a new
+     * factorisation: solved directly once, then from new bases) */
+    for (int k2 = 0; k2 < 4; ++k2) {
+        vlm_in x2 = *x;
+        x2.alpha += 0.01 * (k2 + 1);
+        x2.delta_e -= 0.005 * k2;
+        x2.q = k2 == 1 ? 0.0 : x->q;
+        x2.disp[PF_N_ST / 2][3] += 0.003 * k2;
+        if (k2 >= 2)
+            x2.mach = x->mach - 0.02;
+        if (eval(m, &x2, &o0)) {
+            ++test_n_fail;
+            return;
+        }
+        for (int k = 0; k < 3 * PF_N_ST; ++k) {
+            vlm_in d;
+            memset(&d, 0, sizeof d);
+            d.disp[k / 3][3 + k % 3] = 1.0;
+            vlm_model_tangent(m, &d, &rs[k]);
+        }
+        ok = 1;
+        for (int k = 0; k < 3 * PF_N_ST; ++k) ok &= vlm_model_rotation_tangent(m, k / 3, k % 3, &rb[k]) == 0;
+        CHECK(ok, "vlm_model_rotation_tangent after a new eval");
+        e = block_error(rb, rs, 3 * PF_N_ST, &jw);
+        printf("state %d, re-evaluation %d (%s, q %g, Mach %g): rotation block worst difference %.2e (output %d)\n",
+               state, k2, m->rb_gen == m->sys_gen && m->rb_have[0] ? "from the kept bases" : "solved", x2.q, x2.mach, e,
+               jw);
+        CHECK(e <= 1e-12, "the rotation tangents after a new evaluation are the new state's");
+        CHECK((k2 == 2) == !(m->rb_gen == m->sys_gen && m->rb_have[0]),
+              "kept bases from the second block at a factorisation on (solved at the first at a new Mach)");
     }
-    vlm_in d;
-    memset(&d, 0, sizeof d);
-    d.disp[PF_N_ST / 2][4] = 1.0;
-    vlm_model_tangent(m, &d, &rs[0]);
-    CHECK(vlm_model_rotation_tangent(m, PF_N_ST / 2, 1, &rb[0]) == 0, "vlm_model_rotation_tangent after a new eval");
-    e = block_error(rb, rs, 1, &jw);
-    CHECK(e <= 1e-12, "the rotation tangent after a new evaluation is the new state's");
     CHECK(vlm_model_rotation_tangent(m, PF_N_ST, 0, &rb[0]) == -1 && vlm_model_rotation_tangent(m, 0, 3, &rb[0]) == -1,
           "vlm_model_rotation_tangent refuses a station or axis out of range");
 }
