@@ -159,8 +159,9 @@ int main(int argc, char **argv)
         if (t < t_jac) t_jac = t;
     }
     /* the 60 station-rotation tangents: one direction at a time, and as the kept block (a new evaluation
-     * before each block, which drops the one before) */
-    double t_rot1 = 1e30, t_rotb = 1e30;
+     * before each block, which drops the one before): the first block at a factorisation solved (b = 0
+     * after the Mach numbers above), the later ones from the kept bases (vlm_model.h) */
+    double t_rot1 = 1e30, t_rotb = 1e30, t_rots = 0.0;
     for (int b = 0; b < 5; ++b) {
         t0 = bench_cpu_now();
         for (int i = 0; i < PF_N_ST; ++i)
@@ -173,7 +174,10 @@ int main(int argc, char **argv)
         vlm_model_eval(&m, &in, &out, err, sizeof err);
         t0 = bench_cpu_now();
         for (int k = 0; k < 3 * PF_N_ST; ++k) vlm_model_rotation_tangent(&m, k / 3, k % 3, &dout);
-        t_rotb = fmin(t_rotb, bench_cpu_now() - t0);
+        if (b == 0)
+            t_rots = bench_cpu_now() - t0;
+        else
+            t_rotb = fmin(t_rotb, bench_cpu_now() - t0);
     }
     printf("panels %d (wing %d x %d, HTP %d x %d), strips %d\n", m.g.n_panel,
            m.mesh.ns_in + m.mesh.ns_mid + m.mesh.ns_out, m.mesh.nc_wing, m.mesh.ns_htp, m.mesh.nc_htp, m.g.n_strip);
@@ -197,8 +201,9 @@ int main(int argc, char **argv)
            t_jac / nin / t_eval);
     printf("all %d directional derivatives:         %9.3f ms  (%.1f x a state)\n", nin, 1e3 * t_jac,
            t_jac / t_eval);
-    printf("the %d station-rotation tangents: one at a time %.3f ms, as one kept block %.3f ms (ratio %.1f)\n",
-           3 * PF_N_ST, 1e3 * t_rot1, 1e3 * t_rotb, t_rot1 / t_rotb);
+    printf("the %d station-rotation tangents: one at a time %.3f ms, as one block %.3f ms (the first at a Mach "
+           "number: solved), %.3f ms (then from the kept bases; ratio to one at a time %.1f)\n",
+           3 * PF_N_ST, 1e3 * t_rot1, 1e3 * t_rots, 1e3 * t_rotb, t_rot1 / t_rotb);
     vlm_model_free(&m);
     return 0;
 }
