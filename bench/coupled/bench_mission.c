@@ -4,55 +4,26 @@
  * Prints times and ratios only; no assertions (tests/coupled/test_mission_*.c check the numbers).
  */
 #include "bench_clock.h"
+#include "bench_system.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 
-#include "fmi2_types.h"
 #include "mst_mission.h"
 #include "mst_mission_coupled.h"
 #include "mst_mission_program.h"
-
-#ifndef BENCH_CASE
-#define BENCH_CASE "cases/a320"
-#endif
-#ifndef BENCH_FMU_DIR
-#define BENCH_FMU_DIR "fmus"
-#endif
-
-
-static void quiet(void *user, const char *instance, int status, const char *category, const char *message)
-{
-    (void)user;
-    (void)category;
-    if (status >= fmi2Error)
-        fprintf(stderr, "[%s] %s\n", instance, message);
-}
 
 int main(int argc, char **argv)
 {
     const char *case_dir = argc > 1 ? argv[1] : BENCH_CASE, *fmu_dir = argc > 2 ? argv[2] : BENCH_FMU_DIR;
     char err[8192];
-    mst_case *c = mst_case_load(case_dir, err, sizeof err);
-    if (!c) {
-        fprintf(stderr, "%s\n", err);
-        return 1;
-    }
+    mst_case *c;
     mst_mission_program prog;
-    if (mst_mission_program_load(mst_case_mission_file(c), &prog, err, sizeof err) != 0) {
-        fprintf(stderr, "%s\n", err);
-        mst_case_free(&c);
-        return 1;
-    }
-    mst_callbacks cb = {quiet, NULL, 0};
+    mst_system *s;
     double t0 = bench_now();
-    mst_system *s = mst_system_open(c, fmu_dir, &cb, err, sizeof err);
-    if (!s) {
-        fprintf(stderr, "%s\n", err);
-        mst_case_free(&c);
+    if (bench_open(case_dir, fmu_dir, &c, &prog, &s))
         return 1;
-    }
     printf("coupled mission benchmark: case %s\n", case_dir);
     printf("  system open (4 FMUs unzipped, loaded, initialised): %.3f s\n", bench_now() - t0);
     printf("  %-7s %6s %8s %10s %9s %9s %10s %10s %12s %10s\n", "scheme", "steps", "time[s]", "trip[kg]", "analyses",

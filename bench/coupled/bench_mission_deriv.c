@@ -10,48 +10,25 @@
  * Usage: bench_mission_deriv [case dir] [fmu dir] [N] [n_x]   (n_x: design variables, default all)
  */
 #include "bench_clock.h"
+#include "bench_system.h"
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "fmi2_types.h"
 #include "mst_deriv_jac.h"
 #include "mst_deriv_mission_coupled.h"
 #include "mst_mission_program.h"
 
-#ifndef BENCH_CASE
-#define BENCH_CASE "cases/a320"
-#endif
-#ifndef BENCH_FMU_DIR
-#define BENCH_FMU_DIR "fmus"
-#endif
-
-static void quiet(void *user, const char *instance, int status, const char *category, const char *message)
-{
-    (void)user;
-    (void)category;
-    if (status >= fmi2Error)
-        fprintf(stderr, "[%s] %s\n", instance, message);
-}
 
 int main(int argc, char **argv)
 {
     const char *case_dir = argc > 1 ? argv[1] : BENCH_CASE, *fmu_dir = argc > 2 ? argv[2] : BENCH_FMU_DIR;
     const int n = argc > 3 ? atoi(argv[3]) : 100;
     char err[8192];
-    mst_case *c = mst_case_load(case_dir, err, sizeof err);
+    mst_case *c;
     mst_mission_program prog;
-    if (!c || mst_mission_program_load(mst_case_mission_file(c), &prog, err, sizeof err) != 0) {
-        fprintf(stderr, "%s\n", err);
-        mst_case_free(&c);
+    mst_system *s;
+    if (bench_open(case_dir, fmu_dir, &c, &prog, &s))
         return 1;
-    }
-    mst_callbacks cb = {quiet, NULL, 0};
-    mst_system *s = mst_system_open(c, fmu_dir, &cb, err, sizeof err);
-    if (!s) {
-        fprintf(stderr, "%s\n", err);
-        mst_case_free(&c);
-        return 1;
-    }
     size_t n_x = mst_deriv_n_design(s);
     if (argc > 4 && (size_t)atol(argv[4]) < n_x)
         n_x = (size_t)atol(argv[4]);

@@ -10,29 +10,15 @@
  *        (defaults: k 11 = second cruise length, rel 1e-3, M 41, euler, 50 steps, split 0)
  */
 #include "bench_clock.h"
+#include "bench_system.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "fmi2_types.h"
 #include "mst_deriv_mission_coupled.h"
 #include "mst_mission_design.h"
 #include "mst_mission_program.h"
 
-#ifndef BENCH_CASE
-#define BENCH_CASE "cases/a320"
-#endif
-#ifndef BENCH_FMU_DIR
-#define BENCH_FMU_DIR "fmus"
-#endif
-
-static void quiet(void *user, const char *instance, int status, const char *category, const char *message)
-{
-    (void)user;
-    (void)category;
-    if (status >= fmi2Error)
-        fprintf(stderr, "[%s] %s\n", instance, message);
-}
 
 int main(int argc, char **argv)
 {
@@ -51,20 +37,11 @@ int main(int argc, char **argv)
         return 2;
     }
     char err[8192];
-    mst_case *c = mst_case_load(case_dir, err, sizeof err);
+    mst_case *c;
     mst_mission_program prog;
-    if (!c || mst_mission_program_load(mst_case_mission_file(c), &prog, err, sizeof err) != 0) {
-        fprintf(stderr, "%s\n", err);
-        mst_case_free(&c);
+    mst_system *s;
+    if (bench_open(case_dir, fmu_dir, &c, &prog, &s))
         return 1;
-    }
-    mst_callbacks cb = {quiet, NULL, 0};
-    mst_system *s = mst_system_open(c, fmu_dir, &cb, err, sizeof err);
-    if (!s) {
-        fprintf(stderr, "%s\n", err);
-        mst_case_free(&c);
-        return 1;
-    }
     int rc = 1;
     mst_mission_coupled mc;
     double t_est = 0.0, v0[MST_DMS_N_DESIGN], f_prev = 0.0, d_prev = 0.0, x_prev = 0.0, worst = 0.0;

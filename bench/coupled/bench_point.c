@@ -16,23 +16,11 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bench_system.h"
 #include "mst_point.h"
 #include "mst_system.h"
 
-#ifndef BENCH_CASE
-#define BENCH_CASE "cases/a320"
-#endif
-#ifndef BENCH_FMU_DIR
-#define BENCH_FMU_DIR "fmus"
-#endif
 
-
-static void quiet(void *u, const char *i, int st, const char *c, const char *m)
-{
-    (void)u;
-    (void)c;
-    if (st >= 3) fprintf(stderr, "[%s] %s\n", i, m);
-}
 
 /* a copy of the case with the rigid Jacobian (same files, one setting changed) */
 static int rigid_copy(const char *src, const char *dst)
@@ -82,7 +70,7 @@ static int run(const char *case_dir, const char *fmu, const char *label)
     char err[4096];
     mst_case *c = mst_case_load(case_dir, err, sizeof err);
     if (!c) return fprintf(stderr, "%s\n", err), 1;
-    mst_callbacks cb = {quiet, NULL, 0};
+    mst_callbacks cb = {bench_quiet, NULL, 0};
     const double t_open = bench_now();
     mst_system *s = mst_system_open(c, fmu, &cb, err, sizeof err);
     if (!s) return fprintf(stderr, "%s\n", err), mst_case_free(&c), 1;

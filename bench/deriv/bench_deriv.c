@@ -20,17 +20,12 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_system.h"
 #include "mst_cmd_common.h"
 #include "mst_deriv_loads.h"
 #include "mst_deriv_newton.h"
 #include "mst_deriv_point.h"
 
-#ifndef BENCH_CASE
-#define BENCH_CASE "cases/a320"
-#endif
-#ifndef BENCH_FMU_DIR
-#define BENCH_FMU_DIR "fmus"
-#endif
 
 static double cpu(void) { return (double)clock() / CLOCKS_PER_SEC; }
 
