@@ -527,9 +527,10 @@ int vlm_model_tangent(vlm_model *m, const vlm_in *din, vlm_out *dout)
 
 #define VLM_N_ROT (3 * PF_N_ST)
 
-/* The rotation right-hand sides' parts R_b (b = 0 x, 1 z, 2 pitch rate; vlm_model.h) for direction d (station
- * d / 3, axis d % 3) into r (n): from d(-U . n) with dn = dtheta x n_jig on deformable panels. */
-static void rot_rhs_basis(vlm_model *m, int d, int b, double *dth, double *r)
+/* The rotation right-hand sides' parts R_b (b = 0 x, 1 z, 2 pitch rate; vlm_model.h) of direction d (station
+ * d / 3, axis d % 3) for b in [b0, b1), into r + (b - b0) * stride: from d(-U . n) with dn = dtheta x n_jig on
+ * deformable panels (one transfer of the rotation for all of them). */
+static void rot_rhs_bases(vlm_model *m, int d, int b0, int b1, double *dth, double *r, size_t stride)
 {
     double disp[PF_N_ST][6];
     memset(disp, 0, sizeof disp);
@@ -540,26 +541,33 @@ static void rot_rhs_basis(vlm_model *m, int d, int b, double *dth, double *r)
         const vlm_panel *p = &m->g.panel[k];
         double dn[3] = {0.0, 0.0, 0.0};
         if (m->g.deformable[p->surf]) cross(&dth[3 * k], p->n, dn);
-        r[k] = b == 0 ? -dn[0] : b == 1 ? -dn[2] : (p->c[2] - zr) * dn[0] - (p->c[0] - xr) * dn[2];
+        const double rb[3] = {-dn[0], -dn[2], (p->c[2] - zr) * dn[0] - (p->c[0] - xr) * dn[2]};
+        for (int b = b0; b < b1; ++b) r[(size_t)(b - b0) * stride + (size_t)k] = rb[b];
     }
 }
 
-/* Forms basis b: A^-1 R_b and B A^-1 R_b for the VLM_N_ROT directions. 0, or -1 when out of memory. */
-static int rot_basis_make(vlm_model *m, int b)
+/* Forms the missing bases among 0 .. nb - 1 (b0 the first missing; the bases are formed in order, so the
+ * missing ones are b0 .. nb - 1): A^-1 R_b and B A^-1 R_b for the VLM_N_ROT directions, in one multi-right-
+ * hand-side solve and one product with B. 0, or -1 when out of memory. */
+static int rot_bases_make(vlm_model *m, int nb)
 {
-    const size_t n = (size_t)m->g.n_panel;
-    if (!m->rb_x && !(m->rb_x = malloc(3 * VLM_N_ROT * n * sizeof *m->rb_x))) return -1;
-    if (!m->rb_w && !(m->rb_w = malloc(3 * VLM_N_ROT * 3 * n * sizeof *m->rb_w))) return -1;
-    double *x = m->rb_x + (size_t)b * VLM_N_ROT * n, *w = m->rb_w + (size_t)b * VLM_N_ROT * 3 * n;
-    double *dth = malloc(3 * n * sizeof *dth), *tmp = malloc(VLM_N_ROT * n * sizeof *tmp);
+    int b0 = 0;
+    while (b0 < nb && m->rb_have[b0]) ++b0;
+    if (b0 == nb) return 0;
+    const size_t n = (size_t)m->g.n_panel, nx = VLM_N_ROT * n;
+    const int nd = (nb - b0) * VLM_N_ROT;
+    if (!m->rb_x && !(m->rb_x = malloc(3 * nx * sizeof *m->rb_x))) return -1;
+    if (!m->rb_w && !(m->rb_w = malloc(3 * 3 * nx * sizeof *m->rb_w))) return -1;
+    double *x = m->rb_x + (size_t)b0 * nx, *w = m->rb_w + (size_t)b0 * 3 * nx;
+    double *dth = malloc(3 * n * sizeof *dth), *tmp = malloc((size_t)nd * n * sizeof *tmp);
     int rc = -1;
     if (dth && tmp) {
-        for (int d = 0; d < VLM_N_ROT; ++d) rot_rhs_basis(m, d, b, dth, x + (size_t)d * n);
-        rc = vlm_system_solve(&m->sys, x, VLM_N_ROT);
+        for (int d = 0; d < VLM_N_ROT; ++d) rot_rhs_bases(m, d, b0, nb, dth, x + (size_t)d * n, nx);
+        rc = vlm_system_solve(&m->sys, x, nd);
         if (rc == 0) {
-            memset(w, 0, VLM_N_ROT * 3 * n * sizeof *w);
-            vlm_induced_n(&m->sys, x, VLM_N_ROT, w, tmp, 0);
-            m->rb_have[b] = 1;
+            memset(w, 0, (size_t)nd * 3 * n * sizeof *w);
+            vlm_induced_n(&m->sys, x, nd, w, tmp, 0);
+            for (int b = b0; b < nb; ++b) m->rb_have[b] = 1;
         }
     }
     free(dth);
@@ -574,8 +582,7 @@ static int rot_block_from_bases(vlm_model *m)
     const int n = m->g.n_panel;
     const double V = m->V, w[3] = {V * cos(m->last.alpha), V * sin(m->last.alpha), m->last.q};
     const int nb = w[2] != 0.0 ? 3 : 2;
-    for (int b = 0; b < nb; ++b)
-        if (!m->rb_have[b] && rot_basis_make(m, b)) return -1;
+    if (rot_bases_make(m, nb)) return -1;
     if (tan_room(m, VLM_N_ROT)) return -1;
     double *dg = m->tan_work, *dW = dg + (size_t)VLM_N_ROT * n;
     const size_t nx = (size_t)VLM_N_ROT * n, nw = 3 * nx;

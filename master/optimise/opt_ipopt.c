@@ -382,14 +382,14 @@ int opt_solve(const opt_problem *p, const opt_settings *s, double *x, opt_result
         double *xs = NULL, *gs = NULL;
         if (p->x_scale) xs = (double *)p->x_scale;
         if (p->g_scale) gs = (double *)p->g_scale;
-        const double fs = p->f_scale != 0 ? fabs(p->f_scale) : 1.0;
-        SetIpoptProblemScaling(ip, p->f_scale != 0 ? p->f_scale : 1.0, xs, gs);
+        const double f_scale = p->f_scale != 0 ? p->f_scale : 1.0, fs = fabs(f_scale);
+        SetIpoptProblemScaling(ip, f_scale, xs, gs);
         /* Ipopt's absolute criteria (dual_inf_tol 1, compl_inf_tol 1e-4, acceptable_compl_inf_tol 1e-2 by
          * default) are on the unscaled problem, whose units make them arbitrary: d(6.7e8 N s)/d(skin m) must
          * fall below 1. Expressed in the scaled problem instead: an unscaled dual infeasibility component
          * is the scaled one times x_scale_k / f_scale, a complementarity the scaled one / f_scale. */
-        double xs_max = 1.0;
-        for (int k = 0; xs && k < p->n; ++k) xs_max = k == 0 || xs[k] > xs_max ? xs[k] : xs_max;
+        double xs_max = xs ? 0.0 : 1.0; /* the scales are positive */
+        for (int k = 0; xs && k < p->n; ++k) xs_max = xs[k] > xs_max ? xs[k] : xs_max;
         AddIpoptNumOption(ip, "dual_inf_tol", xs_max / fs);
         AddIpoptNumOption(ip, "compl_inf_tol", 1e-4 / fs);
         AddIpoptNumOption(ip, "acceptable_compl_inf_tol", 1e-2 / fs);

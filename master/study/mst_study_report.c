@@ -46,12 +46,12 @@ static void task_reason(const char *work, const char *dir, char *buf, size_t n)
     snprintf(path, sizeof path, "%s/%s.log", work, dir);
     buf[0] = '\0';
     char *t = slurp(path);
-    for (char *l = t ? strstr(t, "aerocosim ") : NULL; l; l = strstr(l + 1, "aerocosim ")) {
-        char *c = strstr(l, ": "), *e = strpbrk(l, "\n");
-        if (!c || (e && c > e) || (l != t && l[-1] != '\n'))
-            continue;
-        size_t k = strcspn(c + 2, ";\n");
-        snprintf(buf, n, "%.*s", (int)(k < n ? k : n - 1), c + 2);
+    for (const char *l = t; l && *l;) {
+        const size_t len = strcspn(l, "\n");
+        const char *c = strncmp(l, "aerocosim ", 10) == 0 ? strstr(l, ": ") : NULL;
+        if (c && (size_t)(c - l) < len)
+            snprintf(buf, n, "%.*s", (int)strcspn(c + 2, ";\n"), c + 2);
+        l += len + (l[len] == '\n');
     }
     for (char *q = buf; *q; ++q)
         if (*q == ',')
